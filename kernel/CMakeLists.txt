@@ -1,0 +1,15 @@
+# arcsweep::kernel — number types, certified filters, exact predicates and constructions, .curves I/O.
+add_library(arcsweep_kernel
+  src/circle.cpp
+  src/constructions.cpp
+  src/curves_io.cpp
+  src/one_root.cpp
+  src/predicates.cpp
+  src/rational.cpp
+  src/root_point.cpp
+  src/stats.cpp
+  src/xcurve.cpp
+)
+add_library(arcsweep::kernel ALIAS arcsweep_kernel)
+target_include_directories(arcsweep_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arcsweep_kernel PUBLIC PkgConfig::GMP PRIVATE arcsweep_warnings)

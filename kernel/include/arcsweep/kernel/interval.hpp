@@ -1,0 +1,106 @@
+#pragma once
+// Certified interval arithmetic on doubles, used as the first stage of every filtered predicate.
+//
+// Each operation is evaluated in the default round-to-nearest mode and the result is then widened
+// outward by one ulp with std::nextafter. IEEE 754 basic operations and sqrt are correctly rounded,
+// so the exact result of the operation on any reals inside the operand intervals lies inside the
+// widened interval: this is a certified enclosure, not a tolerance. Overflow gives infinite bounds,
+// invalid operations give NaN; sign() then answers "undecided" and the caller runs the exact path.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <arcsweep/kernel/sign.hpp>
+
+namespace arcsweep {
+
+class Interval {
+ public:
+  constexpr Interval() = default;
+  /// The exact (degenerate) interval [v, v].
+  constexpr Interval(double v) : lo_(v), hi_(v) {}  // NOLINT: a double is an exact interval
+  constexpr Interval(double lo, double hi) : lo_(lo), hi_(hi) {}
+
+  constexpr double lo() const { return lo_; }
+  constexpr double hi() const { return hi_; }
+  double mid() const { return lo_ + (hi_ - lo_) / 2; }
+  bool is_point() const { return lo_ == hi_; }
+
+  /// The sign of every real in the interval, if they all share one; nullopt otherwise (or on NaN).
+  std::optional<Sign> sign() const {
+    if (lo_ > 0) return Sign::Positive;
+    if (hi_ < 0) return Sign::Negative;
+    if (lo_ == 0 && hi_ == 0) return Sign::Zero;
+    return std::nullopt;
+  }
+  /// Comparison of every pair of reals drawn from a and b, if it is the same for all pairs.
+  friend std::optional<Comparison> compare(const Interval& a, const Interval& b) {
+    if (a.hi_ < b.lo_) return Comparison::Smaller;
+    if (a.lo_ > b.hi_) return Comparison::Larger;
+    if (a.is_point() && b.is_point() && a.lo_ == b.lo_) return Comparison::Equal;
+    return std::nullopt;
+  }
+
+  friend Interval operator-(const Interval& a) { return Interval(-a.hi_, -a.lo_); }
+  friend Interval operator+(const Interval& a, const Interval& b) {
+    if (a.is_point() && b.is_point()) {
+      // Knuth's TwoSum: the rounding error of s = a + b, computed exactly. When it is zero the
+      // sum is exact and stays a point (this decides many degenerate cases without GMP).
+      const double s = a.lo_ + b.lo_;
+      const double bb = s - a.lo_;
+      const double err = (a.lo_ - (s - bb)) + (b.lo_ - bb);
+      if (err == 0 && std::isfinite(s)) return Interval(s);
+    }
+    return widen(a.lo_ + b.lo_, a.hi_ + b.hi_);
+  }
+  friend Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
+  friend Interval operator*(const Interval& a, const Interval& b) {
+    const double p1 = a.lo_ * b.lo_, p2 = a.lo_ * b.hi_, p3 = a.hi_ * b.lo_, p4 = a.hi_ * b.hi_;
+    if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return nan();
+    return widen(std::min({p1, p2, p3, p4}), std::max({p1, p2, p3, p4}));
+  }
+  friend Interval operator/(const Interval& a, const Interval& b) {
+    if (!(b.lo_ > 0 || b.hi_ < 0)) return nan();  // divisor may be zero: undecided
+    const double q1 = a.lo_ / b.lo_, q2 = a.lo_ / b.hi_, q3 = a.hi_ / b.lo_, q4 = a.hi_ / b.hi_;
+    if (std::isnan(q1) || std::isnan(q2) || std::isnan(q3) || std::isnan(q4)) return nan();
+    return widen(std::min({q1, q2, q3, q4}), std::max({q1, q2, q3, q4}));
+  }
+  Interval& operator+=(const Interval& b) { return *this = *this + b; }
+  Interval& operator-=(const Interval& b) { return *this = *this - b; }
+  Interval& operator*=(const Interval& b) { return *this = *this * b; }
+
+  friend Interval square(const Interval& a) {
+    if (a.lo_ >= 0) return widen(a.lo_ * a.lo_, a.hi_ * a.hi_);
+    if (a.hi_ <= 0) return widen(a.hi_ * a.hi_, a.lo_ * a.lo_);
+    const double m = std::max(-a.lo_, a.hi_);
+    return Interval(0, up(m * m));
+  }
+  /// Enclosure of sqrt over the non-negative part of a (a must not be wholly negative).
+  friend Interval sqrt(const Interval& a) {
+    if (std::isnan(a.lo_) || std::isnan(a.hi_) || a.hi_ < 0) return nan();
+    const double lo = a.lo_ <= 0 ? 0.0 : down(std::sqrt(a.lo_));
+    return Interval(std::max(lo, 0.0), up(std::sqrt(a.hi_)));
+  }
+
+  static Interval nan() {
+    const double n = std::numeric_limits<double>::quiet_NaN();
+    return Interval(n, n);
+  }
+  static Interval whole() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return Interval(-inf, inf);
+  }
+
+ private:
+  static double down(double v) { return std::nextafter(v, -std::numeric_limits<double>::infinity()); }
+  static double up(double v) { return std::nextafter(v, std::numeric_limits<double>::infinity()); }
+  static Interval widen(double lo, double hi) {
+    if (std::isnan(lo) || std::isnan(hi)) return nan();
+    return Interval(down(lo), up(hi));
+  }
+
+  double lo_ = 0, hi_ = 0;
+};
+
+}  // namespace arcsweep

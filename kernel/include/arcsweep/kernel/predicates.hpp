@@ -1,0 +1,40 @@
+#pragma once
+// Exact predicates. Each one first evaluates a certified floating-point filter (a static error
+// bound or interval arithmetic, kernel/interval.hpp) and runs the exact GMP stage only when the
+// filter cannot decide; filter_stats() counts both. Every answer is exact for the exact inputs.
+#include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/root_point.hpp>
+#include <arcsweep/kernel/sign.hpp>
+#include <arcsweep/kernel/xcurve.hpp>
+
+namespace arcsweep {
+
+/// Sign of the signed area of (a, b, c): LeftTurn (positive), RightTurn, Collinear.
+Orientation orientation(Point a, Point b, Point c);
+
+/// Compare x coordinates / y coordinates / xy-lexicographically (x first, then y).
+Comparison compare_x(const RootPoint& p, const RootPoint& q);
+Comparison compare_y(const RootPoint& p, const RootPoint& q);
+Comparison compare_xy(const RootPoint& p, const RootPoint& q);
+inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p, q) == Comparison::Equal; }
+
+/// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger
+/// (p above). For a vertical segment: Equal when p is within its y-range, else below/above it.
+/// pre: left.x <= p.x <= right.x.
+Comparison compare_y_at_x(const RootPoint& p, const XCurve& c);
+
+/// Order of c1 and c2 just to the right of p: Smaller when c1 is below c2, Equal when they overlap
+/// there. Tangent curves are ordered by curvature. A vertical segment going up from p is above every
+/// other curve (the xy order is the sweep rotated by an infinitesimal angle).
+/// pre: p lies on both curves and p < right end of each (xy order).
+Comparison compare_y_right_of(const XCurve& c1, const XCurve& c2, const RootPoint& p);
+
+/// Order of c1 and c2 just to the left of p: Smaller when c1 is below c2. A vertical segment coming
+/// up to p from below is below every other curve.
+/// pre: p lies on both curves and p > left end of each (xy order).
+Comparison compare_y_left_of(const XCurve& c1, const XCurve& c2, const RootPoint& p);
+
+/// Whether p lies on c (within its x-range and on it). Convenience over compare_y_at_x.
+bool on_curve(const RootPoint& p, const XCurve& c);
+
+}  // namespace arcsweep

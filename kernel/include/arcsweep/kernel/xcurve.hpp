@@ -1,0 +1,63 @@
+#pragma once
+// XCurve: an x-monotone piece of an input curve, the unit the sweep works on.
+//
+//  * a segment piece lies on the line through two double points (the input segment's endpoints,
+//    stored left-to-right in xy order); vertical segments are x-monotone by the xy order
+//    (their lower end is their left end);
+//  * an arc piece lies on the upper or the lower half of a circle (closed halves: the leftmost and
+//    rightmost points of the circle belong to both).
+// Every piece has a left and a right end (xy order, left < right) and remembers whether the input
+// curve runs from left to right along it (needed for winding numbers).
+#include <memory>
+
+#include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/root_point.hpp>
+
+namespace arcsweep {
+
+class XCurve {
+ public:
+  /// A segment piece on the line through a and b (a < b in xy order), from left to right.
+  /// pre: left and right lie on that line, left < right.
+  static XCurve segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right);
+  /// An arc piece on the upper (y >= cy) or lower half of circle. pre: the ends lie on that half.
+  static XCurve arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint left, RootPoint right,
+                    bool directed_right);
+
+  bool is_segment() const { return !circle_; }
+  bool is_arc() const { return static_cast<bool>(circle_); }
+  /// A segment with left.x == right.x (only segments can be vertical).
+  bool is_vertical() const { return vertical_; }
+
+  const RootPoint& left() const { return left_; }
+  const RootPoint& right() const { return right_; }
+  const RootPoint& source() const { return directed_right_ ? left_ : right_; }
+  const RootPoint& target() const { return directed_right_ ? right_ : left_; }
+  bool directed_right() const { return directed_right_; }
+
+  /// Supporting line (segments): two double points, line_a < line_b in xy order.
+  Point line_a() const { return a_; }
+  Point line_b() const { return b_; }
+  /// Supporting circle (arcs).
+  const Circle& circle() const { return *circle_; }
+  const std::shared_ptr<const Circle>& circle_ptr() const { return circle_; }
+  /// Arcs: lies on the upper half (y >= cy) of its circle; false for the lower half.
+  bool is_upper() const { return upper_; }
+
+  /// The same piece with its ends replaced (for splitting). pre: the new ends lie on the piece.
+  XCurve with_ends(RootPoint left, RootPoint right) const;
+  /// The same piece, direction flipped.
+  XCurve reversed() const;
+
+ private:
+  XCurve() = default;
+  RootPoint left_, right_;
+  Point a_{}, b_{};
+  std::shared_ptr<const Circle> circle_;
+  bool upper_ = false;
+  bool vertical_ = false;
+  bool directed_right_ = true;
+};
+
+}  // namespace arcsweep

@@ -1,0 +1,217 @@
+#include <arcsweep/kernel/constructions.hpp>
+
+#include <algorithm>
+#include <cassert>
+
+#include <arcsweep/kernel/predicates.hpp>
+
+namespace arcsweep {
+namespace {
+
+bool xy_less(Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+void sort_xy(std::vector<RootIntersection>& v) {
+  std::sort(v.begin(), v.end(), [](const RootIntersection& a, const RootIntersection& b) {
+    return compare_xy(a.point, b.point) == Comparison::Smaller;
+  });
+}
+
+}  // namespace
+
+// ---- segment / segment ---------------------------------------------------------------------------
+
+SegmentIntersection intersect(const Segment& s, const Segment& t) {
+  assert(!s.is_degenerate() && !t.is_degenerate());
+  const Sign o1 = orientation(s.source, s.target, t.source);
+  const Sign o2 = orientation(s.source, s.target, t.target);
+  SegmentIntersection out;
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: the overlap of the two xy-ranges.
+    const Point s_lo = xy_less(s.source, s.target) ? s.source : s.target;
+    const Point s_hi = xy_less(s.source, s.target) ? s.target : s.source;
+    const Point t_lo = xy_less(t.source, t.target) ? t.source : t.target;
+    const Point t_hi = xy_less(t.source, t.target) ? t.target : t.source;
+    const Point lo = xy_less(s_lo, t_lo) ? t_lo : s_lo;
+    const Point hi = xy_less(s_hi, t_hi) ? s_hi : t_hi;
+    if (xy_less(hi, lo)) return out;
+    out.first = lo;
+    if (lo == hi) {
+      out.kind = SegmentIntersection::Kind::Point;
+    } else {
+      out.kind = SegmentIntersection::Kind::Overlap;
+      out.second = hi;
+    }
+    return out;
+  }
+  if (to_int(o1) * to_int(o2) > 0) return out;
+  const Sign o3 = orientation(t.source, t.target, s.source);
+  const Sign o4 = orientation(t.source, t.target, s.target);
+  if (to_int(o3) * to_int(o4) > 0) return out;
+  out.kind = SegmentIntersection::Kind::Point;
+  if (o1 == Sign::Zero) { out.first = t.source; return out; }
+  if (o2 == Sign::Zero) { out.first = t.target; return out; }
+  if (o3 == Sign::Zero) { out.first = s.source; return out; }
+  if (o4 == Sign::Zero) { out.first = s.target; return out; }
+  // Proper crossing: p = s0 + lambda (s1 - s0), lambda = ((t0 - s0) x (t1 - t0)) / ((s1 - s0) x (t1 - t0)).
+  const Rational s0x(s.source.x), s0y(s.source.y);
+  const Rational dsx = Rational(s.target.x) - s0x, dsy = Rational(s.target.y) - s0y;
+  const Rational dtx = Rational(t.target.x) - Rational(t.source.x);
+  const Rational dty = Rational(t.target.y) - Rational(t.source.y);
+  const Rational wx = Rational(t.source.x) - s0x, wy = Rational(t.source.y) - s0y;
+  const Rational lambda = (wx * dty - wy * dtx) / (dsx * dty - dsy * dtx);
+  out.first = RootPoint(s0x + lambda * dsx, s0y + lambda * dsy);
+  return out;
+}
+
+// ---- line / circle -------------------------------------------------------------------------------
+
+std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) {
+  assert(a != b);
+  // Points a + t d with |a + t d - centre|^2 = r^2:  A t^2 + 2 B t + C = 0.
+  const Rational ax(a.x), ay(a.y);
+  const Rational dx = Rational(b.x) - ax, dy = Rational(b.y) - ay;
+  const Rational ex = ax - c.cx(), ey = ay - c.cy();
+  const Rational A = dx * dx + dy * dy;
+  const Rational B = dx * ex + dy * ey;
+  const Rational C = ex * ex + ey * ey - c.r2();
+  const Rational disc = B * B - A * C;  // t = (-B +- sqrt(disc)) / A
+  std::vector<RootIntersection> out;
+  const int sd = sgn(disc);
+  if (sd < 0) return out;
+  const Rational t0 = -B / A;
+  if (sd == 0) {
+    out.push_back({RootPoint(ax + t0 * dx, ay + t0 * dy), 2});
+    return out;
+  }
+  const Rational fx = dx / A, fy = dy / A;
+  out.push_back({RootPoint(ax + t0 * dx, -fx, ay + t0 * dy, -fy, disc), 1});
+  out.push_back({RootPoint(ax + t0 * dx, fx, ay + t0 * dy, fy, disc), 1});
+  sort_xy(out);
+  return out;
+}
+
+std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
+  assert(!s.is_degenerate());
+  std::vector<RootIntersection> all = intersect_line(s.source, s.target, c);
+  const RootPoint lo = xy_less(s.source, s.target) ? s.source : s.target;
+  const RootPoint hi = xy_less(s.source, s.target) ? s.target : s.source;
+  std::vector<RootIntersection> out;
+  for (RootIntersection& r : all) {
+    if (compare_xy(r.point, lo) != Comparison::Smaller && compare_xy(r.point, hi) != Comparison::Larger)
+      out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- circle / circle -----------------------------------------------------------------------------
+
+CircleIntersection intersect(const Circle& c1, const Circle& c2) {
+  CircleIntersection out;
+  const Rational dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy();
+  const Rational D = dx * dx + dy * dy;
+  if (sgn(D) == 0) {
+    out.same_circle = c1.r2() == c2.r2();
+    return out;
+  }
+  // The radical line meets the centre line at c1 + t0 d; the half chord h satisfies h^2 = r1^2 - t0^2 D.
+  const Rational t0 = (D + c1.r2() - c2.r2()) / (2 * D);
+  const Rational h2 = c1.r2() - t0 * t0 * D;
+  const int sh = sgn(h2);
+  if (sh < 0) return out;
+  const Rational bx = c1.cx() + t0 * dx, by = c1.cy() + t0 * dy;
+  if (sh == 0) {
+    out.points.push_back({RootPoint(bx, by), 2});
+    return out;
+  }
+  // Points b -+ sqrt(h^2 / D) * (-dy, dx).
+  const Rational k = h2 / D;
+  out.points.push_back({RootPoint(bx, -dy, by, dx, k), 1});
+  out.points.push_back({RootPoint(bx, dy, by, -dx, k), 1});
+  sort_xy(out.points);
+  return out;
+}
+
+// ---- x-monotone subdivision ----------------------------------------------------------------------
+
+std::vector<XCurve> make_x_monotone(const Segment& s) {
+  assert(!s.is_degenerate());
+  const bool forward = xy_less(s.source, s.target);
+  const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
+  return {XCurve::segment(a, b, a, b, forward)};
+}
+
+namespace {
+
+// Position of a point of the circle along the counterclockwise turn that starts at the rightmost
+// point R: R (0), the open upper half (1, x decreasing), the leftmost point L (2), the open lower
+// half (3, x increasing). Exact: the point has double coordinates and lies on the circle.
+struct CirclePos {
+  int quarter;  // 0..3 as above
+  double x;     // order within the open halves
+};
+
+CirclePos circle_pos(const Circle& c, Point p) {
+  const int sy = cmp(Rational(p.y), c.cy());
+  if (sy > 0) return {1, p.x};
+  if (sy < 0) return {3, p.x};
+  return {cmp(Rational(p.x), c.cx()) > 0 ? 0 : 2, p.x};
+}
+
+// Strictly before, along the counterclockwise turn from R.
+bool pos_less(const CirclePos& a, const CirclePos& b) {
+  if (a.quarter != b.quarter) return a.quarter < b.quarter;
+  if (a.quarter == 1) return a.x > b.x;
+  if (a.quarter == 3) return a.x < b.x;
+  return false;
+}
+
+// Pieces of the counterclockwise arc from s to t (s != t), in order from s.
+std::vector<XCurve> ccw_pieces(const std::shared_ptr<const Circle>& circle, Point s, Point t) {
+  const Circle& c = *circle;
+  const CirclePos ps = circle_pos(c, s), pt = circle_pos(c, t);
+  std::vector<XCurve> out;
+  RootPoint cur = s;
+  CirclePos pc = ps;
+  const CirclePos pos_l{2, 0};
+  for (int guard = 0; guard < 4; ++guard) {
+    const bool on_upper = pc.quarter < 2;  // moving left along the upper half towards L
+    // Does t come before (or at) the next extreme point?
+    bool ends_here;
+    if (on_upper) {
+      ends_here = pos_less(pc, pt) && !pos_less(pos_l, pt);
+    } else {
+      ends_here = pos_less(pc, pt) || pt.quarter == 0;  // towards R (position 4 = 0)
+    }
+    RootPoint next = ends_here ? RootPoint(t) : (on_upper ? c.leftmost() : c.rightmost());
+    if (on_upper) {
+      out.push_back(XCurve::arc(circle, true, next, cur, /*directed_right=*/false));
+    } else {
+      out.push_back(XCurve::arc(circle, false, cur, next, /*directed_right=*/true));
+    }
+    if (ends_here) return out;
+    cur = std::move(next);
+    pc = on_upper ? pos_l : CirclePos{0, 0};
+  }
+  assert(false && "an arc has at most three x-monotone pieces");
+  return out;
+}
+
+}  // namespace
+
+std::vector<XCurve> make_x_monotone(const CircularArc& a) {
+  assert(a.source != a.target);
+  auto circle = std::make_shared<const Circle>(a.circle);
+  if (a.counterclockwise) return ccw_pieces(circle, a.source, a.target);
+  std::vector<XCurve> pieces = ccw_pieces(circle, a.target, a.source);
+  std::reverse(pieces.begin(), pieces.end());
+  for (XCurve& p : pieces) p = p.reversed();
+  return pieces;
+}
+
+std::vector<XCurve> make_x_monotone_circle(const Circle& c) {
+  auto circle = std::make_shared<const Circle>(c);
+  return {XCurve::arc(circle, false, c.leftmost(), c.rightmost(), true),
+          XCurve::arc(circle, true, c.leftmost(), c.rightmost(), false)};
+}
+
+}  // namespace arcsweep

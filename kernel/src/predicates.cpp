@@ -1,0 +1,241 @@
+// Filtered exact predicates. Each predicate is written twice: once over certified intervals
+// (or with Shewchuk's static error bound), once over GMP rationals / one-root numbers. The
+// interval stage decides almost always; the exact stage runs on ties and near-ties.
+#include <arcsweep/kernel/predicates.hpp>
+
+#include <cassert>
+#include <cmath>
+#include <optional>
+
+#include <arcsweep/kernel/one_root.hpp>
+#include <arcsweep/kernel/stats.hpp>
+
+namespace arcsweep {
+namespace {
+
+// Numbers of the form a + b*sqrt(c) for the fixed root c of one point: the field Q(sqrt(c)).
+struct Q2 {
+  Rational a, b;
+};
+Q2 operator+(const Q2& u, const Q2& v) { return {u.a + v.a, u.b + v.b}; }
+Q2 operator-(const Q2& u, const Q2& v) { return {u.a - v.a, u.b - v.b}; }
+Q2 operator-(const Q2& u) { return {-u.a, -u.b}; }
+Q2 mul(const Q2& u, const Q2& v, const Rational& c) { return {u.a * v.a + u.b * v.b * c, u.a * v.b + u.b * v.a}; }
+Sign sign(const Q2& u, const Rational& c) { return sign_one_root(u.a, u.b, c); }
+
+// Records one evaluation; returns true when the floating-point stage may be used.
+bool count_call(Predicate p) {
+  ++filter_stats(p).calls;
+  return !force_exact();
+}
+void count_exact(Predicate p) { ++filter_stats(p).exact; }
+
+Comparison cmp_of(Sign s) { return to_comparison(s); }
+
+// ---- directions of curves at a point -------------------------------------------------------------
+// The tangent direction of an x-monotone curve leaving p to the right (or to the left, mirrored in
+// x so that both cases compare the same way): its x component is >= 0.
+
+struct DirApprox {
+  Interval dx, dy;
+};
+struct DirExact {
+  Q2 dx, dy;
+};
+
+// Signed curvature class: +1 lower arc (bends up), -1 upper arc (bends down), 0 segment.
+int bend(const XCurve& c) { return c.is_segment() ? 0 : (c.is_upper() ? -1 : 1); }
+
+DirApprox direction_approx(const XCurve& c, const RootPoint& p, bool right) {
+  if (c.is_segment()) {
+    const Interval dx = Interval(c.line_b().x) - Interval(c.line_a().x);
+    const Interval dy = Interval(c.line_b().y) - Interval(c.line_a().y);
+    return right ? DirApprox{dx, dy} : DirApprox{dx, -dy};
+  }
+  const Interval ux = p.x_approx() - c.circle().cx_approx();  // p - centre
+  const Interval uy = p.y_approx() - c.circle().cy_approx();
+  // Right-going tangent: upper (uy, -ux), lower (-uy, ux). Left-going, mirrored in x: upper
+  // (uy, ux), lower (-uy, -ux).
+  if (right) return c.is_upper() ? DirApprox{uy, -ux} : DirApprox{-uy, ux};
+  return c.is_upper() ? DirApprox{uy, ux} : DirApprox{-uy, -ux};
+}
+
+DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right) {
+  if (c.is_segment()) {
+    const Rational dx = Rational(c.line_b().x) - Rational(c.line_a().x);
+    const Rational dy = Rational(c.line_b().y) - Rational(c.line_a().y);
+    return right ? DirExact{{dx, 0}, {dy, 0}} : DirExact{{dx, 0}, {-dy, 0}};
+  }
+  const Q2 ux{p.ax - c.circle().cx(), p.bx};
+  const Q2 uy{p.ay - c.circle().cy(), p.by};
+  if (right) return c.is_upper() ? DirExact{uy, -ux} : DirExact{-uy, ux};
+  return c.is_upper() ? DirExact{uy, ux} : DirExact{-uy, -ux};
+}
+
+// Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
+Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
+  constexpr Predicate kPred = Predicate::CompareYNear;
+  std::optional<Sign> cross_sign, dot_sign, dy1_sign;
+  if (count_call(kPred)) {
+    const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
+    cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
+    if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
+  }
+  if (cross_sign) return *cross_sign == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+
+  count_exact(kPred);
+  const RootPoint::Exact e = p.exact();
+  const DirExact d1 = direction_exact(c1, e, right), d2 = direction_exact(c2, e, right);
+  const Sign cr = sign(mul(d1.dx, d2.dy, e.c) - mul(d1.dy, d2.dx, e.c), e.c);
+  if (cr != Sign::Zero) return cr == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+  // Parallel tangents: the same direction, or opposite (one straight up, one straight down).
+  const Sign dot = sign(mul(d1.dx, d2.dx, e.c) + mul(d1.dy, d2.dy, e.c), e.c);
+  if (dot == Sign::Negative) return cmp_of(sign(d1.dy, e.c));  // c1 goes up: c1 above
+  // The same tangent: the curve that bends up more is above. Curvature +-1/r or 0.
+  const int k1 = bend(c1), k2 = bend(c2);
+  if (k1 != k2) return k1 < k2 ? Comparison::Smaller : Comparison::Larger;
+  if (k1 == 0) return Comparison::Equal;  // collinear segments overlap
+  const int r = cmp(c1.circle().r2(), c2.circle().r2());
+  if (r == 0) return Comparison::Equal;  // same tangent, same side, same radius: the same circle
+  // Lower arcs (k = +1/r): smaller radius above. Upper arcs (k = -1/r): larger radius above.
+  const bool c1_above = (k1 > 0) ? (r < 0) : (r > 0);
+  return c1_above ? Comparison::Larger : Comparison::Smaller;
+}
+
+}  // namespace
+
+// ---- orientation ---------------------------------------------------------------------------------
+
+Orientation orientation(Point a, Point b, Point c) {
+  constexpr Predicate kPred = Predicate::Orientation;
+  if (count_call(kPred)) {
+    const double detleft = (a.x - c.x) * (b.y - c.y);
+    const double detright = (a.y - c.y) * (b.x - c.x);
+    const double det = detleft - detright;
+    const double detsum = std::fabs(detleft) + std::fabs(detright);
+    // Shewchuk's static error bound for orient2d (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid
+    // while nothing underflows or overflows; outside that range (checked) we run the exact stage.
+    constexpr double kUnit = 0x1p-53;
+    constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
+    if (std::isfinite(detsum) && detsum >= 0x1p-960) {
+      const double errbound = kCcwErrBoundA * detsum;
+      if (det > errbound) return LeftTurn;
+      if (-det > errbound) return RightTurn;
+    }
+  }
+  count_exact(kPred);
+  const Rational cx(c.x), cy(c.y);
+  const Rational d = (Rational(a.x) - cx) * (Rational(b.y) - cy) - (Rational(a.y) - cy) * (Rational(b.x) - cx);
+  return sign(d);
+}
+
+// ---- comparisons of points ----------------------------------------------------------------------
+
+Comparison compare_x(const RootPoint& p, const RootPoint& q) {
+  constexpr Predicate kPred = Predicate::CompareX;
+  if (p.shares_exact(q)) return Comparison::Equal;
+  if (count_call(kPred)) {
+    if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
+  }
+  count_exact(kPred);
+  return compare(p.x(), q.x());
+}
+
+Comparison compare_y(const RootPoint& p, const RootPoint& q) {
+  constexpr Predicate kPred = Predicate::CompareY;
+  if (p.shares_exact(q)) return Comparison::Equal;
+  if (count_call(kPred)) {
+    if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
+  }
+  count_exact(kPred);
+  return compare(p.y(), q.y());
+}
+
+Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
+  const Comparison cx = compare_x(p, q);
+  return cx != Comparison::Equal ? cx : compare_y(p, q);
+}
+
+// ---- point against x-monotone curve --------------------------------------------------------------
+
+Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
+  constexpr Predicate kPred = Predicate::CompareYAtX;
+  if (c.is_vertical()) {
+    if (compare_y(p, c.left()) == Comparison::Smaller) return Comparison::Smaller;
+    if (compare_y(p, c.right()) == Comparison::Larger) return Comparison::Larger;
+    return Comparison::Equal;
+  }
+  if (c.is_segment()) {
+    const Point a = c.line_a(), b = c.line_b();  // a.x < b.x
+    if (count_call(kPred)) {
+      const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
+                         (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
+      if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
+    }
+    count_exact(kPred);
+    const RootPoint::Exact e = p.exact();
+    const Rational dx = Rational(b.x) - Rational(a.x), dy = Rational(b.y) - Rational(a.y);
+    const Rational ra = dx * (e.ay - Rational(a.y)) - dy * (e.ax - Rational(a.x));
+    const Rational rb = dx * e.by - dy * e.bx;
+    return cmp_of(sign_one_root(ra, rb, e.c));
+  }
+  // Arc on the upper (lower) half: p is below (above) it when it is below (above) the centre's
+  // height; otherwise the power of p with respect to the circle decides.
+  const Circle& k = c.circle();
+  const bool upper = c.is_upper();
+  if (count_call(kPred)) {
+    const Interval dy = p.y_approx() - k.cy_approx();
+    const std::optional<Sign> sdy = dy.sign();
+    if (sdy && upper && *sdy == Sign::Negative) return Comparison::Smaller;
+    if (sdy && !upper && *sdy == Sign::Positive) return Comparison::Larger;
+    if (sdy) {
+      const Interval power = square(p.x_approx() - k.cx_approx()) + square(dy) - k.r2_approx();
+      if (auto s = power.sign(); s && *s != Sign::Zero) {
+        // Outside the circle: above an upper arc, below a lower one.
+        const bool outside = *s == Sign::Positive;
+        return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+      }
+    }
+  }
+  count_exact(kPred);
+  const RootPoint::Exact e = p.exact();
+  const Q2 ux{e.ax - k.cx(), e.bx}, uy{e.ay - k.cy(), e.by};
+  const Sign sdy = sign(uy, e.c);
+  if (upper && sdy == Sign::Negative) return Comparison::Smaller;
+  if (!upper && sdy == Sign::Positive) return Comparison::Larger;
+  const Q2 power = mul(ux, ux, e.c) + mul(uy, uy, e.c) - Q2{k.r2(), 0};
+  const Sign s = sign(power, e.c);
+  if (s == Sign::Zero) return Comparison::Equal;
+  const bool outside = s == Sign::Positive;
+  return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+}
+
+// ---- two curves near a common point ----------------------------------------------------------------
+
+Comparison compare_y_right_of(const XCurve& c1, const XCurve& c2, const RootPoint& p) {
+  // A vertical segment going up from p is above everything (the symbolic rotation of the sweep).
+  if (c1.is_vertical() || c2.is_vertical()) {
+    if (c1.is_vertical() && c2.is_vertical()) return Comparison::Equal;
+    return c1.is_vertical() ? Comparison::Larger : Comparison::Smaller;
+  }
+  return order_near(c1, c2, p, /*right=*/true);
+}
+
+Comparison compare_y_left_of(const XCurve& c1, const XCurve& c2, const RootPoint& p) {
+  // A vertical segment coming up to p from below is below everything.
+  if (c1.is_vertical() || c2.is_vertical()) {
+    if (c1.is_vertical() && c2.is_vertical()) return Comparison::Equal;
+    return c1.is_vertical() ? Comparison::Smaller : Comparison::Larger;
+  }
+  return order_near(c1, c2, p, /*right=*/false);
+}
+
+bool on_curve(const RootPoint& p, const XCurve& c) {
+  if (compare_x(p, c.left()) == Comparison::Smaller || compare_x(p, c.right()) == Comparison::Larger)
+    return false;
+  if (c.is_vertical())
+    return compare_y(p, c.left()) != Comparison::Smaller && compare_y(p, c.right()) != Comparison::Larger;
+  return compare_y_at_x(p, c) == Comparison::Equal;
+}
+
+}  // namespace arcsweep

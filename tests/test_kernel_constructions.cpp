@@ -1,0 +1,201 @@
+// Exact constructions: intersection points lie exactly on both curves (checked by the reference),
+// counts and multiplicities follow from exact distance comparisons, x-monotone pieces are exact.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <arcsweep/kernel/constructions.hpp>
+#include <arcsweep/kernel/predicates.hpp>
+
+#include "kernel_test_util.hpp"
+#include "reference.hpp"
+
+using namespace arcsweep;
+using testutil::coord;
+using testutil::Rng;
+using testutil::to_ref;
+
+namespace {
+bool on_circle(const RootPoint& p, const Circle& c) { return ref::power(to_ref(p), c.cx(), c.cy(), c.r2()) == 0; }
+bool on_line(const RootPoint& p, Point a, Point b) { return ref::orient(a, b, to_ref(p)) == 0; }
+}  // namespace
+
+TEST_CASE("segment intersections: crossing, touching, overlapping, disjoint", "[kernel][constructions]") {
+  Rng rng(21);
+  std::uniform_int_distribution<int> grid(0, 6);
+  int kinds[3] = {0, 0, 0};
+  for (int i = 0; i < 20000; ++i) {
+    // A small integer grid half the time: shared ends, collinear overlaps, T-junctions.
+    const bool g = i % 2 == 0;
+    auto P = [&] { return g ? Point{double(grid(rng)), double(grid(rng))} : Point{coord(rng), coord(rng)}; };
+    const Segment s{P(), P()}, t{P(), P()};
+    if (s.is_degenerate() || t.is_degenerate()) continue;
+    const SegmentIntersection x = intersect(s, t);
+    ++kinds[static_cast<int>(x.kind)];
+    const SegmentIntersection y = intersect(t, s);  // symmetric
+    REQUIRE(x.kind == y.kind);
+    // Reference: the closed segments meet iff ...
+    const int o1 = ref::orient(s.source, s.target, t.source), o2 = ref::orient(s.source, s.target, t.target);
+    const int o3 = ref::orient(t.source, t.target, s.source), o4 = ref::orient(t.source, t.target, s.target);
+    if (x.kind == SegmentIntersection::Kind::None) {
+      const bool separated = o1 * o2 > 0 || o3 * o4 > 0 || (o1 == 0 && o2 == 0);
+      CHECK(separated);
+      continue;
+    }
+    CHECK(equal(x.first, y.first));
+    for (const RootPoint* p : {&x.first, x.kind == SegmentIntersection::Kind::Overlap ? &x.second : nullptr}) {
+      if (!p) continue;
+      CHECK(on_line(*p, s.source, s.target));
+      CHECK(on_line(*p, t.source, t.target));
+      CHECK(on_curve(*p, make_x_monotone(s).front()));
+      CHECK(on_curve(*p, make_x_monotone(t).front()));
+    }
+    if (x.kind == SegmentIntersection::Kind::Overlap) {
+      CHECK((o1 == 0 && o2 == 0));
+      CHECK(compare_xy(x.first, x.second) == Comparison::Smaller);
+      CHECK(equal(x.second, y.second));
+    }
+  }
+  CHECK(kinds[0] > 100);
+  CHECK(kinds[1] > 100);
+  CHECK(kinds[2] > 20);
+}
+
+TEST_CASE("line and circle: secant, tangent, miss", "[kernel][constructions]") {
+  Rng rng(22);
+  int counts[3] = {0, 0, 0};
+  for (int i = 0; i < 5000; ++i) {
+    const bool g = i % 2 == 0;
+    std::uniform_int_distribution<int> small(-6, 6);
+    auto P = [&] { return g ? Point{double(small(rng)), double(small(rng))} : Point{coord(rng), coord(rng)}; };
+    const Point a = P(), b = P();
+    if (a == b) continue;
+    const Circle c(P(), g ? double(1 + std::abs(small(rng))) : 1 + std::fabs(coord(rng)));
+    const std::vector<RootIntersection> pts = intersect_line(a, b, c);
+    // Reference count: squared distance of the centre to the line against r^2, exactly.
+    const mpq_class dx = mpq_class(b.x) - a.x, dy = mpq_class(b.y) - a.y;
+    const mpq_class cr = dx * (c.cy() - a.y) - dy * (c.cx() - a.x);
+    const int s = cmp(cr * cr, c.r2() * (dx * dx + dy * dy));
+    const std::size_t expected = s > 0 ? 0 : (s == 0 ? 1 : 2);
+    REQUIRE(pts.size() == expected);
+    ++counts[expected];
+    for (const RootIntersection& r : pts) {
+      CHECK(on_circle(r.point, c));
+      CHECK(on_line(r.point, a, b));
+      CHECK(r.multiplicity == (expected == 1 ? 2 : 1));
+    }
+    if (pts.size() == 2) CHECK(compare_xy(pts[0].point, pts[1].point) == Comparison::Smaller);
+    // The segment keeps exactly the points between its ends.
+    const std::vector<RootIntersection> on_seg = intersect(Segment{a, b}, c);
+    std::size_t inside = 0;
+    for (const RootIntersection& r : pts) inside += on_curve(r.point, make_x_monotone(Segment{a, b}).front());
+    CHECK(on_seg.size() == inside);
+  }
+  CHECK(counts[1] > 20);  // tangencies on the integer grid
+}
+
+TEST_CASE("circle and circle: tangent with integer data, secant, disjoint, same", "[kernel][constructions]") {
+  // External and internal tangency with integer data.
+  const Circle A(Point{0, 0}, 5);
+  const CircleIntersection ext = intersect(A, Circle(Point{10, 0}, 5));
+  REQUIRE(ext.points.size() == 1);
+  CHECK(ext.points[0].multiplicity == 2);
+  CHECK(ext.points[0].point.is_double());
+  CHECK(ext.points[0].point.to_point() == Point{5, 0});
+  const CircleIntersection inner = intersect(A, Circle(Point{1.5, 2}, 2.5));
+  REQUIRE(inner.points.size() == 1);
+  CHECK(inner.points[0].point.to_point() == Point{3, 4});
+  CHECK(intersect(A, Circle(Point{0, 0}, 5)).same_circle);
+  CHECK(intersect(A, Circle(Point{0, 0}, 4)).points.empty());
+  CHECK_FALSE(intersect(A, Circle(Point{0, 0}, 4)).same_circle);
+  Rng rng(23);
+  std::uniform_int_distribution<int> small(-5, 5);
+  int tangent = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const bool g = i % 2 == 0;
+    auto P = [&] { return g ? Point{double(small(rng)), double(small(rng))} : Point{coord(rng), coord(rng)}; };
+    const double r1 = g ? 1 + std::abs(small(rng)) : 1 + std::fabs(coord(rng));
+    const double r2 = g ? 1 + std::abs(small(rng)) : 1 + std::fabs(coord(rng));
+    const Circle c1(P(), r1), c2(P(), r2);
+    const CircleIntersection x = intersect(c1, c2);
+    const mpq_class dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy(), D = dx * dx + dy * dy;
+    if (D == 0) {
+      CHECK(x.same_circle == (r1 == r2));
+      CHECK(x.points.empty());
+      continue;
+    }
+    // Reference count from |r1 - r2| <= d <= r1 + r2, compared exactly on squares.
+    const mpq_class sum = mpq_class(r1) + r2, diff = mpq_class(r1) - r2;
+    const int out = cmp(D, sum * sum), in = cmp(D, diff * diff);
+    const std::size_t expected = (out > 0 || in < 0) ? 0 : ((out == 0 || in == 0) ? 1 : 2);
+    REQUIRE(x.points.size() == expected);
+    tangent += expected == 1;
+    for (const RootIntersection& r : x.points) {
+      CHECK(on_circle(r.point, c1));
+      CHECK(on_circle(r.point, c2));
+    }
+  }
+  CHECK(tangent > 20);
+}
+
+TEST_CASE("arcs cut into x-monotone pieces at the leftmost and rightmost points", "[kernel][constructions]") {
+  Rng rng(24);
+  std::uniform_int_distribution<int> small(-4, 4);
+  int by_count[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 5000; ++i) {
+    const bool g = i % 2 == 0;
+    auto P = [&] { return g ? Point{double(small(rng)), double(small(rng))} : Point{coord(rng), coord(rng)}; };
+    const ArcRecord rec{P(), P(), P()};
+    if (classify(rec) != ArcKind::Arc) continue;
+    const CircularArc arc = make_arc(rec);
+    const std::vector<XCurve> pieces = make_x_monotone(arc);
+    REQUIRE(!pieces.empty());
+    REQUIRE(pieces.size() <= 3);
+    ++by_count[pieces.size()];
+    // The pieces chain from source to target with exactly shared ends.
+    CHECK(equal(pieces.front().source(), RootPoint(rec.source)));
+    CHECK(equal(pieces.back().target(), RootPoint(rec.target)));
+    for (std::size_t k = 0; k + 1 < pieces.size(); ++k) CHECK(equal(pieces[k].target(), pieces[k + 1].source()));
+    // Each piece: left < right, both ends on the circle and on the piece's half.
+    for (const XCurve& p : pieces) {
+      CHECK(compare_xy(p.left(), p.right()) == Comparison::Smaller);
+      CHECK(compare_y_at_x(p.left(), p) == Comparison::Equal);
+      CHECK(compare_y_at_x(p.right(), p) == Comparison::Equal);
+      // A counterclockwise arc runs left along upper halves and right along lower halves.
+      CHECK(p.directed_right() == (p.is_upper() != arc.counterclockwise));
+    }
+    // Reference: the number of extreme points strictly inside the arc (on the mid point's side of
+    // the chord source-target) plus one.
+    int inside = 0;
+    const int side_mid = ref::orient(rec.source, rec.target, rec.mid);
+    for (const RootPoint& e : {arc.circle.leftmost(), arc.circle.rightmost()}) {
+      if (equal(e, RootPoint(rec.source)) || equal(e, RootPoint(rec.target))) continue;
+      inside += ref::orient(rec.source, rec.target, to_ref(e)) == side_mid;
+    }
+    CHECK(pieces.size() == static_cast<std::size_t>(inside + 1));
+    // The mid point lies on exactly one piece's interior or at a joint.
+    int holding = 0;
+    for (const XCurve& p : pieces) holding += on_curve(RootPoint(rec.mid), p);
+    CHECK(holding >= 1);
+  }
+  CHECK(by_count[1] > 100);
+  CHECK(by_count[2] > 100);
+  CHECK(by_count[3] > 10);
+}
+
+TEST_CASE("a full circle is two pieces between its leftmost and rightmost points", "[kernel][constructions]") {
+  const Circle c(Point{0.1, 0.2}, 0.3);
+  const std::vector<XCurve> p = make_x_monotone_circle(c);
+  REQUIRE(p.size() == 2);
+  CHECK_FALSE(p[0].is_upper());
+  CHECK(p[0].directed_right());
+  CHECK(p[1].is_upper());
+  CHECK_FALSE(p[1].directed_right());
+  CHECK(equal(p[0].target(), p[1].source()));
+  CHECK(equal(p[1].target(), p[0].source()));
+  // The squared radius is 0.3 * 0.3 exactly, so the extreme points are rational: 0.1 -+ 0.3 exactly.
+  CHECK(p[0].left().is_rational());
+  CHECK(p[0].left().x().a() == mpq_class(0.1) - mpq_class(0.3));
+  CHECK(p[0].right().x().a() == mpq_class(0.1) + mpq_class(0.3));
+}
