@@ -75,7 +75,7 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
 // Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
 Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
   constexpr Predicate kPred = Predicate::CompareYNear;
-  std::optional<Sign> cross_sign, dot_sign, dy1_sign;
+  std::optional<Sign> cross_sign;
   if (count_call(kPred)) {
     const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
     cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();

@@ -1,0 +1,50 @@
+# shellcheck shell=bash disable=SC2034  # the package lists are used by the scripts that source this
+# Sourced by scripts/test.sh and scripts/demo.sh. Every dependency is a Debian 12 package; nothing is
+# downloaded any other way. `arcsweep_require_packages PKG...` checks each package with `dpkg -s` and,
+# only if some are missing, runs apt-get update + install for those (as root, or through sudo).
+
+# What building the tool and running the demo needs.
+ARCSWEEP_PACKAGES_DEMO=(
+  build-essential cmake pkg-config
+  libgmp-dev        # exact arithmetic
+  libcli11-dev      # command line
+  catch2            # found at configure time (tests are on by default), not built by the demo
+  libpugixml-dev    # SVG XML (approx/)
+  libglm-dev        # render math
+  libpng-dev        # PNG output
+  libosmesa6-dev    # headless OpenGL
+  libglu1-mesa-dev  # GLU tessellator, the triangulation peer
+)
+# What scripts/test.sh needs on top: the CGAL oracle and clang with libFuzzer.
+ARCSWEEP_PACKAGES_TEST=(
+  "${ARCSWEEP_PACKAGES_DEMO[@]}"
+  libcgal-dev libmpfr-dev  # CGAL: the differential-test oracle and benchmark peer; MPFR: the kernel tests' reference
+  clang libclang-rt-14-dev
+)
+
+arcsweep_require_packages() {
+  if ! command -v dpkg >/dev/null 2>&1; then
+    echo "deps: no dpkg here (not Debian?); not checking packages: $*" >&2
+    return 0
+  fi
+  local missing=() p
+  for p in "$@"; do
+    dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed' || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    return 0
+  fi
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo=(sudo)
+    else
+      echo "deps: missing Debian packages: ${missing[*]}" >&2
+      echo "deps: run as root or install sudo, or: apt-get install ${missing[*]}" >&2
+      return 1
+    fi
+  fi
+  echo "deps: installing ${missing[*]}"
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}

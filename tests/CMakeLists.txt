@@ -1,0 +1,48 @@
+# Catch2 v2 tests: one executable from every tests/*.cpp (tests/main.cpp provides Catch's main),
+# plus end-to-end tests of the arcsweep tool.
+find_package(Catch2 REQUIRED)
+# MPFR: the independent reference of the kernel tests (tests/reference.cpp) refines signs with it.
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+file(GLOB ARCSWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
+target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel Catch2::Catch2 PkgConfig::MPFR arcsweep_warnings)
+# Tests read fixtures from the source tree (never from outside the repository).
+target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME unit COMMAND arcsweep_tests)
+
+# ---- the command-line tool -------------------------------------------------------------------
+# Each test runs the built binary through cli_expect.cmake, which checks the exit code and
+# matches stdout / stderr against regular expressions. Arguments are separated by '|'.
+if(TARGET arcsweep)
+  function(arcsweep_cli_test name)
+    cmake_parse_arguments(T "" "ARGS;RC;STDOUT;STDERR" "" ${ARGN})
+    add_test(NAME cli_${name}
+             COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:arcsweep>" "-DARGS=${T_ARGS}" "-DEXPECT_RC=${T_RC}"
+                     "-DEXPECT_STDOUT=${T_STDOUT}" "-DEXPECT_STDERR=${T_STDERR}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+  endfunction()
+
+  set(sample ${PROJECT_SOURCE_DIR}/data/sample.curves)
+  set(bad ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  arcsweep_cli_test(check_sample ARGS "check|${sample}" RC 0
+                    STDOUT "records +15\nsegments +11\narcs +2\ncircles +1\nskipped +1 " STDERR "^$")
+  arcsweep_cli_test(check_sample_json ARGS "check|${sample}|--json" RC 0
+                    STDOUT "^{\"file\": \"[^\"]*sample.curves\", \"records\": 15, \"segments\": 11, \"arcs\": 2, \"circles\": 1, \"skipped\": 1}\n$"
+                    STDERR "^$")
+  arcsweep_cli_test(check_field_count ARGS "check|${bad}/bad_field_count.curves" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_field_count.curves:4: wrong number of fields for S [^\n]*expected 4 numbers, got 3\n$")
+  arcsweep_cli_test(check_bad_number ARGS "check|${bad}/bad_number.curves|--json" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_number.curves:3: field y1 of A: \"2,5\" is not a decimal number\n$")
+  arcsweep_cli_test(check_mid_on_end ARGS "check|${bad}/mid_on_end.curves" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*mid_on_end.curves:2: arc mid point equals its end point[^\n]*no circle is determined\n$")
+  arcsweep_cli_test(check_missing_file ARGS "check|${bad}/no_such_file.curves" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*no_such_file.curves: cannot open file")
+  arcsweep_cli_test(version ARGS "--version" RC 0 STDOUT "^arcsweep ${PROJECT_VERSION}\n$")
+  arcsweep_cli_test(help ARGS "--help" RC 0 STDOUT "check")
+  arcsweep_cli_test(check_help ARGS "check|--help" RC 0 STDOUT "--json")
+  arcsweep_cli_test(no_subcommand ARGS "" RC 2 STDERR "a subcommand is required")
+  arcsweep_cli_test(unknown_subcommand ARGS "frobnicate" RC 2)
+  arcsweep_cli_test(check_without_file ARGS "check" RC 2 STDERR "FILE")
+  arcsweep_cli_test(check_unknown_option ARGS "check|${sample}|--bogus" RC 2)
+endif()

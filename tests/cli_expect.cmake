@@ -1,0 +1,22 @@
+# Runs EXE with ARGS ('|'-separated) and checks its exit code and output.
+#   cmake -DEXE=... -DARGS="a|b" -DEXPECT_RC=1 [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] -P cli_expect.cmake
+# An empty regex is not checked; "^$" demands empty output.
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(ok TRUE)
+if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
+  message("exit code: expected ${EXPECT_RC}, got ${rc}")
+  set(ok FALSE)
+endif()
+if(NOT "${EXPECT_STDOUT}" STREQUAL "" AND NOT "${out}" MATCHES "${EXPECT_STDOUT}")
+  message("stdout does not match: ${EXPECT_STDOUT}")
+  set(ok FALSE)
+endif()
+if(NOT "${EXPECT_STDERR}" STREQUAL "" AND NOT "${err}" MATCHES "${EXPECT_STDERR}")
+  message("stderr does not match: ${EXPECT_STDERR}")
+  set(ok FALSE)
+endif()
+if(NOT ok)
+  message("command: ${EXE} ${args}\n--- stdout ---\n${out}--- stderr ---\n${err}--------------")
+  message(FATAL_ERROR "CLI test failed")
+endif()

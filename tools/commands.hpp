@@ -1,0 +1,38 @@
+#pragma once
+// Shared by the subcommands of the arcsweep tool. Each subcommand lives in tools/cmd_<name>.cpp and
+// exposes `Command add_<name>(CLI::App&)`: it declares its options on a CLI11 sub-app and returns
+// the function that runs it once the command line has been parsed.
+//
+// Exit codes: 0 success, 1 bad input or failed work (one line "arcsweep: FILE:LINE: what" on
+// stderr), 2 bad usage (CLI11's message on stderr).
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include <arcsweep/kernel/error.hpp>
+
+namespace arcsweep::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+/// A subcommand: its CLI11 sub-app and what runs it (after parsing filled its options).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// The one way the tool reports a failure: "arcsweep: FILE:LINE: what" on stderr; returns 1.
+int report(const Error& e);
+/// A JSON string literal (quotes, backslashes and control characters escaped).
+std::string json_string(const std::string& s);
+/// A double as JSON: shortest round-trip form; non-finite values become null.
+std::string json_number(double v);
+
+Command add_check(CLI::App& app);
+Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp
+Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp
+
+}  // namespace arcsweep::cli
