@@ -36,7 +36,7 @@ endif()
 
 # Every dependency is a Debian package (scripts/test.sh installs them); nothing is fetched.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
+pkg_check_modules(ARCSWEEP_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)  # prefix: CGAL's own FindGMP reads GMP_*
 
 add_subdirectory(kernel)
 add_subdirectory(arrangement)

@@ -12,4 +12,4 @@ add_library(arcsweep_kernel
 )
 add_library(arcsweep::kernel ALIAS arcsweep_kernel)
 target_include_directories(arcsweep_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_kernel PUBLIC PkgConfig::GMP PRIVATE arcsweep_warnings)
+target_link_libraries(arcsweep_kernel PUBLIC PkgConfig::ARCSWEEP_GMP PRIVATE arcsweep_warnings)

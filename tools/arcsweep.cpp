@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   // One line per subcommand; the one chosen on the command line runs.
   const std::vector<Command> commands = {
       add_check(app),
+      add_arrange(app),
   };
 
   try {

@@ -131,6 +131,89 @@ CircleIntersection intersect(const Circle& c1, const Circle& c2) {
   return out;
 }
 
+// ---- lines and x-monotone curves ---------------------------------------------------------------
+
+bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
+  const Rational ax(a.x), ay(a.y);
+  const Rational ux = Rational(b.x) - ax, uy = Rational(b.y) - ay;
+  const Rational vx = Rational(d.x) - Rational(c.x), vy = Rational(d.y) - Rational(c.y);
+  const Rational den = ux * vy - uy * vx;
+  if (sgn(den) == 0) return false;
+  const Rational wx = Rational(c.x) - ax, wy = Rational(c.y) - ay;
+  const Rational lambda = (wx * vy - wy * vx) / den;
+  *out = RootPoint(ax + lambda * ux, ay + lambda * uy);
+  return true;
+}
+
+bool same_support(const XCurve& c1, const XCurve& c2) {
+  if (c1.is_segment() != c2.is_segment()) return false;
+  if (c1.is_segment()) {
+    return orientation(c1.line_a(), c1.line_b(), c2.line_a()) == Collinear &&
+           orientation(c1.line_a(), c1.line_b(), c2.line_b()) == Collinear;
+  }
+  return c1.is_upper() == c2.is_upper() &&
+         (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle());
+}
+
+namespace {
+
+// Common part of two pieces of one support: [max(left), min(right)] in xy order.
+XIntersection overlap_of(const XCurve& c1, const XCurve& c2) {
+  XIntersection out;
+  const RootPoint& lo = compare_xy(c1.left(), c2.left()) == Comparison::Smaller ? c2.left() : c1.left();
+  const RootPoint& hi = compare_xy(c1.right(), c2.right()) == Comparison::Smaller ? c1.right() : c2.right();
+  const Comparison c = compare_xy(lo, hi);
+  if (c == Comparison::Larger) return out;
+  if (c == Comparison::Equal) {
+    out.points.push_back({lo, 1});
+    return out;
+  }
+  out.overlap = true;
+  out.overlap_left = lo;
+  out.overlap_right = hi;
+  return out;
+}
+
+// The extreme points of one circle shared by pieces on its two halves (they are piece ends).
+XIntersection halves_meet(const XCurve& c1, const XCurve& c2) {
+  XIntersection out;
+  for (const RootPoint* p : {&c1.left(), &c1.right()}) {
+    if (equal(*p, c2.left()) || equal(*p, c2.right())) out.points.push_back({*p, 1});
+  }
+  return out;
+}
+
+void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  for (RootIntersection& r : pts)
+    if (on_curve(r.point, c1) && on_curve(r.point, c2)) out->points.push_back(std::move(r));
+}
+
+}  // namespace
+
+XIntersection intersect(const XCurve& c1, const XCurve& c2) {
+  XIntersection out;
+  if (c1.is_segment() && c2.is_segment()) {
+    if (same_support(c1, c2)) return overlap_of(c1, c2);
+    RootPoint p;
+    if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_curve(p, c1) && on_curve(p, c2))
+      out.points.push_back({std::move(p), 1});
+    return out;
+  }
+  if (c1.is_segment() != c2.is_segment()) {
+    const XCurve& s = c1.is_segment() ? c1 : c2;
+    const XCurve& a = c1.is_segment() ? c2 : c1;
+    std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle());
+    keep_on_both(pts, c1, c2, &out);
+    return out;
+  }
+  if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
+    return c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
+  }
+  CircleIntersection ci = intersect(c1.circle(), c2.circle());
+  keep_on_both(ci.points, c1, c2, &out);
+  return out;
+}
+
 // ---- x-monotone subdivision ----------------------------------------------------------------------
 
 std::vector<XCurve> make_x_monotone(const Segment& s) {

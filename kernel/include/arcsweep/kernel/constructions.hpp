@@ -37,6 +37,21 @@ struct CircleIntersection {
 };
 CircleIntersection intersect(const Circle& c1, const Circle& c2);
 
+/// Where the lines through (a, b) and (c, d) cross; false when they are parallel (or the same).
+/// pre: a != b, c != d.
+bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out);
+
+/// Intersection of two x-monotone curves (closed pieces).
+struct XIntersection {
+  std::vector<RootIntersection> points;  ///< isolated common points, sorted in xy order
+  bool overlap = false;                  ///< the curves share a piece of positive length ...
+  RootPoint overlap_left, overlap_right; ///< ... from here to here (overlap only)
+};
+XIntersection intersect(const XCurve& c1, const XCurve& c2);
+/// Whether two x-monotone curves lie on the same line or the same circle half (then they can
+/// overlap; elsewhere they meet in finitely many points).
+bool same_support(const XCurve& c1, const XCurve& c2);
+
 /// Cut an input curve into x-monotone pieces, in the curve's own order (source to target).
 std::vector<XCurve> make_x_monotone(const Segment& s);  ///< pre: not degenerate
 std::vector<XCurve> make_x_monotone(const CircularArc& a);

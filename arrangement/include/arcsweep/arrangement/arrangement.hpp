@@ -1,0 +1,133 @@
+#pragma once
+// The arrangement of segments, circular arcs and circles as a DCEL (index-based, strong ids), with
+// the winding number of every face, fill rules and areas.
+//
+//   build_arrangement(records) -> Arrangement
+//
+// Counting follows CGAL's Arrangement_2 with Arr_circle_segment_traits_2 (DESIGN.md): every curve
+// end, intersection or tangency point, and every point where an arc is cut into x-monotone pieces
+// is a vertex; coinciding pieces of several curves are one edge that remembers all of them; the
+// unbounded face is a face.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <arcsweep/arrangement/ids.hpp>
+#include <arcsweep/arrangement/sweep.hpp>
+#include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/root_point.hpp>
+#include <arcsweep/kernel/xcurve.hpp>
+
+namespace arcsweep {
+
+enum class FillRule { EvenOdd, NonZero, Positive, Negative };
+/// Whether a face of winding number w is filled under the rule.
+constexpr bool is_filled(FillRule r, int w) {
+  switch (r) {
+    case FillRule::EvenOdd: return (w % 2) != 0;
+    case FillRule::NonZero: return w != 0;
+    case FillRule::Positive: return w > 0;
+    case FillRule::Negative: return w < 0;
+  }
+  return false;
+}
+const char* to_string(FillRule r);
+
+struct ArrangementOptions {
+  /// Check the DCEL (twin/next/prev/face consistency, Euler) after building; throws on failure.
+  /// On by default in debug builds.
+#ifdef NDEBUG
+  bool validate = false;
+#else
+  bool validate = true;
+#endif
+};
+
+struct ArrangementOptions;
+
+class Arrangement {
+ public:
+  struct Vertex {
+    RootPoint point;
+    HalfedgeId out;  ///< one half-edge leaving it
+  };
+  /// Half-edge 2e runs along edge e from its left to its right end; 2e+1 is its twin.
+  struct Halfedge {
+    VertexId origin;
+    HalfedgeId next, prev;
+    FaceId face;  ///< the face to its left
+  };
+  struct Edge {
+    XCurve curve;                 ///< geometry, left to right
+    std::vector<CurveRef> curves; ///< input curves along it, with their direction
+    VertexId left, right;
+    /// Sum over its curves of +1 (running left to right) / -1: the winding number of the face
+    /// above minus that of the face below.
+    int crossing = 0;
+  };
+  struct Face {
+    HalfedgeId outer;                ///< a half-edge of the outer boundary; invalid for the unbounded face
+    std::vector<HalfedgeId> holes;   ///< one half-edge of each inner boundary
+    int winding = 0;                 ///< valid when closed()
+    double area = 0;                 ///< area (inner boundaries subtracted); 0 for the unbounded face
+  };
+
+  std::size_t number_of_vertices() const { return vertices_.size(); }
+  std::size_t number_of_edges() const { return edges_.size(); }
+  std::size_t number_of_halfedges() const { return halfedges_.size(); }
+  std::size_t number_of_faces() const { return faces_.size(); }
+  std::size_t number_of_components() const { return components_; }
+
+  const Vertex& vertex(VertexId v) const { return vertices_[v.index]; }
+  const Halfedge& halfedge(HalfedgeId h) const { return halfedges_[h.index]; }
+  const Edge& edge(EdgeId e) const { return edges_[e.index]; }
+  const Face& face(FaceId f) const { return faces_[f.index]; }
+  const std::vector<Vertex>& vertices() const { return vertices_; }
+  const std::vector<Edge>& edges() const { return edges_; }
+  const std::vector<Face>& faces() const { return faces_; }
+
+  static HalfedgeId twin(HalfedgeId h) { return HalfedgeId(h.index ^ 1u); }
+  static EdgeId edge_of(HalfedgeId h) { return EdgeId(h.index >> 1); }
+  static bool is_left_to_right(HalfedgeId h) { return (h.index & 1u) == 0; }
+  VertexId target(HalfedgeId h) const { return halfedge(twin(h)).origin; }
+  FaceId unbounded_face() const { return FaceId(0); }
+
+  /// Whether the curves form closed cycles (at every vertex as many curve ends arrive as leave):
+  /// only then are winding numbers and filled areas defined.
+  bool closed() const { return closed_; }
+  /// Filled area under a rule; nullopt when !closed().
+  std::optional<double> filled_area(FillRule r) const;
+
+  /// Input bookkeeping.
+  std::uint32_t curves() const { return curves_; }    ///< input records that took part
+  std::uint32_t skipped() const { return skipped_; }  ///< degenerate records, counted not lost
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  const SweepStats& sweep_stats() const { return sweep_stats_; }
+
+  /// Empty when the DCEL is consistent; otherwise what is wrong (first problem found).
+  std::string validate() const;
+
+ private:
+  friend class ArrangementBuilder;
+  friend Arrangement build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
+  std::vector<Vertex> vertices_;
+  std::vector<Halfedge> halfedges_;
+  std::vector<Edge> edges_;
+  std::vector<Face> faces_;
+  std::size_t components_ = 0;
+  bool closed_ = false;
+  std::uint32_t curves_ = 0, skipped_ = 0;
+  std::vector<std::string> warnings_;
+  SweepStats sweep_stats_;
+};
+
+Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options = {});
+
+/// Signed area enclosed between an x-monotone curve traversed from `from` to `to` (its ends) and
+/// the origin o: the shoelace term of the chord plus the circular segment for arcs. Summed over a
+/// closed cycle it gives the enclosed signed area (counterclockwise positive). Floating point: this
+/// is an output conversion, not a predicate.
+double area_term(const XCurve& c, bool left_to_right, Point o);
+
+}  // namespace arcsweep

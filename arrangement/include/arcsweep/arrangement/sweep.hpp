@@ -1,0 +1,78 @@
+#pragma once
+// The Bentley-Ottmann sweep over x-monotone segments and circular arcs (de Berg et al., ch. 2),
+// purely combinatorial: every geometric question goes to the exact kernel predicates.
+//
+// Events are the curve ends and the intersection points, in xy-lexicographic order; that order is
+// the sweep line rotated by an infinitesimal angle (symbolic perturbation), under which vertical
+// segments are ordinary curves. The status line is the vector of active curves from bottom to top,
+// ordered by compare_y_at_x and, at a common point, by compare_y_right_of.
+//
+// Degenerate cases handled, exactly:
+//  * shared endpoints, and any number of curves through one point (one event, one vertex);
+//  * an endpoint in the interior of another curve (found by locating the event in the status line;
+//    the other curve is split there);
+//  * overlapping segments and coincident arcs: curves that coincide to the right of a point travel
+//    as one bundle (one edge) that remembers every input curve on it and its direction; the bundle
+//    ends where the shortest member ends and the others go on;
+//  * tangent arcs and arc-segment tangency: the tangency point is a vertex; the order of the
+//    curves on each side comes from curvature;
+//  * vertical segments (steepest curves under the perturbation) and arcs with vertical tangents at
+//    the leftmost and rightmost points of their circles;
+//  * full circles (two x-monotone halves) and duplicate curves (one bundle);
+//  * zero-length segments and degenerate arcs never reach the sweep: make_pieces() counts them.
+#include <cstdint>
+#include <vector>
+
+#include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/root_point.hpp>
+#include <arcsweep/kernel/xcurve.hpp>
+
+namespace arcsweep {
+
+/// An input curve running along an edge: its index and whether it runs left to right there.
+struct CurveRef {
+  std::uint32_t curve = 0;
+  bool rightward = true;
+  friend bool operator==(const CurveRef& a, const CurveRef& b) { return a.curve == b.curve && a.rightward == b.rightward; }
+};
+
+/// An x-monotone piece of input curve `curve`.
+struct Piece {
+  XCurve curve;
+  std::uint32_t input = 0;
+};
+
+/// The x-monotone pieces of the input, and what was skipped.
+struct Pieces {
+  std::vector<Piece> pieces;
+  std::uint32_t curves = 0;    ///< input records that became pieces
+  std::uint32_t skipped = 0;   ///< degenerate records (zero-length segments, ...), counted, not lost
+  std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
+};
+Pieces make_pieces(const std::vector<CurveRecord>& records);
+
+/// What the sweep reports. Vertices arrive in xy order; every edge is reported once, when its right
+/// end is reached, with its rank among the edges leaving its left vertex to the right and among
+/// those arriving at its right vertex from the left (both counted bottom to top).
+class SweepVisitor {
+ public:
+  virtual ~SweepVisitor() = default;
+  /// A vertex at p with n_left edges arriving from the left and n_right leaving to the right.
+  virtual void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) = 0;
+  virtual void edge(std::uint32_t e, std::uint32_t left_vertex, std::uint32_t left_rank, std::uint32_t right_vertex,
+                    std::uint32_t right_rank, const XCurve& curve, const std::vector<CurveRef>& curves) = 0;
+  /// For a vertex with no edges to its left: the edge right below it (reported once that edge is
+  /// known), or nothing when nothing lies below (the unbounded face).
+  virtual void below(std::uint32_t v, std::uint32_t e) = 0;
+};
+
+struct SweepStats {
+  std::uint64_t events = 0;
+  std::uint64_t intersection_tests = 0;
+  std::uint64_t max_status = 0;
+};
+
+/// Runs the sweep over the pieces. Deterministic: the output depends only on the input.
+SweepStats sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor);
+
+}  // namespace arcsweep

@@ -1,0 +1,367 @@
+// Builds the DCEL from what the sweep reports, then faces (cycles, holes from the sweep's "below"
+// answers), winding numbers and areas.
+#include <arcsweep/arrangement/arrangement.hpp>
+
+#include <cassert>
+#include <cmath>
+#include <deque>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/predicates.hpp>
+
+namespace arcsweep {
+
+const char* to_string(FillRule r) {
+  switch (r) {
+    case FillRule::EvenOdd: return "evenodd";
+    case FillRule::NonZero: return "nonzero";
+    case FillRule::Positive: return "positive";
+    case FillRule::Negative: return "negative";
+  }
+  return "?";
+}
+
+namespace {
+
+// theta - sin(theta) without cancellation for small angles.
+double theta_minus_sin(double t) {
+  if (std::fabs(t) > 0.25) return t - std::sin(t);
+  const double t2 = t * t;
+  // t^3/3! - t^5/5! + t^7/7! - t^9/9! + t^11/11!
+  return t * t2 * (1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800))));
+}
+
+}  // namespace
+
+double area_term(const XCurve& c, bool left_to_right, Point o) {
+  const Point u = (left_to_right ? c.left() : c.right()).approx();
+  const Point v = (left_to_right ? c.right() : c.left()).approx();
+  const double chord = 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x));
+  if (c.is_segment()) return chord;
+  const Circle& k = c.circle();
+  const double cx = k.cx_approx().mid(), cy = k.cy_approx().mid(), r2 = k.r2_approx().mid();
+  const double ax = u.x - cx, ay = u.y - cy, bx = v.x - cx, by = v.y - cy;
+  const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);  // in [0, pi]
+  const bool ccw = c.is_upper() != left_to_right;  // lower halves run counterclockwise left to right
+  const double segment = 0.5 * r2 * theta_minus_sin(theta);
+  return chord + (ccw ? segment : -segment);
+}
+
+class ArrangementBuilder : public SweepVisitor {
+ public:
+  explicit ArrangementBuilder(Arrangement& a) : a_(a) {}
+
+  void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) override {
+    assert(v == a_.vertices_.size());
+    (void)v;
+    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId()});
+    left_.emplace_back(n_left);
+    right_.emplace_back(n_right);
+    below_.push_back(Id<EdgeTag>::kInvalid);
+  }
+
+  void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
+            const XCurve& curve, const std::vector<CurveRef>& curves) override {
+    assert(e == a_.edges_.size());
+    (void)e;
+    int crossing = 0;
+    for (const CurveRef& r : curves) crossing += r.rightward ? 1 : -1;
+    a_.edges_.push_back(Arrangement::Edge{curve, curves, VertexId(lv), VertexId(rv), crossing});
+    right_[lv][lrank] = e;
+    left_[rv][rrank] = e;
+    ranks_.push_back({lrank, rrank});
+  }
+
+  void below(std::uint32_t v, std::uint32_t e) override { below_[v] = e; }
+
+  void finish() {
+    link_halfedges();
+    make_faces();
+    compute_windings();
+    compute_areas();
+  }
+
+ private:
+  // Around each vertex, counterclockwise from straight down: the edges leaving to the right from
+  // bottom to top, then the edges arriving from the left from top to bottom.
+  //
+  //            left[2] \   / right[1]
+  //            left[1] -- v -- right[0]        (ccw: right[0], right[1], left[1], left[0] ...)
+  //
+  // next(h) for h = u->v is the half-edge leaving v just clockwise of twin(h), so that the face
+  // stays on the left.
+  void link_halfedges() {
+    const std::size_t ne = a_.edges_.size();
+    a_.halfedges_.assign(2 * ne, Arrangement::Halfedge{});
+    for (std::size_t e = 0; e < ne; ++e) {
+      a_.halfedges_[2 * e].origin = a_.edges_[e].left;
+      a_.halfedges_[2 * e + 1].origin = a_.edges_[e].right;
+    }
+    for (std::size_t v = 0; v < a_.vertices_.size(); ++v) {
+      const std::vector<std::uint32_t>& R = right_[v];
+      if (!R.empty()) a_.vertices_[v].out = HalfedgeId(2 * R.front());
+      else if (!left_[v].empty()) a_.vertices_[v].out = HalfedgeId(2 * left_[v].front() + 1);
+    }
+    for (std::size_t e = 0; e < ne; ++e) {
+      for (const bool ltr : {true, false}) {
+        const HalfedgeId h(static_cast<std::uint32_t>(2 * e + (ltr ? 0 : 1)));
+        // twin(h) leaves w; its position in w's rotation:
+        const std::uint32_t w = ltr ? a_.edges_[e].right.index : a_.edges_[e].left.index;
+        const std::size_t nr = right_[w].size(), nl = left_[w].size(), deg = nr + nl;
+        const std::size_t pos = ltr ? nr + (nl - 1 - ranks_[e].second) : ranks_[e].first;
+        const HalfedgeId n = rotation(w, (pos + deg - 1) % deg);
+        a_.halfedges_[h.index].next = n;
+        a_.halfedges_[n.index].prev = h;
+      }
+    }
+  }
+
+  HalfedgeId rotation(std::uint32_t v, std::size_t k) const {
+    const std::size_t nr = right_[v].size();
+    if (k < nr) return HalfedgeId(2 * right_[v][k]);
+    return HalfedgeId(2 * left_[v][left_[v].size() - 1 - (k - nr)] + 1);
+  }
+
+  void make_faces() {
+    const std::size_t nh = a_.halfedges_.size();
+    // Cycles of next().
+    std::vector<std::uint32_t> cycle_of(nh, kNone);
+    std::vector<HalfedgeId> cycle_start;
+    for (std::size_t h = 0; h < nh; ++h) {
+      if (cycle_of[h] != kNone) continue;
+      const auto c = static_cast<std::uint32_t>(cycle_start.size());
+      cycle_start.push_back(HalfedgeId(static_cast<std::uint32_t>(h)));
+      for (HalfedgeId x(static_cast<std::uint32_t>(h)); cycle_of[x.index] == kNone; x = a_.halfedges_[x.index].next)
+        cycle_of[x.index] = c;
+    }
+    // Connected components; the first vertex of each (the sweep numbers vertices in xy order) is
+    // its leftmost, and the cycle through the top edge leaving it is the component's outer cycle.
+    std::vector<std::uint32_t> parent(a_.vertices_.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    const auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const Arrangement::Edge& e : a_.edges_) {
+      const std::uint32_t a = find(e.left.index), b = find(e.right.index);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+    std::vector<std::uint32_t> leftmost;  // one vertex per component, in xy order
+    for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v)
+      if (find(v) == v) leftmost.push_back(v);
+    a_.components_ = leftmost.size();
+    std::vector<bool> is_outer_cycle(cycle_start.size(), false);
+    std::vector<std::uint32_t> outer_cycle(leftmost.size());
+    for (std::size_t k = 0; k < leftmost.size(); ++k) {
+      const std::uint32_t v = leftmost[k];
+      assert(left_[v].empty() && !right_[v].empty());
+      const HalfedgeId top(2 * right_[v].back());
+      outer_cycle[k] = cycle_of[top.index];
+      is_outer_cycle[outer_cycle[k]] = true;
+    }
+    // Faces: the unbounded face, then one per remaining cycle (a bounded face's outer boundary).
+    a_.faces_.assign(1, Arrangement::Face{});
+    std::vector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
+    for (std::uint32_t c = 0; c < cycle_start.size(); ++c) {
+      if (is_outer_cycle[c]) continue;
+      face_of_cycle[c] = static_cast<std::uint32_t>(a_.faces_.size());
+      Arrangement::Face f;
+      f.outer = cycle_start[c];
+      a_.faces_.push_back(std::move(f));
+    }
+    // Holes: a component lies in the face right above the edge below its leftmost vertex (the
+    // face to the left of that edge's left-to-right half-edge), or in the unbounded face.
+    for (std::size_t k = 0; k < leftmost.size(); ++k) {
+      const std::uint32_t v = leftmost[k];
+      std::uint32_t f = 0;
+      if (below_[v] != Id<EdgeTag>::kInvalid) {
+        const std::uint32_t c = cycle_of[2 * below_[v]];
+        f = face_of_cycle[c];
+        assert(f != kNone);  // a component's outer cycle is resolved before any to its right
+      }
+      face_of_cycle[outer_cycle[k]] = f;
+      a_.faces_[f].holes.push_back(cycle_start[outer_cycle[k]]);
+    }
+    for (std::size_t h = 0; h < nh; ++h) a_.halfedges_[h].face = FaceId(face_of_cycle[cycle_of[h]]);
+  }
+
+  void compute_windings() {
+    // Closed cycles: at every vertex as many curve ends arrive as leave.
+    std::vector<long> balance(a_.vertices_.size(), 0);
+    for (const Arrangement::Edge& e : a_.edges_)
+      for (const CurveRef& r : e.curves) {
+        balance[(r.rightward ? e.right : e.left).index] += 1;
+        balance[(r.rightward ? e.left : e.right).index] -= 1;
+      }
+    std::size_t open = 0;
+    for (const long b : balance) open += b != 0;
+    a_.closed_ = open == 0;
+    if (!a_.closed_) {
+      std::ostringstream w;
+      w << "the curves do not form closed paths (" << open
+        << " vertices where curve ends do not pair up): winding numbers and filled areas are undefined";
+      a_.warnings_.push_back(w.str());
+      return;
+    }
+    // Breadth-first over faces from the unbounded one (winding 0): crossing an edge upwards adds
+    // its crossing number.
+    std::vector<bool> done(a_.faces_.size(), false);
+    std::deque<std::uint32_t> queue{0};
+    done[0] = true;
+    while (!queue.empty()) {
+      const std::uint32_t f = queue.front();
+      queue.pop_front();
+      const Arrangement::Face& face = a_.faces_[f];
+      std::vector<HalfedgeId> starts = face.holes;
+      if (face.outer.valid()) starts.push_back(face.outer);
+      for (const HalfedgeId s : starts) {
+        HalfedgeId h = s;
+        do {
+          const std::uint32_t g = a_.halfedges_[Arrangement::twin(h).index].face.index;
+          const int crossing = a_.edges_[Arrangement::edge_of(h).index].crossing;
+          // h left to right: f is above, g below.
+          const int wg = Arrangement::is_left_to_right(h) ? face.winding - crossing : face.winding + crossing;
+          if (!done[g]) {
+            done[g] = true;
+            a_.faces_[g].winding = wg;
+            queue.push_back(g);
+          }
+          assert(a_.faces_[g].winding == wg);
+          h = a_.halfedges_[h.index].next;
+        } while (h != s);
+      }
+    }
+  }
+
+  double cycle_area(HalfedgeId s) const {
+    const Point o = a_.vertices_[a_.halfedges_[s.index].origin.index].point.approx();
+    double sum = 0;
+    HalfedgeId h = s;
+    do {
+      sum += area_term(a_.edges_[Arrangement::edge_of(h).index].curve, Arrangement::is_left_to_right(h), o);
+      h = a_.halfedges_[h.index].next;
+    } while (h != s);
+    return sum;
+  }
+
+  void compute_areas() {
+    for (std::size_t f = 1; f < a_.faces_.size(); ++f) {
+      Arrangement::Face& face = a_.faces_[f];
+      double area = cycle_area(face.outer);
+      for (const HalfedgeId h : face.holes) area += cycle_area(h);
+      face.area = area;
+    }
+  }
+
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  Arrangement& a_;
+  std::vector<std::vector<std::uint32_t>> left_, right_;  // per vertex: edge ids, bottom to top
+  std::vector<std::uint32_t> below_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranks_;  // per edge: (left rank, right rank)
+};
+
+std::optional<double> Arrangement::filled_area(FillRule r) const {
+  if (!closed_) return std::nullopt;
+  double sum = 0;
+  for (std::size_t f = 1; f < faces_.size(); ++f)
+    if (is_filled(r, faces_[f].winding)) sum += faces_[f].area;
+  return sum;
+}
+
+std::string Arrangement::validate() const {
+  std::ostringstream err;
+  const std::size_t nh = halfedges_.size();
+  if (nh != 2 * edges_.size()) return "half-edge count is not twice the edge count";
+  for (std::uint32_t i = 0; i < nh; ++i) {
+    const HalfedgeId h(i);
+    const Halfedge& x = halfedges_[i];
+    if (!x.next.valid() || !x.prev.valid() || x.next.index >= nh || x.prev.index >= nh) {
+      err << "half-edge " << i << ": next/prev unset";
+      return err.str();
+    }
+    if (halfedges_[x.next.index].prev != h || halfedges_[x.prev.index].next != h) {
+      err << "half-edge " << i << ": next/prev are not inverse";
+      return err.str();
+    }
+    if (halfedges_[x.next.index].origin != target(h)) {
+      err << "half-edge " << i << ": next does not start where it ends";
+      return err.str();
+    }
+    if (!x.face.valid() || x.face.index >= faces_.size() || halfedges_[x.next.index].face != x.face) {
+      err << "half-edge " << i << ": face inconsistent along its cycle";
+      return err.str();
+    }
+    if (halfedges_[twin(h).index].origin == x.origin) {
+      err << "half-edge " << i << ": twin starts at the same vertex";
+      return err.str();
+    }
+  }
+  for (std::uint32_t v = 0; v < vertices_.size(); ++v) {
+    const HalfedgeId o = vertices_[v].out;
+    if (!o.valid() || halfedges_[o.index].origin.index != v) {
+      err << "vertex " << v << ": its half-edge does not leave it";
+      return err.str();
+    }
+  }
+  for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+    const Edge& x = edges_[e];
+    if (compare_xy(x.curve.left(), vertices_[x.left.index].point) != Comparison::Equal ||
+        compare_xy(x.curve.right(), vertices_[x.right.index].point) != Comparison::Equal) {
+      err << "edge " << e << ": its curve does not end at its vertices";
+      return err.str();
+    }
+  }
+  // Every half-edge on exactly one listed boundary cycle of its face.
+  std::vector<int> seen(nh, 0);
+  std::size_t listed = 0;
+  for (std::uint32_t f = 0; f < faces_.size(); ++f) {
+    const Face& face = faces_[f];
+    if ((f == 0) == face.outer.valid()) {
+      err << "face " << f << ": outer boundary " << (f == 0 ? "on the unbounded face" : "missing");
+      return err.str();
+    }
+    std::vector<HalfedgeId> starts = face.holes;
+    if (face.outer.valid()) starts.push_back(face.outer);
+    for (const HalfedgeId s : starts) {
+      HalfedgeId h = s;
+      do {
+        if (halfedges_[h.index].face.index != f || seen[h.index]++) {
+          err << "face " << f << ": boundary cycles overlap or belong to another face";
+          return err.str();
+        }
+        ++listed;
+        h = halfedges_[h.index].next;
+      } while (h != s);
+    }
+  }
+  if (listed != nh) return "some half-edges are on no face's boundary";
+  // Euler for a planar graph with C components: V - E + F = 1 + C.
+  const long lhs = static_cast<long>(vertices_.size()) - static_cast<long>(edges_.size()) + static_cast<long>(faces_.size());
+  if (lhs != 1 + static_cast<long>(components_)) {
+    err << "Euler's formula fails: V - E + F = " << lhs << ", 1 + components = " << 1 + components_;
+    return err.str();
+  }
+  return {};
+}
+
+Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
+  Arrangement a;
+  const Pieces pieces = make_pieces(records);
+  a.curves_ = pieces.curves;
+  a.skipped_ = pieces.skipped;
+  if (pieces.skipped > 0)
+    a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
+  ArrangementBuilder builder(a);
+  a.sweep_stats_ = sweep(pieces.pieces, builder);
+  builder.finish();
+  if (options.validate) {
+    const std::string problem = a.validate();
+    if (!problem.empty()) throw std::logic_error("arrangement failed validation: " + problem);
+  }
+  return a;
+}
+
+}  // namespace arcsweep

@@ -1,0 +1,100 @@
+#include <arcsweep/arrangement/svg.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <arcsweep/kernel/circle.hpp>
+
+namespace arcsweep {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// One x-monotone curve from `from` to `to` as path data (the "L" or "A" command).
+std::string curve_command(const XCurve& c, bool left_to_right) {
+  const Point v = (left_to_right ? c.right() : c.left()).approx();
+  if (c.is_segment()) return "L" + num(v.x) + " " + num(v.y);
+  const double r = std::sqrt(c.circle().r2_approx().mid());
+  // In arrangement coordinates (y up) a counterclockwise arc has SVG sweep-flag 1; the picture's
+  // y flip is a transform on the whole group, which SVG applies to the arc as well.
+  const bool ccw = c.is_upper() != left_to_right;
+  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(v.x) + " " + num(v.y);
+}
+
+const char* winding_colour(int w) {
+  static const char* kColours[] = {"#ffffff", "#9ecae1", "#4292c6", "#08519c", "#08306b"};
+  if (w < 0) return w == -1 ? "#fc9272" : "#de2d26";
+  return kColours[std::min(w, 4)];
+}
+
+}  // namespace
+
+std::string cycle_path(const Arrangement& a, HalfedgeId start) {
+  const Point p0 = a.vertex(a.halfedge(start).origin).point.approx();
+  std::string d = "M" + num(p0.x) + " " + num(p0.y);
+  HalfedgeId h = start;
+  do {
+    d += curve_command(a.edge(Arrangement::edge_of(h)).curve, Arrangement::is_left_to_right(h));
+    h = a.halfedge(h).next;
+  } while (h != start);
+  return d + "Z";
+}
+
+void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  const auto grow = [&](Point p) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  };
+  for (const auto& v : a.vertices()) grow(v.point.approx());
+  for (const auto& e : a.edges())  // arcs bulge beyond their ends: include the circles' extents
+    if (e.curve.is_arc()) {
+      const Point l = e.curve.left().approx(), r = e.curve.right().approx();
+      const double cy = e.curve.circle().cy_approx().mid(), rad = std::sqrt(e.curve.circle().r2_approx().mid());
+      const double cx = e.curve.circle().cx_approx().mid();
+      if (l.x <= cx && cx <= r.x) grow({cx, e.curve.is_upper() ? cy + rad : cy - rad});
+    }
+  if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
+  const double w = std::max(x1 - x0, 1e-300), h = std::max(y1 - y0, 1e-300);
+  const double pad = 0.04 * std::max(w, h);
+  const double scale = o.width_px / (w + 2 * pad);
+  const double height_px = std::ceil((h + 2 * pad) * scale);
+  const double stroke = 1.2 / scale, dot = 2.2 / scale;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
+      << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#f7f7f7\"/>\n"
+      << "<g transform=\"scale(" << num(scale) << " " << num(-scale) << ") translate(" << num(pad - x0) << " "
+      << num(-(y1 + pad)) << ")\">\n";
+  if (o.faces && a.closed()) {
+    for (std::size_t f = 1; f < a.number_of_faces(); ++f) {
+      const Arrangement::Face& face = a.faces()[f];
+      std::string d = cycle_path(a, face.outer);
+      for (const HalfedgeId hole : face.holes) d += cycle_path(a, hole);
+      out << "<path fill-rule=\"evenodd\" fill=\"" << winding_colour(face.winding) << "\" d=\"" << d << "\"/>\n";
+    }
+  }
+  out << "<g fill=\"none\" stroke=\"#222\" stroke-width=\"" << num(stroke) << "\">\n";
+  for (const auto& e : a.edges()) {
+    const Point l = e.curve.left().approx();
+    out << "<path d=\"M" << num(l.x) << " " << num(l.y) << curve_command(e.curve, true) << "\""
+        << (e.curves.size() > 1 ? " stroke=\"#c51b7d\"" : "") << "/>\n";
+  }
+  out << "</g>\n";
+  if (o.vertices) {
+    out << "<g fill=\"#d95f02\">\n";
+    for (const auto& v : a.vertices()) {
+      const Point p = v.point.approx();
+      out << "<circle cx=\"" << num(p.x) << "\" cy=\"" << num(p.y) << "\" r=\"" << num(dot) << "\"/>\n";
+    }
+    out << "</g>\n";
+  }
+  out << "</g>\n</svg>\n";
+}
+
+}  // namespace arcsweep

@@ -1,0 +1,150 @@
+// The only translation unit that includes CGAL's arrangement headers.
+#include "cgal_oracle.hpp"
+
+#include <CGAL/Arr_circle_segment_traits_2.h>
+#include <CGAL/Arrangement_with_history_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+
+#include <arcsweep/kernel/circle.hpp>
+
+namespace cgal_oracle {
+namespace {
+
+using Kernel = CGAL::Epeck;
+using Traits = CGAL::Arr_circle_segment_traits_2<Kernel>;
+using Curve = Traits::Curve_2;
+using XCurve = Traits::X_monotone_curve_2;
+using Arr = CGAL::Arrangement_with_history_2<Traits>;
+using KPoint = Kernel::Point_2;
+
+KPoint kp(arcsweep::Point p) { return KPoint(p.x, p.y); }  // doubles are exact in Epeck
+
+double theta_minus_sin(double t) {
+  if (std::fabs(t) > 0.25) return t - std::sin(t);
+  const double t2 = t * t;
+  return t * t2 * (1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800))));
+}
+
+// The same area formula as arcsweep's area_term, written over CGAL's types: chord shoelace term
+// relative to o plus the signed circular segment.
+double area_term(Arr::Halfedge_const_handle h, double ox, double oy) {
+  const double ux = CGAL::to_double(h->source()->point().x()), uy = CGAL::to_double(h->source()->point().y());
+  const double vx = CGAL::to_double(h->target()->point().x()), vy = CGAL::to_double(h->target()->point().y());
+  const double chord = 0.5 * ((ux - ox) * (vy - oy) - (uy - oy) * (vx - ox));
+  const XCurve& c = h->curve();
+  if (c.is_linear()) return chord;
+  const auto& circle = c.supporting_circle();
+  const double cx = CGAL::to_double(circle.center().x()), cy = CGAL::to_double(circle.center().y());
+  const double r2 = CGAL::to_double(circle.squared_radius());
+  const double ax = ux - cx, ay = uy - cy, bx = vx - cx, by = vy - cy;
+  const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
+  // The x-monotone curve runs from its source with orientation(); the half-edge may run against it.
+  const bool along = (h->direction() == CGAL::ARR_LEFT_TO_RIGHT) == c.is_directed_right();
+  const bool ccw = (c.orientation() == CGAL::COUNTERCLOCKWISE) == along;
+  const double segment = 0.5 * r2 * theta_minus_sin(theta);
+  return chord + (ccw ? segment : -segment);
+}
+
+// Whether input curve `cv` runs left to right along the x-monotone curve `xc` (which lies on it).
+bool rightward(const Curve& cv, const XCurve& xc) {
+  if (cv.is_linear()) return Traits().compare_xy_2_object()(cv.source(), cv.target()) == CGAL::SMALLER;
+  // xc lies on the upper half of the circle when, directed right, it turns clockwise.
+  const bool xc_ccw_when_right = (xc.orientation() == CGAL::COUNTERCLOCKWISE) == xc.is_directed_right();
+  const bool upper = !xc_ccw_when_right;
+  const bool ccw = cv.orientation() == CGAL::COUNTERCLOCKWISE;
+  return upper ? !ccw : ccw;
+}
+
+}  // namespace
+
+Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas) {
+  std::vector<Curve> curves;
+  for (const arcsweep::CurveRecord& r : records) {
+    if (const auto* s = std::get_if<arcsweep::Segment>(&r)) {
+      if (!s->is_degenerate()) curves.emplace_back(Kernel::Segment_2(kp(s->source), kp(s->target)));
+    } else if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) {
+      switch (arcsweep::classify(*a)) {
+        case arcsweep::ArcKind::Arc: curves.emplace_back(kp(a->source), kp(a->mid), kp(a->target)); break;
+        case arcsweep::ArcKind::Segment: curves.emplace_back(Kernel::Segment_2(kp(a->source), kp(a->target))); break;
+        default: break;
+      }
+    } else {
+      const auto& c = std::get<arcsweep::CircleRecord>(r);
+      if (c.radius != 0) {
+        const Kernel::FT rad(c.radius);
+        curves.emplace_back(Kernel::Circle_2(kp(c.centre), rad * rad, CGAL::COUNTERCLOCKWISE));
+      }
+    }
+  }
+  Arr arr;
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::insert(arr, curves.begin(), curves.end());
+  const auto t1 = std::chrono::steady_clock::now();
+  Result out;
+  out.build_seconds = std::chrono::duration<double>(t1 - t0).count();
+  out.vertices = arr.number_of_vertices();
+  out.edges = arr.number_of_edges();
+  out.faces = arr.number_of_faces();
+  if (!areas) return out;
+
+  // Crossing number of every edge (the half-edge directed left to right), and the balance of
+  // curve ends at every vertex.
+  std::map<Arr::Halfedge_const_handle, int> crossing;
+  std::map<Arr::Vertex_const_handle, int> balance;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const Arr::Halfedge_const_handle h = e->direction() == CGAL::ARR_LEFT_TO_RIGHT ? Arr::Halfedge_const_handle(e) : e->twin();
+    int c = 0;
+    for (auto oc = arr.originating_curves_begin(h); oc != arr.originating_curves_end(h); ++oc) {
+      const bool right = rightward(*oc, h->curve());
+      c += right ? 1 : -1;
+      balance[right ? h->target() : h->source()] += 1;
+      balance[right ? h->source() : h->target()] -= 1;
+    }
+    crossing[h] = c;
+  }
+  out.closed = true;
+  for (const auto& [v, b] : balance) out.closed = out.closed && b == 0;
+  if (!out.closed) return out;
+
+  std::map<Arr::Face_const_handle, int> winding;
+  std::deque<Arr::Face_const_handle> queue{arr.unbounded_face()};
+  winding[arr.unbounded_face()] = 0;
+  double evenodd = 0, nonzero = 0;
+  while (!queue.empty()) {
+    const Arr::Face_const_handle f = queue.front();
+    queue.pop_front();
+    const int w = winding[f];
+    std::vector<Arr::Ccb_halfedge_const_circulator> ccbs;
+    if (!f->is_unbounded()) ccbs.push_back(f->outer_ccb());
+    for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) ccbs.push_back(*hole);
+    double area = 0;
+    for (const auto& start : ccbs) {
+      const double ox = CGAL::to_double(start->source()->point().x()), oy = CGAL::to_double(start->source()->point().y());
+      auto h = start;
+      do {
+        area += area_term(h, ox, oy);
+        const bool l2r = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+        const int c = l2r ? crossing[Arr::Halfedge_const_handle(h)] : crossing[h->twin()];
+        const Arr::Face_const_handle g = h->twin()->face();
+        if (winding.find(g) == winding.end()) {
+          winding[g] = l2r ? w - c : w + c;
+          queue.push_back(g);
+        }
+      } while (++h != start);
+    }
+    if (!f->is_unbounded()) {
+      if (w % 2 != 0) evenodd += area;
+      if (w != 0) nonzero += area;
+    }
+  }
+  out.area_evenodd = evenodd;
+  out.area_nonzero = nonzero;
+  return out;
+}
+
+}  // namespace cgal_oracle

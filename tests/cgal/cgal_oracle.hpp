@@ -1,0 +1,25 @@
+#pragma once
+// CGAL as the oracle (tests) and the peer (benchmarks): the arrangement of the same records built by
+// CGAL's Arrangement_with_history_2 over Arr_circle_segment_traits_2 with the exact kernel Epeck.
+// No CGAL type appears here, so only cgal_oracle.cpp pays CGAL's compile time.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <arcsweep/kernel/point.hpp>
+
+namespace cgal_oracle {
+
+struct Result {
+  std::size_t vertices = 0, edges = 0, faces = 0;
+  bool closed = false;                 ///< curve ends pair up at every vertex
+  std::optional<double> area_evenodd;  ///< filled areas, when closed
+  std::optional<double> area_nonzero;
+  double build_seconds = 0;            ///< aggregated insertion only
+};
+
+/// Skips the same degenerate records arcsweep skips. With areas = false only the build runs (for
+/// benchmarks).
+Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas = true);
+
+}  // namespace cgal_oracle

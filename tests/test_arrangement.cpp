@@ -1,0 +1,167 @@
+// Arrangement: properties that must hold on every input, and small cases whose counts and areas
+// follow from elementary geometry.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+
+using namespace arcsweep;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Arrangement build(const std::vector<CurveRecord>& c) {
+  ArrangementOptions o;
+  o.validate = true;
+  Arrangement a = build_arrangement(c, o);
+  REQUIRE(a.validate().empty());
+  return a;
+}
+
+std::vector<CurveRecord> polygon(const std::vector<Point>& p) {
+  std::vector<CurveRecord> out;
+  for (std::size_t i = 0; i < p.size(); ++i) out.push_back(Segment{p[i], p[(i + 1) % p.size()]});
+  return out;
+}
+
+double odd_face_area(const Arrangement& a) {
+  double s = 0;
+  for (std::size_t f = 1; f < a.number_of_faces(); ++f)
+    if (a.faces()[f].winding % 2 != 0) s += std::fabs(a.faces()[f].area);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a square: 4 vertices, 4 edges, 2 faces", "[arrangement]") {
+  const Arrangement a = build(polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}}));
+  CHECK(a.number_of_vertices() == 4);
+  CHECK(a.number_of_edges() == 4);
+  CHECK(a.number_of_faces() == 2);
+  CHECK(a.closed());
+  CHECK(a.filled_area(FillRule::EvenOdd).value() == Approx(16).epsilon(1e-15));
+  CHECK(a.faces()[1].winding == 1);
+}
+
+TEST_CASE("a square traversed twice: even-odd area 0, nonzero area 16", "[arrangement]") {
+  std::vector<CurveRecord> c = polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  const std::vector<CurveRecord> again = c;
+  c.insert(c.end(), again.begin(), again.end());
+  const Arrangement a = build(c);
+  CHECK(a.number_of_edges() == 4);  // coinciding edges are one edge remembering both curves
+  for (const auto& e : a.edges()) CHECK(e.curves.size() == 2);
+  CHECK(a.faces()[1].winding == 2);
+  CHECK(a.filled_area(FillRule::EvenOdd).value() == 0);
+  CHECK(a.filled_area(FillRule::NonZero).value() == Approx(16));
+  CHECK(a.filled_area(FillRule::Negative).value() == 0);
+}
+
+TEST_CASE("a square and its reverse cancel; clockwise is negative", "[arrangement]") {
+  std::vector<CurveRecord> cw = polygon({{0, 0}, {0, 4}, {4, 4}, {4, 0}});
+  const Arrangement a = build(cw);
+  CHECK(a.faces()[1].winding == -1);
+  CHECK(a.filled_area(FillRule::Negative).value() == Approx(16));
+  CHECK(a.filled_area(FillRule::Positive).value() == 0);
+  std::vector<CurveRecord> both = polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  both.insert(both.end(), cw.begin(), cw.end());
+  const Arrangement b = build(both);
+  CHECK(b.faces()[1].winding == 0);
+  CHECK(b.filled_area(FillRule::NonZero).value() == 0);
+}
+
+TEST_CASE("a circle: 2 vertices, 2 edges, 2 faces, area pi r^2", "[arrangement]") {
+  const Arrangement a = build({CircleRecord{{1, 2}, 3}});
+  CHECK(a.number_of_vertices() == 2);
+  CHECK(a.number_of_edges() == 2);
+  CHECK(a.number_of_faces() == 2);
+  CHECK(a.faces()[1].winding == 1);
+  CHECK(a.filled_area(FillRule::NonZero).value() == Approx(kPi * 9).epsilon(1e-14));
+}
+
+TEST_CASE("nested and disjoint components: holes come from the sweep", "[arrangement]") {
+  // Two disjoint squares inside a big one, and a circle inside one of them.
+  std::vector<CurveRecord> c = polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
+  for (const auto& s : polygon({{1, 1}, {4, 1}, {4, 4}, {1, 4}})) c.push_back(s);
+  for (const auto& s : polygon({{6, 6}, {9, 6}, {9, 9}, {6, 9}})) c.push_back(s);
+  c.push_back(CircleRecord{{2.5, 2.5}, 1});
+  const Arrangement a = build(c);
+  CHECK(a.number_of_components() == 4);
+  CHECK(a.number_of_faces() == 5);
+  // The big square's face has two holes; the unbounded face has one.
+  std::size_t with_two = 0;
+  for (const auto& f : a.faces()) with_two += f.holes.size() == 2;
+  CHECK(with_two == 1);
+  CHECK(a.faces()[0].holes.size() == 1);
+  // Faces: 100 - 9 - 9 (winding 1), 9 - pi (2), 9 (2), pi (3).
+  CHECK(a.filled_area(FillRule::NonZero).value() == Approx(100).epsilon(1e-14));
+  CHECK(a.filled_area(FillRule::EvenOdd).value() == Approx(100 - 18 + kPi).epsilon(1e-14));
+  CHECK(odd_face_area(a) == Approx(a.filled_area(FillRule::EvenOdd).value()).epsilon(1e-14));
+}
+
+TEST_CASE("the bundled sample", "[arrangement]") {
+  const auto file = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/sample.curves");
+  REQUIRE(file.ok());
+  const Arrangement a = build(file->records);
+  CHECK(a.skipped() == 1);
+  CHECK(a.closed());
+  // Square 16, circle pi 1.5^2, stadium 4*4 + pi 2^2; the star's points once, its pentagon twice.
+  const double nonzero = a.filled_area(FillRule::NonZero).value();
+  const double evenodd = a.filled_area(FillRule::EvenOdd).value();
+  CHECK(nonzero > evenodd);
+  CHECK(odd_face_area(a) == Approx(evenodd).epsilon(1e-14));
+}
+
+TEST_CASE("open curves: no winding numbers, no areas", "[arrangement]") {
+  const Arrangement a = build({Segment{{0, 0}, {1, 1}}, Segment{{0, 1}, {1, 0}}});
+  CHECK(a.number_of_vertices() == 5);
+  CHECK(a.number_of_edges() == 4);
+  CHECK(a.number_of_faces() == 1);
+  CHECK_FALSE(a.closed());
+  CHECK_FALSE(a.filled_area(FillRule::EvenOdd).has_value());
+  CHECK_FALSE(a.warnings().empty());
+}
+
+TEST_CASE("degenerate configurations", "[arrangement][degenerate]") {
+  SECTION("many segments through one point") {
+    std::vector<CurveRecord> c;
+    for (int k = 0; k < 8; ++k) c.push_back(Segment{{-double(k + 1), -1.0 * (k % 3)}, {double(k + 1), 1.0 * (k % 3)}});
+    const Arrangement a = build(c);
+    // Segments through the origin with slopes (k%3)/(k+1): distinct slopes except overlaps.
+    CHECK(a.number_of_vertices() >= 9);
+  }
+  SECTION("a T-junction and a vertical segment through crossings") {
+    const Arrangement a = build({Segment{{0, 0}, {4, 0}}, Segment{{2, 0}, {2, 3}}, Segment{{0, 1}, {4, 2}},
+                                 Segment{{2, -1}, {2, 5}}});
+    CHECK(a.number_of_vertices() == 9);
+  }
+  SECTION("tangent circles") {
+    const Arrangement a = build({CircleRecord{{0, 0}, 5}, CircleRecord{{10, 0}, 5}, CircleRecord{{2, 0}, 3}});
+    // (5,0) is shared by all three; (-5,0), (15,0), (-1,0) are extreme points.
+    CHECK(a.number_of_vertices() == 4);
+    CHECK(a.number_of_edges() == 6);
+    CHECK(a.number_of_faces() == 4);
+  }
+  SECTION("an arc overlapping a circle") {
+    const Arrangement a = build({CircleRecord{{0, 0}, 5}, ArcRecord{{3, 4}, {0, 5}, {-3, 4}}});
+    CHECK(a.number_of_vertices() == 4);
+    CHECK(a.number_of_edges() == 4);
+  }
+}
+
+TEST_CASE("random segments: validate, Euler and the area identity", "[arrangement][random]") {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> g(0, 8);
+  for (int round = 0; round < 40; ++round) {
+    std::vector<Point> pts;
+    for (int i = 0; i < 6 + round % 7; ++i) pts.push_back({double(g(rng)), double(g(rng))});
+    std::vector<CurveRecord> c = polygon(pts);
+    const Arrangement a = build(c);
+    CHECK(a.closed());
+    CHECK(odd_face_area(a) == Approx(a.filled_area(FillRule::EvenOdd).value()).margin(1e-12));
+  }
+}

@@ -1,0 +1,104 @@
+// Differential tests: arcsweep's arrangement against CGAL's (Arrangement_with_history_2 +
+// Arr_circle_segment_traits_2, Epeck) on the same inputs: identical vertex, edge and face counts,
+// and filled areas within 1e-9 relative.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+
+#include "arrangement_families.hpp"
+#include "cgal_oracle.hpp"
+
+using namespace arcsweep;
+using namespace families;
+
+namespace {
+
+bool close_areas(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::max(std::fabs(a), std::fabs(b))); }
+
+// With ARCSWEEP_DUMP_DIR set, every input is written there as <name>.curves first, so that a failing
+// (or crashing) case can be replayed with `arcsweep arrange`.
+void dump(const std::string& name, const std::vector<CurveRecord>& c) {
+  const char* dir = std::getenv("ARCSWEEP_DUMP_DIR");
+  if (!dir) return;
+  std::string file = std::string(dir) + "/" + name + ".curves";
+  std::replace(file.begin() + static_cast<std::ptrdiff_t>(std::string(dir).size()) + 1, file.end(), ' ', '_');
+  std::ofstream out(file);
+  write_curves(out, c);
+}
+
+void compare_with_cgal(const std::string& name, const std::vector<CurveRecord>& c) {
+  INFO(name << " (" << c.size() << " curves)");
+  dump(name + " n" + std::to_string(c.size()), c);
+  ArrangementOptions o;
+  o.validate = true;
+  const Arrangement a = build_arrangement(c, o);
+  const cgal_oracle::Result r = cgal_oracle::arrange(c);
+  CHECK(a.number_of_vertices() == r.vertices);
+  CHECK(a.number_of_edges() == r.edges);
+  CHECK(a.number_of_faces() == r.faces);
+  CHECK(a.closed() == r.closed);
+  if (a.closed() && r.closed) {
+    const double eo = a.filled_area(FillRule::EvenOdd).value(), nz = a.filled_area(FillRule::NonZero).value();
+    INFO("evenodd " << eo << " vs " << *r.area_evenodd << ", nonzero " << nz << " vs " << *r.area_nonzero);
+    CHECK(close_areas(eo, *r.area_evenodd));
+    CHECK(close_areas(nz, *r.area_nonzero));
+  }
+}
+
+// The family, and the same input permuted, reversed, scaled or translated exactly, and rotated.
+void compare_family(const std::string& name, const std::vector<CurveRecord>& c, bool translate = false) {
+  compare_with_cgal(name, c);
+  compare_with_cgal(name + " shuffled", shuffled(c, 99));
+  compare_with_cgal(name + " reversed", reversed(c));
+  compare_with_cgal(name + " rotated", rotated(c));
+  compare_with_cgal(name + " scaled 2^-7", scaled(c, -7));
+  if (translate) compare_with_cgal(name + " translated 2^12", translated(c, 12));
+}
+
+}  // namespace
+
+TEST_CASE("CGAL: random segments", "[arrangement][cgal]") {
+  for (unsigned seed : {1u, 2u})
+    for (int n : {5, 20, 60}) compare_family("random segments", random_segments(n, seed));
+}
+
+TEST_CASE("CGAL: segments on a small integer grid", "[arrangement][cgal][degenerate]") {
+  for (unsigned seed : {1u, 2u, 3u})
+    for (int n : {10, 40, 120}) compare_family("grid segments", grid_segments(n, seed, 5), true);
+}
+
+TEST_CASE("CGAL: self-intersecting stars", "[arrangement][cgal]") {
+  compare_family("star 5/2", star(5, 2));
+  compare_family("star 17/6", star(17, 6));
+  compare_family("star 31/15", star(31, 15));
+}
+
+TEST_CASE("CGAL: random three-point arcs", "[arrangement][cgal]") {
+  for (unsigned seed : {1u, 2u})
+    for (int n : {5, 20, 40}) compare_family("random arcs", random_arcs(n, seed));
+}
+
+TEST_CASE("CGAL: circles on an integer grid", "[arrangement][cgal][degenerate]") {
+  for (unsigned seed : {1u, 2u, 3u})
+    for (int n : {5, 15, 40}) compare_family("grid circles", grid_circles(n, seed, 6, 3), true);
+}
+
+TEST_CASE("CGAL: closed polygons and closed arc-and-segment paths", "[arrangement][cgal]") {
+  for (unsigned seed : {1u, 2u}) {
+    compare_family("closed polygons s" + std::to_string(seed), closed_polygons(30, 6, seed, 200));
+    compare_family("closed arc paths s" + std::to_string(seed), closed_arc_paths(20, 6, seed, 200));
+  }
+}
+
+TEST_CASE("CGAL: mixed arcs and segments", "[arrangement][cgal]") {
+  for (unsigned seed : {1u, 2u}) compare_family("mixed", mixed(40, seed));
+}
