@@ -14,6 +14,7 @@ option(ARCSWEEP_BUILD_TESTS    "Build the Catch2 tests"                         
 option(ARCSWEEP_BUILD_TOOLS    "Build the arcsweep command-line tool"                   ON)
 option(ARCSWEEP_BUILD_FUZZERS  "Build libFuzzer targets (needs clang)"                 OFF)
 option(ARCSWEEP_SANITIZE       "Build everything with AddressSanitizer + UBSan"         OFF)
+option(ARCSWEEP_BUILD_BENCH    "Build the benchmarks (bench/)"                          ON)
 option(ARCSWEEP_WERROR         "Treat warnings as errors"                               OFF)
 
 # Warnings on for our own targets only (not for third-party headers, which are SYSTEM).
@@ -45,7 +46,12 @@ add_subdirectory(render)
 if(ARCSWEEP_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
-add_subdirectory(bench)
+if(ARCSWEEP_BUILD_TESTS OR ARCSWEEP_BUILD_BENCH)
+  add_subdirectory(tests/cgal)  # the CGAL oracle / peer
+endif()
+if(ARCSWEEP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(ARCSWEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

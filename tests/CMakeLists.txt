@@ -4,13 +4,6 @@ find_package(Catch2 REQUIRED)
 # MPFR: the independent reference of the kernel tests (tests/reference.cpp) refines signs with it.
 pkg_check_modules(ARCSWEEP_MPFR REQUIRED IMPORTED_TARGET mpfr)
 
-# CGAL, the oracle of the differential tests (and the benchmarks' peer), compiled in one small library
-# so that its heavy headers are parsed by one translation unit only.
-find_package(CGAL REQUIRED)
-add_library(arcsweep_cgal_oracle STATIC cgal/cgal_oracle.cpp)
-target_include_directories(arcsweep_cgal_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cgal)
-target_link_libraries(arcsweep_cgal_oracle PUBLIC arcsweep::kernel PRIVATE CGAL::CGAL)
-
 file(GLOB ARCSWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
 target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)

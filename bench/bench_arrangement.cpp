@@ -1,0 +1,163 @@
+// arcsweep's build_arrangement against CGAL's aggregated insertion (Arrangement_with_history_2,
+// Arr_circle_segment_traits_2, Epeck) on the same inputs, in the same run. Each build runs in a
+// forked child so that its peak memory (ru_maxrss growth) is its own.
+//
+//   bench_arrangement [--quick] [--family NAME] [--csv FILE]
+//
+// Prints one markdown table row per input: counts (which must agree), times, the ratio
+// CGAL / arcsweep, peak memory of each and bytes per vertex.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/stats.hpp>
+
+#include "arrangement_families.hpp"
+#include "cgal_oracle.hpp"
+
+namespace {
+
+struct Measure {
+  double seconds = 0;
+  long peak_kb = 0;
+  std::size_t vertices = 0, edges = 0, faces = 0;
+  unsigned long long predicates = 0, exact = 0;
+  bool ok = false;
+};
+
+long maxrss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+// Runs f in a child process; the child reports its measure through a pipe.
+Measure in_child(const std::function<Measure()>& f) {
+  int fd[2];
+  if (pipe(fd) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const long before = maxrss_kb();
+    Measure m = f();
+    m.peak_kb = maxrss_kb() - before;
+    m.ok = true;
+    if (write(fd[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  Measure m;
+  if (read(fd[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) m.ok = false;
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return m;
+}
+
+Measure run_arcsweep(const std::vector<arcsweep::CurveRecord>& c) {
+  arcsweep::reset_filter_stats();
+  arcsweep::ArrangementOptions o;
+  o.validate = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const arcsweep::Arrangement a = arcsweep::build_arrangement(c, o);
+  Measure m;
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.vertices = a.number_of_vertices();
+  m.edges = a.number_of_edges();
+  m.faces = a.number_of_faces();
+  const arcsweep::FilterStats s = arcsweep::filter_stats_total();
+  m.predicates = s.calls;
+  m.exact = s.exact;
+  return m;
+}
+
+Measure run_cgal(const std::vector<arcsweep::CurveRecord>& c) {
+  const cgal_oracle::Result r = cgal_oracle::arrange(c, /*areas=*/false);
+  Measure m;
+  m.seconds = r.build_seconds;
+  m.vertices = r.vertices;
+  m.edges = r.edges;
+  m.faces = r.faces;
+  return m;
+}
+
+struct Case {
+  std::string family;
+  std::string size;
+  std::function<std::vector<arcsweep::CurveRecord>()> make;
+  bool with_cgal = true;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string only, csv;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") quick = true;
+    else if (a == "--family" && i + 1 < argc) only = argv[++i];
+    else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
+    else {
+      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--csv FILE]\n";
+      return 2;
+    }
+  }
+  using namespace families;
+  std::vector<Case> cases;
+  const auto add = [&](std::string fam, std::string size, std::function<std::vector<arcsweep::CurveRecord>()> f, bool cg = true) {
+    if (only.empty() || only == fam) cases.push_back({std::move(fam), std::move(size), std::move(f), cg});
+  };
+  if (quick) {
+    add("random segments", "300", [] { return random_segments(300, 1); });
+    add("random arcs", "200", [] { return random_arcs(200, 1); });
+    add("grid segments", "1k on 20x20", [] { return grid_segments(1000, 1, 20); });
+    add("closed polygons", "1k x 6", [] { return closed_polygons(1000, 6, 1); });
+  } else {
+    add("random segments", "1k", [] { return random_segments(1000, 1); });
+    add("random segments", "3k", [] { return random_segments(3000, 1); });
+    add("random arcs", "1k", [] { return random_arcs(1000, 1); });
+    add("mixed", "1k", [] { return mixed(1000, 1); });
+    add("closed polygons", "10k x 6", [] { return closed_polygons(10000, 6, 1, 1000, 10); });
+    add("grid segments", "10k on 20x20", [] { return grid_segments(10000, 1, 20); });
+    add("short segments", "10k", [] { return short_segments(10000, 1, 1000, 10); });
+    add("short segments", "100k", [] { return short_segments(100000, 1, 3162, 10); });
+    add("short segments", "1M", [] { return short_segments(1000000, 1, 10000, 10); }, false);
+  }
+  std::ofstream csv_out;
+  if (!csv.empty()) {
+    csv_out.open(csv);
+    csv_out << "family,size,curves,vertices,edges,faces,arcsweep_s,arcsweep_kb,cgal_s,cgal_kb,counts_agree,predicates,exact\n";
+  }
+  std::printf("| family | size | V | E | F | arcsweep s | CGAL s | CGAL/arcsweep | arcsweep MB | CGAL MB | B/vertex (ours, CGAL) | counts | exact stage |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases) {
+    const std::vector<arcsweep::CurveRecord> input = c.make();
+    const Measure a = in_child([&] { return run_arcsweep(input); });
+    const Measure g = c.with_cgal ? in_child([&] { return run_cgal(input); }) : Measure{};
+    const bool agree = g.ok && a.vertices == g.vertices && a.edges == g.edges && a.faces == g.faces;
+    const double v = static_cast<double>(a.vertices);
+    std::printf("| %s | %s | %zu | %zu | %zu | %.3f | %s | %s | %.1f | %s | %.0f, %s | %s | %.2f%% |\n", c.family.c_str(), c.size.c_str(),
+                a.vertices, a.edges, a.faces, a.seconds, g.ok ? std::to_string(g.seconds).substr(0, 6).c_str() : "-",
+                g.ok ? (std::to_string(g.seconds / a.seconds).substr(0, 5) + "x").c_str() : "-", a.peak_kb / 1024.0,
+                g.ok ? std::to_string(g.peak_kb / 1024).c_str() : "-", a.peak_kb * 1024.0 / v,
+                g.ok ? std::to_string(static_cast<long>(g.peak_kb * 1024.0 / v)).c_str() : "-",
+                !g.ok ? "(no CGAL)" : (agree ? "agree" : "DIFFER"), a.predicates ? 100.0 * a.exact / a.predicates : 0.0);
+    std::fflush(stdout);
+    if (csv_out)
+      csv_out << c.family << ',' << c.size << ',' << input.size() << ',' << a.vertices << ',' << a.edges << ',' << a.faces << ','
+              << a.seconds << ',' << a.peak_kb << ',' << (g.ok ? g.seconds : -1) << ',' << (g.ok ? g.peak_kb : -1) << ','
+              << (agree ? 1 : 0) << ',' << a.predicates << ',' << a.exact << '\n';
+  }
+  return 0;
+}
