@@ -66,7 +66,13 @@ int run_arrange(const ArrangeOptions& opt) {
               << "faces         " << a.number_of_faces() << "  (including the unbounded face)\n"
               << "area evenodd  " << area_json(eo) << '\n'
               << "area nonzero  " << area_json(nz) << '\n'
-              << "build         " << build_ms << " ms  (" << fs.calls << " predicates, " << fs.exact << " exact)\n";
+              << "build         " << build_ms << " ms\n"
+              << "predicates    " << fs.calls << " evaluated, " << fs.exact << " needed the exact stage\n";
+    const char* names[] = {"orientation", "compare_x", "compare_y", "compare_y_at_x", "compare_y_near"};
+    for (int k = 0; k < static_cast<int>(Predicate::Count); ++k) {
+      const FilterStats& s = filter_stats(static_cast<Predicate>(k));
+      std::cout << "  " << names[k] << std::string(16 - std::string(names[k]).size(), ' ') << s.calls << " / " << s.exact << " exact\n";
+    }
   }
   return kExitOk;
 }

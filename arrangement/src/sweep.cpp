@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <unordered_set>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/constructions.hpp>
@@ -47,32 +48,45 @@ Pieces make_pieces(const std::vector<CurveRecord>& records) {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+// The input curves along a strand never change when it is split, so the pieces share one list.
+using Refs = std::shared_ptr<const std::vector<CurveRef>>;
 
 // An active curve of the status line: a piece, or a bundle of coinciding pieces.
 struct Strand {
   XCurve curve;                       // left end = where it started, right end = where it ends
-  std::vector<CurveRef> refs;         // input curves running along it
+  Refs refs;                          // input curves running along it (shared by its splits)
   std::uint32_t left_vertex = kNone;  // set when it leaves a vertex
   std::uint32_t left_rank = 0;
   std::vector<std::uint32_t> below_of;  // vertices right above it, waiting for its edge id
+  std::uint32_t piece = 0;              // the input piece whose support it lies on
+  std::uint32_t pos = kNone;            // index in the status line, kNone when not in it
+  bool alive = true;                    // false once closed or merged into a bundle
+  std::uint32_t mark = 0;               // event number that last listed it (dedup)
 };
 
 struct XYLess {
   bool operator()(const RootPoint& a, const RootPoint& b) const { return compare_xy(a, b) == Comparison::Smaller; }
 };
 
+// Everything known about an event point before it is processed: the strands that start there,
+// that end there, and that pass through it (found as intersection points). Knowing them saves the
+// exact "is p on this curve" tests that the status line search would otherwise need.
 struct Event {
-  std::vector<std::uint32_t> starts;  // strands whose left end is this point
+  std::vector<std::uint32_t> starts;   // strands whose left end is this point
+  std::vector<std::uint32_t> ends;     // strands whose right end is this point
+  std::vector<std::uint32_t> through;  // pieces found to pass through this point (see live_)
 };
 
 class Sweep {
  public:
   Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor) : visitor_(visitor) {
     strands_.reserve(pieces.size() * 2);
-    for (const Piece& p : pieces) {
-      const std::uint32_t id = new_strand(p.curve, {CurveRef{p.input, p.curve.directed_right()}});
+    live_.assign(pieces.size(), kNone);
+    for (std::uint32_t i = 0; i < pieces.size(); ++i) {
+      const Piece& p = pieces[i];
+      const std::uint32_t id =
+          new_strand(p.curve, std::make_shared<const std::vector<CurveRef>>(1, CurveRef{p.input, p.curve.directed_right()}), i);
       events_[p.curve.left()].starts.push_back(id);
-      events_.emplace(p.curve.right(), Event{});
     }
   }
 
@@ -94,16 +108,19 @@ class Sweep {
   // status line; 6. test the new neighbours for intersections right of p.
   void process_event(const RootPoint& p, Event& e) {
     ++stats_.events;
-    const auto [lo, hi] = locate(p);
+    const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events);
+    for (const std::uint32_t s : e.ends) strands_[s].mark = mark;  // marks the strands ending here
+    const auto [lo, hi] = locate(p, e);
 
     std::vector<std::uint32_t> right;  // strands leaving p
-    std::vector<std::uint32_t> ending(status_.begin() + lo, status_.begin() + hi);
+    std::vector<std::uint32_t> ending(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
     for (const std::uint32_t s : ending) {
-      if (compare_xy(strands_[s].curve.right(), p) != Comparison::Equal) {
+      if (strands_[s].mark != mark) {
         // Passes through p: its part right of p goes on as a new strand.
         XCurve rest = strands_[s].curve.with_ends(p, strands_[s].curve.right());
-        std::vector<CurveRef> refs = strands_[s].refs;
-        right.push_back(new_strand(std::move(rest), std::move(refs)));
+        Refs refs = strands_[s].refs;
+        const std::uint32_t piece = strands_[s].piece;
+        right.push_back(new_strand(std::move(rest), std::move(refs), piece));
       }
     }
     right.insert(right.end(), e.starts.begin(), e.starts.end());
@@ -118,8 +135,9 @@ class Sweep {
       strands_[right[k]].left_rank = k;
     }
 
-    status_.erase(status_.begin() + lo, status_.begin() + hi);
-    status_.insert(status_.begin() + lo, right.begin(), right.end());
+    status_.erase(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
+    status_.insert(status_.begin() + static_cast<std::ptrdiff_t>(lo), right.begin(), right.end());
+    for (std::size_t i = lo; i < status_.size(); ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
 
     // New neighbours: the strands around the block, and consecutive strands inside it (curves that
@@ -131,7 +149,7 @@ class Sweep {
 
   // The strands through p are a contiguous range of the status line (every strand below p is
   // below every strand through p just left of p, and so on): two binary searches.
-  std::pair<std::size_t, std::size_t> locate(const RootPoint& p) const {
+  std::pair<std::size_t, std::size_t> locate(const RootPoint& p, const Event& e) const {
 #ifdef ARCSWEEP_SWEEP_DEBUG
     {
       int phase = 0;  // 0: below p, 1: through p, 2: above p
@@ -151,6 +169,23 @@ class Sweep {
       }
     }
 #endif
+    // The strands known to pass through p give the block at once; only its two neighbours are then
+    // tested (an unknown curve through p, e.g. one whose interior holds an endpoint, extends it).
+    std::size_t lo = status_.size(), hi = 0;
+    const auto take = [&](std::uint32_t s) {
+      if (s == kNone) return;
+      const Strand& st = strands_[s];
+      if (!st.alive || st.pos == kNone) return;
+      lo = std::min<std::size_t>(lo, st.pos);
+      hi = std::max<std::size_t>(hi, st.pos + 1);
+    };
+    for (const std::uint32_t s : e.ends) take(s);
+    for (const std::uint32_t piece : e.through) take(live_[piece]);
+    if (lo < hi) {
+      while (lo > 0 && compare_y_at_x(p, strands_[status_[lo - 1]].curve) == Comparison::Equal) --lo;
+      while (hi < status_.size() && compare_y_at_x(p, strands_[status_[hi]].curve) == Comparison::Equal) ++hi;
+      return {lo, hi};
+    }
     const auto below = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) == Comparison::Larger; };
     const auto above = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) == Comparison::Smaller; };
     const auto first_not_below = std::partition_point(status_.begin(), status_.end(), below);
@@ -186,46 +221,87 @@ class Sweep {
     for (auto it = first + 1; it != last; ++it)
       if (compare_xy(strands_[*it].curve.right(), strands_[shortest].curve.right()) == Comparison::Smaller) shortest = *it;
     const RootPoint end = strands_[shortest].curve.right();
-    std::vector<CurveRef> refs;
+    std::vector<CurveRef> refs;  // of the bundle
     for (auto it = first; it != last; ++it) {
+      strands_[*it].alive = false;
       const Strand& s = strands_[*it];
-      refs.insert(refs.end(), s.refs.begin(), s.refs.end());
-      if (compare_xy(s.curve.right(), end) != Comparison::Equal) {
-        const std::uint32_t rest = new_strand(s.curve.with_ends(end, s.curve.right()), s.refs);
+      refs.insert(refs.end(), s.refs->begin(), s.refs->end());
+      if (*it != shortest && compare_xy(s.curve.right(), end) != Comparison::Equal) {
+        XCurve rest_curve = s.curve.with_ends(end, s.curve.right());
+        Refs rest_refs = s.refs;
+        const std::uint32_t piece = s.piece;
+        const std::uint32_t rest = new_strand(std::move(rest_curve), std::move(rest_refs), piece);
         events_[end].starts.push_back(rest);
       }
     }
     const XCurve geometry = strands_[shortest].curve;
-    return new_strand(geometry.with_ends(geometry.left(), end), std::move(refs));
+    return new_strand(geometry.with_ends(geometry.left(), end), std::make_shared<const std::vector<CurveRef>>(std::move(refs)),
+                      strands_[shortest].piece);
   }
 
   void close_strand(std::uint32_t s, const RootPoint& p, std::uint32_t v, std::uint32_t rank) {
     Strand& st = strands_[s];
     const std::uint32_t e = edge_count_++;
-    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.curve.with_ends(st.curve.left(), p), st.refs);
+    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.curve.with_ends(st.curve.left(), p), *st.refs);
     for (const std::uint32_t q : st.below_of) visitor_.below(q, e);
     st.below_of.clear();
-    st.refs.clear();
-    st.refs.shrink_to_fit();
+    st.refs.reset();
+    st.alive = false;
+    st.pos = kNone;
   }
 
+  // Intersections of two neighbours right of p become events that know both strands. When both
+  // strands leave p (p is a known common point), the computed copy of p is recognised by its
+  // enclosure instead of by an exact comparison: two lines meet only there, and of two points of a
+  // circle with a line or a circle, p is the one whose enclosure meets p's.
   void find_intersections(std::uint32_t a, std::uint32_t b, const RootPoint& p) {
+    const Strand& sa = strands_[a];
+    const Strand& sb = strands_[b];
+    const bool both_leave_p = sa.left_vertex == vertex_count_ - 1 && sb.left_vertex == vertex_count_ - 1 &&
+                              sa.left_vertex != kNone;
+    if (both_leave_p && sa.curve.is_segment() && sb.curve.is_segment()) return;
+    // A pair of pieces is intersected once: every meeting point right of where they first became
+    // neighbours was registered then (by piece, so it survives later splits).
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(sa.piece, sb.piece)) << 32) | std::max(sa.piece, sb.piece);
+    if (sa.piece != sb.piece && !tested_.insert(key).second) return;
     ++stats_.intersection_tests;
-    const XIntersection x = intersect(strands_[a].curve, strands_[b].curve);
+    XIntersection x = intersect(sa.curve, sb.curve);
     assert(!x.overlap || compare_xy(x.overlap_right, p) != Comparison::Larger);
+    if (both_leave_p) {
+      std::size_t near = 0, which = 0;
+      for (std::size_t i = 0; i < x.points.size(); ++i)
+        if (boxes_meet(x.points[i].point, p)) ++near, which = i;
+      if (near == 1) x.points.erase(x.points.begin() + static_cast<std::ptrdiff_t>(which));
+    }
     for (const RootIntersection& r : x.points)
-      if (compare_xy(r.point, p) == Comparison::Larger) events_.emplace(r.point, Event{});
+      if (compare_xy(r.point, p) == Comparison::Larger) {
+        Event& ev = events_[r.point];
+        ev.through.push_back(sa.piece);
+        ev.through.push_back(sb.piece);
+      }
   }
 
-  std::uint32_t new_strand(XCurve c, std::vector<CurveRef> refs) {
-    strands_.push_back(Strand{std::move(c), std::move(refs), kNone, 0, {}});
-    return static_cast<std::uint32_t>(strands_.size() - 1);
+  static bool boxes_meet(const RootPoint& q, const RootPoint& p) {
+    const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
+    return meet(q.x_approx(), p.x_approx()) && meet(q.y_approx(), p.y_approx());
+  }
+
+  // Every strand is registered at the event of its right end when it is made.
+  // live_[piece] is the strand that now carries the piece (the geometry owner of a bundle).
+  std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece) {
+    const auto id = static_cast<std::uint32_t>(strands_.size());
+    events_[c.right()].ends.push_back(id);
+    strands_.push_back(Strand{std::move(c), std::move(refs), kNone, 0, {}, piece, kNone, true, 0});
+    live_[piece] = id;
+    return id;
   }
 
   SweepVisitor& visitor_;
   std::vector<Strand> strands_;
   std::map<RootPoint, Event, XYLess> events_;
   std::vector<std::uint32_t> status_;  // strand ids, bottom to top
+  std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now
+  std::unordered_set<std::uint64_t> tested_;  // pairs of pieces already intersected
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
   SweepStats stats_;
 };

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cassert>
+#include <memory>
+#include <optional>
 
 #include <arcsweep/kernel/predicates.hpp>
+#include <arcsweep/kernel/stats.hpp>
 
 namespace arcsweep {
 namespace {
@@ -52,21 +55,75 @@ SegmentIntersection intersect(const Segment& s, const Segment& t) {
   if (o2 == Sign::Zero) { out.first = t.target; return out; }
   if (o3 == Sign::Zero) { out.first = s.source; return out; }
   if (o4 == Sign::Zero) { out.first = s.target; return out; }
-  // Proper crossing: p = s0 + lambda (s1 - s0), lambda = ((t0 - s0) x (t1 - t0)) / ((s1 - s0) x (t1 - t0)).
-  const Rational s0x(s.source.x), s0y(s.source.y);
-  const Rational dsx = Rational(s.target.x) - s0x, dsy = Rational(s.target.y) - s0y;
-  const Rational dtx = Rational(t.target.x) - Rational(t.source.x);
-  const Rational dty = Rational(t.target.y) - Rational(t.source.y);
-  const Rational wx = Rational(t.source.x) - s0x, wy = Rational(t.source.y) - s0y;
-  const Rational lambda = (wx * dty - wy * dtx) / (dsx * dty - dsy * dtx);
-  out.first = RootPoint(s0x + lambda * dsx, s0y + lambda * dsy);
+  // Proper crossing.
+  const bool ok = intersect_lines(s.source, s.target, t.source, t.target, &out.first);
+  assert(ok);
+  (void)ok;
   return out;
 }
 
 // ---- line / circle -------------------------------------------------------------------------------
+//
+// Each construction decides first, in interval arithmetic, whether the discriminant is certainly
+// positive or negative; then it makes lazy points (enclosures now, the exact one-root form on
+// demand). Only near-tangencies (discriminant not certain) run the exact construction at once.
 
-std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) {
-  assert(a != b);
+namespace {
+
+// Point a + t d on the line through a and b, t = (-B + sign sqrt(disc)) / A (see exact_line_circle).
+class LineCircleRecipe final : public RootPoint::Recipe {
+ public:
+  LineCircleRecipe(Point a, Point b, std::shared_ptr<const Circle> c, int sign) : a_(a), b_(b), c_(std::move(c)), sign_(sign) {}
+  RootPoint::Exact compute() const override {
+    const Rational ax(a_.x), ay(a_.y);
+    const Rational dx = Rational(b_.x) - ax, dy = Rational(b_.y) - ay;
+    const Rational ex = ax - c_->cx(), ey = ay - c_->cy();
+    const Rational A = dx * dx + dy * dy, B = dx * ex + dy * ey, C = ex * ex + ey * ey - c_->r2();
+    const Rational t0 = -B / A;
+    return {ax + t0 * dx, sign_ * dx / A, ay + t0 * dy, sign_ * dy / A, B * B - A * C};
+  }
+
+ private:
+  Point a_, b_;
+  std::shared_ptr<const Circle> c_;
+  int sign_;
+};
+
+// Point b + sign sqrt(k) (-dy, dx) of two circles (see exact_circles).
+class CircleCircleRecipe final : public RootPoint::Recipe {
+ public:
+  CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
+      : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign) {}
+  RootPoint::Exact compute() const override {
+    const Rational dx = c2_->cx() - c1_->cx(), dy = c2_->cy() - c1_->cy();
+    const Rational D = dx * dx + dy * dy;
+    const Rational t0 = (D + c1_->r2() - c2_->r2()) / (2 * D);
+    const Rational h2 = c1_->r2() - t0 * t0 * D;
+    return {c1_->cx() + t0 * dx, -sign_ * dy, c1_->cy() + t0 * dy, sign_ * dx, h2 / D};
+  }
+
+ private:
+  std::shared_ptr<const Circle> c1_, c2_;
+  int sign_;
+};
+
+class LineLineRecipe final : public RootPoint::Recipe {
+ public:
+  LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
+  RootPoint::Exact compute() const override {
+    const Rational ax(a_.x), ay(a_.y);
+    const Rational ux = Rational(b_.x) - ax, uy = Rational(b_.y) - ay;
+    const Rational vx = Rational(d_.x) - Rational(c_.x), vy = Rational(d_.y) - Rational(c_.y);
+    const Rational wx = Rational(c_.x) - ax, wy = Rational(c_.y) - ay;
+    const Rational lambda = (wx * vy - wy * vx) / (ux * vy - uy * vx);
+    return {ax + lambda * ux, 0, ay + lambda * uy, 0, 0};
+  }
+
+ private:
+  Point a_, b_, c_, d_;
+};
+
+std::vector<RootIntersection> exact_line_circle(Point a, Point b, const Circle& c) {
   // Points a + t d with |a + t d - centre|^2 = r^2:  A t^2 + 2 B t + C = 0.
   const Rational ax(a.x), ay(a.y);
   const Rational dx = Rational(b.x) - ax, dy = Rational(b.y) - ay;
@@ -90,22 +147,7 @@ std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) 
   return out;
 }
 
-std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
-  assert(!s.is_degenerate());
-  std::vector<RootIntersection> all = intersect_line(s.source, s.target, c);
-  const RootPoint lo = xy_less(s.source, s.target) ? s.source : s.target;
-  const RootPoint hi = xy_less(s.source, s.target) ? s.target : s.source;
-  std::vector<RootIntersection> out;
-  for (RootIntersection& r : all) {
-    if (compare_xy(r.point, lo) != Comparison::Smaller && compare_xy(r.point, hi) != Comparison::Larger)
-      out.push_back(std::move(r));
-  }
-  return out;
-}
-
-// ---- circle / circle -----------------------------------------------------------------------------
-
-CircleIntersection intersect(const Circle& c1, const Circle& c2) {
+CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
   CircleIntersection out;
   const Rational dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy();
   const Rational D = dx * dx + dy * dy;
@@ -131,9 +173,100 @@ CircleIntersection intersect(const Circle& c1, const Circle& c2) {
   return out;
 }
 
+}  // namespace
+
+std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared_ptr<const Circle>& c) {
+  assert(a != b);
+  if (!force_exact()) {
+    const Interval ax(a.x), ay(a.y);
+    const Interval dx = Interval(b.x) - ax, dy = Interval(b.y) - ay;
+    const Interval ex = ax - c->cx_approx(), ey = ay - c->cy_approx();
+    const Interval A = square(dx) + square(dy);
+    const Interval B = dx * ex + dy * ey;
+    const Interval C = square(ex) + square(ey) - c->r2_approx();
+    const Interval disc = square(B) - A * C;
+    const std::optional<Sign> sd = disc.sign();
+    if (sd && *sd == Sign::Negative) return {};
+    if (sd && *sd == Sign::Positive) {
+      std::vector<RootIntersection> out;
+      const Interval root = sqrt(disc);
+      for (const int sign : {-1, 1}) {
+        const Interval t = (-B + (sign > 0 ? root : -root)) / A;
+        out.push_back({RootPoint::lazy(ax + t * dx, ay + t * dy, std::make_shared<const LineCircleRecipe>(a, b, c, sign)), 1});
+      }
+      // Smaller t first; that is xy order when b is after a in xy order.
+      if (b.x < a.x || (b.x == a.x && b.y < a.y)) std::swap(out[0], out[1]);
+      return out;
+    }
+  }
+  return exact_line_circle(a, b, *c);
+}
+
+std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) {
+  return intersect_line(a, b, std::make_shared<const Circle>(c));
+}
+
+std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
+  assert(!s.is_degenerate());
+  std::vector<RootIntersection> all = intersect_line(s.source, s.target, c);
+  const RootPoint lo = xy_less(s.source, s.target) ? s.source : s.target;
+  const RootPoint hi = xy_less(s.source, s.target) ? s.target : s.source;
+  std::vector<RootIntersection> out;
+  for (RootIntersection& r : all) {
+    if (compare_xy(r.point, lo) != Comparison::Smaller && compare_xy(r.point, hi) != Comparison::Larger)
+      out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- circle / circle -----------------------------------------------------------------------------
+
+CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2) {
+  if (!force_exact()) {
+    const Interval dx = c2->cx_approx() - c1->cx_approx(), dy = c2->cy_approx() - c1->cy_approx();
+    const Interval D = square(dx) + square(dy);
+    const std::optional<Sign> sD = D.sign();
+    if (sD && *sD == Sign::Positive) {
+      const Interval t0 = (D + c1->r2_approx() - c2->r2_approx()) / (Interval(2) * D);
+      const Interval h2 = c1->r2_approx() - square(t0) * D;
+      const std::optional<Sign> sh = h2.sign();
+      if (sh && *sh == Sign::Negative) return {};
+      if (sh && *sh == Sign::Positive) {
+        const Interval bx = c1->cx_approx() + t0 * dx, by = c1->cy_approx() + t0 * dy;
+        const Interval root = sqrt(h2 / D);
+        CircleIntersection out;
+        for (const int sign : {1, -1}) {
+          const Interval r = sign > 0 ? root : -root;
+          out.points.push_back({RootPoint::lazy(bx - r * dy, by + r * dx, std::make_shared<const CircleCircleRecipe>(c1, c2, sign)), 1});
+        }
+        sort_xy(out.points);
+        return out;
+      }
+    }
+  }
+  return exact_circles(*c1, *c2);
+}
+
+CircleIntersection intersect(const Circle& c1, const Circle& c2) {
+  return intersect(std::make_shared<const Circle>(c1), std::make_shared<const Circle>(c2));
+}
+
 // ---- lines and x-monotone curves ---------------------------------------------------------------
 
 bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
+  if (!force_exact()) {
+    const Interval ax(a.x), ay(a.y);
+    const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
+    const Interval vx = Interval(d.x) - Interval(c.x), vy = Interval(d.y) - Interval(c.y);
+    const Interval den = ux * vy - uy * vx;
+    const std::optional<Sign> sd = den.sign();
+    if (sd && *sd != Sign::Zero) {
+      const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
+      const Interval lambda = (wx * vy - wy * vx) / den;
+      *out = RootPoint::lazy(ax + lambda * ux, ay + lambda * uy, std::make_shared<const LineLineRecipe>(a, b, c, d));
+      return true;
+    }
+  }
   const Rational ax(a.x), ay(a.y);
   const Rational ux = Rational(b.x) - ax, uy = Rational(b.y) - ay;
   const Rational vx = Rational(d.x) - Rational(c.x), vy = Rational(d.y) - Rational(c.y);
@@ -183,9 +316,17 @@ XIntersection halves_meet(const XCurve& c1, const XCurve& c2) {
   return out;
 }
 
+// q lies on the support of c: is it on the piece? (xy range; for arcs also the half.)
+bool on_piece(const RootPoint& q, const XCurve& c) {
+  if (compare_xy(q, c.left()) == Comparison::Smaller || compare_xy(q, c.right()) == Comparison::Larger) return false;
+  if (c.is_segment()) return true;
+  const Comparison h = compare_y_to_centre(q, c.circle());
+  return h == Comparison::Equal || (h == Comparison::Larger) == c.is_upper();
+}
+
 void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, XIntersection* out) {
   for (RootIntersection& r : pts)
-    if (on_curve(r.point, c1) && on_curve(r.point, c2)) out->points.push_back(std::move(r));
+    if (on_piece(r.point, c1) && on_piece(r.point, c2)) out->points.push_back(std::move(r));
 }
 
 }  // namespace
@@ -195,21 +336,21 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   if (c1.is_segment() && c2.is_segment()) {
     if (same_support(c1, c2)) return overlap_of(c1, c2);
     RootPoint p;
-    if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_curve(p, c1) && on_curve(p, c2))
+    if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});
     return out;
   }
   if (c1.is_segment() != c2.is_segment()) {
     const XCurve& s = c1.is_segment() ? c1 : c2;
     const XCurve& a = c1.is_segment() ? c2 : c1;
-    std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle());
+    std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
     keep_on_both(pts, c1, c2, &out);
     return out;
   }
   if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
     return c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
   }
-  CircleIntersection ci = intersect(c1.circle(), c2.circle());
+  CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
   keep_on_both(ci.points, c1, c2, &out);
   return out;
 }

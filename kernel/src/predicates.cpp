@@ -151,6 +151,15 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
   return compare(p.y(), q.y());
 }
 
+Comparison compare_y_to_centre(const RootPoint& p, const Circle& c) {
+  constexpr Predicate kPred = Predicate::CompareY;
+  if (count_call(kPred)) {
+    if (auto r = compare(p.y_approx(), c.cy_approx())) return *r;
+  }
+  count_exact(kPred);
+  return compare(p.y(), OneRoot(c.cy()));
+}
+
 Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
   const Comparison cx = compare_x(p, q);
   return cx != Comparison::Equal ? cx : compare_y(p, q);

@@ -1,5 +1,6 @@
 #pragma once
 // Exact constructions: intersections and x-monotone subdivision.
+#include <memory>
 #include <vector>
 
 #include <arcsweep/kernel/circle.hpp>
@@ -29,6 +30,8 @@ struct RootIntersection {
 std::vector<RootIntersection> intersect(const Segment& s, const Circle& c);
 /// Points of the whole line through a and b on circle c, sorted in xy order. pre: a != b.
 std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c);
+/// The same, sharing the circle with the (lazy) points it makes.
+std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared_ptr<const Circle>& c);
 
 /// Intersection of two circles: none, one tangency point, two points, or the same circle.
 struct CircleIntersection {
@@ -36,6 +39,7 @@ struct CircleIntersection {
   std::vector<RootIntersection> points;  ///< sorted in xy order
 };
 CircleIntersection intersect(const Circle& c1, const Circle& c2);
+CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2);
 
 /// Where the lines through (a, b) and (c, d) cross; false when they are parallel (or the same).
 /// pre: a != b, c != d.

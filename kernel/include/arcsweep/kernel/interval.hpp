@@ -1,10 +1,11 @@
 #pragma once
 // Certified interval arithmetic on doubles, used as the first stage of every filtered predicate.
 //
-// Each operation is evaluated in the default round-to-nearest mode and the result is then widened
-// outward by one ulp with std::nextafter. IEEE 754 basic operations and sqrt are correctly rounded,
-// so the exact result of the operation on any reals inside the operand intervals lies inside the
-// widened interval: this is a certified enclosure, not a tolerance. Overflow gives infinite bounds,
+// Each operation is evaluated in the default round-to-nearest mode and the result r is then widened
+// outward by delta = |r| 2^-51 + 2^-1074 (see down()/up() for why that covers the rounding error).
+// IEEE 754 basic operations and sqrt are correctly rounded, so the exact result of the operation on
+// any reals inside the operand intervals lies inside the widened interval: this is a certified
+// enclosure, not a tolerance. Overflow gives infinite bounds,
 // invalid operations give NaN; sign() then answers "undecided" and the caller runs the exact path.
 #include <algorithm>
 #include <cmath>
@@ -93,8 +94,20 @@ class Interval {
   }
 
  private:
-  static double down(double v) { return std::nextafter(v, -std::numeric_limits<double>::infinity()); }
-  static double up(double v) { return std::nextafter(v, std::numeric_limits<double>::infinity()); }
+  // Outward rounding without changing the rounding mode. r is a correctly rounded result, so the
+  // exact value lies within ulp(r)/2 <= |r| 2^-53 of it (or within 2^-1075 when r is subnormal).
+  // delta = |r| 2^-51 + 2^-1074 is computed exactly up to an underflow the 2^-1074 term covers, and
+  // r - delta, rounded, is at most r - delta + ulp(r - delta)/2 <= r - |r| 2^-52 <= r - |r| 2^-53
+  // (error bound, not an epsilon). Infinite r: an overflowed lower bound becomes DBL_MAX, the most
+  // that is certain; an infinite upper bound stays infinite.
+  static double down(double v) {
+    if (!std::isfinite(v)) return v > 0 ? std::numeric_limits<double>::max() : v;
+    return v - (std::fabs(v) * 0x1p-51 + 0x1p-1074);
+  }
+  static double up(double v) {
+    if (!std::isfinite(v)) return v < 0 ? -std::numeric_limits<double>::max() : v;
+    return v + (std::fabs(v) * 0x1p-51 + 0x1p-1074);
+  }
   static Interval widen(double lo, double hi) {
     if (std::isnan(lo) || std::isnan(hi)) return nan();
     return Interval(down(lo), up(hi));

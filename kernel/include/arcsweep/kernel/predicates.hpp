@@ -16,6 +16,8 @@ Orientation orientation(Point a, Point b, Point c);
 Comparison compare_x(const RootPoint& p, const RootPoint& q);
 Comparison compare_y(const RootPoint& p, const RootPoint& q);
 Comparison compare_xy(const RootPoint& p, const RootPoint& q);
+/// Compare p's y with the y of the circle's centre.
+Comparison compare_y_to_centre(const RootPoint& p, const Circle& c);
 inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p, q) == Comparison::Equal; }
 
 /// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger

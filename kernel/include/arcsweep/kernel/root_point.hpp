@@ -8,6 +8,11 @@
 // Each RootPoint carries certified interval enclosures of its coordinates, which the filters use;
 // the exact representation is shared (copying a RootPoint does not copy GMP numbers). A point with
 // double coordinates has no exact part at all: its intervals are exact points.
+//
+// Constructed points (intersections) are lazy: the construction computes the enclosures in interval
+// arithmetic and leaves a Recipe that computes the exact coordinates the first time a predicate's
+// filter fails and asks for them. Most points of an arrangement never need GMP. The cache is not
+// synchronised: a RootPoint (and its copies) must not be used from two threads at once.
 #include <memory>
 #include <string>
 
@@ -24,6 +29,28 @@ class RootPoint {
     Rational ax, bx, ay, by, c;  // c >= 0; bx == by == 0 and c == 0 when the point is rational
   };
 
+  /// The exact part of a point: how to compute its coordinates, and the cached result. A
+  /// construction derives from it and is allocated once (std::make_shared) per point.
+  class Recipe {
+   public:
+    Recipe() = default;
+    Recipe(const Recipe&) = delete;
+    Recipe& operator=(const Recipe&) = delete;
+    virtual ~Recipe() = default;
+    /// The exact coordinates, normalised; computed on first use.
+    const Exact& get() const;
+    bool computed() const { return static_cast<bool>(cache_); }
+
+   protected:
+    virtual Exact compute() const = 0;
+
+   private:
+    friend class RootPoint;
+    mutable std::unique_ptr<Exact> cache_;
+  };
+  /// A lazy point. pre: x and y enclose the coordinates recipe->get() will give.
+  static RootPoint lazy(Interval x, Interval y, std::shared_ptr<const Recipe> recipe);
+
   RootPoint() = default;
   RootPoint(Point p) : x_(p.x), y_(p.y) {}  // NOLINT: input points are root points
   RootPoint(const Rational& x, const Rational& y);
@@ -34,27 +61,35 @@ class RootPoint {
   const Interval& x_approx() const { return x_; }
   const Interval& y_approx() const { return y_; }
   /// True when both coordinates are doubles (then x_approx() and y_approx() are exact points).
-  bool is_double() const { return !exact_; }
-  bool is_rational() const { return !exact_ || sgn(exact_->c) == 0; }
+  bool is_double() const { return !rep_; }
+  /// Whether the coordinates are rational (computes the exact value of a lazy point).
+  bool is_rational() const { return !rep_ || sgn(rep_->get().c) == 0; }
+  /// Whether the exact value is at hand without computation (double points, or computed).
+  bool has_exact() const { return !rep_ || rep_->computed(); }
   /// The double coordinates. pre: is_double().
   Point to_point() const { return {x_.lo(), y_.lo()}; }
   /// Nearest-ish doubles for output (within the enclosure).
   Point approx() const { return {x_.is_point() ? x_.lo() : x_.mid(), y_.is_point() ? y_.lo() : y_.mid()}; }
 
   /// True when both points share one exact representation (then they are equal). Cheap.
-  bool shares_exact(const RootPoint& o) const { return exact_ && exact_ == o.exact_; }
+  bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
 
   OneRoot x() const;
   OneRoot y() const;
-  /// The exact coordinates in the shared-root form (computed for double points).
+  /// The exact coordinates in the shared-root form (made for double points, computed and cached for
+  /// lazy ones).
   Exact exact() const;
+  /// The same, without a copy. pre: !is_double().
+  const Exact& exact_ref() const { return rep_->get(); }
   std::string to_string() const;
 
  private:
+  class Given;  // a Recipe holding coordinates known at construction
+  static void normalise(Exact& e);
   void set_from_exact(Exact e);
 
   Interval x_, y_;
-  std::shared_ptr<const Exact> exact_;  // null iff both coordinates are doubles
+  std::shared_ptr<const Recipe> rep_;  // null iff both coordinates are doubles
 };
 
 }  // namespace arcsweep
