@@ -54,7 +54,7 @@ TEST_CASE("a square traversed twice: even-odd area 0, nonzero area 16", "[arrang
   c.insert(c.end(), again.begin(), again.end());
   const Arrangement a = build(c);
   CHECK(a.number_of_edges() == 4);  // coinciding edges are one edge remembering both curves
-  for (const auto& e : a.edges()) CHECK(e.curves.size() == 2);
+  for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) CHECK(a.curves(EdgeId(e)).size() == 2);
   CHECK(a.faces()[1].winding == 2);
   CHECK(a.filled_area(FillRule::EvenOdd).value() == 0);
   CHECK(a.filled_area(FillRule::NonZero).value() == Approx(16));

@@ -50,6 +50,36 @@ double area_term(const XCurve& c, bool left_to_right, Point o) {
   return chord + (ccw ? segment : -segment);
 }
 
+namespace {
+
+// Per-vertex lists of edge ids in one flat array (sizes are known when a vertex is reported).
+class FlatLists {
+ public:
+  struct List {
+    std::uint32_t* p;
+    std::size_t n;
+    std::size_t size() const { return n; }
+    bool empty() const { return n == 0; }
+    std::uint32_t& operator[](std::size_t i) const { return p[i]; }
+    std::uint32_t front() const { return p[0]; }
+    std::uint32_t back() const { return p[n - 1]; }
+  };
+  void add(std::size_t n) {
+    data_.resize(data_.size() + n);
+    offset_.push_back(data_.size());
+  }
+  List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
+  List operator[](std::size_t v) const {
+    return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
+  }
+
+ private:
+  std::vector<std::size_t> offset_{0};
+  std::vector<std::uint32_t> data_;
+};
+
+}  // namespace
+
 class ArrangementBuilder : public SweepVisitor {
  public:
   explicit ArrangementBuilder(Arrangement& a) : a_(a) {}
@@ -58,18 +88,26 @@ class ArrangementBuilder : public SweepVisitor {
     assert(v == a_.vertices_.size());
     (void)v;
     a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId()});
-    left_.emplace_back(n_left);
-    right_.emplace_back(n_right);
+    left_.add(n_left);
+    right_.add(n_right);
     below_.push_back(Id<EdgeTag>::kInvalid);
   }
 
   void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
-            const XCurve& curve, const std::vector<CurveRef>& curves) override {
+            std::uint32_t piece, const std::vector<CurveRef>& curves) override {
     assert(e == a_.edges_.size());
     (void)e;
     int crossing = 0;
     for (const CurveRef& r : curves) crossing += r.rightward ? 1 : -1;
-    a_.edges_.push_back(Arrangement::Edge{curve, curves, VertexId(lv), VertexId(rv), crossing});
+    Arrangement::Edge x;
+    x.left = VertexId(lv);
+    x.right = VertexId(rv);
+    x.support = piece;
+    x.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
+    x.curves_count = static_cast<std::uint32_t>(curves.size());
+    x.crossing = crossing;
+    a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
+    a_.edges_.push_back(x);
     right_[lv][lrank] = e;
     left_[rv][rrank] = e;
     ranks_.push_back({lrank, rrank});
@@ -101,7 +139,7 @@ class ArrangementBuilder : public SweepVisitor {
       a_.halfedges_[2 * e + 1].origin = a_.edges_[e].right;
     }
     for (std::size_t v = 0; v < a_.vertices_.size(); ++v) {
-      const std::vector<std::uint32_t>& R = right_[v];
+      const FlatLists::List R = right_[v];
       if (!R.empty()) a_.vertices_[v].out = HalfedgeId(2 * R.front());
       else if (!left_[v].empty()) a_.vertices_[v].out = HalfedgeId(2 * left_[v].front() + 1);
     }
@@ -191,11 +229,13 @@ class ArrangementBuilder : public SweepVisitor {
   void compute_windings() {
     // Closed cycles: at every vertex as many curve ends arrive as leave.
     std::vector<long> balance(a_.vertices_.size(), 0);
-    for (const Arrangement::Edge& e : a_.edges_)
-      for (const CurveRef& r : e.curves) {
+    for (std::uint32_t i = 0; i < a_.edges_.size(); ++i) {
+      const Arrangement::Edge& e = a_.edges_[i];
+      for (const CurveRef& r : a_.curves(EdgeId(i))) {
         balance[(r.rightward ? e.right : e.left).index] += 1;
         balance[(r.rightward ? e.left : e.right).index] -= 1;
       }
+    }
     std::size_t open = 0;
     for (const long b : balance) open += b != 0;
     a_.closed_ = open == 0;
@@ -241,7 +281,7 @@ class ArrangementBuilder : public SweepVisitor {
     double sum = 0;
     HalfedgeId h = s;
     do {
-      sum += area_term(a_.edges_[Arrangement::edge_of(h).index].curve, Arrangement::is_left_to_right(h), o);
+      sum += area_term(a_.curve(Arrangement::edge_of(h)), Arrangement::is_left_to_right(h), o);
       h = a_.halfedges_[h.index].next;
     } while (h != s);
     return sum;
@@ -258,7 +298,7 @@ class ArrangementBuilder : public SweepVisitor {
 
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
-  std::vector<std::vector<std::uint32_t>> left_, right_;  // per vertex: edge ids, bottom to top
+  FlatLists left_, right_;  // per vertex: edge ids, bottom to top
   std::vector<std::uint32_t> below_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranks_;  // per edge: (left rank, right rank)
 };
@@ -308,11 +348,12 @@ std::string Arrangement::validate() const {
   }
   for (std::uint32_t e = 0; e < edges_.size(); ++e) {
     const Edge& x = edges_[e];
-    if (compare_xy(x.curve.left(), vertices_[x.left.index].point) != Comparison::Equal ||
-        compare_xy(x.curve.right(), vertices_[x.right.index].point) != Comparison::Equal) {
-      err << "edge " << e << ": its curve does not end at its vertices";
+    const XCurve c = curve(EdgeId(e));
+    if (compare_xy(c.left(), c.right()) != Comparison::Smaller || !on_curve(c.left(), c) || !on_curve(c.right(), c)) {
+      err << "edge " << e << ": its vertices are not ends of a piece of its support";
       return err.str();
     }
+    (void)x;
   }
   // Every half-edge on exactly one listed boundary cycle of its face.
   std::vector<int> seen(nh, 0);
@@ -347,9 +388,29 @@ std::string Arrangement::validate() const {
   return {};
 }
 
+XCurve Arrangement::curve(EdgeId e) const {
+  const Edge& x = edges_[e.index];
+  const Support& s = supports_[x.support];
+  const RootPoint& l = vertices_[x.left.index].point;
+  const RootPoint& r = vertices_[x.right.index].point;
+  return s.circle ? XCurve::arc(s.circle, s.upper, l, r, true) : XCurve::segment(s.a, s.b, l, r, true);
+}
+
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   Arrangement a;
   const Pieces pieces = make_pieces(records);
+  a.supports_.reserve(pieces.pieces.size());
+  for (const Piece& p : pieces.pieces) {
+    Arrangement::Support s;
+    if (p.curve.is_segment()) {
+      s.a = p.curve.line_a();
+      s.b = p.curve.line_b();
+    } else {
+      s.circle = p.curve.circle_ptr();
+      s.upper = p.curve.is_upper();
+    }
+    a.supports_.push_back(std::move(s));
+  }
   a.curves_ = pieces.curves;
   a.skipped_ = pieces.skipped;
   if (pieces.skipped > 0)

@@ -41,7 +41,7 @@ std::string cycle_path(const Arrangement& a, HalfedgeId start) {
   std::string d = "M" + num(p0.x) + " " + num(p0.y);
   HalfedgeId h = start;
   do {
-    d += curve_command(a.edge(Arrangement::edge_of(h)).curve, Arrangement::is_left_to_right(h));
+    d += curve_command(a.curve(Arrangement::edge_of(h)), Arrangement::is_left_to_right(h));
     h = a.halfedge(h).next;
   } while (h != start);
   return d + "Z";
@@ -53,13 +53,15 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
     x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   };
   for (const auto& v : a.vertices()) grow(v.point.approx());
-  for (const auto& e : a.edges())  // arcs bulge beyond their ends: include the circles' extents
-    if (e.curve.is_arc()) {
-      const Point l = e.curve.left().approx(), r = e.curve.right().approx();
-      const double cy = e.curve.circle().cy_approx().mid(), rad = std::sqrt(e.curve.circle().r2_approx().mid());
-      const double cx = e.curve.circle().cx_approx().mid();
-      if (l.x <= cx && cx <= r.x) grow({cx, e.curve.is_upper() ? cy + rad : cy - rad});
+  for (std::uint32_t i = 0; i < a.number_of_edges(); ++i) {  // arcs bulge beyond their ends
+    const XCurve c = a.curve(EdgeId(i));
+    if (c.is_arc()) {
+      const Point l = c.left().approx(), r = c.right().approx();
+      const double cy = c.circle().cy_approx().mid(), rad = std::sqrt(c.circle().r2_approx().mid());
+      const double cx = c.circle().cx_approx().mid();
+      if (l.x <= cx && cx <= r.x) grow({cx, c.is_upper() ? cy + rad : cy - rad});
     }
+  }
   if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
   const double w = std::max(x1 - x0, 1e-300), h = std::max(y1 - y0, 1e-300);
   const double pad = 0.04 * std::max(w, h);
@@ -80,10 +82,11 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
     }
   }
   out << "<g fill=\"none\" stroke=\"#222\" stroke-width=\"" << num(stroke) << "\">\n";
-  for (const auto& e : a.edges()) {
-    const Point l = e.curve.left().approx();
-    out << "<path d=\"M" << num(l.x) << " " << num(l.y) << curve_command(e.curve, true) << "\""
-        << (e.curves.size() > 1 ? " stroke=\"#c51b7d\"" : "") << "/>\n";
+  for (std::uint32_t i = 0; i < a.number_of_edges(); ++i) {
+    const XCurve c = a.curve(EdgeId(i));
+    const Point l = c.left().approx();
+    out << "<path d=\"M" << num(l.x) << " " << num(l.y) << curve_command(c, true) << "\""
+        << (a.curves(EdgeId(i)).size() > 1 ? " stroke=\"#c51b7d\"" : "") << "/>\n";
   }
   out << "</g>\n";
   if (o.vertices) {

@@ -6,8 +6,8 @@
 #include <cassert>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <map>
-#include <unordered_set>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/constructions.hpp>
@@ -51,7 +51,27 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 // The input curves along a strand never change when it is split, so the pieces share one list.
 using Refs = std::shared_ptr<const std::vector<CurveRef>>;
 
-// An active curve of the status line: a piece, or a bundle of coinciding pieces.
+struct XYLess {
+  bool operator()(const RootPoint& a, const RootPoint& b) const { return compare_xy(a, b) == Comparison::Smaller; }
+};
+
+// Everything known about an event point before it is processed: the strands that start there,
+// that end there, and the pieces found to pass through it (intersection points). Knowing them saves
+// the exact "is p on this curve" tests that a search of the status line would otherwise need.
+struct Event {
+  enum Kind : std::uint32_t { Start, End, Through };
+  struct Item {
+    Kind kind;
+    std::uint32_t id;          // strand (Start, End) or piece (Through)
+    std::uint32_t generation;  // of the strand (End)
+  };
+  std::vector<Item> items;
+};
+
+using EventMap = std::map<RootPoint, Event, XYLess>;
+
+// An active curve of the status line: a piece, or a bundle of coinciding pieces. Slots of closed
+// strands are reused; `generation` tells a stale reference (in an event) from a live one.
 struct Strand {
   XCurve curve;                       // left end = where it started, right end = where it ends
   Refs refs;                          // input curves running along it (shared by its splits)
@@ -60,33 +80,54 @@ struct Strand {
   std::vector<std::uint32_t> below_of;  // vertices right above it, waiting for its edge id
   std::uint32_t piece = 0;              // the input piece whose support it lies on
   std::uint32_t pos = kNone;            // index in the status line, kNone when not in it
-  bool alive = true;                    // false once closed or merged into a bundle
-  std::uint32_t mark = 0;               // event number that last listed it (dedup)
+  std::uint32_t generation = 0;         // bumped when the slot is reused
+  std::uint32_t mark = 0;               // event number that last listed it as ending there
+  bool alive = false;                   // false once closed or merged into a bundle
+  EventMap::iterator right_event;       // the event of its right end (map iterators are stable)
 };
 
-struct XYLess {
-  bool operator()(const RootPoint& a, const RootPoint& b) const { return compare_xy(a, b) == Comparison::Smaller; }
-};
+// Open-addressing set of 64-bit keys (pairs of pieces already intersected); key 0 is never used.
+class PairSet {
+ public:
+  bool insert(std::uint64_t key) {
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    std::size_t i = hash(key) & (slots_.size() - 1);
+    while (slots_[i] != 0) {
+      if (slots_[i] == key) return false;
+      i = (i + 1) & (slots_.size() - 1);
+    }
+    slots_[i] = key;
+    ++size_;
+    return true;
+  }
 
-// Everything known about an event point before it is processed: the strands that start there,
-// that end there, and that pass through it (found as intersection points). Knowing them saves the
-// exact "is p on this curve" tests that the status line search would otherwise need.
-struct Event {
-  std::vector<std::uint32_t> starts;   // strands whose left end is this point
-  std::vector<std::uint32_t> ends;     // strands whose right end is this point
-  std::vector<std::uint32_t> through;  // pieces found to pass through this point (see live_)
+ private:
+  static std::size_t hash(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void grow() {
+    std::vector<std::uint64_t> old = std::move(slots_);
+    slots_.assign(old.empty() ? 1024 : old.size() * 2, 0);
+    size_ = 0;
+    for (const std::uint64_t k : old)
+      if (k != 0) insert(k);
+  }
+  std::vector<std::uint64_t> slots_;
+  std::size_t size_ = 0;
 };
 
 class Sweep {
  public:
   Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor) : visitor_(visitor) {
-    strands_.reserve(pieces.size() * 2);
     live_.assign(pieces.size(), kNone);
     for (std::uint32_t i = 0; i < pieces.size(); ++i) {
       const Piece& p = pieces[i];
       const std::uint32_t id =
           new_strand(p.curve, std::make_shared<const std::vector<CurveRef>>(1, CurveRef{p.input, p.curve.directed_right()}), i);
-      events_[p.curve.left()].starts.push_back(id);
+      events_[p.curve.left()].items.push_back({Event::Start, id, 0});
     }
   }
 
@@ -106,49 +147,64 @@ class Sweep {
   // 1. find the strands through p; 2. close them (edges) and split those that go on;
   // 3. order and bundle the strands leaving p; 4. report the vertex; 5. replace the range in the
   // status line; 6. test the new neighbours for intersections right of p.
-  void process_event(const RootPoint& p, Event& e) {
+  void process_event(const RootPoint& p, const Event& e) {
     ++stats_.events;
     const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events);
-    for (const std::uint32_t s : e.ends) strands_[s].mark = mark;  // marks the strands ending here
+    for (const Event::Item& it : e.items)
+      if (it.kind == Event::End && is_current(it.id, it.generation)) strands_[it.id].mark = mark;
     const auto [lo, hi] = locate(p, e);
 
     std::vector<std::uint32_t> right;  // strands leaving p
-    std::vector<std::uint32_t> ending(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
+    const std::vector<std::uint32_t> ending(status_.begin() + static_cast<std::ptrdiff_t>(lo),
+                                            status_.begin() + static_cast<std::ptrdiff_t>(hi));
     for (const std::uint32_t s : ending) {
       if (strands_[s].mark != mark) {
         // Passes through p: its part right of p goes on as a new strand.
         XCurve rest = strands_[s].curve.with_ends(p, strands_[s].curve.right());
         Refs refs = strands_[s].refs;
         const std::uint32_t piece = strands_[s].piece;
-        right.push_back(new_strand(std::move(rest), std::move(refs), piece));
+        right.push_back(new_strand(std::move(rest), std::move(refs), piece, strands_[s].right_event));
       }
     }
-    right.insert(right.end(), e.starts.begin(), e.starts.end());
+    for (const Event::Item& it : e.items)
+      if (it.kind == Event::Start) right.push_back(it.id);
     order_and_bundle(p, right);
 
     const std::uint32_t v = vertex_count_++;
     visitor_.vertex(v, p, static_cast<std::uint32_t>(ending.size()), static_cast<std::uint32_t>(right.size()));
-    for (std::uint32_t k = 0; k < ending.size(); ++k) close_strand(ending[k], p, v, k);
     if (ending.empty() && lo > 0) strands_[status_[lo - 1]].below_of.push_back(v);
     for (std::uint32_t k = 0; k < right.size(); ++k) {
       strands_[right[k]].left_vertex = v;
       strands_[right[k]].left_rank = k;
     }
 
-    status_.erase(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
-    status_.insert(status_.begin() + static_cast<std::ptrdiff_t>(lo), right.begin(), right.end());
-    for (std::size_t i = lo; i < status_.size(); ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
+    // Replace the block; positions after it change only when its length does (not at crossings).
+    const std::size_t n_old = hi - lo;
+    if (right.size() == n_old) {
+      std::copy(right.begin(), right.end(), status_.begin() + static_cast<std::ptrdiff_t>(lo));
+      for (std::size_t i = lo; i < hi; ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
+    } else {
+      status_.erase(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
+      status_.insert(status_.begin() + static_cast<std::ptrdiff_t>(lo), right.begin(), right.end());
+      for (std::size_t i = lo; i < status_.size(); ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
+    }
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
+    // Closing frees the slots, so it comes after the new strands took theirs.
+    for (std::uint32_t k = 0; k < ending.size(); ++k) close_strand(ending[k], v, k);
 
     // New neighbours: the strands around the block, and consecutive strands inside it (curves that
     // leave p together can meet again: an arc and a segment, or two arcs).
     const std::size_t n = right.size();
     const std::size_t first = lo > 0 ? lo - 1 : lo;
-    for (std::size_t i = first; i + 1 < status_.size() && i < lo + n; ++i) find_intersections(status_[i], status_[i + 1], p);
+    for (std::size_t i = first; i + 1 < status_.size() && i < lo + n; ++i) find_intersections(status_[i], status_[i + 1], p, v);
+  }
+
+  bool is_current(std::uint32_t s, std::uint32_t generation) const {
+    return strands_[s].alive && strands_[s].generation == generation;
   }
 
   // The strands through p are a contiguous range of the status line (every strand below p is
-  // below every strand through p just left of p, and so on): two binary searches.
+  // below every strand through p just left of p, and so on).
   std::pair<std::size_t, std::size_t> locate(const RootPoint& p, const Event& e) const {
 #ifdef ARCSWEEP_SWEEP_DEBUG
     {
@@ -173,23 +229,25 @@ class Sweep {
     // tested (an unknown curve through p, e.g. one whose interior holds an endpoint, extends it).
     std::size_t lo = status_.size(), hi = 0;
     const auto take = [&](std::uint32_t s) {
-      if (s == kNone) return;
       const Strand& st = strands_[s];
       if (!st.alive || st.pos == kNone) return;
       lo = std::min<std::size_t>(lo, st.pos);
       hi = std::max<std::size_t>(hi, st.pos + 1);
     };
-    for (const std::uint32_t s : e.ends) take(s);
-    for (const std::uint32_t piece : e.through) take(live_[piece]);
+    for (const Event::Item& it : e.items) {
+      if (it.kind == Event::End && is_current(it.id, it.generation)) take(it.id);
+      if (it.kind == Event::Through && live_[it.id] != kNone) take(live_[it.id]);
+    }
     if (lo < hi) {
       while (lo > 0 && compare_y_at_x(p, strands_[status_[lo - 1]].curve) == Comparison::Equal) --lo;
       while (hi < status_.size() && compare_y_at_x(p, strands_[status_[hi]].curve) == Comparison::Equal) ++hi;
       return {lo, hi};
     }
+    // Nothing known: two binary searches.
     const auto below = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) == Comparison::Larger; };
-    const auto above = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) == Comparison::Smaller; };
+    const auto not_above = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) != Comparison::Smaller; };
     const auto first_not_below = std::partition_point(status_.begin(), status_.end(), below);
-    const auto first_above = std::partition_point(first_not_below, status_.end(), [&](std::uint32_t s) { return !above(s); });
+    const auto first_above = std::partition_point(first_not_below, status_.end(), not_above);
     return {static_cast<std::size_t>(first_not_below - status_.begin()), static_cast<std::size_t>(first_above - status_.begin())};
   }
 
@@ -208,62 +266,74 @@ class Sweep {
       if (j == i + 1) {
         out.push_back(right[i]);
       } else {
-        out.push_back(bundle(right.begin() + static_cast<std::ptrdiff_t>(i), right.begin() + static_cast<std::ptrdiff_t>(j)));
+        out.push_back(bundle(std::vector<std::uint32_t>(right.begin() + static_cast<std::ptrdiff_t>(i),
+                                                        right.begin() + static_cast<std::ptrdiff_t>(j))));
       }
       i = j;
     }
     right = std::move(out);
   }
 
-  std::uint32_t bundle(std::vector<std::uint32_t>::const_iterator first, std::vector<std::uint32_t>::const_iterator last) {
+  std::uint32_t bundle(const std::vector<std::uint32_t>& members) {
     // The shortest member gives the bundle's extent.
-    std::uint32_t shortest = *first;
-    for (auto it = first + 1; it != last; ++it)
-      if (compare_xy(strands_[*it].curve.right(), strands_[shortest].curve.right()) == Comparison::Smaller) shortest = *it;
+    std::uint32_t shortest = members.front();
+    for (const std::uint32_t m : members)
+      if (compare_xy(strands_[m].curve.right(), strands_[shortest].curve.right()) == Comparison::Smaller) shortest = m;
     const RootPoint end = strands_[shortest].curve.right();
-    std::vector<CurveRef> refs;  // of the bundle
-    for (auto it = first; it != last; ++it) {
-      strands_[*it].alive = false;
-      const Strand& s = strands_[*it];
+    const XCurve geometry = strands_[shortest].curve.with_ends(strands_[shortest].curve.left(), end);
+    const std::uint32_t owner = strands_[shortest].piece;
+    std::vector<CurveRef> refs;
+    std::vector<std::pair<XCurve, std::pair<Refs, std::uint32_t>>> rests;
+    for (const std::uint32_t m : members) {
+      Strand& s = strands_[m];
       refs.insert(refs.end(), s.refs->begin(), s.refs->end());
-      if (*it != shortest && compare_xy(s.curve.right(), end) != Comparison::Equal) {
-        XCurve rest_curve = s.curve.with_ends(end, s.curve.right());
-        Refs rest_refs = s.refs;
-        const std::uint32_t piece = s.piece;
-        const std::uint32_t rest = new_strand(std::move(rest_curve), std::move(rest_refs), piece);
-        events_[end].starts.push_back(rest);
-      }
+      if (m != shortest && compare_xy(s.curve.right(), end) != Comparison::Equal)
+        rests.push_back({s.curve.with_ends(end, s.curve.right()), {s.refs, s.piece}});
+      // (rest strands keep their member's right end)
+      retire(m);
     }
-    const XCurve geometry = strands_[shortest].curve;
-    return new_strand(geometry.with_ends(geometry.left(), end), std::make_shared<const std::vector<CurveRef>>(std::move(refs)),
-                      strands_[shortest].piece);
+    for (auto& r : rests) {
+      const std::uint32_t rest = new_strand(std::move(r.first), std::move(r.second.first), r.second.second);
+      events_[end].items.push_back({Event::Start, rest, 0});
+    }
+    return new_strand(geometry, std::make_shared<const std::vector<CurveRef>>(std::move(refs)), owner);
   }
 
-  void close_strand(std::uint32_t s, const RootPoint& p, std::uint32_t v, std::uint32_t rank) {
+  void close_strand(std::uint32_t s, std::uint32_t v, std::uint32_t rank) {
     Strand& st = strands_[s];
     const std::uint32_t e = edge_count_++;
-    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.curve.with_ends(st.curve.left(), p), *st.refs);
+    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.piece, *st.refs);
     for (const std::uint32_t q : st.below_of) visitor_.below(q, e);
-    st.below_of.clear();
-    st.refs.reset();
-    st.alive = false;
-    st.pos = kNone;
+    retire(s);
   }
 
-  // Intersections of two neighbours right of p become events that know both strands. When both
+  // A strand leaves the sweep (closed, or merged into a bundle): its slot becomes free.
+  void retire(std::uint32_t s) {
+    Strand& st = strands_[s];
+    if (live_[st.piece] == s) live_[st.piece] = kNone;
+    st.alive = false;
+    st.pos = kNone;
+    st.refs.reset();
+    st.below_of.clear();
+    st.curve = XCurve();  // drops its share of points and circle
+    free_.push_back(s);
+  }
+
+  // Intersections of two neighbours right of p become events that know both pieces. When both
   // strands leave p (p is a known common point), the computed copy of p is recognised by its
   // enclosure instead of by an exact comparison: two lines meet only there, and of two points of a
   // circle with a line or a circle, p is the one whose enclosure meets p's.
-  void find_intersections(std::uint32_t a, std::uint32_t b, const RootPoint& p) {
+  void find_intersections(std::uint32_t a, std::uint32_t b, const RootPoint& p, std::uint32_t v) {
     const Strand& sa = strands_[a];
     const Strand& sb = strands_[b];
-    const bool both_leave_p = sa.left_vertex == vertex_count_ - 1 && sb.left_vertex == vertex_count_ - 1 &&
-                              sa.left_vertex != kNone;
+    const bool both_leave_p = sa.left_vertex == v && sb.left_vertex == v;
     if (both_leave_p && sa.curve.is_segment() && sb.curve.is_segment()) return;
     // A pair of pieces is intersected once: every meeting point right of where they first became
     // neighbours was registered then (by piece, so it survives later splits).
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(sa.piece, sb.piece)) << 32) | std::max(sa.piece, sb.piece);
-    if (sa.piece != sb.piece && !tested_.insert(key).second) return;
+    if (sa.piece != sb.piece) {
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(sa.piece, sb.piece)) << 32) | (std::max(sa.piece, sb.piece) + 1u);
+      if (!tested_.insert(key)) return;
+    }
     ++stats_.intersection_tests;
     XIntersection x = intersect(sa.curve, sb.curve);
     assert(!x.overlap || compare_xy(x.overlap_right, p) != Comparison::Larger);
@@ -273,11 +343,12 @@ class Sweep {
         if (boxes_meet(x.points[i].point, p)) ++near, which = i;
       if (near == 1) x.points.erase(x.points.begin() + static_cast<std::ptrdiff_t>(which));
     }
+    const std::uint32_t pa = sa.piece, pb = sb.piece;
     for (const RootIntersection& r : x.points)
       if (compare_xy(r.point, p) == Comparison::Larger) {
         Event& ev = events_[r.point];
-        ev.through.push_back(sa.piece);
-        ev.through.push_back(sb.piece);
+        ev.items.push_back({Event::Through, pa, 0});
+        ev.items.push_back({Event::Through, pb, 0});
       }
   }
 
@@ -286,22 +357,45 @@ class Sweep {
     return meet(q.x_approx(), p.x_approx()) && meet(q.y_approx(), p.y_approx());
   }
 
-  // Every strand is registered at the event of its right end when it is made.
-  // live_[piece] is the strand that now carries the piece (the geometry owner of a bundle).
+  // Every strand is registered at the event of its right end when it is made; live_[piece] is the
+  // strand that now carries the piece (the geometry owner of a bundle).
   std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece) {
-    const auto id = static_cast<std::uint32_t>(strands_.size());
-    events_[c.right()].ends.push_back(id);
-    strands_.push_back(Strand{std::move(c), std::move(refs), kNone, 0, {}, piece, kNone, true, 0});
+    const EventMap::iterator ev = events_.try_emplace(c.right()).first;
+    return new_strand(std::move(c), std::move(refs), piece, ev);
+  }
+  // The same, for a strand whose right end is a known event (a split keeps its right end).
+  std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece, EventMap::iterator right_event) {
+    std::uint32_t id;
+    if (!free_.empty()) {
+      id = free_.back();
+      free_.pop_back();
+    } else {
+      id = static_cast<std::uint32_t>(strands_.size());
+      strands_.emplace_back();
+    }
+    Strand& s = strands_[id];
+    ++s.generation;
+    right_event->second.items.push_back({Event::End, id, s.generation});
+    s.right_event = right_event;
+    s.curve = std::move(c);
+    s.refs = std::move(refs);
+    s.left_vertex = kNone;
+    s.left_rank = 0;
+    s.piece = piece;
+    s.pos = kNone;
+    s.mark = 0;
+    s.alive = true;
     live_[piece] = id;
     return id;
   }
 
   SweepVisitor& visitor_;
-  std::vector<Strand> strands_;
-  std::map<RootPoint, Event, XYLess> events_;
+  std::deque<Strand> strands_;         // slots; free_ lists the reusable ones
+  std::vector<std::uint32_t> free_;
+  EventMap events_;
   std::vector<std::uint32_t> status_;  // strand ids, bottom to top
-  std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now
-  std::unordered_set<std::uint64_t> tested_;  // pairs of pieces already intersected
+  std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
+  PairSet tested_;                     // pairs of pieces already intersected
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
   SweepStats stats_;
 };

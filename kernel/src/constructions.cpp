@@ -307,6 +307,26 @@ XIntersection overlap_of(const XCurve& c1, const XCurve& c2) {
   return out;
 }
 
+// Cheap identity of two points (no arithmetic): the same double coordinates or the same shared
+// exact representation. False does not mean different.
+bool same_point(const RootPoint& p, const RootPoint& q) {
+  if (p.is_double() && q.is_double()) return p.to_point() == q.to_point();
+  return p.shares_exact(q);
+}
+
+// An end the two curves visibly share, if any.
+const RootPoint* shared_end(const XCurve& c1, const XCurve& c2) {
+  for (const RootPoint* p : {&c1.left(), &c1.right()})
+    for (const RootPoint* q : {&c2.left(), &c2.right()})
+      if (same_point(*p, *q)) return p;
+  return nullptr;
+}
+
+bool boxes_meet(const RootPoint& q, const RootPoint& p) {
+  const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
+  return meet(q.x_approx(), p.x_approx()) && meet(q.y_approx(), p.y_approx());
+}
+
 // The extreme points of one circle shared by pieces on its two halves (they are piece ends).
 XIntersection halves_meet(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
@@ -324,17 +344,34 @@ bool on_piece(const RootPoint& q, const XCurve& c) {
   return h == Comparison::Equal || (h == Comparison::Larger) == c.is_upper();
 }
 
-void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, XIntersection* out) {
-  for (RootIntersection& r : pts)
-    if (on_piece(r.point, c1) && on_piece(r.point, c2)) out->points.push_back(std::move(r));
+void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common,
+                  XIntersection* out) {
+  // Of the (at most two) points, the one whose enclosure meets a visibly shared end is that end.
+  if (common) {
+    std::size_t near = 0, which = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (boxes_meet(pts[i].point, *common)) ++near, which = i;
+    if (near == 1) pts[which].point = *common;
+  }
+  for (RootIntersection& r : pts) {
+    const bool is_common = common && same_point(r.point, *common);  // an end of both: on both
+    if (is_common || (on_piece(r.point, c1) && on_piece(r.point, c2))) out->points.push_back(std::move(r));
+  }
 }
 
 }  // namespace
 
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
+  // Curves that share an end meet there; report that very point (not a computed copy of it, which
+  // would need exact arithmetic to be recognised).
+  const RootPoint* common = shared_end(c1, c2);
   if (c1.is_segment() && c2.is_segment()) {
     if (same_support(c1, c2)) return overlap_of(c1, c2);
+    if (common) {
+      out.points.push_back({*common, 1});
+      return out;
+    }
     RootPoint p;
     if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});
@@ -344,14 +381,14 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     const XCurve& s = c1.is_segment() ? c1 : c2;
     const XCurve& a = c1.is_segment() ? c2 : c1;
     std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
-    keep_on_both(pts, c1, c2, &out);
+    keep_on_both(pts, c1, c2, common, &out);
     return out;
   }
   if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
     return c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
   }
   CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
-  keep_on_both(ci.points, c1, c2, &out);
+  keep_on_both(ci.points, c1, c2, common, &out);
   return out;
 }
 

@@ -109,6 +109,7 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (count_call(kPred)) {
+    if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
     const double detleft = (a.x - c.x) * (b.y - c.y);
     const double detright = (a.y - c.y) * (b.x - c.x);
     const double det = detleft - detright;

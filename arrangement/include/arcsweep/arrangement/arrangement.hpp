@@ -9,12 +9,14 @@
 // is a vertex; coinciding pieces of several curves are one edge that remembers all of them; the
 // unbounded face is a face.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <arcsweep/arrangement/ids.hpp>
 #include <arcsweep/arrangement/sweep.hpp>
+#include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
@@ -58,13 +60,27 @@ class Arrangement {
     HalfedgeId next, prev;
     FaceId face;  ///< the face to its left
   };
+  /// The line or circle half an edge lies on (shared by all edges of one input piece).
+  struct Support {
+    Point a{}, b{};                        ///< segments: the line through a and b (a < b in xy order)
+    std::shared_ptr<const Circle> circle;  ///< arcs: the circle
+    bool upper = false;                    ///< arcs: the upper half
+  };
   struct Edge {
-    XCurve curve;                 ///< geometry, left to right
-    std::vector<CurveRef> curves; ///< input curves along it, with their direction
     VertexId left, right;
+    std::uint32_t support = 0;
+    std::uint32_t curves_begin = 0, curves_count = 0;  ///< into the flat list of CurveRefs
     /// Sum over its curves of +1 (running left to right) / -1: the winding number of the face
     /// above minus that of the face below.
     int crossing = 0;
+  };
+  /// A range of CurveRefs.
+  struct CurveRange {
+    const CurveRef* first;
+    const CurveRef* last;
+    const CurveRef* begin() const { return first; }
+    const CurveRef* end() const { return last; }
+    std::size_t size() const { return static_cast<std::size_t>(last - first); }
   };
   struct Face {
     HalfedgeId outer;                ///< a half-edge of the outer boundary; invalid for the unbounded face
@@ -86,6 +102,14 @@ class Arrangement {
   const std::vector<Vertex>& vertices() const { return vertices_; }
   const std::vector<Edge>& edges() const { return edges_; }
   const std::vector<Face>& faces() const { return faces_; }
+  /// The geometry of an edge, left to right (made on demand from its support and its vertices).
+  XCurve curve(EdgeId e) const;
+  /// The input curves along an edge, with their directions.
+  CurveRange curves(EdgeId e) const {
+    const Edge& x = edges_[e.index];
+    return {curve_refs_.data() + x.curves_begin, curve_refs_.data() + x.curves_begin + x.curves_count};
+  }
+  const Support& support(std::uint32_t s) const { return supports_[s]; }
 
   static HalfedgeId twin(HalfedgeId h) { return HalfedgeId(h.index ^ 1u); }
   static EdgeId edge_of(HalfedgeId h) { return EdgeId(h.index >> 1); }
@@ -115,6 +139,8 @@ class Arrangement {
   std::vector<Halfedge> halfedges_;
   std::vector<Edge> edges_;
   std::vector<Face> faces_;
+  std::vector<Support> supports_;
+  std::vector<CurveRef> curve_refs_;
   std::size_t components_ = 0;
   bool closed_ = false;
   std::uint32_t curves_ = 0, skipped_ = 0;

@@ -59,8 +59,9 @@ class SweepVisitor {
   virtual ~SweepVisitor() = default;
   /// A vertex at p with n_left edges arriving from the left and n_right leaving to the right.
   virtual void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) = 0;
+  /// `piece` is the index of the input piece whose support (line or circle half) the edge lies on.
   virtual void edge(std::uint32_t e, std::uint32_t left_vertex, std::uint32_t left_rank, std::uint32_t right_vertex,
-                    std::uint32_t right_rank, const XCurve& curve, const std::vector<CurveRef>& curves) = 0;
+                    std::uint32_t right_rank, std::uint32_t piece, const std::vector<CurveRef>& curves) = 0;
   /// For a vertex with no edges to its left: the edge right below it (reported once that edge is
   /// known), or nothing when nothing lies below (the unbounded face).
   virtual void below(std::uint32_t v, std::uint32_t e) = 0;

@@ -19,15 +19,20 @@ enum class Predicate : int {
   Count
 };
 
+namespace detail {
+inline thread_local FilterStats g_filter_stats[static_cast<int>(Predicate::Count)];
+inline thread_local bool g_force_exact = false;
+}  // namespace detail
+
 /// Counters of the calling thread for one predicate.
-FilterStats& filter_stats(Predicate p);
+inline FilterStats& filter_stats(Predicate p) { return detail::g_filter_stats[static_cast<int>(p)]; }
 /// Sum over all predicates of the calling thread.
 FilterStats filter_stats_total();
 void reset_filter_stats();
 
 /// For tests only: when set, every predicate skips its floating-point stage and runs the exact one.
 /// Lets tests compare the filtered answer with the exact answer on the same inputs.
-void set_force_exact(bool on);
-bool force_exact();
+inline void set_force_exact(bool on) { detail::g_force_exact = on; }
+inline bool force_exact() { return detail::g_force_exact; }
 
 }  // namespace arcsweep

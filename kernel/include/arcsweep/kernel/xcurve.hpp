@@ -18,6 +18,9 @@ namespace arcsweep {
 
 class XCurve {
  public:
+  /// A placeholder (a degenerate segment at the origin); assign a real piece before use.
+  XCurve() = default;
+
   /// A segment piece on the line through a and b (a < b in xy order), from left to right.
   /// pre: left and right lie on that line, left < right.
   static XCurve segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right);
@@ -51,7 +54,6 @@ class XCurve {
   XCurve reversed() const;
 
  private:
-  XCurve() = default;
   RootPoint left_, right_;
   Point a_{}, b_{};
   std::shared_ptr<const Circle> circle_;
