@@ -165,3 +165,15 @@ TEST_CASE("random segments: validate, Euler and the area identity", "[arrangemen
     CHECK(odd_face_area(a) == Approx(a.filled_area(FillRule::EvenOdd).value()).margin(1e-12));
   }
 }
+
+TEST_CASE("regression: circles offset by a subnormal have finite areas", "[arrangement][degenerate]") {
+  // Found by fuzz_arrangement: the intersection points' root was ~1e615 (outside the double range),
+  // so their enclosures overflowed and the areas came out NaN. Roots are now scaled into [1, 4).
+  const Arrangement a = build({CircleRecord{{-3, 0}, 0.5}, CircleRecord{{-3, 1.251060814876255e-308}, 0.5}});
+  CHECK(a.number_of_vertices() == 6);
+  REQUIRE(a.closed());
+  const double nz = a.filled_area(FillRule::NonZero).value();
+  CHECK(std::isfinite(nz));
+  CHECK(nz == Approx(kPi * 0.25).epsilon(1e-12));
+  for (const auto& v : a.vertices()) CHECK(std::isfinite(v.point.approx().x));
+}

@@ -37,6 +37,21 @@ void RootPoint::normalise(Exact& e) {
     e.bx = 0;
     e.by = 0;
     e.c = 0;
+    return;
+  }
+  // Scale the root into [1, 4) by a power of four, b sqrt(c) = (b 2^k) sqrt(c / 4^k): exact, and the
+  // enclosures stay finite and tight even when c is far outside the double range.
+  const long bits = static_cast<long>(mpz_sizeinbase(e.c.get_num_mpz_t(), 2)) -
+                    static_cast<long>(mpz_sizeinbase(e.c.get_den_mpz_t(), 2));
+  const long k = (bits >= 0 ? bits : bits - 1) / 2;
+  if (k > 0) {
+    mpq_div_2exp(e.c.get_mpq_t(), e.c.get_mpq_t(), static_cast<mp_bitcnt_t>(2 * k));
+    mpq_mul_2exp(e.bx.get_mpq_t(), e.bx.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+    mpq_mul_2exp(e.by.get_mpq_t(), e.by.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+  } else if (k < 0) {
+    mpq_mul_2exp(e.c.get_mpq_t(), e.c.get_mpq_t(), static_cast<mp_bitcnt_t>(-2 * k));
+    mpq_div_2exp(e.bx.get_mpq_t(), e.bx.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
+    mpq_div_2exp(e.by.get_mpq_t(), e.by.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
   }
 }
 
@@ -100,6 +115,15 @@ OneRoot RootPoint::y() const {
 RootPoint::Exact RootPoint::exact() const {
   if (!rep_) return Exact{Rational(x_.lo()), 0, Rational(y_.lo()), 0, 0};
   return rep_->get();
+}
+
+Point RootPoint::approx() const {
+  const bool finite = std::isfinite(x_.lo()) && std::isfinite(x_.hi()) && std::isfinite(y_.lo()) && std::isfinite(y_.hi());
+  if (finite) return {x_.is_point() ? x_.lo() : x_.mid(), y_.is_point() ? y_.lo() : y_.mid()};
+  // Enclosures that overflowed (extreme constructions): evaluate the normalised exact form.
+  const Exact& e = rep_->get();
+  const double root = std::sqrt(e.c.get_d());
+  return {e.ax.get_d() + e.bx.get_d() * root, e.ay.get_d() + e.by.get_d() * root};
 }
 
 std::string RootPoint::to_string() const { return "(" + x().to_string() + ", " + y().to_string() + ")"; }

@@ -68,8 +68,9 @@ class RootPoint {
   bool has_exact() const { return !rep_ || rep_->computed(); }
   /// The double coordinates. pre: is_double().
   Point to_point() const { return {x_.lo(), y_.lo()}; }
-  /// Nearest-ish doubles for output (within the enclosure).
-  Point approx() const { return {x_.is_point() ? x_.lo() : x_.mid(), y_.is_point() ? y_.lo() : y_.mid()}; }
+  /// Doubles near the coordinates, for output (the middle of the enclosure; from the exact form if
+  /// an enclosure overflowed). An output conversion, never used by a predicate.
+  Point approx() const;
 
   /// True when both points share one exact representation (then they are equal). Cheap.
   bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
