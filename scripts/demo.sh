@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: installs what is missing, builds the arcsweep tool (Release,
-# in build/) and runs it on data/sample.curves. No arguments.
+# in build/), checks data/sample.curves, builds its exact arrangement and draws it to
+# out/sample-arrangement.svg. No arguments.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/deps.sh
@@ -8,9 +9,18 @@ source scripts/deps.sh
 arcsweep_require_packages "${ARCSWEEP_PACKAGES_DEMO[@]}"
 
 jobs="${ARCSWEEP_JOBS:-$(nproc)}"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The demo needs neither the tests nor the benchmarks (nor their CGAL/Catch2 packages).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DARCSWEEP_BUILD_TESTS=OFF -DARCSWEEP_BUILD_BENCH=OFF >/dev/null
 cmake --build build -j "$jobs" --target arcsweep
+mkdir -p out
 
+run() {
+  echo
+  echo "$ $*"
+  "$@"
+}
+run build/tools/arcsweep check data/sample.curves --json
+run build/tools/arcsweep arrange data/sample.curves --json --validate --svg out/sample-arrangement.svg
+run build/tools/arcsweep arrange data/venn.curves --svg out/venn-arrangement.svg
 echo
-echo "$ build/tools/arcsweep check data/sample.curves --json"
-build/tools/arcsweep check data/sample.curves --json
+echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg"

@@ -8,7 +8,6 @@ ARCSWEEP_PACKAGES_DEMO=(
   build-essential cmake pkg-config
   libgmp-dev        # exact arithmetic
   libcli11-dev      # command line
-  catch2            # found at configure time (tests are on by default), not built by the demo
   libpugixml-dev    # SVG XML (approx/)
   libglm-dev        # render math
   libpng-dev        # PNG output
@@ -18,6 +17,7 @@ ARCSWEEP_PACKAGES_DEMO=(
 # What scripts/test.sh needs on top: the CGAL oracle and clang with libFuzzer.
 ARCSWEEP_PACKAGES_TEST=(
   "${ARCSWEEP_PACKAGES_DEMO[@]}"
+  catch2            # the tests
   libcgal-dev libmpfr-dev  # CGAL: the differential-test oracle and benchmark peer; MPFR: the kernel tests' reference
   clang libclang-rt-14-dev
 )

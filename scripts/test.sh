@@ -38,15 +38,18 @@ begin() {
   echo "=== ${stage}"
 }
 
-# ctest in build dir $1; adds its "N% tests passed ..." line to the summary.
+# ctest in build dir $1 (further arguments go to ctest); adds its "N% tests passed ..." line to the
+# summary.
 run_ctest() {
   local dir="$1" log="$1/ctest.log"
-  ctest --test-dir "$dir" --output-on-failure 2>&1 | tee "$log"
+  shift
+  ctest --test-dir "$dir" --output-on-failure "$@" 2>&1 | tee "$log"
   summary+=("${stage}: $(grep -E 'tests passed' "$log" | tail -n 1)")
 }
 
 begin "release build + tests (build/)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DARCSWEEP_BUILD_TESTS=ON -DARCSWEEP_BUILD_TOOLS=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DARCSWEEP_BUILD_TESTS=ON -DARCSWEEP_BUILD_TOOLS=ON \
+  -DARCSWEEP_BUILD_BENCH=ON
 cmake --build build -j "$jobs"
 run_ctest build
 
@@ -57,15 +60,15 @@ fi
 
 begin "ASan + UBSan build + tests (build-asan/)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DARCSWEEP_SANITIZE=ON -DARCSWEEP_BUILD_TESTS=ON \
-  -DARCSWEEP_BUILD_TOOLS=ON
+  -DARCSWEEP_BUILD_TOOLS=ON -DARCSWEEP_BUILD_BENCH=OFF
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS="${ASAN_OPTIONS:-strict_string_checks=1:detect_stack_use_after_return=1}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
-  run_ctest build-asan
+  run_ctest build-asan -LE cgal  # CGAL's debug-mode arithmetic under ASan is slow; run in Release above
 
 begin "libFuzzer build (build-fuzz/, clang)"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DARCSWEEP_BUILD_FUZZERS=ON -DARCSWEEP_BUILD_TESTS=OFF -DARCSWEEP_BUILD_TOOLS=OFF
+  -DARCSWEEP_BUILD_FUZZERS=ON -DARCSWEEP_BUILD_TESTS=OFF -DARCSWEEP_BUILD_TOOLS=OFF -DARCSWEEP_BUILD_BENCH=OFF
 cmake --build build-fuzz -j "$jobs"
 mkdir -p build-fuzz/artifacts
 for source in fuzz/fuzz_*.cpp; do

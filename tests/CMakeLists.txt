@@ -6,10 +6,14 @@ pkg_check_modules(ARCSWEEP_MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 file(GLOB ARCSWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
-target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
+target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
 # Tests read fixtures from the source tree (never from outside the repository).
 target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME unit COMMAND arcsweep_tests)
+# The CGAL differential tests are their own ctest entry (label "cgal") so that the sanitizer stage
+# can leave out CGAL's own (slow, debug-mode) arithmetic: scripts/test.sh runs them in Release.
+add_test(NAME unit COMMAND arcsweep_tests "~[cgal]")
+add_test(NAME cgal_differential COMMAND arcsweep_tests "[cgal]")
+set_tests_properties(cgal_differential PROPERTIES LABELS cgal)
 
 # ---- the command-line tool -------------------------------------------------------------------
 # Each test runs the built binary through cli_expect.cmake, which checks the exit code and
@@ -38,6 +42,18 @@ if(TARGET arcsweep)
                     STDERR "^arcsweep: [^\n]*mid_on_end.curves:2: arc mid point equals its end point[^\n]*no circle is determined\n$")
   arcsweep_cli_test(check_missing_file ARGS "check|${bad}/no_such_file.curves" RC 1 STDOUT "^$"
                     STDERR "^arcsweep: [^\n]*no_such_file.curves: cannot open file")
+  # Counts confirmed against CGAL by test_arrangement_cgal.cpp ("the bundled samples").
+  arcsweep_cli_test(arrange_sample_json ARGS "arrange|${sample}|--json|--validate" RC 0
+                    STDOUT "^{\"file\": \"[^\"]*sample.curves\", \"curves\": 14, \"skipped\": 1, \"vertices\": 22, \"edges\": 27, \"faces\": 10, \"closed\": true, \"area_evenodd\": [0-9.]+, \"area_nonzero\": [0-9.]+, [^\n]*\"build_ms\": [0-9.e-]+, \"predicates\": [0-9]+, \"exact_fallbacks\": [0-9]+}\n$"
+                    STDERR "warning: [^\n]*1 degenerate records skipped")
+  arcsweep_cli_test(arrange_svg ARGS "arrange|${PROJECT_SOURCE_DIR}/data/venn.curves|--svg|${CMAKE_CURRENT_BINARY_DIR}/venn.svg" RC 0
+                    STDOUT "vertices +25\nedges +39\nfaces +16")
+  arcsweep_cli_test(arrange_open ARGS "arrange|${bad}/open.curves|--json" RC 0
+                    STDOUT "\"closed\": false, \"area_evenodd\": null, \"area_nonzero\": null"
+                    STDERR "warning: [^\n]*do not form closed paths")
+  arcsweep_cli_test(arrange_bad_input ARGS "arrange|${bad}/bad_number.curves" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_number.curves:3: ")
+  arcsweep_cli_test(arrange_help ARGS "arrange|--help" RC 0 STDOUT "--svg")
   arcsweep_cli_test(version ARGS "--version" RC 0 STDOUT "^arcsweep ${PROJECT_VERSION}\n$")
   arcsweep_cli_test(help ARGS "--help" RC 0 STDOUT "check")
   arcsweep_cli_test(check_help ARGS "check|--help" RC 0 STDOUT "--json")

@@ -102,3 +102,23 @@ TEST_CASE("CGAL: closed polygons and closed arc-and-segment paths", "[arrangemen
 TEST_CASE("CGAL: mixed arcs and segments", "[arrangement][cgal]") {
   for (unsigned seed : {1u, 2u}) compare_family("mixed", mixed(40, seed));
 }
+
+TEST_CASE("CGAL: the bundled samples", "[arrangement][cgal]") {
+  // data/sample.curves: 22 vertices, 27 edges, 10 faces; data/venn.curves: 25, 39, 16 (the CLI
+  // tests in tests/CMakeLists.txt rely on these figures, confirmed here against CGAL).
+  for (const char* name : {"sample.curves", "venn.curves"}) {
+    const auto file = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
+    REQUIRE(file.ok());
+    compare_family(name, file->records);
+  }
+  const auto sample = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/sample.curves");
+  const cgal_oracle::Result r = cgal_oracle::arrange(sample->records);
+  CHECK(r.vertices == 22);
+  CHECK(r.edges == 27);
+  CHECK(r.faces == 10);
+  const auto venn = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/venn.curves");
+  const cgal_oracle::Result v = cgal_oracle::arrange(venn->records);
+  CHECK(v.vertices == 25);
+  CHECK(v.edges == 39);
+  CHECK(v.faces == 16);
+}
