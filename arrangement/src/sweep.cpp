@@ -65,7 +65,28 @@ struct Event {
     std::uint32_t id;          // strand (Start, End) or piece (Through)
     std::uint32_t generation;  // of the strand (End)
   };
-  std::vector<Item> items;
+  // Most events list at most four items (a crossing: two pieces, two ends); those live inline.
+  class Items {
+   public:
+    void push_back(const Item& it) {
+      if (n_ < kInline) inline_[n_] = it;
+      else more_.push_back(it);
+      ++n_;
+    }
+    std::size_t size() const { return n_; }
+    const Item& operator[](std::size_t i) const { return i < kInline ? inline_[i] : more_[i - kInline]; }
+    template <class F>
+    void for_each(F f) const {
+      for (std::size_t i = 0; i < n_; ++i) f((*this)[i]);
+    }
+
+   private:
+    static constexpr std::size_t kInline = 4;
+    Item inline_[kInline];
+    std::vector<Item> more_;
+    std::size_t n_ = 0;
+  };
+  Items items;
 };
 
 using EventMap = std::map<RootPoint, Event, XYLess>;
@@ -150,8 +171,9 @@ class Sweep {
   void process_event(const RootPoint& p, const Event& e) {
     ++stats_.events;
     const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events);
-    for (const Event::Item& it : e.items)
+    e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::End && is_current(it.id, it.generation)) strands_[it.id].mark = mark;
+    });
     const auto [lo, hi] = locate(p, e);
 
     std::vector<std::uint32_t> right;  // strands leaving p
@@ -166,8 +188,9 @@ class Sweep {
         right.push_back(new_strand(std::move(rest), std::move(refs), piece, strands_[s].right_event));
       }
     }
-    for (const Event::Item& it : e.items)
+    e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::Start) right.push_back(it.id);
+    });
     order_and_bundle(p, right);
 
     const std::uint32_t v = vertex_count_++;
@@ -234,10 +257,10 @@ class Sweep {
       lo = std::min<std::size_t>(lo, st.pos);
       hi = std::max<std::size_t>(hi, st.pos + 1);
     };
-    for (const Event::Item& it : e.items) {
+    e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::End && is_current(it.id, it.generation)) take(it.id);
       if (it.kind == Event::Through && live_[it.id] != kNone) take(live_[it.id]);
-    }
+    });
     if (lo < hi) {
       while (lo > 0 && compare_y_at_x(p, strands_[status_[lo - 1]].curve) == Comparison::Equal) --lo;
       while (hi < status_.size() && compare_y_at_x(p, strands_[status_[hi]].curve) == Comparison::Equal) ++hi;
@@ -390,7 +413,7 @@ class Sweep {
   }
 
   SweepVisitor& visitor_;
-  std::deque<Strand> strands_;         // slots; free_ lists the reusable ones
+  std::vector<Strand> strands_;        // slots; free_ lists the reusable ones
   std::vector<std::uint32_t> free_;
   EventMap events_;
   std::vector<std::uint32_t> status_;  // strand ids, bottom to top
