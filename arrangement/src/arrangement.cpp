@@ -36,18 +36,27 @@ double theta_minus_sin(double t) {
 
 }  // namespace
 
+namespace {
+
+// The area term of the curve from u to v (doubles) on a support: the chord's shoelace term relative
+// to o, plus the signed circular segment for arcs.
+double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_to_right, Point o) {
+  const double chord = 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x));
+  if (!circle) return chord;
+  const double cx = circle->cx_approx().mid(), cy = circle->cy_approx().mid(), r2 = circle->r2_approx().mid();
+  const double ax = u.x - cx, ay = u.y - cy, bx = v.x - cx, by = v.y - cy;
+  const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);  // in [0, pi]
+  const bool ccw = upper != left_to_right;  // lower halves run counterclockwise left to right
+  const double segment = 0.5 * r2 * theta_minus_sin(theta);
+  return chord + (ccw ? segment : -segment);
+}
+
+}  // namespace
+
 double area_term(const XCurve& c, bool left_to_right, Point o) {
   const Point u = (left_to_right ? c.left() : c.right()).approx();
   const Point v = (left_to_right ? c.right() : c.left()).approx();
-  const double chord = 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x));
-  if (c.is_segment()) return chord;
-  const Circle& k = c.circle();
-  const double cx = k.cx_approx().mid(), cy = k.cy_approx().mid(), r2 = k.r2_approx().mid();
-  const double ax = u.x - cx, ay = u.y - cy, bx = v.x - cx, by = v.y - cy;
-  const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);  // in [0, pi]
-  const bool ccw = c.is_upper() != left_to_right;  // lower halves run counterclockwise left to right
-  const double segment = 0.5 * r2 * theta_minus_sin(theta);
-  return chord + (ccw ? segment : -segment);
+  return area_term(u, v, c.is_arc() ? &c.circle() : nullptr, c.is_arc() && c.is_upper(), left_to_right, o);
 }
 
 namespace {
@@ -276,22 +285,29 @@ class ArrangementBuilder : public SweepVisitor {
     }
   }
 
-  double cycle_area(HalfedgeId s) const {
-    const Point o = a_.vertices_[a_.halfedges_[s.index].origin.index].point.approx();
+  double cycle_area(HalfedgeId s, const std::vector<Point>& at) const {
+    const Point o = at[a_.halfedges_[s.index].origin.index];
     double sum = 0;
     HalfedgeId h = s;
     do {
-      sum += area_term(a_.curve(Arrangement::edge_of(h)), Arrangement::is_left_to_right(h), o);
+      const Arrangement::Edge& e = a_.edges_[Arrangement::edge_of(h).index];
+      const Arrangement::Support& sup = a_.supports_[e.support];
+      const bool ltr = Arrangement::is_left_to_right(h);
+      const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
+      sum += area_term(u, v, sup.circle.get(), sup.upper, ltr, o);
       h = a_.halfedges_[h.index].next;
     } while (h != s);
     return sum;
   }
 
   void compute_areas() {
+    std::vector<Point> at;  // vertex positions as doubles, once
+    at.reserve(a_.vertices_.size());
+    for (const Arrangement::Vertex& v : a_.vertices_) at.push_back(v.point.approx());
     for (std::size_t f = 1; f < a_.faces_.size(); ++f) {
       Arrangement::Face& face = a_.faces_[f];
-      double area = cycle_area(face.outer);
-      for (const HalfedgeId h : face.holes) area += cycle_area(h);
+      double area = cycle_area(face.outer, at);
+      for (const HalfedgeId h : face.holes) area += cycle_area(h, at);
       face.area = area;
     }
   }

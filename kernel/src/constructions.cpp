@@ -192,7 +192,7 @@ std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared
       const Interval root = sqrt(disc);
       for (const int sign : {-1, 1}) {
         const Interval t = (-B + (sign > 0 ? root : -root)) / A;
-        out.push_back({RootPoint::lazy(ax + t * dx, ay + t * dy, std::make_shared<const LineCircleRecipe>(a, b, c, sign)), 1});
+        out.push_back({RootPoint::lazy(ax + t * dx, ay + t * dy, std::make_unique<const LineCircleRecipe>(a, b, c, sign)), 1});
       }
       // Smaller t first; that is xy order when b is after a in xy order.
       if (b.x < a.x || (b.x == a.x && b.y < a.y)) std::swap(out[0], out[1]);
@@ -237,7 +237,7 @@ CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std:
         CircleIntersection out;
         for (const int sign : {1, -1}) {
           const Interval r = sign > 0 ? root : -root;
-          out.points.push_back({RootPoint::lazy(bx - r * dy, by + r * dx, std::make_shared<const CircleCircleRecipe>(c1, c2, sign)), 1});
+          out.points.push_back({RootPoint::lazy(bx - r * dy, by + r * dx, std::make_unique<const CircleCircleRecipe>(c1, c2, sign)), 1});
         }
         sort_xy(out.points);
         return out;
@@ -263,7 +263,7 @@ bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
     if (sd && *sd != Sign::Zero) {
       const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
       const Interval lambda = (wx * vy - wy * vx) / den;
-      *out = RootPoint::lazy(ax + lambda * ux, ay + lambda * uy, std::make_shared<const LineLineRecipe>(a, b, c, d));
+      *out = RootPoint::lazy(ax + lambda * ux, ay + lambda * uy, std::make_unique<const LineLineRecipe>(a, b, c, d));
       return true;
     }
   }

@@ -72,11 +72,12 @@ class RootPoint::Given final : public RootPoint::Recipe {
   Exact compute() const override { return *cache_; }
 };
 
-RootPoint RootPoint::lazy(Interval x, Interval y, std::shared_ptr<const Recipe> recipe) {
+RootPoint RootPoint::lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe) {
   RootPoint p;
   p.x_ = x;
   p.y_ = y;
-  p.rep_ = std::move(recipe);
+  p.rep_ = recipe.release();
+  p.retain();
   return p;
 }
 
@@ -87,7 +88,7 @@ void RootPoint::set_from_exact(Exact e) {
     if (as_double(e.ax, &dx) && as_double(e.ay, &dy)) {
       x_ = Interval(dx);
       y_ = Interval(dy);
-      rep_.reset();
+      release();
       return;
     }
     x_ = enclose(e.ax);
@@ -97,7 +98,9 @@ void RootPoint::set_from_exact(Exact e) {
     x_ = enclose(e.ax) + enclose(e.bx) * root;
     y_ = enclose(e.ay) + enclose(e.by) * root;
   }
-  rep_ = std::make_shared<const Given>(std::move(e));
+  release();
+  rep_ = new Given(std::move(e));
+  retain();
 }
 
 OneRoot RootPoint::x() const {

@@ -11,8 +11,11 @@
 //
 // Constructed points (intersections) are lazy: the construction computes the enclosures in interval
 // arithmetic and leaves a Recipe that computes the exact coordinates the first time a predicate's
-// filter fails and asks for them. Most points of an arrangement never need GMP. The cache is not
-// synchronised: a RootPoint (and its copies) must not be used from two threads at once.
+// filter fails and asks for them. Most points of an arrangement never need GMP. Neither the cache
+// nor the reference count of the shared exact part is synchronised (atomic counts cost more than
+// the filters): a RootPoint and its copies must stay on one thread; copy the coordinates (exact())
+// to hand a point to another thread.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -30,7 +33,7 @@ class RootPoint {
   };
 
   /// The exact part of a point: how to compute its coordinates, and the cached result. A
-  /// construction derives from it and is allocated once (std::make_shared) per point.
+  /// construction derives from it; one is allocated per point and shared by its copies.
   class Recipe {
    public:
     Recipe() = default;
@@ -47,11 +50,31 @@ class RootPoint {
    private:
     friend class RootPoint;
     mutable std::unique_ptr<Exact> cache_;
+    mutable std::uint32_t refs_ = 0;  // RootPoints sharing it (not atomic: see above)
   };
   /// A lazy point. pre: x and y enclose the coordinates recipe->get() will give.
-  static RootPoint lazy(Interval x, Interval y, std::shared_ptr<const Recipe> recipe);
+  static RootPoint lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe);
 
   RootPoint() = default;
+  RootPoint(const RootPoint& o) : x_(o.x_), y_(o.y_), rep_(o.rep_) { retain(); }
+  RootPoint(RootPoint&& o) noexcept : x_(o.x_), y_(o.y_), rep_(o.rep_) { o.rep_ = nullptr; }
+  RootPoint& operator=(const RootPoint& o) {
+    if (this != &o) {
+      o.retain();
+      release();
+      x_ = o.x_, y_ = o.y_, rep_ = o.rep_;
+    }
+    return *this;
+  }
+  RootPoint& operator=(RootPoint&& o) noexcept {
+    if (this != &o) {
+      release();
+      x_ = o.x_, y_ = o.y_, rep_ = o.rep_;
+      o.rep_ = nullptr;
+    }
+    return *this;
+  }
+  ~RootPoint() { release(); }
   RootPoint(Point p) : x_(p.x), y_(p.y) {}  // NOLINT: input points are root points
   RootPoint(const Rational& x, const Rational& y);
   /// pre: c >= 0. Normalised: when sqrt(c) is rational the point is stored as a rational point,
@@ -88,9 +111,16 @@ class RootPoint {
   class Given;  // a Recipe holding coordinates known at construction
   static void normalise(Exact& e);
   void set_from_exact(Exact e);
+  void retain() const {
+    if (rep_) ++rep_->refs_;
+  }
+  void release() {
+    if (rep_ && --rep_->refs_ == 0) delete rep_;
+    rep_ = nullptr;
+  }
 
   Interval x_, y_;
-  std::shared_ptr<const Recipe> rep_;  // null iff both coordinates are doubles
+  const Recipe* rep_ = nullptr;  // shared, reference-counted; null iff both coordinates are doubles
 };
 
 }  // namespace arcsweep
