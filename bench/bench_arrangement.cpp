@@ -130,9 +130,10 @@ int main(int argc, char** argv) {
     add("mixed", "1k", [] { return mixed(1000, 1); });
     add("closed polygons", "10k x 6", [] { return closed_polygons(10000, 6, 1, 1000, 10); });
     add("grid segments", "10k on 20x20", [] { return grid_segments(10000, 1, 20); });
-    add("short segments", "10k", [] { return short_segments(10000, 1, 1000, 10); });
-    add("short segments", "100k", [] { return short_segments(100000, 1, 3162, 10); });
-    add("short segments", "1M", [] { return short_segments(1000000, 1, 10000, 10); }, false);
+    // Short segments with k about n: box side grows as sqrt(n), lengths about 19.
+    add("short segments", "10k", [] { return short_segments(10000, 1, 1000, 25); });
+    add("short segments", "100k", [] { return short_segments(100000, 1, 3162.3, 25); });
+    add("short segments", "1M", [] { return short_segments(1000000, 1, 10000, 25); }, false);
   }
   std::ofstream csv_out;
   if (!csv.empty()) {

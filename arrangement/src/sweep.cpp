@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <set>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/constructions.hpp>
@@ -48,6 +49,9 @@ Pieces make_pieces(const std::vector<CurveRecord>& records) {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+// Marks of a strand at event number m: m listed as ending there (before locate), m + kEnds: ends
+// there and is in the block, m + kThrough: known to pass through. Event numbers step by 4.
+constexpr std::uint32_t kEnds = 1, kThrough = 2;
 // The input curves along a strand never change when it is split, so the pieces share one list.
 using Refs = std::shared_ptr<const std::vector<CurveRef>>;
 
@@ -91,6 +95,30 @@ struct Event {
 
 using EventMap = std::map<RootPoint, Event, XYLess>;
 
+class Sweep;
+// The status line: strands from bottom to top in a balanced tree (std::set). Its order is decided
+// only between a strand that leaves the current event point and another strand (std::set compares
+// the value being inserted with its would-be neighbours, and lower_bound compares a Probe), so the
+// comparator never has to compare two curves at an arbitrary abscissa.
+struct Probe {
+  const RootPoint* p;
+};
+// A node of the status line. The strand id is mutable: when a block of strands through an event is
+// replaced by as many strands leaving it (a crossing), the nodes are reused in place, in order,
+// without a comparison or an allocation.
+struct Slot {
+  mutable std::uint32_t id;
+  operator std::uint32_t() const { return id; }  // NOLINT: a slot is its strand
+};
+struct StatusLess {
+  const Sweep* sweep;
+  using is_transparent = void;
+  bool operator()(const Slot& a, const Slot& b) const;
+  bool operator()(const Slot& a, const Probe& q) const;  // a below q.p (for lower_bound)
+};
+using Status = std::set<Slot, StatusLess>;
+using StatusIter = Status::iterator;
+
 // An active curve of the status line: a piece, or a bundle of coinciding pieces. Slots of closed
 // strands are reused; `generation` tells a stale reference (in an event) from a live one.
 struct Strand {
@@ -100,11 +128,12 @@ struct Strand {
   std::uint32_t left_rank = 0;
   std::vector<std::uint32_t> below_of;  // vertices right above it, waiting for its edge id
   std::uint32_t piece = 0;              // the input piece whose support it lies on
-  std::uint32_t pos = kNone;            // index in the status line, kNone when not in it
+  bool in_status = false;               // in the status line (then `at` is its place there)
   std::uint32_t generation = 0;         // bumped when the slot is reused
   std::uint32_t mark = 0;               // event number that last listed it as ending there
   bool alive = false;                   // false once closed or merged into a bundle
   EventMap::iterator right_event;       // the event of its right end (map iterators are stable)
+  StatusIter at;                        // its node in the status line, when in_status
 };
 
 // Open-addressing set of 64-bit keys (pairs of pieces already intersected); key 0 is never used.
@@ -142,18 +171,33 @@ class PairSet {
 
 class Sweep {
  public:
-  Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor) : visitor_(visitor) {
+  // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it: the
+  // event queue then holds only the right ends of active strands and pending intersections, and
+  // strand slots only the active strands.
+  Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor)
+      : visitor_(visitor), pieces_(pieces), status_(StatusLess{this}) {
     live_.assign(pieces.size(), kNone);
-    for (std::uint32_t i = 0; i < pieces.size(); ++i) {
-      const Piece& p = pieces[i];
-      const std::uint32_t id =
-          new_strand(p.curve, std::make_shared<const std::vector<CurveRef>>(1, CurveRef{p.input, p.curve.directed_right()}), i);
-      events_[p.curve.left()].items.push_back({Event::Start, id, 0});
-    }
+    order_.resize(pieces.size());
+    for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return compare_xy(pieces[a].curve.left(), pieces[b].curve.left()) == Comparison::Smaller;
+    });
   }
 
   SweepStats run() {
-    while (!events_.empty()) {
+    std::size_t next = 0;
+    for (;;) {
+      // Feed the pieces whose left end comes no later than the first pending event.
+      while (next < order_.size()) {
+        const std::uint32_t i = order_[next];
+        const Piece& pc = pieces_[i];
+        if (!events_.empty() && compare_xy(pc.curve.left(), events_.begin()->first) == Comparison::Larger) break;
+        const std::uint32_t id =
+            new_strand(pc.curve, std::make_shared<const std::vector<CurveRef>>(1, CurveRef{pc.input, pc.curve.directed_right()}), i);
+        events_.try_emplace(events_.begin(), pc.curve.left())->second.items.push_back({Event::Start, id, 0});
+        ++next;
+      }
+      if (events_.empty()) break;
       auto it = events_.begin();
       const RootPoint p = it->first;
       Event e = std::move(it->second);
@@ -170,17 +214,17 @@ class Sweep {
   // status line; 6. test the new neighbours for intersections right of p.
   void process_event(const RootPoint& p, const Event& e) {
     ++stats_.events;
-    const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events);
+    const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events) * 4;
+    current_ = &p;
     e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::End && is_current(it.id, it.generation)) strands_[it.id].mark = mark;
     });
-    const auto [lo, hi] = locate(p, e);
+    const auto [first, last] = locate(p, e, mark);  // the block [first, last) of strands through p
 
-    std::vector<std::uint32_t> right;  // strands leaving p
-    const std::vector<std::uint32_t> ending(status_.begin() + static_cast<std::ptrdiff_t>(lo),
-                                            status_.begin() + static_cast<std::ptrdiff_t>(hi));
+    std::vector<std::uint32_t> ending(first, last);  // bottom to top
+    std::vector<std::uint32_t> right;                // strands leaving p
     for (const std::uint32_t s : ending) {
-      if (strands_[s].mark != mark) {
+      if (strands_[s].mark != mark + kEnds) {
         // Passes through p: its part right of p goes on as a new strand.
         XCurve rest = strands_[s].curve.with_ends(p, strands_[s].curve.right());
         Refs refs = strands_[s].refs;
@@ -194,22 +238,28 @@ class Sweep {
     order_and_bundle(p, right);
 
     const std::uint32_t v = vertex_count_++;
+    current_vertex_ = v;
     visitor_.vertex(v, p, static_cast<std::uint32_t>(ending.size()), static_cast<std::uint32_t>(right.size()));
-    if (ending.empty() && lo > 0) strands_[status_[lo - 1]].below_of.push_back(v);
+    if (ending.empty() && first != status_.begin()) strands_[*std::prev(first)].below_of.push_back(v);
     for (std::uint32_t k = 0; k < right.size(); ++k) {
       strands_[right[k]].left_vertex = v;
       strands_[right[k]].left_rank = k;
     }
 
-    // Replace the block; positions after it change only when its length does (not at crossings).
-    const std::size_t n_old = hi - lo;
-    if (right.size() == n_old) {
-      std::copy(right.begin(), right.end(), status_.begin() + static_cast<std::ptrdiff_t>(lo));
-      for (std::size_t i = lo; i < hi; ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
-    } else {
-      status_.erase(status_.begin() + static_cast<std::ptrdiff_t>(lo), status_.begin() + static_cast<std::ptrdiff_t>(hi));
-      status_.insert(status_.begin() + static_cast<std::ptrdiff_t>(lo), right.begin(), right.end());
-      for (std::size_t i = lo; i < status_.size(); ++i) strands_[status_[i]].pos = static_cast<std::uint32_t>(i);
+    // Replace the block by the strands leaving p, in order: reuse its nodes, then erase the extra
+    // ones or insert the extra strands right before `after`.
+    for (const std::uint32_t s : ending) strands_[s].in_status = false;
+    StatusIter node = first;
+    std::size_t k = 0;
+    for (; k < right.size() && node != last; ++k, ++node) {
+      node->id = right[k];
+      strands_[right[k]].at = node;
+      strands_[right[k]].in_status = true;
+    }
+    const StatusIter after = status_.erase(node, last);
+    for (; k < right.size(); ++k) {
+      strands_[right[k]].at = status_.insert(after, Slot{right[k]});
+      strands_[right[k]].in_status = true;
     }
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
     // Closing frees the slots, so it comes after the new strands took theirs.
@@ -217,61 +267,70 @@ class Sweep {
 
     // New neighbours: the strands around the block, and consecutive strands inside it (curves that
     // leave p together can meet again: an arc and a segment, or two arcs).
-    const std::size_t n = right.size();
-    const std::size_t first = lo > 0 ? lo - 1 : lo;
-    for (std::size_t i = first; i + 1 < status_.size() && i < lo + n; ++i) find_intersections(status_[i], status_[i + 1], p, v);
+    StatusIter lo = right.empty() ? after : strands_[right.front()].at;
+    if (lo != status_.begin()) lo = std::prev(lo);
+    for (StatusIter it = lo; it != status_.end() && it != after; ++it) {
+      const StatusIter next = std::next(it);
+      if (next == status_.end()) break;
+      find_intersections(*it, *next, p, v);
+    }
   }
 
   bool is_current(std::uint32_t s, std::uint32_t generation) const {
     return strands_[s].alive && strands_[s].generation == generation;
   }
 
-  // The strands through p are a contiguous range of the status line (every strand below p is
+  // The strands through p are a contiguous block of the status line (every strand below p is
   // below every strand through p just left of p, and so on).
-  std::pair<std::size_t, std::size_t> locate(const RootPoint& p, const Event& e) const {
+  std::pair<StatusIter, StatusIter> locate(const RootPoint& p, const Event& e, std::uint32_t mark) {
 #ifdef ARCSWEEP_SWEEP_DEBUG
     {
       int phase = 0;  // 0: below p, 1: through p, 2: above p
-      for (std::size_t i = 0; i < status_.size(); ++i) {
-        const Comparison c = compare_y_at_x(p, strands_[status_[i]].curve);
+      std::size_t i = 0;
+      for (const std::uint32_t s : status_) {
+        const Comparison c = compare_y_at_x(p, strands_[s].curve);
         const int ph = c == Comparison::Larger ? 0 : (c == Comparison::Equal ? 1 : 2);
         if (ph < phase) {
           std::fprintf(stderr, "status out of order at event %s, index %zu of %zu\n", p.to_string().c_str(), i, status_.size());
-          for (std::size_t j = 0; j < status_.size(); ++j) {
-            const XCurve& x = strands_[status_[j]].curve;
-            std::fprintf(stderr, "  %zu: %s %s -> %s  cmp %d\n", j, x.is_arc() ? (x.is_upper() ? "upper" : "lower") : "seg",
-                         x.left().to_string().c_str(), x.right().to_string().c_str(), to_int(compare_y_at_x(p, x)));
-          }
           std::abort();
         }
         phase = ph;
+        ++i;
       }
     }
 #endif
-    // The strands known to pass through p give the block at once; only its two neighbours are then
-    // tested (an unknown curve through p, e.g. one whose interior holds an endpoint, extends it).
-    std::size_t lo = status_.size(), hi = 0;
+    // Strands known to pass through p (they end there, or an intersection put them there) are
+    // marked; any one of them gives the block by walking to its ends; a neighbour that is not
+    // marked is tested (an unknown curve through p, e.g. one whose interior holds an endpoint).
+    std::uint32_t known = kNone;
     const auto take = [&](std::uint32_t s) {
-      const Strand& st = strands_[s];
-      if (!st.alive || st.pos == kNone) return;
-      lo = std::min<std::size_t>(lo, st.pos);
-      hi = std::max<std::size_t>(hi, st.pos + 1);
+      Strand& st = strands_[s];
+      if (!st.alive || !st.in_status) return;
+      if (st.mark == mark) st.mark = mark + kEnds;  // ends here (marked before) and is in the block
+      else if (st.mark != mark + kEnds) st.mark = mark + kThrough;
+      known = s;
     };
     e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::End && is_current(it.id, it.generation)) take(it.id);
       if (it.kind == Event::Through && live_[it.id] != kNone) take(live_[it.id]);
     });
-    if (lo < hi) {
-      while (lo > 0 && compare_y_at_x(p, strands_[status_[lo - 1]].curve) == Comparison::Equal) --lo;
-      while (hi < status_.size() && compare_y_at_x(p, strands_[status_[hi]].curve) == Comparison::Equal) ++hi;
-      return {lo, hi};
+    const auto through = [&](std::uint32_t s) {
+      const std::uint32_t m = strands_[s].mark;
+      return m == mark + kEnds || m == mark + kThrough || compare_y_at_x(p, strands_[s].curve) == Comparison::Equal;
+    };
+    StatusIter first, last;
+    if (known != kNone) {
+      first = strands_[known].at;
+      last = std::next(first);
+    } else {
+      first = status_.lower_bound(Probe{&p});  // the first strand not below p
+      last = first;
+      if (first == status_.end() || compare_y_at_x(p, strands_[*first].curve) != Comparison::Equal) return {first, first};
+      ++last;
     }
-    // Nothing known: two binary searches.
-    const auto below = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) == Comparison::Larger; };
-    const auto not_above = [&](std::uint32_t s) { return compare_y_at_x(p, strands_[s].curve) != Comparison::Smaller; };
-    const auto first_not_below = std::partition_point(status_.begin(), status_.end(), below);
-    const auto first_above = std::partition_point(first_not_below, status_.end(), not_above);
-    return {static_cast<std::size_t>(first_not_below - status_.begin()), static_cast<std::size_t>(first_above - status_.begin())};
+    while (first != status_.begin() && through(*std::prev(first))) --first;
+    while (last != status_.end() && through(*last)) ++last;
+    return {first, last};
   }
 
   // Sort the strands leaving p from bottom to top; strands that coincide to the right of p become
@@ -335,7 +394,7 @@ class Sweep {
     Strand& st = strands_[s];
     if (live_[st.piece] == s) live_[st.piece] = kNone;
     st.alive = false;
-    st.pos = kNone;
+    st.in_status = false;
     st.refs.reset();
     st.below_of.clear();
     st.curve = XCurve();  // drops its share of points and circle
@@ -405,7 +464,7 @@ class Sweep {
     s.left_vertex = kNone;
     s.left_rank = 0;
     s.piece = piece;
-    s.pos = kNone;
+    s.in_status = false;
     s.mark = 0;
     s.alive = true;
     live_[piece] = id;
@@ -413,15 +472,38 @@ class Sweep {
   }
 
   SweepVisitor& visitor_;
+  const std::vector<Piece>& pieces_;
+  std::vector<std::uint32_t> order_;   // pieces in xy order of their left ends
   std::vector<Strand> strands_;        // slots; free_ lists the reusable ones
   std::vector<std::uint32_t> free_;
   EventMap events_;
-  std::vector<std::uint32_t> status_;  // strand ids, bottom to top
+  Status status_;                      // strand ids, bottom to top
+  const RootPoint* current_ = nullptr; // the event being processed (for the status order)
+  std::uint32_t current_vertex_ = kNone;
   std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
   PairSet tested_;                     // pairs of pieces already intersected
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
   SweepStats stats_;
+
+  friend struct StatusLess;
 };
+
+// A strand leaving the current event point p is compared with another strand leaving p by the
+// order just right of p, and with any other strand by where p lies against it.
+bool StatusLess::operator()(const Slot& sa, const Slot& sb) const {
+  const std::uint32_t a = sa.id, b = sb.id;
+  const Sweep& s = *sweep;
+  const RootPoint& p = *s.current_;
+  const bool a_at = s.strands_[a].left_vertex == s.current_vertex_;
+  const bool b_at = s.strands_[b].left_vertex == s.current_vertex_;
+  if (a_at && b_at) return compare_y_right_of(s.strands_[a].curve, s.strands_[b].curve, p) == Comparison::Smaller;
+  if (a_at) return compare_y_at_x(p, s.strands_[b].curve) == Comparison::Smaller;
+  assert(b_at && "the status line only compares strands with one leaving the event point");
+  return compare_y_at_x(p, s.strands_[a].curve) == Comparison::Larger;
+}
+bool StatusLess::operator()(const Slot& a, const Probe& q) const {
+  return compare_y_at_x(*q.p, sweep->strands_[a.id].curve) == Comparison::Larger;
+}
 
 }  // namespace
 
