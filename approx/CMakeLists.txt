@@ -1,5 +1,19 @@
-# arcsweep::approx — see ../docs and DESIGN.md; its sources arrive with the issue that builds this layer.
-add_library(arcsweep_approx INTERFACE)
+# arcsweep::approx — SVG input and curve approximation (biarcs, flattening) with a certified
+# tolerance (docs/approx.md). Depends on the kernel (records, exact orientation) and pugixml.
+find_package(pugixml REQUIRED CONFIG)
+if(TARGET pugixml::pugixml)
+  set(ARCSWEEP_PUGIXML pugixml::pugixml)
+else()
+  set(ARCSWEEP_PUGIXML pugixml)
+endif()
+
+add_library(arcsweep_approx
+  src/biarc.cpp
+  src/measure.cpp
+  src/path.cpp
+  src/scene.cpp
+  src/svg.cpp
+)
 add_library(arcsweep::approx ALIAS arcsweep_approx)
-target_include_directories(arcsweep_approx INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_approx INTERFACE arcsweep::kernel)
+target_include_directories(arcsweep_approx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arcsweep_approx PUBLIC arcsweep::kernel PRIVATE ${ARCSWEEP_PUGIXML} arcsweep_warnings)

@@ -2,3 +2,11 @@
 add_executable(bench_arrangement bench_arrangement.cpp)
 target_include_directories(bench_arrangement PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_arrangement PRIVATE arcsweep::arrangement arcsweep_cgal_oracle arcsweep_warnings)
+
+# Approximation throughput (cubics/s) on the bundled SVGs; Google Benchmark from Debian.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_approx bench_approx.cpp)
+  target_compile_definitions(bench_approx PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(bench_approx PRIVATE arcsweep::approx benchmark::benchmark arcsweep_warnings)
+endif()

@@ -64,7 +64,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DARCSWEEP_SANITIZE=ON -DARCSW
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS="${ASAN_OPTIONS:-strict_string_checks=1:detect_stack_use_after_return=1}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
-  run_ctest build-asan -LE cgal  # CGAL's debug-mode arithmetic under ASan is slow; run in Release above
+  run_ctest build-asan -LE 'cgal|slow'  # the CGAL oracle and the heaviest property tests ran in Release above
 
 begin "libFuzzer build (build-fuzz/, clang)"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \

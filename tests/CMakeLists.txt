@@ -9,11 +9,14 @@ add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
 target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
 # Tests read fixtures from the source tree (never from outside the repository).
 target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The CGAL differential tests are their own ctest entry (label "cgal") so that the sanitizer stage
-# can leave out CGAL's own (slow, debug-mode) arithmetic: scripts/test.sh runs them in Release.
-add_test(NAME unit COMMAND arcsweep_tests "~[cgal]")
+# The CGAL differential tests (label "cgal") and the heaviest property tests (tag [slow], label
+# "slow") are their own ctest entries so that the sanitizer stage (Debug, ~20x slower) can leave
+# them out; scripts/test.sh runs every entry in the Release stage.
+add_test(NAME unit COMMAND arcsweep_tests "~[cgal]~[slow]")
 add_test(NAME cgal_differential COMMAND arcsweep_tests "[cgal]")
 set_tests_properties(cgal_differential PROPERTIES LABELS cgal)
+add_test(NAME slow_properties COMMAND arcsweep_tests "[slow]")
+set_tests_properties(slow_properties PROPERTIES LABELS slow)
 
 # ---- the command-line tool -------------------------------------------------------------------
 # Each test runs the built binary through cli_expect.cmake, which checks the exit code and
@@ -61,4 +64,28 @@ if(TARGET arcsweep)
   arcsweep_cli_test(unknown_subcommand ARGS "frobnicate" RC 2)
   arcsweep_cli_test(check_without_file ARGS "check" RC 2 STDERR "FILE")
   arcsweep_cli_test(check_unknown_option ARGS "check|${sample}|--bogus" RC 2)
+endif()
+
+# ---- arcsweep approx (issue 4) ---------------------------------------------------------------
+if(TARGET arcsweep)
+  set(svg ${PROJECT_SOURCE_DIR}/data)
+  set(out ${CMAKE_CURRENT_BINARY_DIR})
+  arcsweep_cli_test(approx_spiral_biarc ARGS "approx|${svg}/spiral-low-winding.svg|--biarc|--tolerance|0.1|-o|${out}/spiral_biarc.curves|--json" RC 0
+                    STDOUT "^{\"file\": [^\n]*\"paths\": 1, \"input_curves\": {\"total\": 6, \"lines\": 1, \"quadratics\": 0, \"cubics\": 5,[^\n]*\"arcs\": [0-9]+, \"segments\": [0-9]+,[^\n]*\"max_error\": 0\\.0[0-9]*(e-[0-9]+)?, [^\n]*\"uncertified\": 0,")
+  arcsweep_cli_test(approx_output_checks ARGS "check|${out}/spiral_biarc.curves" RC 0 STDOUT "skipped +0 ")
+  set_tests_properties(cli_approx_output_checks PROPERTIES DEPENDS cli_approx_spiral_biarc)
+  arcsweep_cli_test(approx_lines_table ARGS "approx|${svg}/spiral-low-winding.svg|--lines|--tolerance|0.1|-o|${out}/spiral_lines.curves" RC 0
+                    STDOUT "arcs +0\nsegments +[0-9]+\n" STDERR "^$")
+  arcsweep_cli_test(approx_angle ARGS "approx|${svg}/spiral-low-winding.svg|--angle-deg|2|-o|${out}/spiral_angle.curves" RC 0)
+  arcsweep_cli_test(approx_needs_method ARGS "approx|${svg}/spiral-low-winding.svg|--tolerance|0.1|-o|${out}/x.curves" RC 2
+                    STDERR "one of --biarc")
+  arcsweep_cli_test(approx_needs_tolerance ARGS "approx|${svg}/spiral-low-winding.svg|--biarc|-o|${out}/x.curves" RC 2
+                    STDERR "tolerance")
+  arcsweep_cli_test(approx_methods_exclusive ARGS "approx|${svg}/spiral-low-winding.svg|--biarc|--lines|--tolerance|1|-o|${out}/x.curves" RC 2)
+  arcsweep_cli_test(approx_bad_tolerance ARGS "approx|${svg}/spiral-low-winding.svg|--biarc|--tolerance|-1|-o|${out}/x.curves" RC 1
+                    STDERR "^arcsweep: [^\n]*spiral-low-winding.svg:[0-9]+: tolerance must be a positive finite number\n$")
+  arcsweep_cli_test(approx_malformed_path ARGS "approx|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_path.svg|--biarc|--tolerance|1|-o|${out}/x.curves" RC 1
+                    STDOUT "^$" STDERR "^arcsweep: [^\n]*bad_path.svg:4: path data, column 9: expected a number, found 'x'\n$")
+  arcsweep_cli_test(approx_missing_file ARGS "approx|${svg}/no_such.svg|--biarc|--tolerance|1|-o|${out}/x.curves" RC 1
+                    STDERR "no_such.svg: cannot open file")
 endif()

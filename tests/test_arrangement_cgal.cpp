@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <arcsweep/approx/scene.hpp>
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 
@@ -121,4 +122,22 @@ TEST_CASE("CGAL: the bundled samples", "[arrangement][cgal]") {
   CHECK(v.vertices == 25);
   CHECK(v.edges == 39);
   CHECK(v.faces == 16);
+}
+
+TEST_CASE("CGAL: the bundled SVGs approximated by biarcs and by segments", "[arrangement][cgal]") {
+  // Real inputs: every filled path of the file, approximated, all in one arrangement.
+  for (const char* name : {"spiral-high-winding.svg", "spiral-low-winding.svg", "self_intersecting_path.svg", "tiger.svg"}) {
+    const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
+    REQUIRE(scene.ok());
+    for (const approx::Method m : {approx::Method::Biarc, approx::Method::Lines}) {
+      approx::ApproxOptions o;
+      o.method = m;
+      o.tolerance = 0.1;
+      const auto result = approx::approximate_scene(scene.value(), o, /*measure=*/false);
+      REQUIRE(result.ok());
+      std::vector<CurveRecord> all;
+      for (const approx::ApproxPath& p : result->paths) all.insert(all.end(), p.records.begin(), p.records.end());
+      compare_with_cgal(std::string(name) + (m == approx::Method::Biarc ? " biarcs" : " lines"), all);
+    }
+  }
 }

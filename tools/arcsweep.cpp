@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_check(app),
       add_arrange(app),
+      add_approx(app),
   };
 
   try {

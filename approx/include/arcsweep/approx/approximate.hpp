@@ -1,0 +1,84 @@
+#pragma once
+// Curves -> circular arcs and line segments with a guaranteed tolerance (docs/approx.md).
+//
+//   Biarc       cubics/quadratics/elliptical arcs -> G1 chains of arcs (and segments where a curve is
+//               straight); circular arcs and circles are passed on exactly. Guarantee: the two-sided
+//               Hausdorff distance between every input curve and its output chain is <= tolerance.
+//   Lines       everything -> line segments, same guarantee, near-minimal count (greedy longest
+//               certified segment).
+//   AngleLines  the seed study's rule: segments until the tangent turns by less than angle_deg per
+//               segment. No distance guarantee (measure it).
+//   SeedBiarc   the seed study's Algorithm 1 (error sampled at a few t, split at the worst one).
+//               No guarantee; kept to compare arc counts (Figure 2.8).
+//
+// Every chain starts at its curve's `from` and ends at its `to`, bit for bit, and consecutive
+// records share their joint as the same double point, so closed subpaths stay closed exactly.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <arcsweep/approx/geometry.hpp>
+#include <arcsweep/approx/path.hpp>
+#include <arcsweep/kernel/error.hpp>
+#include <arcsweep/kernel/point.hpp>
+
+namespace arcsweep::approx {
+
+enum class Method { Biarc, Lines, AngleLines, SeedBiarc };
+
+struct ApproxOptions {
+  Method method = Method::Biarc;
+  /// Guaranteed two-sided Hausdorff bound, in document units (Biarc, Lines); the error target of
+  /// SeedBiarc. Must be > 0 and at least 1e-10 times the largest coordinate (double precision).
+  double tolerance = 0.1;
+  /// AngleLines: largest turn of the tangent along one segment, in degrees (the seed used 2).
+  double angle_deg = 2.0;
+  /// Split cubics at inflections before fitting (the seed study's advice; off fits S-biarcs).
+  bool split_inflections = true;
+};
+
+/// What one run produced, summed over curves.
+struct ApproxStats {
+  long arcs = 0;
+  long segments = 0;
+  long circles = 0;
+  /// Pieces emitted without a proof (a sub-curve so small that no fit could be certified; its
+  /// chord is emitted). Zero in every test; reported so that it can never pass unnoticed.
+  long uncertified = 0;
+  /// Segments placed where no G1 biarc could be certified however short (next to cusps and other
+  /// points where the curve's tangent is not what the biarc needs); they keep the tolerance but
+  /// make a corner.
+  long corners = 0;
+  /// Largest error bound the certifier proved (<= tolerance for Biarc and Lines).
+  double max_bound = 0;
+  long fits_tried = 0;   ///< candidate fits built (for the benchmark and the docs)
+  long certify_nodes = 0;  ///< parameter intervals the certifier examined
+  std::array<long, 6> input{};  ///< input curves by CurveKind
+};
+
+/// Appends the records approximating one piece of a subpath to `out`.
+/// pre: options.tolerance > 0 (checked by approximate_subpaths).
+void approximate_piece(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+                       ApproxStats& stats);
+
+/// A cubic alone (from c.p[0] to c.p[3]).
+void approximate_cubic(const Cubic& c, const ApproxOptions& options, std::vector<CurveRecord>& out,
+                       ApproxStats& stats);
+
+/// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
+std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& options);
+
+/// All subpaths of one path, in order; checks the tolerance against the coordinates' magnitude.
+/// Returns Error{Value} for a tolerance that is not a positive finite number or is too small for
+/// double coordinates of that size.
+Result<std::vector<CurveRecord>> approximate_subpaths(const std::vector<Subpath>& subpaths, const ApproxOptions& options,
+                                                      ApproxStats& stats);
+
+/// The certifier on its own (for tests and docs): a proven upper bound on the two-sided Hausdorff
+/// distance between the cubic `c` and the chain of records (segments and arcs of sweep < 180
+/// degrees, consecutive, chain[0] starting at c.p[0] and the last ending at c.p[3]), or +infinity
+/// if it cannot prove any bound <= `limit` (limit > 0). Only chains of one or two records.
+double certified_distance(const Cubic& c, const std::vector<CurveRecord>& chain, double limit);
+
+}  // namespace arcsweep::approx

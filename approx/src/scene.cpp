@@ -1,0 +1,53 @@
+#include <arcsweep/approx/scene.hpp>
+
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include <arcsweep/approx/measure.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+
+namespace arcsweep::approx {
+
+Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& options, bool measure) {
+  SceneApprox out;
+  out.measured = measure;
+  for (const FilledPath& fp : scene.paths) {
+    ApproxPath ap;
+    if (auto e = check_options(fp.subpaths, options)) {
+      e->line = fp.line;
+      return *e;
+    }
+    for (const Subpath& s : fp.subpaths) {
+      for (const Piece& p : s.pieces) {
+        const std::size_t first = ap.records.size();
+        approximate_piece(p, options, ap.records, out.stats);
+        if (measure) {
+          const std::vector<CurveRecord> mine(ap.records.begin() + std::ptrdiff_t(first), ap.records.end());
+          ap.measured_error = std::max(ap.measured_error, measure_hausdorff(p, mine));
+        }
+      }
+    }
+    out.max_error = std::max(out.max_error, ap.measured_error);
+    out.paths.push_back(std::move(ap));
+  }
+  return out;
+}
+
+void write_scene_curves(std::ostream& out, const Scene& scene, const SceneApprox& approx) {
+  out << "# arcsweep curves v1\n";
+  for (std::size_t i = 0; i < approx.paths.size() && i < scene.paths.size(); ++i) {
+    const FilledPath& fp = scene.paths[i];
+    out << "# path " << i << ' ' << fp.element << " line " << fp.line << " fill " << to_hex(fp.fill) << " opacity "
+        << fp.opacity << " fill-rule " << fill_rule_name(fp.rule);
+    if (!fp.id.empty()) out << " id " << fp.id;
+    out << '\n';
+    std::ostringstream body;
+    write_curves(body, approx.paths[i].records);
+    const std::string s = body.str();
+    out << s.substr(s.find('\n') + 1);  // without write_curves' own header line
+  }
+}
+
+}  // namespace arcsweep::approx
