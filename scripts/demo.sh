@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: installs what is missing, builds the arcsweep tool (Release,
 # in build/), checks data/sample.curves, builds its exact arrangement and draws it to
-# out/sample-arrangement.svg. No arguments.
+# out/sample-arrangement.svg, then approximates the seed's spiral by certified biarcs and arranges
+# that. No arguments.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/deps.sh
@@ -22,5 +23,8 @@ run() {
 run build/tools/arcsweep check data/sample.curves --json
 run build/tools/arcsweep arrange data/sample.curves --json --validate --svg out/sample-arrangement.svg
 run build/tools/arcsweep arrange data/venn.curves --svg out/venn-arrangement.svg
+# The seed study's benchmark spiral: cubics -> certified biarcs (0.1) -> exact arrangement.
+run build/tools/arcsweep approx data/spiral-high-winding.svg --biarc --tolerance 0.1 -o out/spiral-high-winding.curves --json
+run build/tools/arcsweep arrange out/spiral-high-winding.curves --json --svg out/spiral-arrangement.svg
 echo
-echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg"
+echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg, out/spiral-arrangement.svg"
