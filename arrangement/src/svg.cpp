@@ -63,7 +63,10 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
     }
   }
   if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
-  const double w = std::max(x1 - x0, 1e-300), h = std::max(y1 - y0, 1e-300);
+  // A picture of a single point or a horizontal/vertical line still needs a nonzero extent.
+  double w = x1 - x0, h = y1 - y0;
+  if (!(w > 0)) w = h > 0 ? h : 1;
+  if (!(h > 0)) h = w;
   const double pad = 0.04 * std::max(w, h);
   const double scale = o.width_px / (w + 2 * pad);
   const double height_px = std::ceil((h + 2 * pad) * scale);

@@ -4,8 +4,8 @@
 // Each operation is evaluated in the default round-to-nearest mode and the result r is then widened
 // outward by delta = |r| 2^-51 + 2^-1074 (see down()/up() for why that covers the rounding error).
 // IEEE 754 basic operations and sqrt are correctly rounded, so the exact result of the operation on
-// any reals inside the operand intervals lies inside the widened interval: this is a certified
-// enclosure, not a tolerance. Overflow gives infinite bounds,
+// any reals inside the operand intervals lies inside the widened interval: a certified enclosure
+// (an error bound, nothing looser). Overflow gives infinite bounds,
 // invalid operations give NaN; sign() then answers "undecided" and the caller runs the exact path.
 #include <algorithm>
 #include <cmath>
