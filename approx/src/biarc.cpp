@@ -10,6 +10,7 @@
 #include <arcsweep/approx/measure.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -18,6 +19,20 @@
 #include <arcsweep/kernel/predicates.hpp>
 
 namespace arcsweep::approx {
+
+namespace {
+
+// A work budget, so that no input can make the approximation run for hours (fuzz_svg_path found
+// a cubic with a control point at 1e86 and an elliptical arc needing a million spans). Active
+// only inside approximate_subpaths / approximate_scene_piece; exhausting it is an input error.
+struct WorkLimit {};
+thread_local long g_work_left = 0;
+thread_local bool g_work_active = false;
+void spend(long units) {
+  if (g_work_active && (g_work_left -= units) < 0) throw WorkLimit{};
+}
+
+}  // namespace
 
 namespace {
 
@@ -323,6 +338,7 @@ class Fitter {
 
   std::optional<Fit> try_chain(const Cubic& q, std::vector<CurveRecord> recs) {
     ++stats_.fits_tried;
+    spend(1);
     Prim prims[2];
     const int count = static_cast<int>(recs.size());
     if (count < 1 || count > 2) return std::nullopt;
@@ -746,6 +762,7 @@ void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double t
       n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
     }
     n = std::max(1L, std::min(n, 1L << 24));
+    spend(n / 64);
     for (long i = 0; i < n; ++i) {
       const Point a = point(i, n), b = point(i + 1, n);
       if (a != b) {
@@ -762,6 +779,7 @@ void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double t
     if (e <= tol / 4 || n > (1L << 20)) break;
     n *= 2;
   }
+  spend(n);
   ApproxOptions inner = o;
   inner.tolerance = tol - e;
   const double phi = p.dtheta / double(n), k = 4.0 / 3.0 * std::tan(phi / 4);
@@ -867,20 +885,49 @@ void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<Curve
   }
 }
 
+double extent(const std::vector<Subpath>& subpaths) {
+  // The curves lie in the hull of their control points (cubics), within radius of their centre
+  // (arcs) or within the image of the unit disc (ellipses): the ends alone can hide a control
+  // point at 1e86 (found by fuzz_svg_path), and with it a curve that no tolerance fits.
+  double mag = 0;
+  const auto grow = [&](Point q) { mag = std::max({mag, std::abs(q.x), std::abs(q.y)}); };
+  for (const Subpath& s : subpaths)
+    for (const Piece& p : s.pieces) {
+      grow(p.from);
+      grow(p.to);
+      switch (p.kind) {
+        case CurveKind::Quadratic:
+        case CurveKind::Cubic:
+          for (const Point& q : p.cubic.p) grow(q);
+          break;
+        case CurveKind::CircularArc:
+        case CurveKind::Circle:
+          grow({std::abs(p.centre.x) + std::abs(p.radius), std::abs(p.centre.y) + std::abs(p.radius)});
+          break;
+        case CurveKind::EllipticalArc: {
+          const Affine& m = p.ellipse;
+          grow({std::abs(m.e) + std::abs(m.a) + std::abs(m.c), std::abs(m.f) + std::abs(m.b) + std::abs(m.d)});
+          break;
+        }
+        case CurveKind::Line: break;
+      }
+    }
+  return mag;
+}
+
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& o) {
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance))
     return Error{Error::Kind::Value, "tolerance must be a positive finite number", "", 0};
   if (o.method == Method::AngleLines && !(o.angle_deg > 0 && o.angle_deg <= 180))
     return Error{Error::Kind::Value, "angle must be in (0, 180] degrees", "", 0};
-  double mag = 0;
-  for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces)
-      mag = std::max({mag, std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y)});
+  const double mag = extent(subpaths);
   if (o.tolerance < 1e-10 * mag)
-    return Error{Error::Kind::Value,
-                 "tolerance " + std::to_string(o.tolerance) + " is too small for coordinates of magnitude " +
-                     std::to_string(mag) + " (at least 1e-10 times it is needed in double precision)",
-                 "", 0};
+  {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "tolerance %g is too small for curves reaching coordinates of magnitude %g "
+                  "(at least 1e-10 times it is needed in double precision)", o.tolerance, mag);
+    return Error{Error::Kind::Value, buf, "", 0};
+  }
   return std::nullopt;
 }
 
@@ -889,8 +936,26 @@ Result<std::vector<CurveRecord>> approximate_subpaths(const std::vector<Subpath>
   if (auto e = check_options(subpaths, o)) return *e;
   std::vector<CurveRecord> out;
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces) approximate_piece(p, o, out, stats);
+    for (const Piece& p : s.pieces)
+      if (auto e = approximate_piece_limited(p, o, out, stats)) return *e;
   return out;
+}
+
+std::optional<Error> approximate_piece_limited(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out,
+                                               ApproxStats& stats) {
+  g_work_left = kWorkPerPiece;
+  g_work_active = true;
+  std::optional<Error> err;
+  try {
+    approximate_piece(p, o, out, stats);
+  } catch (const WorkLimit&) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "a curve (%s) needs more than %ld fits/spans at tolerance %g: too complex, raise the tolerance",
+                  curve_kind_name(p.kind), kWorkPerPiece, o.tolerance);
+    err = Error{Error::Kind::Value, buf, "", 0};
+  }
+  g_work_active = false;
+  return err;
 }
 
 }  // namespace arcsweep::approx

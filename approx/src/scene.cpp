@@ -22,7 +22,10 @@ Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& o
     for (const Subpath& s : fp.subpaths) {
       for (const Piece& p : s.pieces) {
         const std::size_t first = ap.records.size();
-        approximate_piece(p, options, ap.records, out.stats);
+        if (auto e = approximate_piece_limited(p, options, ap.records, out.stats)) {
+          e->line = fp.line;
+          return *e;
+        }
         if (measure) {
           const std::vector<CurveRecord> mine(ap.records.begin() + std::ptrdiff_t(first), ap.records.end());
           ap.measured_error = std::max(ap.measured_error, measure_hausdorff(p, mine));

@@ -67,6 +67,14 @@ void approximate_cubic(const Cubic& c, const ApproxOptions& options, std::vector
                        ApproxStats& stats);
 
 /// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
+/// Work allowed per input curve (candidate fits, ellipse spans, 64 segments = 1) before the
+/// approximation gives up with an error instead of running unboundedly on pathological input.
+constexpr long kWorkPerPiece = 200000;
+/// approximate_piece under that budget: an Error when it is exhausted (out is then incomplete).
+std::optional<Error> approximate_piece_limited(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+                                               ApproxStats& stats);
+/// The largest coordinate magnitude the curves can reach (control points, circles, ellipses).
+double extent(const std::vector<Subpath>& subpaths);
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& options);
 
 /// All subpaths of one path, in order; checks the tolerance against the coordinates' magnitude.
