@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -253,6 +254,18 @@ CircleIntersection intersect(const Circle& c1, const Circle& c2) {
 
 // ---- lines and x-monotone curves ---------------------------------------------------------------
 
+namespace {
+// A finite double with at most 26 significant bits (zero included).
+bool few_bits(double v) {
+  if (!std::isfinite(v)) return false;
+  if (v == 0) return true;
+  int e = 0;
+  const double m = std::frexp(v, &e);              // |m| in [0.5, 1)
+  const double scaled = std::ldexp(m, 26);         // exact
+  return scaled == std::trunc(scaled);
+}
+}  // namespace
+
 bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
   if (!force_exact()) {
     const Interval ax(a.x), ay(a.y);
@@ -263,7 +276,18 @@ bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
     if (sd && *sd != Sign::Zero) {
       const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
       const Interval lambda = (wx * vy - wy * vx) / den;
-      *out = RootPoint::lazy(ax + lambda * ux, ay + lambda * uy, std::make_unique<const LineLineRecipe>(a, b, c, d));
+      const Interval x = ax + lambda * ux, y = ay + lambda * uy;
+      // Inputs on a grid cross at grid-like points, which are often doubles. When the middle of
+      // both enclosures is a double with few significant bits, test exactly whether it is the
+      // crossing: then the point is a plain double and later comparisons need no GMP. (Generic
+      // inputs almost never pass the cheap bit test, so they pay nothing.)
+      const Point cand{x.mid(), y.mid()};
+      if (few_bits(cand.x) && few_bits(cand.y) && x.lo() <= cand.x && cand.x <= x.hi() && y.lo() <= cand.y &&
+          cand.y <= y.hi() && orientation(a, b, cand) == Collinear && orientation(c, d, cand) == Collinear) {
+        *out = RootPoint(cand);  // on both lines, which cross once: the crossing itself
+        return true;
+      }
+      *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
       return true;
     }
   }

@@ -102,6 +102,15 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   return c1_above ? Comparison::Larger : Comparison::Smaller;
 }
 
+// Exact comparison of one coordinate, without copying GMP numbers when both are rational (the
+// common case among exact comparisons: equal points built in different ways).
+Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
+  if (p.is_double() || q.is_double() || !p.is_rational() || !q.is_rational()) return x ? compare(p.x(), q.x()) : compare(p.y(), q.y());
+  const RootPoint::Exact& a = p.exact_ref();
+  const RootPoint::Exact& b = q.exact_ref();
+  return to_comparison(sign_of(x ? cmp(a.ax, b.ax) : cmp(a.ay, b.ay)));
+}
+
 }  // namespace
 
 // ---- orientation ---------------------------------------------------------------------------------
@@ -139,7 +148,7 @@ Comparison compare_x(const RootPoint& p, const RootPoint& q) {
     if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
   }
   count_exact(kPred);
-  return compare(p.x(), q.x());
+  return compare_exact(p, q, /*x=*/true);
 }
 
 Comparison compare_y(const RootPoint& p, const RootPoint& q) {
@@ -149,7 +158,7 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
     if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
   }
   count_exact(kPred);
-  return compare(p.y(), q.y());
+  return compare_exact(p, q, /*x=*/false);
 }
 
 Comparison compare_y_to_centre(const RootPoint& p, const Circle& c) {
