@@ -85,14 +85,20 @@ inline std::vector<CurveRecord> grid_circles(int n, unsigned seed, int g, int rm
   return c;
 }
 
+/// m random points inside a size x size box placed at random in the big box (a polygon's corners).
+inline std::vector<Point> random_ring(Rng& r, int m, double box, double size) {
+  const Point o{uniform(r, 0, box), uniform(r, 0, box)};
+  std::vector<Point> p;
+  for (int k = 0; k < m; ++k) p.push_back({o.x + uniform(r, 0, size), o.y + uniform(r, 0, size)});
+  return p;
+}
+
 /// n closed random polygons of m vertices each, each inside a small random box.
 inline std::vector<CurveRecord> closed_polygons(int n, int m, unsigned seed, double box = 1000, double size = 30) {
   Rng r(seed);
   std::vector<CurveRecord> c;
   for (int i = 0; i < n; ++i) {
-    const Point o{uniform(r, 0, box), uniform(r, 0, box)};
-    std::vector<Point> p;
-    for (int k = 0; k < m; ++k) p.push_back({o.x + uniform(r, 0, size), o.y + uniform(r, 0, size)});
+    const std::vector<Point> p = random_ring(r, m, box, size);
     for (int k = 0; k < m; ++k) c.push_back(Segment{p[k], p[(k + 1) % m]});
   }
   return c;
@@ -103,9 +109,7 @@ inline std::vector<CurveRecord> closed_arc_paths(int n, int m, unsigned seed, do
   Rng r(seed);
   std::vector<CurveRecord> c;
   for (int i = 0; i < n; ++i) {
-    const Point o{uniform(r, 0, box), uniform(r, 0, box)};
-    std::vector<Point> p;
-    for (int k = 0; k < m; ++k) p.push_back({o.x + uniform(r, 0, size), o.y + uniform(r, 0, size)});
+    const std::vector<Point> p = random_ring(r, m, box, size);
     for (int k = 0; k < m; ++k) {
       const Point a = p[k], b = p[(k + 1) % m];
       if (k % 2 == 0) {

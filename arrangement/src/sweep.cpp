@@ -422,7 +422,7 @@ class Sweep {
     if (both_leave_p) {
       std::size_t near = 0, which = 0;
       for (std::size_t i = 0; i < x.points.size(); ++i)
-        if (boxes_meet(x.points[i].point, p)) ++near, which = i;
+        if (x.points[i].point.enclosure_meets(p)) ++near, which = i;
       if (near == 1) x.points.erase(x.points.begin() + static_cast<std::ptrdiff_t>(which));
     }
     const std::uint32_t pa = sa.piece, pb = sb.piece;
@@ -432,11 +432,6 @@ class Sweep {
         ev.items.push_back({Event::Through, pa, 0});
         ev.items.push_back({Event::Through, pb, 0});
       }
-  }
-
-  static bool boxes_meet(const RootPoint& q, const RootPoint& p) {
-    const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
-    return meet(q.x_approx(), p.x_approx()) && meet(q.y_approx(), p.y_approx());
   }
 
   // Every strand is registered at the event of its right end when it is made; live_[piece] is the

@@ -346,11 +346,6 @@ const RootPoint* shared_end(const XCurve& c1, const XCurve& c2) {
   return nullptr;
 }
 
-bool boxes_meet(const RootPoint& q, const RootPoint& p) {
-  const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
-  return meet(q.x_approx(), p.x_approx()) && meet(q.y_approx(), p.y_approx());
-}
-
 // The extreme points of one circle shared by pieces on its two halves (they are piece ends).
 XIntersection halves_meet(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
@@ -374,7 +369,7 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
   if (common) {
     std::size_t near = 0, which = 0;
     for (std::size_t i = 0; i < pts.size(); ++i)
-      if (boxes_meet(pts[i].point, *common)) ++near, which = i;
+      if (pts[i].point.enclosure_meets(*common)) ++near, which = i;
     if (near == 1) pts[which].point = *common;
   }
   for (RootIntersection& r : pts) {

@@ -95,6 +95,12 @@ class RootPoint {
   /// an enclosure overflowed). An output conversion, never used by a predicate.
   Point approx() const;
 
+  /// Whether the enclosures of the two points overlap (false proves them different; true proves
+  /// nothing). Used to pick out, among a few computed points, the copy of a point already known.
+  bool enclosure_meets(const RootPoint& o) const {
+    const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
+    return meet(x_, o.x_) && meet(y_, o.y_);
+  }
   /// True when both points share one exact representation (then they are equal). Cheap.
   bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
 
