@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       add_check(app),
       add_arrange(app),
       add_approx(app),
+      add_decompose(app),
   };
 
   try {

@@ -34,5 +34,6 @@ std::string json_number(double v);
 Command add_check(CLI::App& app);
 Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp
 Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp
+Command add_decompose(CLI::App& app);  // issue 5: tools/cmd_decompose.cpp
 
 }  // namespace arcsweep::cli

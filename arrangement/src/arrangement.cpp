@@ -2,6 +2,7 @@
 // answers), winding numbers and areas.
 #include <arcsweep/arrangement/arrangement.hpp>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <deque>
@@ -36,10 +37,6 @@ double theta_minus_sin(double t) {
 
 }  // namespace
 
-namespace {
-
-// The area term of the curve from u to v (doubles) on a support: the chord's shoelace term relative
-// to o, plus the signed circular segment for arcs.
 double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_to_right, Point o) {
   const double chord = 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x));
   if (!circle) return chord;
@@ -50,8 +47,6 @@ double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_t
   const double segment = 0.5 * r2 * theta_minus_sin(theta);
   return chord + (ccw ? segment : -segment);
 }
-
-}  // namespace
 
 double area_term(const XCurve& c, bool left_to_right, Point o) {
   const Point u = (left_to_right ? c.left() : c.right()).approx();
@@ -99,7 +94,7 @@ class ArrangementBuilder : public SweepVisitor {
     a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId()});
     left_.add(n_left);
     right_.add(n_right);
-    below_.push_back(Id<EdgeTag>::kInvalid);
+    a_.below_.push_back(Id<EdgeTag>::kInvalid);
   }
 
   void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
@@ -122,7 +117,7 @@ class ArrangementBuilder : public SweepVisitor {
     ranks_.push_back({lrank, rrank});
   }
 
-  void below(std::uint32_t v, std::uint32_t e) override { below_[v] = e; }
+  void below(std::uint32_t v, std::uint32_t e) override { a_.below_[v] = e; }
 
   void finish() {
     link_halfedges();
@@ -224,8 +219,8 @@ class ArrangementBuilder : public SweepVisitor {
     for (std::size_t k = 0; k < leftmost.size(); ++k) {
       const std::uint32_t v = leftmost[k];
       std::uint32_t f = 0;
-      if (below_[v] != Id<EdgeTag>::kInvalid) {
-        const std::uint32_t c = cycle_of[2 * below_[v]];
+      if (a_.below_[v] != Id<EdgeTag>::kInvalid) {
+        const std::uint32_t c = cycle_of[2 * a_.below_[v]];
         f = face_of_cycle[c];
         assert(f != kNone);  // a component's outer cycle is resolved before any to its right
       }
@@ -315,7 +310,6 @@ class ArrangementBuilder : public SweepVisitor {
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
-  std::vector<std::uint32_t> below_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranks_;  // per edge: (left rank, right rank)
 };
 
@@ -402,6 +396,30 @@ std::string Arrangement::validate() const {
     return err.str();
   }
   return {};
+}
+
+void Arrangement::incident_edges(VertexId v, std::vector<EdgeId>& left, std::vector<EdgeId>& right) const {
+  left.clear();
+  right.clear();
+  // Counterclockwise around v from its bottom-most edge (link_halfedges): the edges leaving to the
+  // right bottom to top, then those arriving from the left top to bottom. ccw(h) = twin(prev(h)),
+  // cw(h) = next(twin(h)).
+  const HalfedgeId out = vertices_[v.index].out;
+  if (is_left_to_right(out)) {
+    HalfedgeId h = out;
+    do {
+      if (is_left_to_right(h)) right.push_back(edge_of(h));
+      else left.push_back(edge_of(h));
+      h = twin(halfedges_[h.index].prev);
+    } while (h != out);
+    std::reverse(left.begin(), left.end());
+  } else {  // no edge to the right: out is the bottom-most edge arriving from the left
+    HalfedgeId h = out;
+    do {
+      left.push_back(edge_of(h));
+      h = halfedges_[twin(h).index].next;
+    } while (h != out);
+  }
 }
 
 XCurve Arrangement::curve(EdgeId e) const {

@@ -1,7 +1,9 @@
 #include <arcsweep/arrangement/svg.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -28,6 +30,31 @@ std::string curve_command(const XCurve& c, bool left_to_right) {
   return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(v.x) + " " + num(v.y);
 }
 
+// An arc or segment command to `to` along the support of edge e, traversed left to right or not.
+std::string support_command(const Arrangement& a, std::uint32_t e, Point to, bool left_to_right) {
+  const Arrangement::Support& s = a.support(a.edges()[e].support);
+  if (!s.circle) return "L" + num(to.x) + " " + num(to.y);
+  const double r = std::sqrt(s.circle->r2_approx().mid());
+  const bool ccw = s.upper != left_to_right;
+  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(to.x) + " " + num(to.y);
+}
+
+// Distinct colours for neighbouring pieces: hues a golden angle apart.
+std::string piece_colour(std::size_t k) {
+  const double h = std::fmod(static_cast<double>(k) * 137.50776405, 360.0) / 60.0;
+  const double s = 0.55, l = 0.62 + 0.12 * static_cast<double>(k % 3) / 2.0;
+  const double c = (1 - std::fabs(2 * l - 1)) * s, x = c * (1 - std::fabs(std::fmod(h, 2.0) - 1)), m = l - c / 2;
+  double rgb[3] = {0, 0, 0};
+  const int sector = static_cast<int>(h) % 6;
+  const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+  rgb[order[sector][0]] = c;
+  rgb[order[sector][1]] = x;
+  char buf[8];
+  const auto byte = [](double v) { return static_cast<int>(std::lround(std::fmin(1.0, std::fmax(0.0, v)) * 255)); };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(rgb[0] + m), byte(rgb[1] + m), byte(rgb[2] + m));
+  return buf;
+}
+
 const char* winding_colour(int w) {
   static const char* kColours[] = {"#ffffff", "#9ecae1", "#4292c6", "#08519c", "#08306b"};
   if (w < 0) return w == -1 ? "#fc9272" : "#de2d26";
@@ -45,6 +72,62 @@ std::string cycle_path(const Arrangement& a, HalfedgeId start) {
     h = a.halfedge(h).next;
   } while (h != start);
   return d + "Z";
+}
+
+std::string trapezoid_path(const Arrangement& a, const Trapezoid& t) {
+  const std::array<Point, 4> c = corners(a, t);
+  return "M" + num(c[0].x) + " " + num(c[0].y) + support_command(a, t.bottom.index, c[1], true) + "L" + num(c[2].x) +
+         " " + num(c[2].y) + support_command(a, t.top.index, c[3], false) + "Z";
+}
+
+void write_decomposition_svg(std::ostream& out, const std::vector<DecompositionView>& views,
+                             const DecompositionSvgOptions& o) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const DecompositionView& v : views) {
+    for (const auto& t : v.decomposition->trapezoids) {
+      for (const Point p : corners(*v.arrangement, t))
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    for (const auto& vx : v.arrangement->vertices()) {
+      const Point p = vx.point.approx();
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+  }
+  if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
+  double w = x1 - x0, h = y1 - y0;
+  if (!(w > 0)) w = h > 0 ? h : 1;
+  if (!(h > 0)) h = w;
+  const double pad = 0.04 * std::max(w, h);
+  const double scale = o.width_px / (w + 2 * pad);
+  const double height_px = std::ceil((h + 2 * pad) * scale);
+  const double stroke = 0.8 / scale;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
+      << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+  if (o.flip_y)
+    out << "<g transform=\"scale(" << num(scale) << " " << num(-scale) << ") translate(" << num(pad - x0) << " "
+        << num(-(y1 + pad)) << ")\">\n";
+  else
+    out << "<g transform=\"scale(" << num(scale) << ") translate(" << num(pad - x0) << " " << num(pad - y0) << ")\">\n";
+  std::size_t k = 0;
+  for (const DecompositionView& v : views) {
+    out << "<g stroke=\"#555\" stroke-width=\"" << num(stroke * 0.5) << "\">\n";
+    for (const auto& t : v.decomposition->trapezoids)
+      out << "<path fill=\"" << piece_colour(k++) << "\" d=\"" << trapezoid_path(*v.arrangement, t) << "\"/>\n";
+    out << "</g>\n<g fill=\"none\" stroke=\"#000\" stroke-width=\"" << num(stroke * 1.5) << "\">\n";
+    const Arrangement& a = *v.arrangement;
+    const FillRule rule = v.decomposition->rule;
+    for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
+      const bool above = is_filled(rule, a.face(a.halfedge(HalfedgeId(2 * e)).face).winding);
+      const bool below = is_filled(rule, a.face(a.halfedge(HalfedgeId(2 * e + 1)).face).winding);
+      if (above == below) continue;
+      const Point l = a.vertex(a.edge(EdgeId(e)).left).point.approx();
+      const Point r = a.vertex(a.edge(EdgeId(e)).right).point.approx();
+      out << "<path d=\"M" << num(l.x) << " " << num(l.y) << support_command(a, e, r, true) << "\"/>\n";
+    }
+    out << "</g>\n";
+  }
+  out << "</g>\n</svg>\n";
 }
 
 void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {

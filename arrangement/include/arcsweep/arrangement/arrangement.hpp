@@ -110,6 +110,12 @@ class Arrangement {
     return {curve_refs_.data() + x.curves_begin, curve_refs_.data() + x.curves_begin + x.curves_count};
   }
   const Support& support(std::uint32_t s) const { return supports_[s]; }
+  /// For a vertex with no edge arriving from the left: the edge right below it (as the sweep
+  /// found it), or an invalid id when nothing lies below; invalid for the other vertices.
+  EdgeId below(VertexId v) const { return EdgeId(below_[v.index]); }
+  /// The edges arriving at v from the left and those leaving it to the right, each bottom to top
+  /// (read off the rotation around v, so no geometry).
+  void incident_edges(VertexId v, std::vector<EdgeId>& left, std::vector<EdgeId>& right) const;
 
   static HalfedgeId twin(HalfedgeId h) { return HalfedgeId(h.index ^ 1u); }
   static EdgeId edge_of(HalfedgeId h) { return EdgeId(h.index >> 1); }
@@ -141,6 +147,7 @@ class Arrangement {
   std::vector<Face> faces_;
   std::vector<Support> supports_;
   std::vector<CurveRef> curve_refs_;
+  std::vector<std::uint32_t> below_;  // per vertex, see below()
   std::size_t components_ = 0;
   bool closed_ = false;
   std::uint32_t curves_ = 0, skipped_ = 0;
@@ -155,5 +162,8 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
 /// closed cycle it gives the enclosed signed area (counterclockwise positive). Floating point: this
 /// is an output conversion, not a predicate.
 double area_term(const XCurve& c, bool left_to_right, Point o);
+/// The same from the ends u, v as doubles, on a line (circle == nullptr) or on the upper or lower
+/// half of a circle, traversed left to right or not.
+double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_to_right, Point o);
 
 }  // namespace arcsweep

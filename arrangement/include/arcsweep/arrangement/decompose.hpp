@@ -1,0 +1,82 @@
+#pragma once
+// The filled region of an arrangement, under a fill rule, cut into pseudo-trapezoids: pieces with
+// a vertical left and right side (possibly of length zero), one x-monotone curve (segment or arc)
+// on top and one at the bottom. For straight edges, also triangles.
+//
+//   decompose(arrangement, rule) -> Decomposition
+//
+// How (docs/decompose.md has the pictures): a second sweep over the vertices of the arrangement
+// in xy order, purely combinatorial. Only *boundary* edges take part (a filled face on one side,
+// an unfilled one on the other): edges between two filled faces do not cut the region. The status
+// line is a list of boundary edges bottom to top; between two consecutive ones lies a gap, filled
+// or not. At each vertex on the boundary a vertical wall goes up and down to the neighbouring
+// boundary edges: the gaps it touches close (a pseudo-trapezoid each, when filled and wider than
+// zero) and new gaps open. Where the curve on one side of a gap goes on through the vertex on the
+// same line or circle, the gap is not closed (merging; DecomposeOptions::merge).
+//
+// The seed study casts rays only from "pointy" vertices (where the boundary turns back in x) to
+// make the region x-monotone, then splits each monotone piece at its other vertices; the count of
+// those monotone pieces is reported as well (monotone_pieces).
+//
+// Exactness: walls stand at vertex x-coordinates and end on arrangement edges; a piece is exactly
+// (left vertex, right vertex, bottom curve, top curve). Corners are materialised only on output
+// (corners(), as doubles). A corner on an arc at a one-root x is a nested radical, so it is kept
+// implicit rather than as a RootPoint.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/error.hpp>
+
+namespace arcsweep {
+
+struct Trapezoid {
+  VertexId left, right;       ///< the walls stand at x(left) < x(right)
+  EdgeId bottom, top;         ///< the bottom and top curves: their edges at the left wall
+  EdgeId bottom_end, top_end; ///< ... and at the right wall (same line or circle half)
+};
+
+struct DecomposeOptions {
+  /// Let a piece run on through vertices where its top or bottom curve goes on along the same
+  /// support (fewer pieces; without it there is one piece per wall-to-wall slab).
+  bool merge = true;
+};
+
+struct Decomposition {
+  FillRule rule = FillRule::NonZero;
+  std::vector<Trapezoid> trapezoids;
+  std::size_t monotone_pieces = 0;  ///< x-monotone pieces with walls only at pointy vertices
+  std::size_t boundary_edges = 0;   ///< edges between a filled and an unfilled face
+  std::size_t walls = 0;            ///< vertices on the boundary (each casts a wall up and down)
+  std::size_t locate_steps = 0;     ///< non-boundary edges stepped over to find a wall's ends
+};
+
+/// Decomposes the filled region of a closed arrangement; an error when !a.closed() (no winding
+/// numbers, so no filled region).
+Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const DecomposeOptions& options = {});
+
+/// A piece's corners as doubles (output conversion): bottom-left, bottom-right, top-right,
+/// top-left. A corner where a wall meets a vertex is that vertex's point.
+std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t);
+/// The area of a piece (floating point, like the face areas: from its corners plus the circular
+/// segments of arc sides).
+double area(const Arrangement& a, const Trapezoid& t);
+/// Sum of the areas of the pieces.
+double total_area(const Arrangement& a, const Decomposition& d);
+/// Whether the piece's top and bottom are both segments.
+bool is_straight(const Arrangement& a, const Trapezoid& t);
+
+/// Triangles of a decomposition whose pieces are all straight: each piece as two triangles, or one
+/// where a wall has length zero; counterclockwise (y up); corners shared through one vertex array
+/// (a corner is keyed by the vertex it is, or by its wall and the edge it lies on).
+struct Triangulation {
+  std::vector<Point> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+/// nullopt when some piece has an arc side.
+std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d);
+double total_area(const Triangulation& t);
+
+}  // namespace arcsweep

@@ -1,0 +1,320 @@
+// Pseudo-trapezoids of the filled region (decompose.hpp explains the sweep) and their triangles.
+#include <arcsweep/arrangement/decompose.hpp>
+
+#include <cassert>
+#include <cmath>
+#include <unordered_map>
+
+#include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/predicates.hpp>
+
+namespace arcsweep {
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+
+// Whether two edges lie on the same line or the same circle half (exact).
+bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
+  const std::uint32_t s1 = a.edges()[e1].support, s2 = a.edges()[e2].support;
+  if (s1 == s2) return true;
+  const Arrangement::Support& p = a.support(s1);
+  const Arrangement::Support& q = a.support(s2);
+  if (static_cast<bool>(p.circle) != static_cast<bool>(q.circle)) return false;
+  if (!p.circle) return orientation(p.a, p.b, q.a) == Collinear && orientation(p.a, p.b, q.b) == Collinear;
+  return p.upper == q.upper && (p.circle == q.circle || *p.circle == *q.circle);
+}
+
+// The sweep over the boundary edges. Status lines are doubly linked lists over edge ids with two
+// sentinels, kBot = E and kTop = E + 1: one over all edges (to place vertices that have no edge to
+// their left, through Arrangement::below), one over the boundary edges only. A gap is keyed by the
+// boundary edge below it (kBot for the lowest).
+class RegionSweep {
+ public:
+  RegionSweep(const Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& out)
+      : a_(a), merge_(o.merge), out_(out) {
+    const std::size_t ne = a.number_of_edges();
+    bot_ = static_cast<std::uint32_t>(ne);
+    top_ = bot_ + 1;
+    std::vector<bool> face_filled(a.number_of_faces());
+    for (std::size_t f = 0; f < a.number_of_faces(); ++f) face_filled[f] = is_filled(rule, a.faces()[f].winding);
+    boundary_.resize(ne);
+    filled_above_.resize(ne + 2, false);
+    for (std::uint32_t e = 0; e < ne; ++e) {
+      const bool above = face_filled[a.halfedge(HalfedgeId(2 * e)).face.index];
+      const bool below = face_filled[a.halfedge(HalfedgeId(2 * e + 1)).face.index];
+      boundary_[e] = above != below;
+      filled_above_[e] = above;
+      out_.boundary_edges += boundary_[e];
+    }
+    up_.assign(ne + 2, kNone);
+    down_.assign(ne + 2, kNone);
+    bup_.assign(ne + 2, kNone);
+    bdown_.assign(ne + 2, kNone);
+    up_[bot_] = bup_[bot_] = top_;
+    down_[top_] = bdown_[top_] = bot_;
+    gap_.assign(ne + 1, Gap{});
+    piece_used_.clear();
+  }
+
+  void run() {
+    std::vector<EdgeId> left, right;
+    for (std::uint32_t v = 0; v < a_.number_of_vertices(); ++v) {
+      a_.incident_edges(VertexId(v), left, right);
+      step(v, left, right);
+    }
+  }
+
+ private:
+  struct Gap {
+    std::uint32_t open = kNone;  // the vertex whose wall is its left side
+    std::uint32_t bottom = kNone, top = kNone;  // its curves at that wall
+    std::uint32_t piece = kNone;  // its x-monotone piece (walls only at pointy vertices)
+  };
+
+  static void link(std::vector<std::uint32_t>& up, std::vector<std::uint32_t>& down, std::uint32_t below,
+                   const std::vector<std::uint32_t>& chain, std::uint32_t above) {
+    std::uint32_t prev = below;
+    for (const std::uint32_t e : chain) {
+      down[e] = prev;
+      up[prev] = e;
+      prev = e;
+    }
+    up[prev] = above;
+    down[above] = prev;
+  }
+
+  std::uint32_t new_piece() {
+    piece_used_.push_back(false);
+    return static_cast<std::uint32_t>(piece_used_.size() - 1);
+  }
+
+  void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
+    gap_[key] = Gap{v, key == bot_ ? kNone : key, top, piece};
+  }
+
+  // The gap keyed `key` ends at the wall of v, under `top`.
+  void close(std::uint32_t key, std::uint32_t top, std::uint32_t v) {
+    const Gap& g = gap_[key];
+    if (key == bot_ || !filled_above_[key]) return;
+    assert(top != top_ && g.open != kNone);
+    if (compare_x(a_.vertex(VertexId(g.open)).point, a_.vertex(VertexId(v)).point) == Comparison::Equal) return;
+    Trapezoid t;
+    t.left = VertexId(g.open);
+    t.right = VertexId(v);
+    t.bottom = EdgeId(g.bottom);
+    t.top = EdgeId(g.top);
+    t.bottom_end = EdgeId(key);
+    t.top_end = EdgeId(top);
+    out_.trapezoids.push_back(t);
+    if (!piece_used_[g.piece]) {
+      piece_used_[g.piece] = true;
+      ++out_.monotone_pieces;
+    }
+  }
+
+  void step(std::uint32_t v, const std::vector<EdgeId>& left, const std::vector<EdgeId>& right) {
+    // The full status line.
+    L_.clear();
+    R_.clear();
+    for (const EdgeId e : left) L_.push_back(e.index);
+    for (const EdgeId e : right) R_.push_back(e.index);
+    std::uint32_t below, above;
+    if (!L_.empty()) {
+      below = down_[L_.front()];
+      above = up_[L_.back()];
+#ifndef NDEBUG
+      for (std::size_t i = 0; i + 1 < L_.size(); ++i) assert(up_[L_[i]] == L_[i + 1]);
+#endif
+    } else {
+      const EdgeId b = a_.below(VertexId(v));
+      below = b.valid() ? b.index : bot_;
+      above = up_[below];
+    }
+    link(up_, down_, below, R_, above);
+
+    // The boundary status line.
+    LB_.clear();
+    RB_.clear();
+    for (const std::uint32_t e : L_)
+      if (boundary_[e]) LB_.push_back(e);
+    for (const std::uint32_t e : R_)
+      if (boundary_[e]) RB_.push_back(e);
+    if (LB_.empty() && RB_.empty()) return;
+    ++out_.walls;
+    std::uint32_t bbelow;
+    if (!LB_.empty()) {
+      bbelow = bdown_[LB_.front()];
+    } else {
+      bbelow = below;
+      while (bbelow != bot_ && !boundary_[bbelow]) {
+        bbelow = down_[bbelow];
+        ++out_.locate_steps;
+      }
+    }
+    const std::uint32_t babove = LB_.empty() ? bup_[bbelow] : bup_[LB_.back()];
+
+    if (LB_.empty()) {  // v splits the gap it lies in
+      close(bbelow, babove, v);
+      link(bup_, bdown_, bbelow, RB_, babove);
+      open(bbelow, RB_.front(), v, new_piece());
+      for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
+      open(RB_.back(), babove, v, new_piece());
+      return;
+    }
+    if (RB_.empty()) {  // the gaps around v's left edges end; one gap goes on
+      close(bbelow, LB_.front(), v);
+      for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
+      close(LB_.back(), babove, v);
+      link(bup_, bdown_, bbelow, RB_, babove);
+      open(bbelow, babove, v, new_piece());
+      return;
+    }
+    // Edges on both sides. The lowest and highest gaps go on through v when their curve at v goes
+    // on along the same support; a 1/1 vertex keeps the x-monotone pieces of both.
+    const bool one_one = LB_.size() == 1 && RB_.size() == 1;
+    const bool lower_on = merge_ && same_support(a_, LB_.front(), RB_.front());
+    const bool upper_on = merge_ && same_support(a_, LB_.back(), RB_.back());
+    std::uint32_t lower_piece = kNone, upper_piece = kNone;
+    if (!lower_on) {
+      close(bbelow, LB_.front(), v);
+      lower_piece = one_one ? gap_[bbelow].piece : new_piece();
+    }
+    for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
+    const Gap upper_gap = gap_[LB_.back()];
+    if (!upper_on) {
+      close(LB_.back(), babove, v);
+      upper_piece = one_one ? upper_gap.piece : new_piece();
+    }
+    link(bup_, bdown_, bbelow, RB_, babove);
+    if (!lower_on) open(bbelow, RB_.front(), v, lower_piece);
+    for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
+    if (upper_on) {
+      gap_[RB_.back()] = upper_gap;
+    } else {
+      open(RB_.back(), babove, v, upper_piece);
+    }
+  }
+
+  const Arrangement& a_;
+  const bool merge_;
+  Decomposition& out_;
+  std::uint32_t bot_ = 0, top_ = 0;
+  std::vector<bool> boundary_, filled_above_;
+  std::vector<std::uint32_t> up_, down_, bup_, bdown_;
+  std::vector<Gap> gap_;
+  std::vector<bool> piece_used_;
+  std::vector<std::uint32_t> L_, R_, LB_, RB_;
+};
+
+// y of the support of edge e at x (doubles; output conversion).
+double y_on(const Arrangement& a, std::uint32_t e, double x) {
+  const Arrangement::Support& s = a.support(a.edges()[e].support);
+  if (!s.circle) {
+    if (s.b.x == s.a.x) return s.a.y;
+    return s.a.y + (x - s.a.x) / (s.b.x - s.a.x) * (s.b.y - s.a.y);
+  }
+  const double cx = s.circle->cx_approx().mid(), cy = s.circle->cy_approx().mid();
+  const double r = std::sqrt(s.circle->r2_approx().mid()), dx = x - cx;
+  const double h = std::sqrt(std::fmax(0.0, (r - dx) * (r + dx)));
+  return s.upper ? cy + h : cy - h;
+}
+
+// Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
+// kNone; and the point as doubles.
+std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall) {
+  const Arrangement::Edge& x = a.edges()[e];
+  const VertexId end = left_wall ? x.left : x.right;
+  if (end == u || compare_x(a.vertex(end).point, a.vertex(u).point) == Comparison::Equal) return end.index;
+  return kNone;
+}
+
+Point wall_point(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall) {
+  const std::uint32_t w = wall_vertex(a, e, u, left_wall);
+  if (w != kNone) return a.vertex(VertexId(w)).point.approx();
+  const double x = a.vertex(u).point.approx().x;
+  return {x, y_on(a, e, x)};
+}
+
+}  // namespace
+
+Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const DecomposeOptions& options) {
+  if (!a.closed())
+    return Error{Error::Kind::Value,
+                 "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
+  Decomposition d;
+  d.rule = rule;
+  RegionSweep sweep(a, rule, options, d);
+  sweep.run();
+  return d;
+}
+
+std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t) {
+  return {wall_point(a, t.bottom.index, t.left, true), wall_point(a, t.bottom_end.index, t.right, false),
+          wall_point(a, t.top_end.index, t.right, false), wall_point(a, t.top.index, t.left, true)};
+}
+
+double area(const Arrangement& a, const Trapezoid& t) {
+  const std::array<Point, 4> c = corners(a, t);
+  const Arrangement::Support& b = a.support(a.edge(t.bottom).support);
+  const Arrangement::Support& u = a.support(a.edge(t.top).support);
+  const Point o = c[0];
+  return area_term(c[0], c[1], b.circle.get(), b.upper, true, o) + area_term(c[1], c[2], nullptr, false, true, o) +
+         area_term(c[2], c[3], u.circle.get(), u.upper, false, o) + area_term(c[3], c[0], nullptr, false, true, o);
+}
+
+double total_area(const Arrangement& a, const Decomposition& d) {
+  double sum = 0;
+  for (const Trapezoid& t : d.trapezoids) sum += area(a, t);
+  return sum;
+}
+
+bool is_straight(const Arrangement& a, const Trapezoid& t) {
+  return !a.support(a.edge(t.bottom).support).circle && !a.support(a.edge(t.top).support).circle;
+}
+
+std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d) {
+  for (const Trapezoid& t : d.trapezoids)
+    if (!is_straight(a, t)) return std::nullopt;
+  Triangulation out;
+  std::vector<std::uint32_t> at_vertex(a.number_of_vertices(), kNone);
+  std::unordered_map<std::uint64_t, std::uint32_t> at_wall;  // (wall vertex, edge) -> index
+  const auto corner = [&](std::uint32_t e, VertexId u, bool left_wall) {
+    const std::uint32_t w = wall_vertex(a, e, u, left_wall);
+    std::uint32_t* slot;
+    if (w != kNone) {
+      slot = &at_vertex[w];
+    } else {
+      const auto key = (static_cast<std::uint64_t>(u.index) << 32) | e;
+      slot = &at_wall.try_emplace(key, kNone).first->second;
+    }
+    if (*slot == kNone) {
+      *slot = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back(wall_point(a, e, u, left_wall));
+    }
+    return *slot;
+  };
+  for (const Trapezoid& t : d.trapezoids) {
+    const std::uint32_t bl = corner(t.bottom.index, t.left, true), br = corner(t.bottom_end.index, t.right, false);
+    const std::uint32_t tr = corner(t.top_end.index, t.right, false), tl = corner(t.top.index, t.left, true);
+    if (bl != tl && br != tr) {
+      out.triangles.push_back({bl, br, tr});
+      out.triangles.push_back({bl, tr, tl});
+    } else if (bl != tl) {
+      out.triangles.push_back({bl, br, tl});
+    } else if (br != tr) {
+      out.triangles.push_back({bl, br, tr});
+    }
+  }
+  return out;
+}
+
+double total_area(const Triangulation& t) {
+  double sum = 0;
+  for (const auto& tri : t.triangles) {
+    const Point p = t.vertices[tri[0]], q = t.vertices[tri[1]], r = t.vertices[tri[2]];
+    sum += 0.5 * ((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x));
+  }
+  return sum;
+}
+
+}  // namespace arcsweep

@@ -1,0 +1,235 @@
+// arcsweep decompose IN(.curves|.svg) [--fill-rule R] [--biarc|--lines|--angle-deg A --tolerance T]
+//                   [--no-merge] [--json] [--svg OUT.svg]
+//
+// The filled region cut into pseudo-trapezoids (and triangles where every piece is straight). A
+// .curves file is one path under --fill-rule (default nonzero). An .svg file is approximated first
+// (as `arcsweep approx` does) and every path is arranged and decomposed on its own, with its own
+// fill rule unless --fill-rule is given, in paint order.
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <arcsweep/approx/scene.hpp>
+#include <arcsweep/approx/svg.hpp>
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/decompose.hpp>
+#include <arcsweep/arrangement/svg.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+
+#include "commands.hpp"
+
+namespace arcsweep::cli {
+namespace {
+
+struct DecomposeCliOptions {
+  std::string input;
+  std::string rule;  // empty: nonzero for .curves, each path's own for .svg
+  bool biarc = false, lines = false;
+  double angle_deg = 0;
+  double tolerance = 0;
+  bool no_merge = false;
+  bool json = false;
+  std::string svg;
+};
+
+std::optional<FillRule> parse_rule(const std::string& s) {
+  if (s == "evenodd") return FillRule::EvenOdd;
+  if (s == "nonzero") return FillRule::NonZero;
+  if (s == "positive") return FillRule::Positive;
+  if (s == "negative") return FillRule::Negative;
+  return std::nullopt;
+}
+
+bool has_svg_extension(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".svg";
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct PathResult {
+  Arrangement arrangement;
+  Decomposition decomposition;
+  std::size_t unmerged = 0;
+  std::optional<Triangulation> triangles;
+  double area = 0, area_faces = 0;
+};
+
+int run_decompose(const DecomposeCliOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  std::optional<FillRule> forced;
+  if (!opt.rule.empty()) forced = parse_rule(opt.rule);  // validated by CLI11
+
+  // The paths: their records and fill rules.
+  std::vector<std::vector<CurveRecord>> paths;
+  std::vector<FillRule> rules;
+  double approx_ms = 0;
+  const bool svg_input = has_svg_extension(opt.input);
+  std::size_t skipped = 0;
+  if (svg_input) {
+    auto scene = approx::read_svg_file(opt.input);
+    if (!scene) return report(scene.error());
+    for (const std::string& w : scene->warnings) std::cerr << "arcsweep: warning: " << w << '\n';
+    approx::ApproxOptions o;
+    if (opt.lines) {
+      o.method = approx::Method::Lines;
+    } else if (opt.angle_deg > 0) {
+      o.method = approx::Method::AngleLines;
+      o.angle_deg = opt.angle_deg;
+    }
+    o.tolerance = opt.tolerance > 0 || o.method != approx::Method::AngleLines ? opt.tolerance : 1;
+    const auto t0 = clock::now();
+    auto result = approx::approximate_scene(scene.value(), o, false);
+    approx_ms = ms_since(t0);
+    if (!result) {
+      Error e = result.error();
+      e.file = opt.input;
+      return report(e);
+    }
+    for (std::size_t i = 0; i < result->paths.size(); ++i) {
+      paths.push_back(std::move(result->paths[i].records));
+      const bool evenodd = scene->paths[i].rule == approx::FillRule::EvenOdd;
+      rules.push_back(forced ? *forced : evenodd ? FillRule::EvenOdd : FillRule::NonZero);
+    }
+  } else {
+    if (opt.biarc || opt.lines || opt.angle_deg > 0 || opt.tolerance > 0)
+      std::cerr << "arcsweep: warning: " << opt.input
+                << ": --biarc/--lines/--angle-deg/--tolerance apply to .svg input only; ignored\n";
+    auto input = read_curves_file(opt.input);
+    if (!input) return report(input.error());
+    paths.push_back(std::move(input->records));
+    rules.push_back(forced ? *forced : FillRule::NonZero);
+  }
+
+  std::vector<PathResult> results(paths.size());
+  double arrange_ms = 0, decompose_ms = 0, triangulate_ms = 0;
+  DecomposeOptions merged, unmerged;
+  merged.merge = !opt.no_merge;
+  unmerged.merge = false;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    PathResult& r = results[i];
+    auto t0 = clock::now();
+    try {
+      r.arrangement = build_arrangement(paths[i]);
+    } catch (const std::exception& e) {
+      return report(Error{Error::Kind::Internal, e.what(), opt.input, 0});
+    }
+    arrange_ms += ms_since(t0);
+    skipped += r.arrangement.skipped();
+    const std::string where = svg_input ? opt.input + ": path " + std::to_string(i) : opt.input;
+    for (const std::string& w : r.arrangement.warnings()) std::cerr << "arcsweep: warning: " << where << ": " << w << '\n';
+    t0 = clock::now();
+    auto d = decompose(r.arrangement, rules[i], merged);
+    decompose_ms += ms_since(t0);
+    if (!d) {
+      Error e = d.error();
+      e.file = where;
+      return report(e);
+    }
+    r.decomposition = std::move(d.value());
+    r.unmerged = opt.no_merge ? r.decomposition.trapezoids.size()
+                              : decompose(r.arrangement, rules[i], unmerged)->trapezoids.size();
+    t0 = clock::now();
+    r.triangles = triangulate(r.arrangement, r.decomposition);
+    triangulate_ms += ms_since(t0);
+    r.area = total_area(r.arrangement, r.decomposition);
+    r.area_faces = r.arrangement.filled_area(rules[i]).value_or(0);
+  }
+
+  if (!opt.svg.empty()) {
+    std::ofstream out(opt.svg);
+    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.svg, 0});
+    std::vector<DecompositionView> views;
+    for (const PathResult& r : results) views.push_back({&r.arrangement, &r.decomposition});
+    DecompositionSvgOptions so;
+    so.flip_y = !svg_input;  // SVG documents have y down; .curves files y up
+    write_decomposition_svg(out, views, so);
+    out.flush();
+    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
+  }
+
+  std::size_t trapezoids = 0, unmerged_total = 0, monotone = 0, walls = 0, vertices = 0, edges = 0, straight_paths = 0;
+  std::size_t triangles = 0;
+  double area = 0, area_faces = 0;
+  for (const PathResult& r : results) {
+    trapezoids += r.decomposition.trapezoids.size();
+    unmerged_total += r.unmerged;
+    monotone += r.decomposition.monotone_pieces;
+    walls += r.decomposition.walls;
+    vertices += r.arrangement.number_of_vertices();
+    edges += r.arrangement.number_of_edges();
+    area += r.area;
+    area_faces += r.area_faces;
+    if (r.triangles) {
+      ++straight_paths;
+      triangles += r.triangles->triangles.size();
+    }
+  }
+  const bool all_straight = straight_paths == results.size();
+  const std::string rule_name = forced ? to_string(*forced) : svg_input ? "per-path" : "nonzero";
+  const double build_ms = approx_ms + arrange_ms + decompose_ms + triangulate_ms;
+  if (opt.json) {
+    std::cout << "{\"file\": " << json_string(opt.input) << ", \"paths\": " << results.size()
+              << ", \"fill_rule\": " << json_string(rule_name) << ", \"skipped\": " << skipped
+              << ", \"vertices\": " << vertices << ", \"edges\": " << edges << ", \"trapezoids\": " << trapezoids
+              << ", \"trapezoids_unmerged\": " << unmerged_total << ", \"monotone_pieces\": " << monotone
+              << ", \"walls\": " << walls << ", \"triangles\": " << (all_straight ? std::to_string(triangles) : "null")
+              << ", \"area\": " << json_number(area) << ", \"area_faces\": " << json_number(area_faces)
+              << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(arrange_ms)
+              << ", \"decompose_ms\": " << json_number(decompose_ms)
+              << ", \"triangulate_ms\": " << json_number(triangulate_ms) << ", \"build_ms\": " << json_number(build_ms)
+              << "}\n";
+  } else {
+    std::cout << "file            " << opt.input << '\n'
+              << "paths           " << results.size() << "  (fill rule " << rule_name << ")\n"
+              << "arrangements    " << vertices << " vertices, " << edges << " edges\n"
+              << "trapezoids      " << trapezoids << "  (" << unmerged_total << " without merging, " << monotone
+              << " x-monotone pieces)\n"
+              << "triangles       " << (all_straight ? std::to_string(triangles) : "n/a (arcs)") << '\n'
+              << "area            " << json_number(area) << "  (faces: " << json_number(area_faces) << ")\n"
+              << "time            " << build_ms << " ms (approx " << approx_ms << ", arrange " << arrange_ms
+              << ", decompose " << decompose_ms << ", triangulate " << triangulate_ms << ")\n";
+    if (!opt.svg.empty()) std::cout << "picture         " << opt.svg << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_decompose(CLI::App& app) {
+  auto* sub = app.add_subcommand("decompose",
+                                 "Cut the filled region into pseudo-trapezoids (and triangles for straight edges)");
+  auto opt = std::make_shared<DecomposeCliOptions>();
+  sub->add_option("IN", opt->input, "input .curves file (one path) or .svg file (every filled path)")->required();
+  sub->add_option("--fill-rule", opt->rule,
+                  "evenodd, nonzero, positive or negative (default: nonzero for .curves, each path's own for .svg)")
+      ->check(CLI::IsMember({"evenodd", "nonzero", "positive", "negative"}));
+  auto* biarc = sub->add_flag("--biarc", opt->biarc, ".svg: approximate by certified biarcs (the default)");
+  auto* lines = sub->add_flag("--lines", opt->lines, ".svg: approximate by certified line segments");
+  auto* angle = sub->add_option("--angle-deg", opt->angle_deg, ".svg: the seed's angle rule for segments")
+                    ->check(CLI::Range(1e-6, 180.0));
+  biarc->excludes(lines)->excludes(angle);
+  lines->excludes(angle);
+  sub->add_option("--tolerance", opt->tolerance, ".svg: Hausdorff tolerance in document units (biarc, lines)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--no-merge", opt->no_merge, "one piece per wall-to-wall slab (no merging along a curve)");
+  sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
+  sub->add_option("--svg", opt->svg, "draw the pieces, each in its own colour, over the outline, to this SVG file");
+  sub->callback([opt] {
+    if (has_svg_extension(opt->input) && !(opt->angle_deg > 0) && !(opt->tolerance > 0))
+      throw CLI::ValidationError("--tolerance", "required for .svg input (with --biarc or --lines)");
+  });
+  return {sub, [opt] { return run_decompose(*opt); }};
+}
+
+}  // namespace arcsweep::cli
