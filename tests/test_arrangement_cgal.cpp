@@ -13,6 +13,7 @@
 
 #include <arcsweep/approx/scene.hpp>
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/decompose.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "arrangement_families.hpp"
@@ -52,6 +53,12 @@ void compare_with_cgal(const std::string& name, const std::vector<CurveRecord>& 
     INFO("evenodd " << eo << " vs " << *r.area_evenodd << ", nonzero " << nz << " vs " << *r.area_nonzero);
     CHECK(close_areas(eo, *r.area_evenodd));
     CHECK(close_areas(nz, *r.area_nonzero));
+    // The pseudo-trapezoids of the filled region add up to CGAL's filled area.
+    const double deo = total_area(a, decompose(a, FillRule::EvenOdd).value());
+    const double dnz = total_area(a, decompose(a, FillRule::NonZero).value());
+    INFO("pieces: evenodd " << deo << ", nonzero " << dnz);
+    CHECK(close_areas(deo, *r.area_evenodd));
+    CHECK(close_areas(dnz, *r.area_nonzero));
   }
 }
 
@@ -122,6 +129,40 @@ TEST_CASE("CGAL: the bundled samples", "[arrangement][cgal]") {
   CHECK(v.vertices == 25);
   CHECK(v.edges == 39);
   CHECK(v.faces == 16);
+}
+
+TEST_CASE("CGAL: the bundled SVGs decomposed path by path with their own fill rules", "[decompose][cgal]") {
+  // The SVG model: each path is its own arrangement under its own rule; the pieces of each add up
+  // to CGAL's filled area of that path under that rule.
+  for (const char* name : {"spiral-high-winding.svg", "spiral-low-winding.svg", "self_intersecting_path.svg", "tiger.svg"}) {
+    const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
+    REQUIRE(scene.ok());
+    for (const approx::Method m : {approx::Method::Biarc, approx::Method::Lines}) {
+      approx::ApproxOptions o;
+      o.method = m;
+      o.tolerance = 0.1;
+      const auto result = approx::approximate_scene(scene.value(), o, /*measure=*/false);
+      REQUIRE(result.ok());
+      for (std::size_t i = 0; i < result->paths.size(); ++i) {
+        INFO(name << (m == approx::Method::Biarc ? " biarcs" : " lines") << ", path " << i);
+        const auto& records = result->paths[i].records;
+        const bool evenodd = scene->paths[i].rule == approx::FillRule::EvenOdd;
+        const Arrangement a = build_arrangement(records);
+        REQUIRE(a.closed());
+        const Decomposition d = decompose(a, evenodd ? FillRule::EvenOdd : FillRule::NonZero).value();
+        const cgal_oracle::Result r = cgal_oracle::arrange(records);
+        REQUIRE(r.closed);
+        const double expected = evenodd ? *r.area_evenodd : *r.area_nonzero;
+        INFO("pieces " << total_area(a, d) << " vs CGAL " << expected);
+        CHECK(close_areas(total_area(a, d), expected));
+        if (m == approx::Method::Lines) {
+          const auto t = triangulate(a, d);
+          REQUIRE(t);
+          CHECK(close_areas(total_area(*t), expected));
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("CGAL: the bundled SVGs approximated by biarcs and by segments", "[arrangement][cgal]") {

@@ -170,20 +170,20 @@ class RegionSweep {
       return;
     }
     // Edges on both sides. The lowest and highest gaps go on through v when their curve at v goes
-    // on along the same support; a 1/1 vertex keeps the x-monotone pieces of both.
-    const bool one_one = LB_.size() == 1 && RB_.size() == 1;
+    // on along the same support. Either way they stay in their x-monotone pieces: the two curves
+    // beside each of those walls lie on opposite sides of v, so v is not pointy towards them.
     const bool lower_on = merge_ && same_support(a_, LB_.front(), RB_.front());
     const bool upper_on = merge_ && same_support(a_, LB_.back(), RB_.back());
     std::uint32_t lower_piece = kNone, upper_piece = kNone;
     if (!lower_on) {
       close(bbelow, LB_.front(), v);
-      lower_piece = one_one ? gap_[bbelow].piece : new_piece();
+      lower_piece = gap_[bbelow].piece;
     }
     for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
     const Gap upper_gap = gap_[LB_.back()];
     if (!upper_on) {
       close(LB_.back(), babove, v);
-      upper_piece = one_one ? upper_gap.piece : new_piece();
+      upper_piece = upper_gap.piece;
     }
     link(bup_, bdown_, bbelow, RB_, babove);
     if (!lower_on) open(bbelow, RB_.front(), v, lower_piece);
