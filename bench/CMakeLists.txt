@@ -10,3 +10,13 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_approx PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(bench_approx PRIVATE arcsweep::approx benchmark::benchmark arcsweep_warnings)
 endif()
+
+# The decomposition pipeline on the bundled SVGs, and our triangles against the GLU tessellator.
+pkg_check_modules(ARCSWEEP_GLU IMPORTED_TARGET glu)
+if(ARCSWEEP_GLU_FOUND)
+  add_executable(bench_decompose bench_decompose.cpp)
+  target_compile_definitions(bench_decompose PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(bench_decompose PRIVATE arcsweep::arrangement arcsweep::approx PkgConfig::ARCSWEEP_GLU arcsweep_warnings)
+else()
+  message(STATUS "GLU (libglu1-mesa-dev) not found: bench_decompose is not built")
+endif()

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: installs what is missing, builds the arcsweep tool (Release,
 # in build/), checks data/sample.curves, builds its exact arrangement and draws it to
-# out/sample-arrangement.svg, then approximates the seed's spiral by certified biarcs and arranges
-# that. No arguments.
+# out/sample-arrangement.svg, then approximates the seed's spiral by certified biarcs, arranges that
+# and cuts its filled region into pseudo-trapezoids (out/spiral-trapezoids.svg). No arguments.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/deps.sh
@@ -26,5 +26,11 @@ run build/tools/arcsweep arrange data/venn.curves --svg out/venn-arrangement.svg
 # The seed study's benchmark spiral: cubics -> certified biarcs (0.1) -> exact arrangement.
 run build/tools/arcsweep approx data/spiral-high-winding.svg --biarc --tolerance 0.1 -o out/spiral-high-winding.curves --json
 run build/tools/arcsweep arrange out/spiral-high-winding.curves --json --svg out/spiral-arrangement.svg
+# ... and its filled region (the path's own fill rule) cut into pseudo-trapezoids, each drawn in
+# its own colour; then flattened to segments, which also gives triangles.
+run build/tools/arcsweep decompose data/spiral-high-winding.svg --biarc --tolerance 0.1 --svg out/spiral-trapezoids.svg
+run build/tools/arcsweep decompose data/spiral-high-winding.svg --lines --tolerance 0.1 --json
+run build/tools/arcsweep decompose data/venn.curves --fill-rule evenodd --svg out/venn-trapezoids.svg
 echo
-echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg, out/spiral-arrangement.svg"
+echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg, out/spiral-arrangement.svg,"
+echo "          out/spiral-trapezoids.svg, out/venn-trapezoids.svg"

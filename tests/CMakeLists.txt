@@ -89,3 +89,21 @@ if(TARGET arcsweep)
   arcsweep_cli_test(approx_missing_file ARGS "approx|${svg}/no_such.svg|--biarc|--tolerance|1|-o|${out}/x.curves" RC 1
                     STDERR "no_such.svg: cannot open file")
 endif()
+
+# ---- arcsweep decompose (issue 5) ------------------------------------------------------------
+if(TARGET arcsweep)
+  set(squares ${CMAKE_CURRENT_SOURCE_DIR}/data/two_squares.curves)
+  # The figures of two_squares.curves follow by hand from its comment.
+  arcsweep_cli_test(decompose_squares_nonzero ARGS "decompose|${squares}|--json" RC 0
+                    STDOUT "^{\"file\": [^\n]*\"paths\": 1, \"fill_rule\": \"nonzero\",[^\n]*\"trapezoids\": 3, [^\n]*\"triangles\": 6, \"area\": 7, \"area_faces\": 7,[^\n]*\"build_ms\": [0-9.e-]+}\n$"
+                    STDERR "^$")
+  arcsweep_cli_test(decompose_squares_evenodd ARGS "decompose|${squares}|--fill-rule|evenodd|--json" RC 0
+                    STDOUT "\"fill_rule\": \"evenodd\",[^\n]*\"area\": 6, ")
+  arcsweep_cli_test(decompose_spiral_svg ARGS "decompose|${svg}/spiral-low-winding.svg|--biarc|--tolerance|0.1|--svg|${out}/spiral-pieces.svg" RC 0
+                    STDOUT "paths +1  \\(fill rule per-path\\)\n[^\n]*\ntrapezoids +[1-9][0-9]*[^\n]*\ntriangles +n/a \\(arcs\\)")
+  arcsweep_cli_test(decompose_open ARGS "decompose|${bad}/open.curves" RC 1 STDOUT "^$"
+                    STDERR "open.curves: the curves do not form closed paths")
+  arcsweep_cli_test(decompose_svg_needs_tolerance ARGS "decompose|${svg}/spiral-low-winding.svg" RC 2 STDERR "tolerance")
+  arcsweep_cli_test(decompose_bad_rule ARGS "decompose|${squares}|--fill-rule|odd" RC 2 STDERR "fill-rule")
+  arcsweep_cli_test(decompose_help ARGS "decompose|--help" RC 0 STDOUT "--fill-rule")
+endif()
