@@ -2,7 +2,8 @@
 // tessellator (the seed study's fastest method, the peer a user knows) on the same flattened
 // input, in the same run.
 //
-//   bench_decompose [--repeat N] [--csv FILE] [SVG...]      (default: the bundled tiger and spirals)
+//   bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [SVG...]
+//                                                   (default: the bundled tiger and spirals)
 //
 // Per file: approx + arrangement + decomposition times for biarcs and for segments at tolerance
 // 0.1 (per path, each path with its own fill rule); then, on the segments, arcsweep's arrangement
@@ -175,6 +176,7 @@ Glu run_glu(const std::vector<Path>& paths) {
 int main(int argc, char** argv) {
   int repeat = 15;
   std::string csv;
+  bool triangles_only = false;  // for profiling: only the triangles comparison
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -182,8 +184,10 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--csv" && i + 1 < argc) {
       csv = argv[++i];
+    } else if (a == "--triangles-only") {
+      triangles_only = true;
     } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: bench_decompose [--repeat N] [--csv FILE] [SVG...]\n";
+      std::cout << "usage: bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [SVG...]\n";
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "bench_decompose: unknown option " << a << '\n';
@@ -213,12 +217,16 @@ int main(int argc, char** argv) {
     const std::string name = file.substr(file.find_last_of('/') + 1);
     const double tol = 0.1;
     Ours biarc, lines, tri;
-    const double approx_b = median_ms(repeat, [&] { flatten(scene.value(), approx::Method::Biarc, tol); });
-    const auto b_paths = flatten(scene.value(), approx::Method::Biarc, tol);
-    const double pipe_b = median_ms(repeat, [&] { biarc = run_ours(b_paths, false); });
-    const double approx_l = median_ms(repeat, [&] { flatten(scene.value(), approx::Method::Lines, tol); });
+    const int r = triangles_only ? 1 : repeat;
+    double approx_b = 0, pipe_b = 0;
+    if (!triangles_only) {
+      approx_b = median_ms(r, [&] { flatten(scene.value(), approx::Method::Biarc, tol); });
+      const auto b_paths = flatten(scene.value(), approx::Method::Biarc, tol);
+      pipe_b = median_ms(r, [&] { biarc = run_ours(b_paths, false); });
+    }
+    const double approx_l = median_ms(r, [&] { flatten(scene.value(), approx::Method::Lines, tol); });
     const auto l_paths = flatten(scene.value(), approx::Method::Lines, tol);
-    const double pipe_l = median_ms(repeat, [&] { lines = run_ours(l_paths, false); });
+    const double pipe_l = median_ms(r, [&] { lines = run_ours(l_paths, false); });
     Glu glu;
     // Interleaved so that both see the same machine state.
     double ours_ms = 0, glu_ms = 0;

@@ -3,7 +3,6 @@
 
 #include <cassert>
 #include <cmath>
-#include <unordered_map>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/predicates.hpp>
@@ -276,26 +275,25 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   for (const Trapezoid& t : d.trapezoids)
     if (!is_straight(a, t)) return std::nullopt;
   Triangulation out;
-  std::vector<std::uint32_t> at_vertex(a.number_of_vertices(), kNone);
-  std::unordered_map<std::uint64_t, std::uint32_t> at_wall;  // (wall vertex, edge) -> index
-  const auto corner = [&](std::uint32_t e, VertexId u, bool left_wall) {
+  // A corner is a vertex, or where the wall of vertex u meets the first boundary edge below u
+  // (slot 2u) or above u (slot 2u + 1): every piece beside that wall meets that same point there
+  // (were the edge to change at u's x, its end would be a vertex at that x).
+  std::vector<std::uint32_t> at_vertex(a.number_of_vertices(), kNone), at_wall(2 * a.number_of_vertices(), kNone);
+  const auto corner = [&](std::uint32_t e, VertexId u, bool left_wall, bool top) {
     const std::uint32_t w = wall_vertex(a, e, u, left_wall);
-    std::uint32_t* slot;
-    if (w != kNone) {
-      slot = &at_vertex[w];
-    } else {
-      const auto key = (static_cast<std::uint64_t>(u.index) << 32) | e;
-      slot = &at_wall.try_emplace(key, kNone).first->second;
-    }
-    if (*slot == kNone) {
-      *slot = static_cast<std::uint32_t>(out.vertices.size());
+    std::uint32_t& slot = w != kNone ? at_vertex[w] : at_wall[2 * u.index + (top ? 1 : 0)];
+    if (slot == kNone) {
+      slot = static_cast<std::uint32_t>(out.vertices.size());
       out.vertices.push_back(wall_point(a, e, u, left_wall));
     }
-    return *slot;
+    return slot;
   };
+  out.triangles.reserve(2 * d.trapezoids.size());
   for (const Trapezoid& t : d.trapezoids) {
-    const std::uint32_t bl = corner(t.bottom.index, t.left, true), br = corner(t.bottom_end.index, t.right, false);
-    const std::uint32_t tr = corner(t.top_end.index, t.right, false), tl = corner(t.top.index, t.left, true);
+    const std::uint32_t bl = corner(t.bottom.index, t.left, true, false);
+    const std::uint32_t br = corner(t.bottom_end.index, t.right, false, false);
+    const std::uint32_t tr = corner(t.top_end.index, t.right, false, true);
+    const std::uint32_t tl = corner(t.top.index, t.left, true, true);
     if (bl != tl && br != tr) {
       out.triangles.push_back({bl, br, tr});
       out.triangles.push_back({bl, tr, tl});

@@ -380,6 +380,17 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
 
 }  // namespace
 
+namespace {
+
+// Whether segment t's ends (doubles) lie strictly on one side of segment s's line.
+bool ends_on_one_side(const XCurve& s, const XCurve& t) {
+  if (!t.left().is_double() || !t.right().is_double()) return false;
+  const Orientation o1 = orientation(s.line_a(), s.line_b(), t.left().to_point());
+  return o1 != Collinear && o1 == orientation(s.line_a(), s.line_b(), t.right().to_point());
+}
+
+}  // namespace
+
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
   // Curves that share an end meet there; report that very point (not a computed copy of it, which
@@ -391,6 +402,9 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
       out.points.push_back({*common, 1});
       return out;
     }
+    // Both ends of one strictly on one side of the other's line: no common point. Two exact
+    // orientations (their filter nearly always decides) instead of constructing a lazy point.
+    if (ends_on_one_side(c1, c2) || ends_on_one_side(c2, c1)) return out;
     RootPoint p;
     if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});

@@ -70,7 +70,7 @@ bool is_straight(const Arrangement& a, const Trapezoid& t);
 
 /// Triangles of a decomposition whose pieces are all straight: each piece as two triangles, or one
 /// where a wall has length zero; counterclockwise (y up); corners shared through one vertex array
-/// (a corner is keyed by the vertex it is, or by its wall and the edge it lies on).
+/// (a corner is keyed by the vertex it is, or by its wall and the side of the wall it lies on).
 struct Triangulation {
   std::vector<Point> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
