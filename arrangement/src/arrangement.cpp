@@ -98,7 +98,7 @@ class ArrangementBuilder : public SweepVisitor {
   }
 
   void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
-            std::uint32_t piece, const std::vector<CurveRef>& curves) override {
+            std::uint32_t piece, CurveRefs curves) override {
     assert(e == a_.edges_.size());
     (void)e;
     int crossing = 0;
@@ -449,6 +449,11 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.skipped_ = pieces.skipped;
   if (pieces.skipped > 0)
     a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
+  // Without crossings there are about as many vertices and edges as pieces.
+  a.vertices_.reserve(pieces.pieces.size() + 2);
+  a.edges_.reserve(pieces.pieces.size() + 2);
+  a.below_.reserve(pieces.pieces.size() + 2);
+  a.curve_refs_.reserve(pieces.pieces.size() + 2);
   ArrangementBuilder builder(a);
   a.sweep_stats_ = sweep(pieces.pieces, builder);
   builder.finish();

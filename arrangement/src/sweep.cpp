@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <memory>
 #include <set>
 
 #include <arcsweep/kernel/circle.hpp>
@@ -18,13 +19,14 @@ namespace arcsweep {
 
 Pieces make_pieces(const std::vector<CurveRecord>& records) {
   Pieces out;
+  out.pieces.reserve(records.size() + records.size() / 4);
   for (std::uint32_t i = 0; i < records.size(); ++i) {
     const std::size_t before = out.pieces.size();
     const auto add = [&](std::vector<XCurve> xs) {
       for (XCurve& x : xs) out.pieces.push_back(Piece{std::move(x), i});
     };
     if (const auto* s = std::get_if<Segment>(&records[i])) {
-      if (!s->is_degenerate()) add(make_x_monotone(*s));
+      if (!s->is_degenerate()) out.pieces.push_back(Piece{x_monotone_segment(*s), i});
     } else if (const auto* a = std::get_if<ArcRecord>(&records[i])) {
       switch (classify(*a)) {
         case ArcKind::Arc: add(make_x_monotone(make_arc(*a))); break;
@@ -52,8 +54,85 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 // Marks of a strand at event number m: m listed as ending there (before locate), m + kEnds: ends
 // there and is in the block, m + kThrough: known to pass through. Event numbers step by 4.
 constexpr std::uint32_t kEnds = 1, kThrough = 2;
-// The input curves along a strand never change when it is split, so the pieces share one list.
-using Refs = std::shared_ptr<const std::vector<CurveRef>>;
+// The input curves along a strand never change when it is split, so the pieces share them: one
+// curve inline (the common case, no allocation), a bundle's list through a shared vector.
+class Refs {
+ public:
+  Refs() = default;
+  explicit Refs(CurveRef one) : one_(one) {}
+  explicit Refs(std::vector<CurveRef> many) : many_(std::make_shared<const std::vector<CurveRef>>(std::move(many))) {}
+  CurveRefs view() const { return many_ ? CurveRefs{many_->data(), many_->size()} : CurveRefs{&one_, 1}; }
+
+ private:
+  CurveRef one_{};
+  std::shared_ptr<const std::vector<CurveRef>> many_;
+};
+
+// Fixed-size blocks for the nodes of the event queue and the status line, from chunks owned by
+// one sweep: a node costs a pointer pop instead of a malloc, and all of them go at once.
+class NodeArena {
+ public:
+  NodeArena() = default;
+  NodeArena(const NodeArena&) = delete;
+  NodeArena& operator=(const NodeArena&) = delete;
+  void* get(std::size_t bytes) {
+    const std::size_t c = (bytes + kGrain - 1) / kGrain;
+    if (c >= kClasses) return ::operator new(bytes);
+    if (Free* f = free_[c]) {
+      free_[c] = f->next;
+      return f;
+    }
+    const std::size_t size = c * kGrain;
+    if (left_ < size) {  // chunks of 4 KiB, doubling up to 256 KiB (not zeroed)
+      const std::size_t bytes = std::min<std::size_t>(kMaxChunk, std::size_t{4096} << std::min<std::size_t>(chunks_.size(), 6));
+      chunks_.emplace_back(new Block[bytes / sizeof(Block)]);
+      cur_ = reinterpret_cast<char*>(chunks_.back().get());
+      left_ = bytes;
+    }
+    void* p = cur_;
+    cur_ += size;
+    left_ -= size;
+    return p;
+  }
+  void put(void* p, std::size_t bytes) {
+    const std::size_t c = (bytes + kGrain - 1) / kGrain;
+    if (c >= kClasses) {
+      ::operator delete(p);
+      return;
+    }
+    auto* f = static_cast<Free*>(p);
+    f->next = free_[c];
+    free_[c] = f;
+  }
+
+ private:
+  struct Free {
+    Free* next;
+  };
+  struct alignas(16) Block {
+    char bytes[16];
+  };
+  static constexpr std::size_t kGrain = 16, kClasses = 32, kMaxChunk = 1 << 18;
+  Free* free_[kClasses] = {};
+  std::vector<std::unique_ptr<Block[]>> chunks_;
+  char* cur_ = nullptr;
+  std::size_t left_ = 0;
+};
+
+template <class T>
+struct ArenaAllocator {
+  using value_type = T;
+  NodeArena* arena;
+  explicit ArenaAllocator(NodeArena* a) : arena(a) {}
+  template <class U>
+  ArenaAllocator(const ArenaAllocator<U>& o) : arena(o.arena) {}  // NOLINT: rebinding
+  T* allocate(std::size_t n) { return static_cast<T*>(arena->get(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { arena->put(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const ArenaAllocator<U>& o) const { return arena == o.arena; }
+  template <class U>
+  bool operator!=(const ArenaAllocator<U>& o) const { return arena != o.arena; }
+};
 
 struct XYLess {
   bool operator()(const RootPoint& a, const RootPoint& b) const { return compare_xy(a, b) == Comparison::Smaller; }
@@ -93,7 +172,7 @@ struct Event {
   Items items;
 };
 
-using EventMap = std::map<RootPoint, Event, XYLess>;
+using EventMap = std::map<RootPoint, Event, XYLess, ArenaAllocator<std::pair<const RootPoint, Event>>>;
 
 class Sweep;
 // The status line: strands from bottom to top in a balanced tree (std::set). Its order is decided
@@ -116,7 +195,7 @@ struct StatusLess {
   bool operator()(const Slot& a, const Slot& b) const;
   bool operator()(const Slot& a, const Probe& q) const;  // a below q.p (for lower_bound)
 };
-using Status = std::set<Slot, StatusLess>;
+using Status = std::set<Slot, StatusLess, ArenaAllocator<Slot>>;
 using StatusIter = Status::iterator;
 
 // An active curve of the status line: a piece, or a bundle of coinciding pieces. Slots of closed
@@ -160,7 +239,7 @@ class PairSet {
   }
   void grow() {
     std::vector<std::uint64_t> old = std::move(slots_);
-    slots_.assign(old.empty() ? 1024 : old.size() * 2, 0);
+    slots_.assign(old.empty() ? 64 : old.size() * 2, 0);
     size_ = 0;
     for (const std::uint64_t k : old)
       if (k != 0) insert(k);
@@ -175,7 +254,10 @@ class Sweep {
   // event queue then holds only the right ends of active strands and pending intersections, and
   // strand slots only the active strands.
   Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor)
-      : visitor_(visitor), pieces_(pieces), status_(StatusLess{this}) {
+      : visitor_(visitor),
+        pieces_(pieces),
+        events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
+        status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)) {
     live_.assign(pieces.size(), kNone);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
@@ -193,7 +275,7 @@ class Sweep {
         const Piece& pc = pieces_[i];
         if (!events_.empty() && compare_xy(pc.curve.left(), events_.begin()->first) == Comparison::Larger) break;
         const std::uint32_t id =
-            new_strand(pc.curve, std::make_shared<const std::vector<CurveRef>>(1, CurveRef{pc.input, pc.curve.directed_right()}), i);
+            new_strand(pc.curve, Refs(CurveRef{pc.input, pc.curve.directed_right()}), i);
         events_.try_emplace(events_.begin(), pc.curve.left())->second.items.push_back({Event::Start, id, 0});
         ++next;
       }
@@ -221,8 +303,10 @@ class Sweep {
     });
     const auto [first, last] = locate(p, e, mark);  // the block [first, last) of strands through p
 
-    std::vector<std::uint32_t> ending(first, last);  // bottom to top
-    std::vector<std::uint32_t> right;                // strands leaving p
+    std::vector<std::uint32_t>& ending = ending_;  // bottom to top
+    std::vector<std::uint32_t>& right = right_;    // strands leaving p
+    ending.assign(first, last);
+    right.clear();
     for (const std::uint32_t s : ending) {
       if (strands_[s].mark != mark + kEnds) {
         // Passes through p: its part right of p goes on as a new strand.
@@ -341,7 +425,8 @@ class Sweep {
       return compare_y_right_of(strands_[a].curve, strands_[b].curve, p) == Comparison::Smaller;
     };
     std::sort(right.begin(), right.end(), less);
-    std::vector<std::uint32_t> out;
+    std::vector<std::uint32_t>& out = bundled_;
+    out.clear();
     for (std::size_t i = 0; i < right.size();) {
       std::size_t j = i + 1;
       while (j < right.size() && !less(right[i], right[j])) ++j;  // equal to right[i] to the right
@@ -353,7 +438,7 @@ class Sweep {
       }
       i = j;
     }
-    right = std::move(out);
+    right.swap(out);
   }
 
   std::uint32_t bundle(const std::vector<std::uint32_t>& members) {
@@ -368,7 +453,8 @@ class Sweep {
     std::vector<std::pair<XCurve, std::pair<Refs, std::uint32_t>>> rests;
     for (const std::uint32_t m : members) {
       Strand& s = strands_[m];
-      refs.insert(refs.end(), s.refs->begin(), s.refs->end());
+      const CurveRefs v = s.refs.view();
+      refs.insert(refs.end(), v.begin(), v.end());
       if (m != shortest && compare_xy(s.curve.right(), end) != Comparison::Equal)
         rests.push_back({s.curve.with_ends(end, s.curve.right()), {s.refs, s.piece}});
       // (rest strands keep their member's right end)
@@ -378,13 +464,13 @@ class Sweep {
       const std::uint32_t rest = new_strand(std::move(r.first), std::move(r.second.first), r.second.second);
       events_[end].items.push_back({Event::Start, rest, 0});
     }
-    return new_strand(geometry, std::make_shared<const std::vector<CurveRef>>(std::move(refs)), owner);
+    return new_strand(geometry, Refs(std::move(refs)), owner);
   }
 
   void close_strand(std::uint32_t s, std::uint32_t v, std::uint32_t rank) {
     Strand& st = strands_[s];
     const std::uint32_t e = edge_count_++;
-    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.piece, *st.refs);
+    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.piece, st.refs.view());
     for (const std::uint32_t q : st.below_of) visitor_.below(q, e);
     retire(s);
   }
@@ -395,7 +481,7 @@ class Sweep {
     if (live_[st.piece] == s) live_[st.piece] = kNone;
     st.alive = false;
     st.in_status = false;
-    st.refs.reset();
+    st.refs = Refs();
     st.below_of.clear();
     st.curve = XCurve();  // drops its share of points and circle
     free_.push_back(s);
@@ -471,6 +557,7 @@ class Sweep {
   std::vector<std::uint32_t> order_;   // pieces in xy order of their left ends
   std::vector<Strand> strands_;        // slots; free_ lists the reusable ones
   std::vector<std::uint32_t> free_;
+  NodeArena arena_;                    // before the containers whose nodes it holds
   EventMap events_;
   Status status_;                      // strand ids, bottom to top
   const RootPoint* current_ = nullptr; // the event being processed (for the status order)
@@ -479,6 +566,7 @@ class Sweep {
   PairSet tested_;                     // pairs of pieces already intersected
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
   SweepStats stats_;
+  std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
 
   friend struct StatusLess;
 };

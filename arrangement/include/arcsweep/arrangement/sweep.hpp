@@ -36,6 +36,15 @@ struct CurveRef {
   friend bool operator==(const CurveRef& a, const CurveRef& b) { return a.curve == b.curve && a.rightward == b.rightward; }
 };
 
+/// A view of the input curves along an edge (valid during the visitor call).
+struct CurveRefs {
+  const CurveRef* first = nullptr;
+  std::size_t count = 0;
+  const CurveRef* begin() const { return first; }
+  const CurveRef* end() const { return first + count; }
+  std::size_t size() const { return count; }
+};
+
 /// An x-monotone piece of input curve `curve`.
 struct Piece {
   XCurve curve;
@@ -61,7 +70,7 @@ class SweepVisitor {
   virtual void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) = 0;
   /// `piece` is the index of the input piece whose support (line or circle half) the edge lies on.
   virtual void edge(std::uint32_t e, std::uint32_t left_vertex, std::uint32_t left_rank, std::uint32_t right_vertex,
-                    std::uint32_t right_rank, std::uint32_t piece, const std::vector<CurveRef>& curves) = 0;
+                    std::uint32_t right_rank, std::uint32_t piece, CurveRefs curves) = 0;
   /// For a vertex with no edges to its left: the edge right below it (reported once that edge is
   /// known), or nothing when nothing lies below (the unbounded face).
   virtual void below(std::uint32_t v, std::uint32_t e) = 0;

@@ -58,6 +58,8 @@ bool same_support(const XCurve& c1, const XCurve& c2);
 
 /// Cut an input curve into x-monotone pieces, in the curve's own order (source to target).
 std::vector<XCurve> make_x_monotone(const Segment& s);  ///< pre: not degenerate
+/// A segment is one x-monotone piece: that piece, without a vector. pre: not degenerate.
+XCurve x_monotone_segment(const Segment& s);
 std::vector<XCurve> make_x_monotone(const CircularArc& a);
 /// A full circle: its lower half (left to right) then its upper half (right to left).
 std::vector<XCurve> make_x_monotone_circle(const Circle& c);
