@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
+#include <arcsweep/kernel/stats.hpp>
 
 #include "kernel_test_util.hpp"
 #include "reference.hpp"
@@ -198,4 +200,79 @@ TEST_CASE("a full circle is two pieces between its leftmost and rightmost points
   CHECK(p[0].left().is_rational());
   CHECK(p[0].left().x().a() == mpq_class(0.1) - mpq_class(0.3));
   CHECK(p[0].right().x().a() == mpq_class(0.1) + mpq_class(0.3));
+}
+
+TEST_CASE("Circle::through equals the rational circumcentre formula", "[kernel][constructions]") {
+  // The integer-scaled computation against the plain rational formula, on points of every scale
+  // (subnormal to huge), mixed scales in one circle, and zero coordinates.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> expo(-1074, 1000);
+  const auto coord = [&](int e) { return std::ldexp(unit(rng), e); };
+  int checked = 0;
+  for (int round = 0; round < 3000; ++round) {
+    const int mode = round % 4;
+    const int e0 = mode == 0 ? 0 : expo(rng);
+    const auto pick = [&] {
+      if (mode == 3 && rng() % 5 == 0) return 0.0;
+      return coord(mode == 2 ? expo(rng) : e0);
+    };
+    const Point a{pick(), pick()}, b{pick(), pick()}, c{pick(), pick()};
+    if (orientation(a, b, c) == Collinear) continue;
+    const Rational ax(a.x), ay(a.y);
+    const Rational vx = Rational(b.x) - ax, vy = Rational(b.y) - ay, wx = Rational(c.x) - ax, wy = Rational(c.y) - ay;
+    const Rational d = 2 * (vx * wy - vy * wx);
+    const Rational v2 = vx * vx + vy * vy, w2 = wx * wx + wy * wy;
+    const Rational ux = (wy * v2 - vy * w2) / d, uy = (vx * w2 - wx * v2) / d;
+    const Circle k = Circle::through(a, b, c);
+    REQUIRE(k.cx() == ax + ux);
+    REQUIRE(k.cy() == ay + uy);
+    REQUIRE(k.r2() == ux * ux + uy * uy);
+    ++checked;
+  }
+  CHECK(checked > 2500);
+}
+
+TEST_CASE("arcs sharing an end: the mirror point and tangency, against the general construction", "[kernel][constructions][degenerate]") {
+  // Pieces of arcs that all start at P (grid points, so tangencies and common second points are
+  // frequent): intersect() takes the shared-end shortcut; the expected answer is the general
+  // circle-circle construction filtered by "on both pieces". Filtered and forced-exact.
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> g(-4, 4);
+  int tangent = 0, two = 0, checked = 0;
+  for (const bool force : {false, true}) {
+    set_force_exact(force);
+    for (int round = 0; round < 3000; ++round) {
+      const Point p{0, 0};
+      const ArcRecord r1{p, {double(g(rng)), double(g(rng))}, {double(g(rng)), double(g(rng))}};
+      const ArcRecord r2{p, {double(g(rng)), double(g(rng))}, {double(g(rng)), double(g(rng))}};
+      if (classify(r1) != ArcKind::Arc || classify(r2) != ArcKind::Arc) continue;
+      const CircularArc a1 = make_arc(r1), a2 = make_arc(r2);
+      if (a1.circle == a2.circle) continue;
+      const auto xs1 = make_x_monotone(a1), xs2 = make_x_monotone(a2);
+      const CircleIntersection general = intersect(a1.circle, a2.circle);
+      for (const XCurve& c1 : xs1)
+        for (const XCurve& c2 : xs2) {
+          const bool shares = (c1.left().is_double() && c1.left().to_point() == p) || (c1.right().is_double() && c1.right().to_point() == p);
+          const bool shares2 = (c2.left().is_double() && c2.left().to_point() == p) || (c2.right().is_double() && c2.right().to_point() == p);
+          if (!shares || !shares2) continue;
+          const XIntersection x = intersect(c1, c2);
+          std::vector<RootIntersection> expected;
+          for (const RootIntersection& q : general.points)
+            if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
+          REQUIRE(x.points.size() == expected.size());
+          for (std::size_t i = 0; i < expected.size(); ++i) {
+            CHECK(equal(x.points[i].point, expected[i].point));
+            CHECK(x.points[i].multiplicity == expected[i].multiplicity);
+          }
+          tangent += expected.size() == 1 && expected[0].multiplicity == 2;
+          two += expected.size() == 2;
+          ++checked;
+        }
+    }
+  }
+  set_force_exact(false);
+  CHECK(tangent > 20);
+  CHECK(two > 20);
+  CHECK(checked > 1000);
 }

@@ -108,6 +108,24 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
   int sign_;
 };
 
+// The mirror image q = p - k (dy, -dx), k = 2 ((p - c1) x d) / |d|^2, d = c2 - c1, of a common point
+// p of two circles across their line of centres: their other common point (rational).
+class MirrorRecipe final : public RootPoint::Recipe {
+ public:
+  MirrorRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, Point p)
+      : c1_(std::move(c1)), c2_(std::move(c2)), p_(p) {}
+  RootPoint::Exact compute() const override {
+    const Rational dx = c2_->cx() - c1_->cx(), dy = c2_->cy() - c1_->cy();
+    const Rational px(p_.x), py(p_.y);
+    const Rational k = 2 * ((px - c1_->cx()) * dy - (py - c1_->cy()) * dx) / (dx * dx + dy * dy);
+    return {px - k * dy, 0, py + k * dx, 0, 0};
+  }
+
+ private:
+  std::shared_ptr<const Circle> c1_, c2_;
+  Point p_;
+};
+
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
@@ -419,6 +437,47 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   }
   if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
     return c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
+  }
+  if (common && common->is_double()) {
+    // Arcs that share an end (consecutive arcs of a path): their circles meet there and at its
+    // mirror image across the line of centres, which is the same point exactly when they are
+    // tangent (a G1 joint). One cross product decides, instead of the general construction
+    // (whose discriminant is exactly zero at every tangency, so always needs GMP).
+    const std::shared_ptr<const Circle>& k1 = c1.circle_ptr();
+    const std::shared_ptr<const Circle>& k2 = c2.circle_ptr();
+    const Point p = common->to_point();
+    RootPoint q;
+    bool tangent = false, known = false;
+    if (!force_exact()) {
+      const Interval dx = k2->cx_approx() - k1->cx_approx(), dy = k2->cy_approx() - k1->cy_approx();
+      const Interval D = square(dx) + square(dy);
+      const Interval cross = (Interval(p.x) - k1->cx_approx()) * dy - (Interval(p.y) - k1->cy_approx()) * dx;
+      const std::optional<Sign> sD = D.sign(), sc = cross.sign();
+      if (sD && *sD == Sign::Positive && sc && *sc != Sign::Zero) {
+        const Interval k = Interval(2) * cross / D;
+        q = RootPoint::lazy(Interval(p.x) - k * dy, Interval(p.y) + k * dx, std::make_unique<const MirrorRecipe>(k1, k2, p));
+        known = true;
+      }
+    }
+    if (!known) {
+      const Rational dx = k2->cx() - k1->cx(), dy = k2->cy() - k1->cy();
+      const Rational px(p.x), py(p.y);
+      const Rational cross = (px - k1->cx()) * dy - (py - k1->cy()) * dx;
+      tangent = sgn(cross) == 0;
+      if (!tangent) {
+        const Rational k = 2 * cross / (dx * dx + dy * dy);
+        q = RootPoint(Rational(px - k * dy), Rational(py + k * dx));
+      }
+    }
+    if (tangent) {
+      out.points.push_back({*common, 2});
+      return out;
+    }
+    const bool q_on_both = on_piece(q, c1) && on_piece(q, c2);
+    if (q_on_both && compare_xy(q, *common) == Comparison::Smaller) out.points.push_back({q, 1});
+    out.points.push_back({*common, 1});
+    if (q_on_both && compare_xy(q, *common) == Comparison::Larger) out.points.push_back({std::move(q), 1});
+    return out;
   }
   CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
   keep_on_both(ci.points, c1, c2, common, &out);
