@@ -97,6 +97,8 @@ if(TARGET arcsweep)
   arcsweep_cli_test(decompose_squares_nonzero ARGS "decompose|${squares}|--json" RC 0
                     STDOUT "^{\"file\": [^\n]*\"paths\": 1, \"fill_rule\": \"nonzero\",[^\n]*\"trapezoids\": 3, [^\n]*\"triangles\": 6, \"area\": 7, \"area_faces\": 7,[^\n]*\"build_ms\": [0-9.e-]+}\n$"
                     STDERR "^$")
+  arcsweep_cli_test(decompose_squares_trapezoid_rule ARGS "decompose|${squares}|--triangles|trapezoids|--json" RC 0
+                    STDOUT "\"triangle_method\": \"trapezoids\", \"triangles\": 6, \"area\": 7,")
   arcsweep_cli_test(decompose_squares_evenodd ARGS "decompose|${squares}|--fill-rule|evenodd|--json" RC 0
                     STDOUT "\"fill_rule\": \"evenodd\",[^\n]*\"area\": 6, ")
   arcsweep_cli_test(decompose_spiral_svg ARGS "decompose|${svg}/spiral-low-winding.svg|--biarc|--tolerance|0.1|--svg|${out}/spiral-pieces.svg" RC 0

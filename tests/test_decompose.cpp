@@ -71,13 +71,16 @@ void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool 
         CHECK(rep.skipped == 0);
       }
     }
-    const auto tri = triangulate(a, m);
     bool straight = true;
     for (const Trapezoid& t : m.trapezoids) straight = straight && is_straight(a, t);
-    CHECK(tri.has_value() == straight);
-    if (tri) {
+    for (const TriangleMethod method : {TriangleMethod::Trapezoids, TriangleMethod::Monotone}) {
+      const auto tri = triangulate(a, m, method);
+      CHECK(tri.has_value() == straight);
+      if (!tri) continue;
+      INFO("method " << (method == TriangleMethod::Monotone ? "monotone" : "trapezoids"));
       CHECK(close_rel(total_area(*tri), total_area(a, m)));
       CHECK(tri->triangles.size() <= 2 * m.trapezoids.size());
+      CHECK(tri->fallback_pieces == 0);  // straight inputs: every corner is rational
       for (const auto& x : tri->triangles) {
         const Point p = tri->vertices[x[0]], q = tri->vertices[x[1]], s = tri->vertices[x[2]];
         CHECK((q.x - p.x) * (s.y - p.y) - (q.y - p.y) * (s.x - p.x) > 0);  // counterclockwise, not flat
@@ -122,10 +125,14 @@ TEST_CASE("decompose: a triangle is split at its middle vertex only", "[decompos
   const Decomposition d = decomposed(a, FillRule::NonZero);
   CHECK(d.trapezoids.size() == 2);
   CHECK(d.monotone_pieces == 1);
-  const auto t = triangulate(a, d);
+  const auto t = triangulate(a, d, TriangleMethod::Trapezoids);
   REQUIRE(t);
   CHECK(t->triangles.size() == 2);  // each piece has one wall of length zero
   CHECK(total_area(*t) == 3.0);
+  const auto m = triangulate(a, d);  // one monotone piece of three corners
+  REQUIRE(m);
+  CHECK(m->triangles.size() == 1);
+  CHECK(total_area(*m) == 3.0);
 }
 
 TEST_CASE("decompose: merging runs a piece on along a straight side", "[decompose]") {

@@ -34,6 +34,7 @@ struct DecomposeCliOptions {
   double angle_deg = 0;
   double tolerance = 0;
   bool no_merge = false;
+  std::string triangles = "monotone";
   bool json = false;
   std::string svg;
 };
@@ -140,7 +141,8 @@ int run_decompose(const DecomposeCliOptions& opt) {
     r.unmerged = opt.no_merge ? r.decomposition.trapezoids.size()
                               : decompose(r.arrangement, rules[i], unmerged)->trapezoids.size();
     t0 = clock::now();
-    r.triangles = triangulate(r.arrangement, r.decomposition);
+    r.triangles = triangulate(r.arrangement, r.decomposition,
+                              opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
     triangulate_ms += ms_since(t0);
     r.area = total_area(r.arrangement, r.decomposition);
     r.area_faces = r.arrangement.filled_area(rules[i]).value_or(0);
@@ -183,7 +185,8 @@ int run_decompose(const DecomposeCliOptions& opt) {
               << ", \"fill_rule\": " << json_string(rule_name) << ", \"skipped\": " << skipped
               << ", \"vertices\": " << vertices << ", \"edges\": " << edges << ", \"trapezoids\": " << trapezoids
               << ", \"trapezoids_unmerged\": " << unmerged_total << ", \"monotone_pieces\": " << monotone
-              << ", \"walls\": " << walls << ", \"triangles\": " << (all_straight ? std::to_string(triangles) : "null")
+              << ", \"walls\": " << walls << ", \"triangle_method\": " << json_string(opt.triangles)
+              << ", \"triangles\": " << (all_straight ? std::to_string(triangles) : "null")
               << ", \"area\": " << json_number(area) << ", \"area_faces\": " << json_number(area_faces)
               << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(arrange_ms)
               << ", \"decompose_ms\": " << json_number(decompose_ms)
@@ -195,7 +198,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
               << "arrangements    " << vertices << " vertices, " << edges << " edges\n"
               << "trapezoids      " << trapezoids << "  (" << unmerged_total << " without merging, " << monotone
               << " x-monotone pieces)\n"
-              << "triangles       " << (all_straight ? std::to_string(triangles) : "n/a (arcs)") << '\n'
+              << "triangles       " << (all_straight ? std::to_string(triangles) + "  (" + opt.triangles + ")" : "n/a (arcs)") << '\n'
               << "area            " << json_number(area) << "  (faces: " << json_number(area_faces) << ")\n"
               << "time            " << build_ms << " ms (approx " << approx_ms << ", arrange " << arrange_ms
               << ", decompose " << decompose_ms << ", triangulate " << triangulate_ms << ")\n";
@@ -223,6 +226,9 @@ Command add_decompose(CLI::App& app) {
   sub->add_option("--tolerance", opt->tolerance, ".svg: Hausdorff tolerance in document units (biarc, lines)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--no-merge", opt->no_merge, "one piece per wall-to-wall slab (no merging along a curve)");
+  sub->add_option("--triangles", opt->triangles,
+                  "monotone (each x-monotone piece triangulated, the default) or trapezoids (two per piece)")
+      ->check(CLI::IsMember({"monotone", "trapezoids"}));
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
   sub->add_option("--svg", opt->svg, "draw the pieces, each in its own colour, over the outline, to this SVG file");
   sub->callback([opt] {

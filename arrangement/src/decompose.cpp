@@ -3,8 +3,10 @@
 
 #include <cassert>
 #include <cmath>
+#include <unordered_map>
 
 #include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
 namespace arcsweep {
@@ -52,7 +54,6 @@ class RegionSweep {
     up_[bot_] = bup_[bot_] = top_;
     down_[top_] = bdown_[top_] = bot_;
     gap_.assign(ne + 1, Gap{});
-    piece_used_.clear();
   }
 
   void run() {
@@ -83,8 +84,8 @@ class RegionSweep {
   }
 
   std::uint32_t new_piece() {
-    piece_used_.push_back(false);
-    return static_cast<std::uint32_t>(piece_used_.size() - 1);
+    piece_index_.push_back(kNone);
+    return static_cast<std::uint32_t>(piece_index_.size() - 1);
   }
 
   void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
@@ -104,11 +105,9 @@ class RegionSweep {
     t.top = EdgeId(g.top);
     t.bottom_end = EdgeId(key);
     t.top_end = EdgeId(top);
+    if (piece_index_[g.piece] == kNone) piece_index_[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
+    t.piece = piece_index_[g.piece];
     out_.trapezoids.push_back(t);
-    if (!piece_used_[g.piece]) {
-      piece_used_[g.piece] = true;
-      ++out_.monotone_pieces;
-    }
   }
 
   void step(std::uint32_t v, const std::vector<EdgeId>& left, const std::vector<EdgeId>& right) {
@@ -201,7 +200,7 @@ class RegionSweep {
   std::vector<bool> boundary_, filled_above_;
   std::vector<std::uint32_t> up_, down_, bup_, bdown_;
   std::vector<Gap> gap_;
-  std::vector<bool> piece_used_;
+  std::vector<std::uint32_t> piece_index_;  // piece id -> index among the emitted ones
   std::vector<std::uint32_t> L_, R_, LB_, RB_;
 };
 
@@ -271,36 +270,182 @@ bool is_straight(const Arrangement& a, const Trapezoid& t) {
   return !a.support(a.edge(t.bottom).support).circle && !a.support(a.edge(t.top).support).circle;
 }
 
-std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d) {
+namespace {
+
+// Corners of pieces, shared: a vertex, or where the wall of vertex u meets the first boundary edge
+// below u (slot 2u) or above u (slot 2u + 1); every piece beside that wall meets that same point
+// there (were the edge to change at u's x, its end would be a vertex at that x).
+class Corners {
+ public:
+  Corners(const Arrangement& a, Triangulation& out)
+      : a_(a), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())), slot_(3 * a.number_of_vertices(), kNone),
+        wall_edge_(2 * a.number_of_vertices(), kNone) {}
+  // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
+  // V + 2u (+1) the wall points below (above) u.
+  std::uint32_t key(std::uint32_t e, VertexId u, bool left_wall, bool top) {
+    const std::uint32_t w = wall_vertex(a_, e, u, left_wall);
+    if (w != kNone) return w;
+    const std::uint32_t k = 2 * u.index + (top ? 1 : 0);
+    wall_edge_[k] = e;
+    return nv_ + k;
+  }
+  bool is_vertex(std::uint32_t key) const { return key < nv_; }
+  // Its index in the output vertex array (the point as doubles, added on first use).
+  std::uint32_t slot(std::uint32_t key) {
+    std::uint32_t& s = slot_[key];
+    if (s == kNone) {
+      s = static_cast<std::uint32_t>(out_.vertices.size());
+      if (is_vertex(key)) {
+        out_.vertices.push_back(a_.vertex(VertexId(key)).point.approx());
+      } else {
+        const VertexId u((key - nv_) / 2);
+        out_.vertices.push_back(wall_point(a_, wall_edge_[key - nv_], u, true));
+      }
+    }
+    return s;
+  }
+  // Whether corner p lies strictly left of corner q (by the x of their vertices).
+  bool x_less(std::uint32_t p, std::uint32_t q) const {
+    return compare_x(a_.vertex(VertexId(vertex_of(p))).point, a_.vertex(VertexId(vertex_of(q))).point) == Comparison::Smaller;
+  }
+  // The exact point: the vertex itself, or (made on first use) the point of the edge's line at the
+  // wall's x.
+  const RootPoint& exact(std::uint32_t key) {
+    if (is_vertex(key)) return a_.vertex(VertexId(key)).point;
+    auto it = exact_.find(key);
+    if (it == exact_.end()) {
+      const Arrangement::Support& s = a_.support(a_.edges()[wall_edge_[key - nv_]].support);
+      it = exact_.emplace(key, point_on_line_at_x(s.a, s.b, a_.vertex(VertexId(vertex_of(key))).point)).first;
+    }
+    return it->second;
+  }
+
+ private:
+  std::uint32_t vertex_of(std::uint32_t key) const { return key < nv_ ? key : (key - nv_) / 2; }
+  const Arrangement& a_;
+  Triangulation& out_;
+  std::uint32_t nv_;
+  std::vector<std::uint32_t> slot_, wall_edge_;
+  std::unordered_map<std::uint32_t, RootPoint> exact_;  // wall points needed exactly (few)
+};
+
+struct PieceCorners {
+  std::uint32_t bl, br, tr, tl;
+};
+
+void trapezoid_triangles(const PieceCorners& k, Corners& corners, Triangulation& out) {
+  const PieceCorners c{corners.slot(k.bl), corners.slot(k.br), corners.slot(k.tr), corners.slot(k.tl)};
+  if (c.bl != c.tl && c.br != c.tr) {
+    out.triangles.push_back({c.bl, c.br, c.tr});
+    out.triangles.push_back({c.bl, c.tr, c.tl});
+  } else if (c.bl != c.tl) {
+    out.triangles.push_back({c.bl, c.br, c.tl});
+  } else if (c.br != c.tr) {
+    out.triangles.push_back({c.bl, c.br, c.tr});
+  }
+}
+
+// The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
+// al., ch. 3.3) with exact orientations. False (nothing emitted) when an orientation cannot be
+// decided (irrational corner).
+bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, Triangulation& out) {
+  // The chains: corners that are vertices, plus the four corners of the outer walls; the other
+  // wall points lie inside chain edges.
+  struct V {
+    std::uint32_t k;
+    bool upper;
+  };
+  std::vector<std::uint32_t> lower, upper;
+  const auto add = [&](std::vector<std::uint32_t>& chain, std::uint32_t k, bool keep) {
+    if ((keep || corners.is_vertex(k)) && (chain.empty() || chain.back() != k)) chain.push_back(k);
+  };
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    add(lower, run[i].bl, i == 0);
+    add(lower, run[i].br, i + 1 == run.size());
+    add(upper, run[i].tl, i == 0);
+    add(upper, run[i].tr, i + 1 == run.size());
+  }
+  // Merge into xy order; a corner on both chains (a pointy end) once. At equal x the lower chain's
+  // corners lie below the upper chain's (the piece is between them), so only x is compared: the
+  // x of the corner's wall vertex, an arrangement vertex (no exact y of a wall point needed).
+  std::vector<V> u;
+  std::size_t i = 0, j = 0;
+  while (i < lower.size() || j < upper.size()) {
+    if (i < lower.size() && j < upper.size() && lower[i] == upper[j]) {
+      u.push_back({lower[i++], false});
+      ++j;
+    } else if (i == lower.size() || (j < upper.size() && corners.x_less(upper[j], lower[i]))) {
+      u.push_back({upper[j++], true});
+    } else {
+      u.push_back({lower[i++], false});
+    }
+  }
+  if (u.size() < 3) return true;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  bool ok = true;
+  const auto orient = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    const std::optional<Orientation> o = orientation(corners.exact(p), corners.exact(q), corners.exact(r));
+    if (!o) ok = false;
+    return o.value_or(Collinear);
+  };
+  const auto emit = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    const Orientation o = orient(p, q, r);
+    if (o == LeftTurn) tris.push_back({p, q, r});
+    else if (o == RightTurn) tris.push_back({p, r, q});
+  };  // (corner keys; mapped to output slots once the whole piece succeeded)
+  std::vector<V> st{u[0], u[1]};
+  for (std::size_t k = 2; k + 1 < u.size() && ok; ++k) {
+    if (u[k].upper != st.back().upper) {
+      for (std::size_t s = st.size() - 1; s > 0; --s) emit(u[k].k, st[s].k, st[s - 1].k);
+      const V prev = u[k - 1];
+      st.assign({prev, u[k]});
+    } else {
+      V v = st.back();
+      st.pop_back();
+      while (!st.empty()) {
+        const Orientation o = orient(st.back().k, v.k, u[k].k);
+        if (u[k].upper ? o != RightTurn : o != LeftTurn) break;
+        emit(st.back().k, v.k, u[k].k);
+        v = st.back();
+        st.pop_back();
+      }
+      st.push_back(v);
+      st.push_back(u[k]);
+    }
+  }
+  for (std::size_t s = st.size() - 1; s > 0 && ok; --s) emit(u.back().k, st[s].k, st[s - 1].k);
+  if (!ok) return false;
+  for (const auto& t : tris) out.triangles.push_back({corners.slot(t[0]), corners.slot(t[1]), corners.slot(t[2])});
+  return true;
+}
+
+}  // namespace
+
+std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, TriangleMethod method) {
   for (const Trapezoid& t : d.trapezoids)
     if (!is_straight(a, t)) return std::nullopt;
   Triangulation out;
-  // A corner is a vertex, or where the wall of vertex u meets the first boundary edge below u
-  // (slot 2u) or above u (slot 2u + 1): every piece beside that wall meets that same point there
-  // (were the edge to change at u's x, its end would be a vertex at that x).
-  std::vector<std::uint32_t> at_vertex(a.number_of_vertices(), kNone), at_wall(2 * a.number_of_vertices(), kNone);
-  const auto corner = [&](std::uint32_t e, VertexId u, bool left_wall, bool top) {
-    const std::uint32_t w = wall_vertex(a, e, u, left_wall);
-    std::uint32_t& slot = w != kNone ? at_vertex[w] : at_wall[2 * u.index + (top ? 1 : 0)];
-    if (slot == kNone) {
-      slot = static_cast<std::uint32_t>(out.vertices.size());
-      out.vertices.push_back(wall_point(a, e, u, left_wall));
-    }
-    return slot;
-  };
+  Corners corners(a, out);
   out.triangles.reserve(2 * d.trapezoids.size());
-  for (const Trapezoid& t : d.trapezoids) {
-    const std::uint32_t bl = corner(t.bottom.index, t.left, true, false);
-    const std::uint32_t br = corner(t.bottom_end.index, t.right, false, false);
-    const std::uint32_t tr = corner(t.top_end.index, t.right, false, true);
-    const std::uint32_t tl = corner(t.top.index, t.left, true, true);
-    if (bl != tl && br != tr) {
-      out.triangles.push_back({bl, br, tr});
-      out.triangles.push_back({bl, tr, tl});
-    } else if (bl != tl) {
-      out.triangles.push_back({bl, br, tl});
-    } else if (br != tr) {
-      out.triangles.push_back({bl, br, tr});
+  const auto corners_of = [&](const Trapezoid& t) {
+    return PieceCorners{corners.key(t.bottom.index, t.left, true, false),
+                        corners.key(t.bottom_end.index, t.right, false, false),
+                        corners.key(t.top_end.index, t.right, false, true), corners.key(t.top.index, t.left, true, true)};
+  };
+  if (method == TriangleMethod::Trapezoids) {
+    for (const Trapezoid& t : d.trapezoids) trapezoid_triangles(corners_of(t), corners, out);
+    return out;
+  }
+  // Pieces of one x-monotone piece, in order (the sweep emits each piece's trapezoids left to right).
+  std::vector<std::vector<std::uint32_t>> members(d.monotone_pieces);
+  for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) members[d.trapezoids[k].piece].push_back(k);
+  std::vector<PieceCorners> run;
+  for (const auto& m : members) {
+    run.clear();
+    for (const std::uint32_t k : m) run.push_back(corners_of(d.trapezoids[k]));
+    if (!monotone_triangles(run, corners, out)) {
+      ++out.fallback_pieces;
+      for (const PieceCorners& c : run) trapezoid_triangles(c, corners, out);
     }
   }
   return out;

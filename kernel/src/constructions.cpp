@@ -126,6 +126,22 @@ class MirrorRecipe final : public RootPoint::Recipe {
   Point p_;
 };
 
+// The point of line ab at the x of p: y = a.y + (x - a.x) m, m = (b.y - a.y) / (b.x - a.x); for
+// x = ax + bx sqrt(c), y = (a.y + (ax - a.x) m) + bx m sqrt(c).
+class LineAtXRecipe final : public RootPoint::Recipe {
+ public:
+  LineAtXRecipe(Point a, Point b, RootPoint p) : a_(a), b_(b), p_(std::move(p)) {}
+  RootPoint::Exact compute() const override {
+    const RootPoint::Exact e = p_.exact();
+    const Rational m = (Rational(b_.y) - Rational(a_.y)) / (Rational(b_.x) - Rational(a_.x));
+    return {e.ax, e.bx, Rational(a_.y) + (e.ax - Rational(a_.x)) * m, e.bx * m, e.c};
+  }
+
+ private:
+  Point a_, b_;
+  RootPoint p_;
+};
+
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
@@ -318,6 +334,18 @@ bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
   const Rational lambda = (wx * vy - wy * vx) / den;
   *out = RootPoint(ax + lambda * ux, ay + lambda * uy);
   return true;
+}
+
+RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p) {
+  assert(a.x != b.x);
+  if (p.is_double()) {
+    const Point q = p.to_point();
+    if (q.x == a.x) return RootPoint(Point{a.x, a.y});
+    if (q.x == b.x) return RootPoint(Point{b.x, b.y});
+  }
+  const Interval m = (Interval(b.y) - Interval(a.y)) / (Interval(b.x) - Interval(a.x));
+  const Interval y = Interval(a.y) + (p.x_approx() - Interval(a.x)) * m;
+  return RootPoint::lazy(p.x_approx(), y, std::make_unique<const LineAtXRecipe>(a, b, p));
 }
 
 bool same_support(const XCurve& c1, const XCurve& c2) {

@@ -139,6 +139,21 @@ Orientation orientation(Point a, Point b, Point c) {
   return sign(d);
 }
 
+std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
+  constexpr Predicate kPred = Predicate::Orientation;
+  if (a.is_double() && b.is_double() && c.is_double()) return orientation(a.to_point(), b.to_point(), c.to_point());
+  if (count_call(kPred)) {
+    const Interval d = (a.x_approx() - c.x_approx()) * (b.y_approx() - c.y_approx()) -
+                       (a.y_approx() - c.y_approx()) * (b.x_approx() - c.x_approx());
+    if (const auto s = d.sign(); s && *s != Sign::Zero) return *s;
+  }
+  count_exact(kPred);
+  if (!a.is_rational() || !b.is_rational() || !c.is_rational()) return std::nullopt;
+  const RootPoint::Exact ea = a.exact(), eb = b.exact(), ec = c.exact();
+  const Rational d = (ea.ax - ec.ax) * (eb.ay - ec.ay) - (ea.ay - ec.ay) * (eb.ax - ec.ax);
+  return sign(d);
+}
+
 // ---- comparisons of points ----------------------------------------------------------------------
 
 Comparison compare_x(const RootPoint& p, const RootPoint& q) {

@@ -36,6 +36,7 @@ struct Trapezoid {
   VertexId left, right;       ///< the walls stand at x(left) < x(right)
   EdgeId bottom, top;         ///< the bottom and top curves: their edges at the left wall
   EdgeId bottom_end, top_end; ///< ... and at the right wall (same line or circle half)
+  std::uint32_t piece = 0;    ///< its x-monotone piece (0 .. monotone_pieces - 1), left to right in it
 };
 
 struct DecomposeOptions {
@@ -68,15 +69,23 @@ double total_area(const Arrangement& a, const Decomposition& d);
 /// Whether the piece's top and bottom are both segments.
 bool is_straight(const Arrangement& a, const Trapezoid& t);
 
-/// Triangles of a decomposition whose pieces are all straight: each piece as two triangles, or one
-/// where a wall has length zero; counterclockwise (y up); corners shared through one vertex array
-/// (a corner is keyed by the vertex it is, or by its wall and the side of the wall it lies on).
+/// Triangles of a decomposition whose pieces are all straight, counterclockwise (y up), corners
+/// shared through one vertex array (a corner is keyed by the vertex it is, or by its wall and the
+/// side of the wall it lies on).
+///  * Monotone (default): each x-monotone piece (its trapezoids' chains) triangulated by the
+///    monotone-polygon stack algorithm with exact orientations: n - 2 triangles for n corners.
+///    A piece with a corner whose coordinates are not rational (an arc crossing a boundary segment
+///    at a corner) falls back to the trapezoid rule.
+///  * Trapezoids: each piece as two triangles, or one where a wall has length zero.
+enum class TriangleMethod { Monotone, Trapezoids };
 struct Triangulation {
   std::vector<Point> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::size_t fallback_pieces = 0;  ///< monotone pieces triangulated by the trapezoid rule instead
 };
 /// nullopt when some piece has an arc side.
-std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d);
+std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d,
+                                         TriangleMethod method = TriangleMethod::Monotone);
 double total_area(const Triangulation& t);
 
 }  // namespace arcsweep

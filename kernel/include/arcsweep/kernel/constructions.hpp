@@ -52,6 +52,9 @@ struct XIntersection {
   RootPoint overlap_left, overlap_right; ///< ... from here to here (overlap only)
 };
 XIntersection intersect(const XCurve& c1, const XCurve& c2);
+/// The point of the line through a and b (a.x != b.x) at the x-coordinate of p: exact and lazy
+/// (rational for rational x, one-root in p's root otherwise).
+RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p);
 /// Whether two x-monotone curves lie on the same line or the same circle half (then they can
 /// overlap; elsewhere they meet in finitely many points).
 bool same_support(const XCurve& c1, const XCurve& c2);

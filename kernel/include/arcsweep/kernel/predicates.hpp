@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // Exact predicates. Each one first evaluates a certified floating-point filter (a static error
 // bound or interval arithmetic, kernel/interval.hpp) and runs the exact GMP stage only when the
 // filter cannot decide; filter_stats() counts both. Every answer is exact for the exact inputs.
@@ -11,6 +12,10 @@ namespace arcsweep {
 
 /// Sign of the signed area of (a, b, c): LeftTurn (positive), RightTurn, Collinear.
 Orientation orientation(Point a, Point b, Point c);
+/// The orientation of three points with rational coordinates (intersection points of segments,
+/// points of lines at rational x...): certified interval filter, then exact rationals. nullopt
+/// when the filter cannot decide and a coordinate is irrational (not handled here).
+std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c);
 
 /// Compare x coordinates / y coordinates / xy-lexicographically (x first, then y).
 Comparison compare_x(const RootPoint& p, const RootPoint& q);
