@@ -348,14 +348,24 @@ void trapezoid_triangles(const PieceCorners& k, Corners& corners, Triangulation&
 // The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
 // al., ch. 3.3) with exact orientations. False (nothing emitted) when an orientation cannot be
 // decided (irrational corner).
-bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, Triangulation& out) {
+struct V {
+  std::uint32_t k;
+  bool upper;
+};
+// Reused buffers of monotone_triangles.
+struct Scratch {
+  std::vector<std::uint32_t> lower, upper;
+  std::vector<V> u, st;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+};
+
+bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, Scratch& sc, Triangulation& out) {
   // The chains: corners that are vertices, plus the four corners of the outer walls; the other
   // wall points lie inside chain edges.
-  struct V {
-    std::uint32_t k;
-    bool upper;
-  };
-  std::vector<std::uint32_t> lower, upper;
+  std::vector<std::uint32_t>& lower = sc.lower;
+  std::vector<std::uint32_t>& upper = sc.upper;
+  lower.clear();
+  upper.clear();
   const auto add = [&](std::vector<std::uint32_t>& chain, std::uint32_t k, bool keep) {
     if ((keep || corners.is_vertex(k)) && (chain.empty() || chain.back() != k)) chain.push_back(k);
   };
@@ -368,7 +378,8 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   // Merge into xy order; a corner on both chains (a pointy end) once. At equal x the lower chain's
   // corners lie below the upper chain's (the piece is between them), so only x is compared: the
   // x of the corner's wall vertex, an arrangement vertex (no exact y of a wall point needed).
-  std::vector<V> u;
+  std::vector<V>& u = sc.u;
+  u.clear();
   std::size_t i = 0, j = 0;
   while (i < lower.size() || j < upper.size()) {
     if (i < lower.size() && j < upper.size() && lower[i] == upper[j]) {
@@ -381,7 +392,8 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
     }
   }
   if (u.size() < 3) return true;
-  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::array<std::uint32_t, 3>>& tris = sc.tris;
+  tris.clear();
   bool ok = true;
   const auto orient = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
     const std::optional<Orientation> o = orientation(corners.exact(p), corners.exact(q), corners.exact(r));
@@ -393,7 +405,8 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
     if (o == LeftTurn) tris.push_back({p, q, r});
     else if (o == RightTurn) tris.push_back({p, r, q});
   };  // (corner keys; mapped to output slots once the whole piece succeeded)
-  std::vector<V> st{u[0], u[1]};
+  std::vector<V>& st = sc.st;
+  st.assign({u[0], u[1]});
   for (std::size_t k = 2; k + 1 < u.size() && ok; ++k) {
     if (u[k].upper != st.back().upper) {
       for (std::size_t s = st.size() - 1; s > 0; --s) emit(u[k].k, st[s].k, st[s - 1].k);
@@ -436,14 +449,21 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
     for (const Trapezoid& t : d.trapezoids) trapezoid_triangles(corners_of(t), corners, out);
     return out;
   }
-  // Pieces of one x-monotone piece, in order (the sweep emits each piece's trapezoids left to right).
-  std::vector<std::vector<std::uint32_t>> members(d.monotone_pieces);
-  for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) members[d.trapezoids[k].piece].push_back(k);
+  // The trapezoids of each x-monotone piece, in order (the sweep emits each piece's trapezoids left
+  // to right): a counting sort by piece.
+  std::vector<std::uint32_t> start(d.monotone_pieces + 1, 0), order(d.trapezoids.size());
+  for (const Trapezoid& t : d.trapezoids) ++start[t.piece + 1];
+  for (std::size_t p = 0; p < d.monotone_pieces; ++p) start[p + 1] += start[p];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].piece]++] = k;
+  }
   std::vector<PieceCorners> run;
-  for (const auto& m : members) {
+  Scratch scratch;
+  for (std::size_t p = 0; p < d.monotone_pieces; ++p) {
     run.clear();
-    for (const std::uint32_t k : m) run.push_back(corners_of(d.trapezoids[k]));
-    if (!monotone_triangles(run, corners, out)) {
+    for (std::uint32_t i = start[p]; i < start[p + 1]; ++i) run.push_back(corners_of(d.trapezoids[order[i]]));
+    if (!monotone_triangles(run, corners, scratch, out)) {
       ++out.fallback_pieces;
       for (const PieceCorners& c : run) trapezoid_triangles(c, corners, out);
     }
