@@ -8,16 +8,44 @@
 
 namespace arcsweep {
 
-Circle::Circle(Rational cx, Rational cy, Rational r2)
-    : cx_(std::move(cx)), cy_(std::move(cy)), r2_(std::move(r2)) {
-  assert(sgn(r2_) > 0);
-  icx_ = enclose(cx_);
-  icy_ = enclose(cy_);
-  ir2_ = enclose(r2_);
+Circle::Circle(Rational cx, Rational cy, Rational r2) : exact_(std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)})) {
+  assert(sgn(exact_->r2) > 0);
+  set_enclosures();
 }
 
 Circle::Circle(Point centre, double radius)
     : Circle(Rational(centre.x), Rational(centre.y), Rational(radius) * Rational(radius)) {}
+
+Circle::Circle(const Circle& o)
+    : exact_(o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr), icx_(o.icx_), icy_(o.icy_), ir2_(o.ir2_) {
+  for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
+}
+
+Circle& Circle::operator=(const Circle& o) {
+  if (this != &o) {
+    for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
+    exact_ = o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr;
+    icx_ = o.icx_;
+    icy_ = o.icy_;
+    ir2_ = o.ir2_;
+  }
+  return *this;
+}
+
+void Circle::set_enclosures() const {
+  icx_ = enclose(exact_->cx);
+  icy_ = enclose(exact_->cy);
+  ir2_ = enclose(exact_->r2);
+}
+
+bool operator==(const Circle& a, const Circle& b) {
+  if (&a == &b) return true;
+  for (const auto& [u, v] : {std::pair{&a.icx_, &b.icx_}, std::pair{&a.icy_, &b.icy_}, std::pair{&a.ir2_, &b.ir2_}}) {
+    const std::optional<Comparison> c = compare(*u, *v);
+    if (c && *c != Comparison::Equal) return false;  // disjoint enclosures: different
+  }
+  return a.cx() == b.cx() && a.cy() == b.cy() && a.r2() == b.r2();
+}
 
 namespace {
 
@@ -43,11 +71,30 @@ void scale2(mpq_class& q, long k) {
 }  // namespace
 
 Circle Circle::through(Point a, Point b, Point c) {
+  Circle k;
+  k.p_[0] = a;
+  k.p_[1] = b;
+  k.p_[2] = c;
+  // Enclosures by the circumcentre formula in interval arithmetic (every operation certified).
+  const Interval ax(a.x), ay(a.y);
+  const Interval vx = Interval(b.x) - ax, vy = Interval(b.y) - ay, wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
+  const Interval d = Interval(2) * (vx * wy - vy * wx);
+  const Interval v2 = square(vx) + square(vy), w2 = square(wx) + square(wy);
+  const Interval ux = (wy * v2 - vy * w2) / d, uy = (vx * w2 - wx * v2) / d;
+  k.icx_ = ax + ux;
+  k.icy_ = ay + uy;
+  k.ir2_ = square(ux) + square(uy);
+  const auto usable = [](const Interval& i) { return std::isfinite(i.lo()) && std::isfinite(i.hi()); };
+  if (!usable(k.icx_) || !usable(k.icy_) || !usable(k.ir2_) || !(k.ir2_.hi() > 0)) k.compute();
+  return k;
+}
+
+void Circle::compute() const {
   // Circumcentre relative to a: u = a + (w * |v|^2 - v * |w|^2)^perp / (2 v x w), v = b - a, w = c - a.
   // All six coordinates are integers times 2^E (E the smallest exponent), so the formula runs on
   // integers and needs one gcd per coordinate at the end, not one per rational operation:
   // cx = (Ax d + Nx) / d * 2^E, r2 = (Nx^2 + Ny^2) / d^2 * 2^2E with d = 2 (v x w) in units of 2^2E.
-  const double in[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  const double in[6] = {p_[0].x, p_[0].y, p_[1].x, p_[1].y, p_[2].x, p_[2].y};
   mpz_class m[6];
   long e[6];
   long E = 0;
@@ -70,11 +117,33 @@ Circle Circle::through(Point a, Point b, Point c) {
   scale2(cx, E);
   scale2(cy, E);
   scale2(r2, 2 * E);
-  return Circle(std::move(cx), std::move(cy), std::move(r2));
+  exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
+  set_enclosures();  // the exact values' enclosures are tighter
 }
 
-RootPoint Circle::leftmost() const { return RootPoint(cx_, Rational(-1), cy_, Rational(0), r2_); }
-RootPoint Circle::rightmost() const { return RootPoint(cx_, Rational(1), cy_, Rational(0), r2_); }
+namespace {
+
+// The leftmost or rightmost point of a circle, computed exactly on demand.
+class ExtremeRecipe final : public RootPoint::Recipe {
+ public:
+  ExtremeRecipe(const Circle& c, int side) : c_(c), side_(side) {}
+  RootPoint::Exact compute() const override { return {c_.cx(), Rational(side_), c_.cy(), Rational(0), c_.r2()}; }
+
+ private:
+  Circle c_;
+  int side_;
+};
+
+}  // namespace
+
+RootPoint Circle::leftmost() const {
+  if (exact_) return RootPoint(exact_->cx, Rational(-1), exact_->cy, Rational(0), exact_->r2);
+  return RootPoint::lazy(icx_ - sqrt(ir2_), icy_, std::make_unique<const ExtremeRecipe>(*this, -1));
+}
+RootPoint Circle::rightmost() const {
+  if (exact_) return RootPoint(exact_->cx, Rational(1), exact_->cy, Rational(0), exact_->r2);
+  return RootPoint::lazy(icx_ + sqrt(ir2_), icy_, std::make_unique<const ExtremeRecipe>(*this, 1));
+}
 
 ArcKind classify(const ArcRecord& a) {
   if (a.source == a.target) return ArcKind::Degenerate;

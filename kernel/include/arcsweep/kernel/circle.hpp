@@ -1,5 +1,6 @@
 #pragma once
 // Exact circles and oriented circular arcs.
+#include <memory>
 #include <optional>
 
 #include <arcsweep/kernel/interval.hpp>
@@ -10,6 +11,12 @@
 namespace arcsweep {
 
 /// A circle with rational centre and rational squared radius (> 0).
+///
+/// A circle through three points is lazy: its centre and squared radius start as certified
+/// enclosures (interval arithmetic on the circumcentre formula), and the exact rationals are
+/// computed on first use of cx(), cy() or r2() (the filters of the predicates use the enclosures;
+/// only an undecided case asks for the exact values). Like RootPoint, a Circle and its copies
+/// belong to one thread.
 class Circle {
  public:
   /// From a double centre and radius: squared radius exactly radius*radius. pre: radius != 0.
@@ -18,26 +25,43 @@ class Circle {
   static Circle through(Point a, Point b, Point c);
   /// pre: r2 > 0.
   Circle(Rational cx, Rational cy, Rational r2);
+  Circle(const Circle& o);
+  Circle& operator=(const Circle& o);
+  Circle(Circle&&) noexcept = default;
+  Circle& operator=(Circle&&) noexcept = default;
+  ~Circle() = default;
 
-  const Rational& cx() const { return cx_; }
-  const Rational& cy() const { return cy_; }
-  const Rational& r2() const { return r2_; }
+  const Rational& cx() const { return exact().cx; }
+  const Rational& cy() const { return exact().cy; }
+  const Rational& r2() const { return exact().r2; }
   const Interval& cx_approx() const { return icx_; }
   const Interval& cy_approx() const { return icy_; }
   const Interval& r2_approx() const { return ir2_; }
+  /// Whether the exact values are at hand without computation.
+  bool has_exact() const { return static_cast<bool>(exact_); }
 
-  /// Leftmost and rightmost points (cx -+ sqrt(r2), cy).
+  /// Leftmost and rightmost points (cx -+ sqrt(r2), cy), lazy.
   RootPoint leftmost() const;
   RootPoint rightmost() const;
 
-  friend bool operator==(const Circle& a, const Circle& b) {
-    return a.cx_ == b.cx_ && a.cy_ == b.cy_ && a.r2_ == b.r2_;
-  }
+  /// Exact equality (the enclosures rule most pairs out without computing anything).
+  friend bool operator==(const Circle& a, const Circle& b);
   friend bool operator!=(const Circle& a, const Circle& b) { return !(a == b); }
 
  private:
-  Rational cx_, cy_, r2_;
-  Interval icx_, icy_, ir2_;
+  struct Exact {
+    Rational cx, cy, r2;
+  };
+  Circle() = default;
+  const Exact& exact() const {
+    if (!exact_) compute();
+    return *exact_;
+  }
+  void compute() const;   // the exact values from the three points; tightens the enclosures
+  void set_enclosures() const;
+  Point p_[3] = {};       // through(): the points (the exact values follow from them)
+  mutable std::unique_ptr<Exact> exact_;
+  mutable Interval icx_, icy_, ir2_;
 };
 
 /// An oriented arc of a circle from source to target (both on the circle, distinct), counterclockwise
