@@ -90,9 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (end_of(v[i]) != start_of(v[(i + 1) % v.size()]) && !std::holds_alternative<arcsweep::CircleRecord>(v[i]))
         fail("approximation", "output is not a closed chain");
   }
-  // Pieces emitted without a proof are counted and reported (ApproxStats::uncertified, the CLI's
-  // "uncertified"); they are not yet impossible: fuzz/known/svg_path_uncertified_pieces is one
-  // such input (issue 4's note). So the property checked here is that the count is consistent.
-  if (st.uncertified < 0 || st.uncertified > st.arcs + st.segments) fail("approximation", "uncertified count");
+  // Every piece certified (the regression input corpus/svg_path/regress_uncertified_hairpin was a
+  // hairpin whose last stretch rounds to its end point).
+  if (st.uncertified != 0) fail("approximation", "uncertified pieces");
   return 0;
 }

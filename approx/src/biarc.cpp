@@ -312,6 +312,8 @@ struct Fit {
 class Fitter {
  public:
   Fitter(double target, bool lines_only, ApproxStats& stats) : target_(target), lines_only_(lines_only), stats_(stats) {}
+  /// The distance a fit must certify (the tolerance less the rounding margin).
+  double target() const { return target_; }
 
   /// A certified chain for q (end tangents ua, ub), or nullopt.
   /// `corner_ok`: a segment may be used even where it breaks G1 (the greedy's last resort, for
@@ -514,6 +516,25 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
         lo = t1;
       } else {
         hi = t1;
+      }
+    }
+    if (!best) {
+      // The rest of the curve may lie within rounding of where we are: its extent is below the
+      // resolution of its coordinates, so every point of it evaluates to pa and no piece can be
+      // fitted. Its control points bound it in a ball around pa; when that ball is well inside the
+      // tolerance, the chord to `end` (or nothing, if pa is already there) is certified by it.
+      Cubic rest = b.sub(t0, s1);
+      rest.p[0] = pa;
+      rest.p[3] = end;
+      double r = 0;
+      for (const Point& c : rest.p) r = std::max(r, norm(c - pa));
+      if (r <= fitter.target() / 2) {
+        if (end != pa) {
+          out.push_back(Segment{pa, end});
+          ++stats.segments;
+        }
+        stats.max_bound = std::max(stats.max_bound, r);
+        break;
       }
     }
     if (!best) {  // nothing certifiable: emit the chord of the tiny rest (counted, never silent)
