@@ -424,3 +424,25 @@ TEST_CASE("options are checked", "[approx][biarc]") {
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message.find("too small") != std::string::npos);
 }
+
+TEST_CASE("biarcs and lines: a hairpin whose last stretch rounds to its end point", "[approx][biarc]") {
+  // Found by fuzz_svg_path (corpus/svg_path/regress_uncertified_hairpin): coordinates near 1.1e9
+  // (resolution 2.4e-7) and a hook at the end smaller than that, so the greedy could not fit
+  // anything there and emitted uncertified pieces. Now certified by the control points' ball.
+  Piece p;
+  p.kind = CurveKind::Cubic;
+  p.cubic = Cubic{{Point{1102449650, 1}, Point{2204899296, 1}, Point{1102449651, 2}, Point{1102449655, 2}}};
+  p.from = p.cubic.p[0];
+  p.to = p.cubic.p[3];
+  for (const Method m : {Method::Biarc, Method::Lines}) {
+    ApproxOptions o;
+    o.method = m;
+    o.tolerance = 2.2049e6;  // 1e-3 of the path's extent, as the fuzz target sets it
+    std::vector<CurveRecord> out;
+    ApproxStats st;
+    approximate_cubic(p.cubic, o, out, st);
+    CHECK(st.uncertified == 0);
+    REQUIRE(!out.empty());
+    CHECK(measure_hausdorff(p, out) <= o.tolerance);
+  }
+}
