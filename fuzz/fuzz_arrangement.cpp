@@ -15,25 +15,19 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "byte_reader.hpp"
+
 using namespace arcsweep;
 
 namespace {
 
-struct Reader {
-  const std::uint8_t* data;
-  std::size_t size, pos = 0;
-  bool more() const { return pos < size; }
-  std::uint8_t byte() { return pos < size ? data[pos++] : 0; }
+struct Reader : ByteReader {
+  using ByteReader::ByteReader;
   // Mostly a small grid (many coincidences); a tag byte 0xff brings a raw double.
   double coord() {
     const std::uint8_t b = byte();
-    if (b == 0xff && size - pos >= 8) {
-      double d;
-      std::memcpy(&d, data + pos, 8);
-      pos += 8;
-      if (!std::isfinite(d) || std::fabs(d) > 1e6) return 0.5;
-      return d;
-    }
+    double d;
+    if (b == 0xff && raw_double(&d)) return !std::isfinite(d) || std::fabs(d) > 1e6 ? 0.5 : d;
     return static_cast<double>(static_cast<int>(b % 17) - 8) / 2;  // -4 .. 4, step 1/2
   }
   Point point() {
@@ -49,7 +43,7 @@ void check(bool ok) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Reader r{data, size};
+  Reader r(data, size);
   std::vector<CurveRecord> curves;
   while (r.more() && curves.size() < 8) {
     switch (r.byte() % 3) {

@@ -17,16 +17,14 @@
 #include <arcsweep/kernel/circle.hpp>
 
 #include "../tests/decompose_check.hpp"
+#include "byte_reader.hpp"
 
 using namespace arcsweep;
 
 namespace {
 
-struct Reader {
-  const std::uint8_t* data;
-  std::size_t size, pos = 0;
-  bool more() const { return pos < size; }
-  std::uint8_t byte() { return pos < size ? data[pos++] : 0; }
+struct Reader : ByteReader {
+  using ByteReader::ByteReader;
   double coord() { return static_cast<double>(static_cast<int>(byte() % 17) - 8) / 2; }  // -4 .. 4
   Point point() {
     const double x = coord();
@@ -43,7 +41,7 @@ bool close(double a, double b, double scale) { return std::fabs(a - b) <= 1e-9 *
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Reader r{data, size};
+  Reader r(data, size);
   const std::uint8_t rule_byte = r.byte();
   const FillRule rule = static_cast<FillRule>(rule_byte % 4);
   std::vector<CurveRecord> curves;

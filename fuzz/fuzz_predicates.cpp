@@ -14,24 +14,22 @@
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "byte_reader.hpp"
+
 using namespace arcsweep;
 
 namespace {
 
-struct Reader {
-  const std::uint8_t* data;
-  std::size_t size, pos = 0;
-  bool more() const { return pos < size; }
+struct Reader : ByteReader {
+  using ByteReader::ByteReader;
   double next() {
-    if (pos >= size) return 0;
+    if (!more()) return 0;
     // Tag byte: low bits 1 or 3: a value of the grid {-4, -3.875, ..., 3.875} (degeneracies);
     // 0: the next 8 bytes as a double with its exponent folded into [-64, 64] (fast, realistic);
     // 2: the next 8 bytes as a raw double, any exponent (subnormals, overflow; slow in GMP).
-    const std::uint8_t tag = data[pos++];
-    if ((tag & 1) != 0 || size - pos < 8) return static_cast<double>(static_cast<int>(tag >> 2) - 32) / 8;
+    const std::uint8_t tag = byte();
     double d;
-    std::memcpy(&d, data + pos, 8);
-    pos += 8;
+    if ((tag & 1) != 0 || !raw_double(&d)) return static_cast<double>(static_cast<int>(tag >> 2) - 32) / 8;
     if (!std::isfinite(d)) return 1.0;
     if ((tag & 2) == 0 && d != 0) {
       int e = 0;

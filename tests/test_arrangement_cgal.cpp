@@ -72,6 +72,23 @@ void compare_family(const std::string& name, const std::vector<CurveRecord>& c, 
   if (translate) compare_with_cgal(name + " translated 2^12", translated(c, 12));
 }
 
+// Every bundled SVG approximated at tolerance 0.1 by biarcs and by segments: f(label, scene, result).
+template <class F>
+void for_each_bundled_svg(F f) {
+  for (const char* name : {"spiral-high-winding.svg", "spiral-low-winding.svg", "self_intersecting_path.svg", "tiger.svg"}) {
+    const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
+    REQUIRE(scene.ok());
+    for (const approx::Method m : {approx::Method::Biarc, approx::Method::Lines}) {
+      approx::ApproxOptions o;
+      o.method = m;
+      o.tolerance = 0.1;
+      const auto result = approx::approximate_scene(scene.value(), o, /*measure=*/false);
+      REQUIRE(result.ok());
+      f(std::string(name) + (m == approx::Method::Biarc ? " biarcs" : " lines"), m, scene.value(), result.value());
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("CGAL: random segments", "[arrangement][cgal]") {
@@ -134,51 +151,34 @@ TEST_CASE("CGAL: the bundled samples", "[arrangement][cgal]") {
 TEST_CASE("CGAL: the bundled SVGs decomposed path by path with their own fill rules", "[decompose][cgal]") {
   // The SVG model: each path is its own arrangement under its own rule; the pieces of each add up
   // to CGAL's filled area of that path under that rule.
-  for (const char* name : {"spiral-high-winding.svg", "spiral-low-winding.svg", "self_intersecting_path.svg", "tiger.svg"}) {
-    const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
-    REQUIRE(scene.ok());
-    for (const approx::Method m : {approx::Method::Biarc, approx::Method::Lines}) {
-      approx::ApproxOptions o;
-      o.method = m;
-      o.tolerance = 0.1;
-      const auto result = approx::approximate_scene(scene.value(), o, /*measure=*/false);
-      REQUIRE(result.ok());
-      for (std::size_t i = 0; i < result->paths.size(); ++i) {
-        INFO(name << (m == approx::Method::Biarc ? " biarcs" : " lines") << ", path " << i);
-        const auto& records = result->paths[i].records;
-        const bool evenodd = scene->paths[i].rule == approx::FillRule::EvenOdd;
-        const Arrangement a = build_arrangement(records);
-        REQUIRE(a.closed());
-        const Decomposition d = decompose(a, evenodd ? FillRule::EvenOdd : FillRule::NonZero).value();
-        const cgal_oracle::Result r = cgal_oracle::arrange(records);
-        REQUIRE(r.closed);
-        const double expected = evenodd ? *r.area_evenodd : *r.area_nonzero;
-        INFO("pieces " << total_area(a, d) << " vs CGAL " << expected);
-        CHECK(close_areas(total_area(a, d), expected));
-        if (m == approx::Method::Lines) {
-          const auto t = triangulate(a, d);
-          REQUIRE(t);
-          CHECK(close_areas(total_area(*t), expected));
-        }
+  for_each_bundled_svg([](const std::string& label, approx::Method m, const approx::Scene& scene,
+                          const approx::SceneApprox& result) {
+    for (std::size_t i = 0; i < result.paths.size(); ++i) {
+      INFO(label << ", path " << i);
+      const auto& records = result.paths[i].records;
+      const bool evenodd = scene.paths[i].rule == approx::FillRule::EvenOdd;
+      const Arrangement a = build_arrangement(records);
+      REQUIRE(a.closed());
+      const Decomposition d = decompose(a, evenodd ? FillRule::EvenOdd : FillRule::NonZero).value();
+      const cgal_oracle::Result r = cgal_oracle::arrange(records);
+      REQUIRE(r.closed);
+      const double expected = evenodd ? *r.area_evenodd : *r.area_nonzero;
+      INFO("pieces " << total_area(a, d) << " vs CGAL " << expected);
+      CHECK(close_areas(total_area(a, d), expected));
+      if (m == approx::Method::Lines) {
+        const auto t = triangulate(a, d);
+        REQUIRE(t);
+        CHECK(close_areas(total_area(*t), expected));
       }
     }
-  }
+  });
 }
 
 TEST_CASE("CGAL: the bundled SVGs approximated by biarcs and by segments", "[arrangement][cgal]") {
   // Real inputs: every filled path of the file, approximated, all in one arrangement.
-  for (const char* name : {"spiral-high-winding.svg", "spiral-low-winding.svg", "self_intersecting_path.svg", "tiger.svg"}) {
-    const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/" + name);
-    REQUIRE(scene.ok());
-    for (const approx::Method m : {approx::Method::Biarc, approx::Method::Lines}) {
-      approx::ApproxOptions o;
-      o.method = m;
-      o.tolerance = 0.1;
-      const auto result = approx::approximate_scene(scene.value(), o, /*measure=*/false);
-      REQUIRE(result.ok());
-      std::vector<CurveRecord> all;
-      for (const approx::ApproxPath& p : result->paths) all.insert(all.end(), p.records.begin(), p.records.end());
-      compare_with_cgal(std::string(name) + (m == approx::Method::Biarc ? " biarcs" : " lines"), all);
-    }
-  }
+  for_each_bundled_svg([](const std::string& label, approx::Method, const approx::Scene&, const approx::SceneApprox& result) {
+    std::vector<CurveRecord> all;
+    for (const approx::ApproxPath& p : result.paths) all.insert(all.end(), p.records.begin(), p.records.end());
+    compare_with_cgal(label, all);
+  });
 }

@@ -55,6 +55,21 @@ std::string piece_colour(std::size_t k) {
   return buf;
 }
 
+// The picture's frame around a bounding box: a 4 % margin, the scale to width_px, the height.
+struct Frame {
+  double x0, y0, x1, y1, pad, scale, height_px;
+};
+Frame frame(double x0, double y0, double x1, double y1, double width_px) {
+  if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
+  // A picture of a single point or a horizontal/vertical line still needs a nonzero extent.
+  double w = x1 - x0, h = y1 - y0;
+  if (!(w > 0)) w = h > 0 ? h : 1;
+  if (!(h > 0)) h = w;
+  const double pad = 0.04 * std::max(w, h);
+  const double scale = width_px / (w + 2 * pad);
+  return {x0, y0, x1, y1, pad, scale, std::ceil((h + 2 * pad) * scale)};
+}
+
 const char* winding_colour(int w) {
   static const char* kColours[] = {"#ffffff", "#9ecae1", "#4292c6", "#08519c", "#08306b"};
   if (w < 0) return w == -1 ? "#fc9272" : "#de2d26";
@@ -93,13 +108,9 @@ void write_decomposition_svg(std::ostream& out, const std::vector<DecompositionV
       x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
     }
   }
-  if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
-  double w = x1 - x0, h = y1 - y0;
-  if (!(w > 0)) w = h > 0 ? h : 1;
-  if (!(h > 0)) h = w;
-  const double pad = 0.04 * std::max(w, h);
-  const double scale = o.width_px / (w + 2 * pad);
-  const double height_px = std::ceil((h + 2 * pad) * scale);
+  const Frame f = frame(x0, y0, x1, y1, o.width_px);
+  const double pad = f.pad, scale = f.scale, height_px = f.height_px;
+  x0 = f.x0, y0 = f.y0, y1 = f.y1;
   const double stroke = 0.8 / scale;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
       << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
@@ -145,14 +156,9 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
       if (l.x <= cx && cx <= r.x) grow({cx, c.is_upper() ? cy + rad : cy - rad});
     }
   }
-  if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
-  // A picture of a single point or a horizontal/vertical line still needs a nonzero extent.
-  double w = x1 - x0, h = y1 - y0;
-  if (!(w > 0)) w = h > 0 ? h : 1;
-  if (!(h > 0)) h = w;
-  const double pad = 0.04 * std::max(w, h);
-  const double scale = o.width_px / (w + 2 * pad);
-  const double height_px = std::ceil((h + 2 * pad) * scale);
+  const Frame f = frame(x0, y0, x1, y1, o.width_px);
+  const double pad = f.pad, scale = f.scale, height_px = f.height_px;
+  x0 = f.x0, y1 = f.y1;
   const double stroke = 1.2 / scale, dot = 2.2 / scale;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
       << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
