@@ -64,6 +64,21 @@ void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool 
       CHECK(area(a, t) > 0);
     }
     if (exact_slabs) {
+      // Every corner that has an exact form lies exactly on its curve, at its wall's x.
+      for (const Trapezoid& t : m.trapezoids) {
+        for (int k = 0; k < 4; ++k) {
+          const auto p = corner_point(a, t, k);
+          const EdgeId e = k == 0 ? t.bottom : k == 1 ? t.bottom_end : k == 2 ? t.top_end : t.top;
+          const VertexId w = k == 0 || k == 3 ? t.left : t.right;
+          if (!p) {
+            CHECK(a.curve(e).is_arc());  // only arcs at a one-root x lack an exact form
+            CHECK_FALSE(a.vertex(w).point.is_rational());
+            continue;
+          }
+          CHECK(on_curve(*p, a.curve(e)));
+          CHECK(compare_x(*p, a.vertex(w).point) == Comparison::Equal);
+        }
+      }
       for (const Decomposition* d : {&m, &u}) {
         const decompose_check::SlabReport rep = decompose_check::check_slabs(a, *d);
         CHECK(rep.problems.empty());

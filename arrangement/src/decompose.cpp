@@ -251,6 +251,17 @@ std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t) {
           wall_point(a, t.top_end.index, t.right, false), wall_point(a, t.top.index, t.left, true)};
 }
 
+std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, int k) {
+  const bool left = k == 0 || k == 3;
+  const std::uint32_t e = (k == 0 ? t.bottom : k == 1 ? t.bottom_end : k == 2 ? t.top_end : t.top).index;
+  const VertexId u = left ? t.left : t.right;
+  const std::uint32_t w = wall_vertex(a, e, u, left);
+  if (w != kNone) return a.vertex(VertexId(w)).point;
+  const Arrangement::Support& s = a.support(a.edges()[e].support);
+  if (!s.circle) return point_on_line_at_x(s.a, s.b, a.vertex(u).point);
+  return point_on_circle_at_x(*s.circle, s.upper, a.vertex(u).point);
+}
+
 double area(const Arrangement& a, const Trapezoid& t) {
   const std::array<Point, 4> c = corners(a, t);
   const Arrangement::Support& b = a.support(a.edge(t.bottom).support);

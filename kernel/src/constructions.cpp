@@ -348,6 +348,15 @@ RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p) {
   return RootPoint::lazy(p.x_approx(), y, std::make_unique<const LineAtXRecipe>(a, b, p));
 }
 
+std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const RootPoint& p) {
+  if (!p.is_rational()) return std::nullopt;
+  const Rational x = p.exact().ax;
+  const Rational dx = x - c.cx();
+  const Rational h2 = c.r2() - dx * dx;
+  if (sgn(h2) < 0) return std::nullopt;
+  return RootPoint(x, Rational(0), c.cy(), Rational(upper ? 1 : -1), h2);
+}
+
 bool same_support(const XCurve& c1, const XCurve& c2) {
   if (c1.is_segment() != c2.is_segment()) return false;
   if (c1.is_segment()) {

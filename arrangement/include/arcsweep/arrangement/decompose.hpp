@@ -61,6 +61,11 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
 /// A piece's corners as doubles (output conversion): bottom-left, bottom-right, top-right,
 /// top-left. A corner where a wall meets a vertex is that vertex's point.
 std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t);
+/// Corner k of a piece (0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left) as an exact point:
+/// the vertex where a wall meets one; on a segment, the point of its line at the wall's x (rational
+/// or one-root, lazy); on an arc at a rational x, a one-root point. nullopt only for an arc at a
+/// one-root x, where the corner is a nested radical (still exactly defined by wall and curve).
+std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, int k);
 /// The area of a piece (floating point, like the face areas: from its corners plus the circular
 /// segments of arc sides).
 double area(const Arrangement& a, const Trapezoid& t);

@@ -1,6 +1,7 @@
 #pragma once
 // Exact constructions: intersections and x-monotone subdivision.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <arcsweep/kernel/circle.hpp>
@@ -55,6 +56,10 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2);
 /// The point of the line through a and b (a.x != b.x) at the x-coordinate of p: exact and lazy
 /// (rational for rational x, one-root in p's root otherwise).
 RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p);
+/// The point of the upper (or lower) half of circle c at the x-coordinate of p, when p's x is
+/// rational and within the circle's x-range: (x, cy +- sqrt(r2 - (x - cx)^2)), a one-root point.
+/// nullopt when p's x is irrational (the point is then a nested radical) or outside the circle.
+std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const RootPoint& p);
 /// Whether two x-monotone curves lie on the same line or the same circle half (then they can
 /// overlap; elsewhere they meet in finitely many points).
 bool same_support(const XCurve& c1, const XCurve& c2);
