@@ -99,6 +99,12 @@ if(TARGET arcsweep)
                     STDERR "^$")
   arcsweep_cli_test(decompose_squares_trapezoid_rule ARGS "decompose|${squares}|--triangles|trapezoids|--json" RC 0
                     STDOUT "\"triangle_method\": \"trapezoids\", \"triangles\": 6, \"area\": 7,")
+  arcsweep_cli_test(decompose_export ARGS "decompose|${squares}|--export|${out}/squares-pieces.json" RC 0
+                    STDOUT "trapezoids +3 ")
+  arcsweep_cli_test(decompose_export_contents ARGS "decompose|${squares}|--export|/dev/stdout" RC 0
+                    STDOUT "\"format\": \"arcsweep-decomposition-1\"[^\n]*\n[^\n]*\"fill_rule\": \"nonzero\"[^\n]*\n \"trapezoids\": \\[\n  {\"x\": \\[0, 1\\], \"bottom\": {\"kind\": \"segment\", \"from\": \\[0, 0\\], \"to\": \\[1, 0\\]}, \"top\": {\"kind\": \"segment\", \"from\": \\[0, 2\\], \"to\": \\[1, 2\\]}}")
+  arcsweep_cli_test(decompose_export_unwritable ARGS "decompose|${squares}|--export|/no/such/dir/x.json" RC 1
+                    STDERR "x.json: cannot write file")
   arcsweep_cli_test(decompose_squares_evenodd ARGS "decompose|${squares}|--fill-rule|evenodd|--json" RC 0
                     STDOUT "\"fill_rule\": \"evenodd\",[^\n]*\"area\": 6, ")
   arcsweep_cli_test(decompose_spiral_svg ARGS "decompose|${svg}/spiral-low-winding.svg|--biarc|--tolerance|0.1|--svg|${out}/spiral-pieces.svg" RC 0

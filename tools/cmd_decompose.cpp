@@ -1,13 +1,15 @@
 // arcsweep decompose IN(.curves|.svg) [--fill-rule R] [--biarc|--lines|--angle-deg A --tolerance T]
-//                   [--no-merge] [--json] [--svg OUT.svg]
+//                   [--no-merge] [--triangles M] [--json] [--svg OUT.svg] [--export OUT.json]
 //
 // The filled region cut into pseudo-trapezoids (and triangles where every piece is straight). A
 // .curves file is one path under --fill-rule (default nonzero). An .svg file is approximated first
 // (as `arcsweep approx` does) and every path is arranged and decomposed on its own, with its own
 // fill rule unless --fill-rule is given, in paint order.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -20,6 +22,7 @@
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/arrangement/decompose.hpp>
 #include <arcsweep/arrangement/svg.hpp>
+#include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "commands.hpp"
@@ -37,6 +40,7 @@ struct DecomposeCliOptions {
   std::string triangles = "monotone";
   bool json = false;
   std::string svg;
+  std::string export_file;
 };
 
 std::optional<FillRule> parse_rule(const std::string& s) {
@@ -59,12 +63,64 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 struct PathResult {
+  std::string fill;     // "#rrggbb" for SVG paths, empty for .curves
+  double opacity = 1;
   Arrangement arrangement;
   Decomposition decomposition;
   std::size_t unmerged = 0;
   std::optional<Triangulation> triangles;
   double area = 0, area_faces = 0;
 };
+
+// One curve of a piece between its corners `from` and `to` (left to right), for the export.
+void export_curve(std::ostream& out, const Arrangement& a, EdgeId e, Point from, Point to) {
+  const auto pt = [](Point p) { return "[" + json_number(p.x) + ", " + json_number(p.y) + "]"; };
+  const Arrangement::Support& s = a.support(a.edge(e).support);
+  if (!s.circle) {
+    out << "{\"kind\": \"segment\", \"from\": " << pt(from) << ", \"to\": " << pt(to) << "}";
+    return;
+  }
+  out << "{\"kind\": \"arc\", \"centre\": " << pt({s.circle->cx_approx().mid(), s.circle->cy_approx().mid()})
+      << ", \"radius\": " << json_number(std::sqrt(s.circle->r2_approx().mid()))
+      << ", \"half\": \"" << (s.upper ? "upper" : "lower") << "\", \"from\": " << pt(from) << ", \"to\": " << pt(to) << "}";
+}
+
+// The pieces and triangles of every path as JSON (docs/decompose.md, "Export").
+void write_export(std::ostream& out, const std::vector<PathResult>& results, const std::vector<FillRule>& rules) {
+  out << "{\"format\": \"arcsweep-decomposition-1\", \"paths\": [\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const PathResult& r = results[i];
+    const Arrangement& a = r.arrangement;
+    out << (i ? ",\n" : "") << "{\"index\": " << i << ", \"fill_rule\": " << json_string(to_string(rules[i]))
+        << ", \"fill\": " << (r.fill.empty() ? "null" : json_string(r.fill)) << ", \"opacity\": " << json_number(r.opacity)
+        << ",\n \"trapezoids\": [";
+    for (std::size_t k = 0; k < r.decomposition.trapezoids.size(); ++k) {
+      const Trapezoid& t = r.decomposition.trapezoids[k];
+      const std::array<Point, 4> c = corners(a, t);  // bottom-left, bottom-right, top-right, top-left
+      out << (k ? ",\n  " : "\n  ") << "{\"x\": [" << json_number(c[0].x) << ", " << json_number(c[1].x) << "], \"bottom\": ";
+      export_curve(out, a, t.bottom, c[0], c[1]);
+      out << ", \"top\": ";
+      export_curve(out, a, t.top, c[3], c[2]);
+      out << "}";
+    }
+    out << "],\n \"triangles\": ";
+    if (!r.triangles) {
+      out << "null";
+    } else {
+      out << "{\"vertices\": [";
+      for (std::size_t k = 0; k < r.triangles->vertices.size(); ++k)
+        out << (k ? ", " : "") << "[" << json_number(r.triangles->vertices[k].x) << ", " << json_number(r.triangles->vertices[k].y) << "]";
+      out << "], \"indices\": [";
+      for (std::size_t k = 0; k < r.triangles->triangles.size(); ++k) {
+        const auto& x = r.triangles->triangles[k];
+        out << (k ? ", " : "") << "[" << x[0] << ", " << x[1] << ", " << x[2] << "]";
+      }
+      out << "]}";
+    }
+    out << "}";
+  }
+  out << "\n]}\n";
+}
 
 int run_decompose(const DecomposeCliOptions& opt) {
   using clock = std::chrono::steady_clock;
@@ -74,6 +130,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
   // The paths: their records and fill rules.
   std::vector<std::vector<CurveRecord>> paths;
   std::vector<FillRule> rules;
+  std::vector<std::pair<std::string, double>> fills;  // SVG: per path
   double approx_ms = 0;
   const bool svg_input = has_svg_extension(opt.input);
   std::size_t skipped = 0;
@@ -98,6 +155,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
       return report(e);
     }
     for (std::size_t i = 0; i < result->paths.size(); ++i) {
+      fills.push_back({approx::to_hex(scene->paths[i].fill), scene->paths[i].opacity});
       paths.push_back(std::move(result->paths[i].records));
       const bool evenodd = scene->paths[i].rule == approx::FillRule::EvenOdd;
       rules.push_back(forced ? *forced : evenodd ? FillRule::EvenOdd : FillRule::NonZero);
@@ -119,6 +177,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
   unmerged.merge = false;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     PathResult& r = results[i];
+    if (i < fills.size()) r.fill = fills[i].first, r.opacity = fills[i].second;
     auto t0 = clock::now();
     try {
       r.arrangement = build_arrangement(paths[i]);
@@ -158,6 +217,14 @@ int run_decompose(const DecomposeCliOptions& opt) {
     write_decomposition_svg(out, views, so);
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
+  }
+
+  if (!opt.export_file.empty()) {
+    std::ofstream out(opt.export_file);
+    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.export_file, 0});
+    write_export(out, results, rules);
+    out.flush();
+    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.export_file, 0});
   }
 
   std::size_t trapezoids = 0, unmerged_total = 0, monotone = 0, walls = 0, vertices = 0, edges = 0, straight_paths = 0;
@@ -231,6 +298,8 @@ Command add_decompose(CLI::App& app) {
       ->check(CLI::IsMember({"monotone", "trapezoids"}));
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
   sub->add_option("--svg", opt->svg, "draw the pieces, each in its own colour, over the outline, to this SVG file");
+  sub->add_option("--export", opt->export_file,
+                  "write every path's pieces (x-range, bottom and top curve) and triangles to this JSON file");
   sub->callback([opt] {
     if (has_svg_extension(opt->input) && !(opt->angle_deg > 0) && !(opt->tolerance > 0))
       throw CLI::ValidationError("--tolerance", "required for .svg input (with --biarc or --lines)");
