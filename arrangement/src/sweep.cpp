@@ -134,8 +134,17 @@ struct ArenaAllocator {
   bool operator!=(const ArenaAllocator<U>& o) const { return arena != o.arena; }
 };
 
+// The event order. Double points (piece ends of the input, most events) compare as doubles, which
+// is exact; others through the filtered predicate.
+inline bool xy_less(const RootPoint& a, const RootPoint& b) {
+  if (a.is_double() && b.is_double()) {
+    const Point u = a.to_point(), w = b.to_point();
+    return u.x < w.x || (u.x == w.x && u.y < w.y);
+  }
+  return compare_xy(a, b) == Comparison::Smaller;
+}
 struct XYLess {
-  bool operator()(const RootPoint& a, const RootPoint& b) const { return compare_xy(a, b) == Comparison::Smaller; }
+  bool operator()(const RootPoint& a, const RootPoint& b) const { return xy_less(a, b); }
 };
 
 // Everything known about an event point before it is processed: the strands that start there,
@@ -261,9 +270,9 @@ class Sweep {
     live_.assign(pieces.size(), kNone);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
-    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return compare_xy(pieces[a].curve.left(), pieces[b].curve.left()) == Comparison::Smaller;
-    });
+    // xy order of the left ends.
+    std::sort(order_.begin(), order_.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return xy_less(pieces[a].curve.left(), pieces[b].curve.left()); });
   }
 
   SweepStats run() {
@@ -273,7 +282,7 @@ class Sweep {
       while (next < order_.size()) {
         const std::uint32_t i = order_[next];
         const Piece& pc = pieces_[i];
-        if (!events_.empty() && compare_xy(pc.curve.left(), events_.begin()->first) == Comparison::Larger) break;
+        if (!events_.empty() && xy_less(events_.begin()->first, pc.curve.left())) break;
         const std::uint32_t id =
             new_strand(pc.curve, Refs(CurveRef{pc.input, pc.curve.directed_right()}), i);
         events_.try_emplace(events_.begin(), pc.curve.left())->second.items.push_back({Event::Start, id, 0});

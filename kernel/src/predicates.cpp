@@ -115,23 +115,33 @@ Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
 
 // ---- orientation ---------------------------------------------------------------------------------
 
+namespace {
+
+// Shewchuk's static filter for orient2d: the sign of (a - c) x (b - c) when the rounded determinant
+// is farther from zero than its error bound (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid while
+// nothing underflows or overflows (checked); nullopt otherwise.
+inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) {
+  if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  const double detsum = std::fabs(detleft) + std::fabs(detright);
+  constexpr double kUnit = 0x1p-53;
+  constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
+  if (std::isfinite(detsum) && detsum >= 0x1p-960) {
+    const double errbound = kCcwErrBoundA * detsum;
+    if (det > errbound) return LeftTurn;
+    if (-det > errbound) return RightTurn;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (count_call(kPred)) {
-    if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
-    const double detleft = (a.x - c.x) * (b.y - c.y);
-    const double detright = (a.y - c.y) * (b.x - c.x);
-    const double det = detleft - detright;
-    const double detsum = std::fabs(detleft) + std::fabs(detright);
-    // Shewchuk's static error bound for orient2d (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid
-    // while nothing underflows or overflows; outside that range (checked) we run the exact stage.
-    constexpr double kUnit = 0x1p-53;
-    constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
-    if (std::isfinite(detsum) && detsum >= 0x1p-960) {
-      const double errbound = kCcwErrBoundA * detsum;
-      if (det > errbound) return LeftTurn;
-      if (-det > errbound) return RightTurn;
-    }
+    if (const std::optional<Orientation> o = orientation_filter(a, b, c)) return *o;
   }
   count_exact(kPred);
   const Rational cx(c.x), cy(c.y);
@@ -202,6 +212,10 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
   if (c.is_segment()) {
     const Point a = c.line_a(), b = c.line_b();  // a.x < b.x
     if (count_call(kPred)) {
+      // p above the line through a and b (a left of b) is a left turn a -> b -> p.
+      if (p.is_double()) {
+        if (const std::optional<Orientation> o = orientation_filter(a, b, p.to_point())) return cmp_of(*o);
+      }
       const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
                          (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
       if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
