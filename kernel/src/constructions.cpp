@@ -435,31 +435,24 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
 
 }  // namespace
 
-namespace {
-
-// Whether segment t's ends (doubles) lie strictly on one side of segment s's line.
-bool ends_on_one_side(const XCurve& s, const XCurve& t) {
-  if (!t.left().is_double() || !t.right().is_double()) return false;
-  const Orientation o1 = orientation(s.line_a(), s.line_b(), t.left().to_point());
-  return o1 != Collinear && o1 == orientation(s.line_a(), s.line_b(), t.right().to_point());
-}
-
-}  // namespace
-
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
   // Curves that share an end meet there; report that very point (not a computed copy of it, which
   // would need exact arithmetic to be recognised).
   const RootPoint* common = shared_end(c1, c2);
   if (c1.is_segment() && c2.is_segment()) {
-    if (same_support(c1, c2)) return overlap_of(c1, c2);
+    // The points defining each line against the other line, exactly (the filter nearly always
+    // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
+    // them, and so the piece, misses the other line: no common point, and no lazy point built.
+    const Orientation o1 = orientation(c1.line_a(), c1.line_b(), c2.line_a());
+    const Orientation o2 = orientation(c1.line_a(), c1.line_b(), c2.line_b());
+    if (o1 == Collinear && o2 == Collinear) return overlap_of(c1, c2);
     if (common) {
       out.points.push_back({*common, 1});
       return out;
     }
-    // Both ends of one strictly on one side of the other's line: no common point. Two exact
-    // orientations (their filter nearly always decides) instead of constructing a lazy point.
-    if (ends_on_one_side(c1, c2) || ends_on_one_side(c2, c1)) return out;
+    if (o1 == o2) return out;
+    if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return out;
     RootPoint p;
     if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});
