@@ -430,6 +430,15 @@ class Sweep {
   // one bundle that ends where its shortest member ends (the others start again there).
   void order_and_bundle(const RootPoint& p, std::vector<std::uint32_t>& right) {
     if (right.size() < 2) return;
+    if (right.size() == 2) {  // the common case (a path through p): one comparison, not two
+      const Comparison c = compare_y_right_of(strands_[right[0]].curve, strands_[right[1]].curve, p);
+      if (c == Comparison::Larger) std::swap(right[0], right[1]);
+      if (c == Comparison::Equal) {
+        const std::uint32_t b = bundle(std::vector<std::uint32_t>(right.begin(), right.end()));
+        right.assign(1, b);
+      }
+      return;
+    }
     const auto less = [&](std::uint32_t a, std::uint32_t b) {
       return compare_y_right_of(strands_[a].curve, strands_[b].curve, p) == Comparison::Smaller;
     };
