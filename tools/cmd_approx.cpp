@@ -35,21 +35,8 @@ int run_approx(const ApproxCliOptions& opt) {
   if (!scene) return report(scene.error());
   for (const std::string& w : scene->warnings) std::cerr << "arcsweep: warning: " << w << '\n';
 
-  approx::ApproxOptions o;
-  const char* method = "biarc";
-  if (opt.lines) {
-    o.method = approx::Method::Lines;
-    method = "lines";
-  } else if (opt.angle_deg > 0) {
-    o.method = approx::Method::AngleLines;
-    o.angle_deg = opt.angle_deg;
-    method = "angle";
-  } else if (opt.seed) {
-    o.method = approx::Method::SeedBiarc;
-    method = "seed-biarc";
-  }
-  // The angle rule needs no tolerance; the others need one (checked by approximate_scene).
-  o.tolerance = opt.tolerance > 0 || o.method != approx::Method::AngleLines ? opt.tolerance : 1;
+  const char* method = nullptr;
+  approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, opt.seed, opt.tolerance, &method);
   o.split_inflections = !opt.no_inflection_split;
 
   auto result = approx::approximate_scene(scene.value(), o, true);

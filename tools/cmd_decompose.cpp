@@ -138,14 +138,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
     auto scene = approx::read_svg_file(opt.input);
     if (!scene) return report(scene.error());
     for (const std::string& w : scene->warnings) std::cerr << "arcsweep: warning: " << w << '\n';
-    approx::ApproxOptions o;
-    if (opt.lines) {
-      o.method = approx::Method::Lines;
-    } else if (opt.angle_deg > 0) {
-      o.method = approx::Method::AngleLines;
-      o.angle_deg = opt.angle_deg;
-    }
-    o.tolerance = opt.tolerance > 0 || o.method != approx::Method::AngleLines ? opt.tolerance : 1;
+    const approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance);
     const auto t0 = clock::now();
     auto result = approx::approximate_scene(scene.value(), o, false);
     approx_ms = ms_since(t0);

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <arcsweep/approx/approximate.hpp>
 #include <arcsweep/kernel/error.hpp>
 
 namespace arcsweep::cli {
@@ -30,6 +31,12 @@ int report(const Error& e);
 std::string json_string(const std::string& s);
 /// A double as JSON: shortest round-trip form; non-finite values become null.
 std::string json_number(double v);
+
+/// The approximation a subcommand's method flags select: --lines, --angle-deg A, --seed-biarc, or
+/// biarcs when none is given; `name` gets the method's name for the output. The angle rule needs
+/// no tolerance (one is set so that the options validate); the others are checked downstream.
+approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, double tolerance,
+                                     const char** name = nullptr);
 
 Command add_check(CLI::App& app);
 Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp

@@ -44,4 +44,23 @@ std::string json_number(double v) {
   return std::string(buf, r.ptr);
 }
 
+approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, double tolerance, const char** name) {
+  approx::ApproxOptions o;
+  const char* method = "biarc";
+  if (lines) {
+    o.method = approx::Method::Lines;
+    method = "lines";
+  } else if (angle_deg > 0) {
+    o.method = approx::Method::AngleLines;
+    o.angle_deg = angle_deg;
+    method = "angle";
+  } else if (seed) {
+    o.method = approx::Method::SeedBiarc;
+    method = "seed-biarc";
+  }
+  o.tolerance = tolerance > 0 || o.method != approx::Method::AngleLines ? tolerance : 1;
+  if (name) *name = method;
+  return o;
+}
+
 }  // namespace arcsweep::cli
