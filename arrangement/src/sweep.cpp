@@ -134,15 +134,7 @@ struct ArenaAllocator {
   bool operator!=(const ArenaAllocator<U>& o) const { return arena != o.arena; }
 };
 
-// The event order. Double points (piece ends of the input, most events) compare as doubles, which
-// is exact; others through the filtered predicate.
-inline bool xy_less(const RootPoint& a, const RootPoint& b) {
-  if (a.is_double() && b.is_double()) {
-    const Point u = a.to_point(), w = b.to_point();
-    return u.x < w.x || (u.x == w.x && u.y < w.y);
-  }
-  return compare_xy(a, b) == Comparison::Smaller;
-}
+// The event order (kernel's xy_less: double points as doubles, others by the predicate).
 struct XYLess {
   bool operator()(const RootPoint& a, const RootPoint& b) const { return xy_less(a, b); }
 };

@@ -12,8 +12,6 @@
 namespace arcsweep {
 namespace {
 
-bool xy_less(Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
 void sort_xy(std::vector<RootIntersection>& v) {
   std::sort(v.begin(), v.end(), [](const RootIntersection& a, const RootIntersection& b) {
     return compare_xy(a.point, b.point) == Comparison::Smaller;
@@ -230,7 +228,7 @@ std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared
         out.push_back({RootPoint::lazy(ax + t * dx, ay + t * dy, std::make_unique<const LineCircleRecipe>(a, b, c, sign)), 1});
       }
       // Smaller t first; that is xy order when b is after a in xy order.
-      if (b.x < a.x || (b.x == a.x && b.y < a.y)) std::swap(out[0], out[1]);
+      if (xy_less(b, a)) std::swap(out[0], out[1]);
       return out;
     }
   }

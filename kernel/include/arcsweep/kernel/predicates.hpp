@@ -21,6 +21,14 @@ std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, c
 Comparison compare_x(const RootPoint& p, const RootPoint& q);
 Comparison compare_y(const RootPoint& p, const RootPoint& q);
 Comparison compare_xy(const RootPoint& p, const RootPoint& q);
+/// xy-lexicographic order of two double points (exact).
+inline bool xy_less(Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+/// compare_xy(p, q) == Smaller; two double points (input ends, most events of a sweep) are
+/// compared as doubles inline, which is exact.
+inline bool xy_less(const RootPoint& p, const RootPoint& q) {
+  if (p.is_double() && q.is_double()) return xy_less(p.to_point(), q.to_point());
+  return compare_xy(p, q) == Comparison::Smaller;
+}
 /// Compare p's y with the y of the circle's centre.
 Comparison compare_y_to_centre(const RootPoint& p, const Circle& c);
 inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p, q) == Comparison::Equal; }
