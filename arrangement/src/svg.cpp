@@ -19,24 +19,27 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
-// One x-monotone curve from `from` to `to` as path data (the "L" or "A" command).
-std::string curve_command(const XCurve& c, bool left_to_right) {
-  const Point v = (left_to_right ? c.right() : c.left()).approx();
-  if (c.is_segment()) return "L" + num(v.x) + " " + num(v.y);
-  const double r = std::sqrt(c.circle().r2_approx().mid());
-  // In arrangement coordinates (y up) a counterclockwise arc has SVG sweep-flag 1; the picture's
-  // y flip is a transform on the whole group, which SVG applies to the arc as well.
-  const bool ccw = c.is_upper() != left_to_right;
-  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(v.x) + " " + num(v.y);
+// The path command to `to` along a line (circle == nullptr) or the upper or lower half of a
+// circle, traversed left to right or not. In arrangement coordinates (y up) a counterclockwise
+// arc has SVG sweep-flag 1; a picture's y flip is a transform on the whole group, which SVG
+// applies to the arc as well.
+std::string path_command(const Circle* circle, bool upper, Point to, bool left_to_right) {
+  if (!circle) return "L" + num(to.x) + " " + num(to.y);
+  const double r = std::sqrt(circle->r2_approx().mid());
+  const bool ccw = upper != left_to_right;
+  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(to.x) + " " + num(to.y);
 }
 
-// An arc or segment command to `to` along the support of edge e, traversed left to right or not.
+// One x-monotone curve, from one end to the other, as path data.
+std::string curve_command(const XCurve& c, bool left_to_right) {
+  const Point v = (left_to_right ? c.right() : c.left()).approx();
+  return path_command(c.is_arc() ? &c.circle() : nullptr, c.is_arc() && c.is_upper(), v, left_to_right);
+}
+
+// The same along the support of edge e, to a given point.
 std::string support_command(const Arrangement& a, std::uint32_t e, Point to, bool left_to_right) {
   const Arrangement::Support& s = a.support(a.edges()[e].support);
-  if (!s.circle) return "L" + num(to.x) + " " + num(to.y);
-  const double r = std::sqrt(s.circle->r2_approx().mid());
-  const bool ccw = s.upper != left_to_right;
-  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(to.x) + " " + num(to.y);
+  return path_command(s.circle.get(), s.upper, to, left_to_right);
 }
 
 // Distinct colours for neighbouring pieces: hues a golden angle apart.
