@@ -68,8 +68,8 @@ void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool 
       for (const Trapezoid& t : m.trapezoids) {
         for (int k = 0; k < 4; ++k) {
           const auto p = corner_point(a, t, k);
-          const EdgeId e = k == 0 ? t.bottom : k == 1 ? t.bottom_end : k == 2 ? t.top_end : t.top;
-          const VertexId w = k == 0 || k == 3 ? t.left : t.right;
+          const EdgeId e = corner_edge(t, k);
+          const VertexId w = corner_wall(t, k);
           if (!p) {
             CHECK(a.curve(e).is_arc());  // only arcs at a one-root x lack an exact form
             CHECK_FALSE(a.vertex(w).point.is_rational());

@@ -247,15 +247,15 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
 }
 
 std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t) {
-  return {wall_point(a, t.bottom.index, t.left, true), wall_point(a, t.bottom_end.index, t.right, false),
-          wall_point(a, t.top_end.index, t.right, false), wall_point(a, t.top.index, t.left, true)};
+  std::array<Point, 4> c;
+  for (int k = 0; k < 4; ++k) c[k] = wall_point(a, corner_edge(t, k).index, corner_wall(t, k), k == 0 || k == 3);
+  return c;
 }
 
 std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, int k) {
-  const bool left = k == 0 || k == 3;
-  const std::uint32_t e = (k == 0 ? t.bottom : k == 1 ? t.bottom_end : k == 2 ? t.top_end : t.top).index;
-  const VertexId u = left ? t.left : t.right;
-  const std::uint32_t w = wall_vertex(a, e, u, left);
+  const std::uint32_t e = corner_edge(t, k).index;
+  const VertexId u = corner_wall(t, k);
+  const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
   if (w != kNone) return a.vertex(VertexId(w)).point;
   const Arrangement::Support& s = a.support(a.edges()[e].support);
   if (!s.circle) return point_on_line_at_x(s.a, s.b, a.vertex(u).point);
@@ -452,9 +452,9 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   Corners corners(a, out);
   out.triangles.reserve(2 * d.trapezoids.size());
   const auto corners_of = [&](const Trapezoid& t) {
-    return PieceCorners{corners.key(t.bottom.index, t.left, true, false),
-                        corners.key(t.bottom_end.index, t.right, false, false),
-                        corners.key(t.top_end.index, t.right, false, true), corners.key(t.top.index, t.left, true, true)};
+    std::uint32_t k[4];
+    for (int i = 0; i < 4; ++i) k[i] = corners.key(corner_edge(t, i).index, corner_wall(t, i), i == 0 || i == 3, i >= 2);
+    return PieceCorners{k[0], k[1], k[2], k[3]};
   };
   if (method == TriangleMethod::Trapezoids) {
     for (const Trapezoid& t : d.trapezoids) trapezoid_triangles(corners_of(t), corners, out);

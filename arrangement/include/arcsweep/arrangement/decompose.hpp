@@ -58,10 +58,17 @@ struct Decomposition {
 /// numbers, so no filled region).
 Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const DecomposeOptions& options = {});
 
-/// A piece's corners as doubles (output conversion): bottom-left, bottom-right, top-right,
-/// top-left. A corner where a wall meets a vertex is that vertex's point.
+/// Corner k of a piece (0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left): the edge it lies
+/// on and the vertex whose wall it is on.
+inline EdgeId corner_edge(const Trapezoid& t, int k) {
+  return k == 0 ? t.bottom : k == 1 ? t.bottom_end : k == 2 ? t.top_end : t.top;
+}
+inline VertexId corner_wall(const Trapezoid& t, int k) { return k == 0 || k == 3 ? t.left : t.right; }
+
+/// A piece's corners as doubles (output conversion), in corner order. A corner where a wall meets
+/// a vertex is that vertex's point.
 std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t);
-/// Corner k of a piece (0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left) as an exact point:
+/// Corner k of a piece as an exact point:
 /// the vertex where a wall meets one; on a segment, the point of its line at the wall's x (rational
 /// or one-root, lazy); on an arc at a rational x, a one-root point. nullopt only for an arc at a
 /// one-root x, where the corner is a nested radical (still exactly defined by wall and curve).
