@@ -533,18 +533,11 @@ struct CirclePos {
   double x;     // order within the open halves
 };
 
-// The sign of v - (exact value enclosed by e), by the enclosure when it decides.
-int cmp_filtered(double v, const Interval& e, const Rational& (Circle::*exact)() const, const Circle& c) {
-  if (const std::optional<Comparison> r = compare(Interval(v), e); r && *r != Comparison::Equal)
-    return *r == Comparison::Larger ? 1 : -1;
-  return cmp(Rational(v), (c.*exact)());
-}
-
 CirclePos circle_pos(const Circle& c, Point p) {
-  const int sy = cmp_filtered(p.y, c.cy_approx(), &Circle::cy, c);
-  if (sy > 0) return {1, p.x};
-  if (sy < 0) return {3, p.x};
-  return {cmp_filtered(p.x, c.cx_approx(), &Circle::cx, c) > 0 ? 0 : 2, p.x};
+  const Comparison sy = compare_y_to_centre(p, c);
+  if (sy == Comparison::Larger) return {1, p.x};
+  if (sy == Comparison::Smaller) return {3, p.x};
+  return {compare_x_to_centre(p, c) == Comparison::Larger ? 0 : 2, p.x};
 }
 
 // Strictly before, along the counterclockwise turn from R.

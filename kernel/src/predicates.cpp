@@ -195,6 +195,15 @@ Comparison compare_y_to_centre(const RootPoint& p, const Circle& c) {
   return compare(p.y(), OneRoot(c.cy()));
 }
 
+Comparison compare_x_to_centre(const RootPoint& p, const Circle& c) {
+  constexpr Predicate kPred = Predicate::CompareX;
+  if (count_call(kPred)) {
+    if (auto r = compare(p.x_approx(), c.cx_approx())) return *r;
+  }
+  count_exact(kPred);
+  return compare(p.x(), OneRoot(c.cx()));
+}
+
 Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
   const Comparison cx = compare_x(p, q);
   return cx != Comparison::Equal ? cx : compare_y(p, q);

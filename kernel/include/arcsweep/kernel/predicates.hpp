@@ -31,6 +31,8 @@ inline bool xy_less(const RootPoint& p, const RootPoint& q) {
 }
 /// Compare p's y with the y of the circle's centre.
 Comparison compare_y_to_centre(const RootPoint& p, const Circle& c);
+/// Compare p's x with the x of the circle's centre.
+Comparison compare_x_to_centre(const RootPoint& p, const Circle& c);
 inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p, q) == Comparison::Equal; }
 
 /// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger
