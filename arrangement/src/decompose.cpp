@@ -20,9 +20,7 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   if (s1 == s2) return true;
   const Arrangement::Support& p = a.support(s1);
   const Arrangement::Support& q = a.support(s2);
-  if (static_cast<bool>(p.circle) != static_cast<bool>(q.circle)) return false;
-  if (!p.circle) return orientation(p.a, p.b, q.a) == Collinear && orientation(p.a, p.b, q.b) == Collinear;
-  return p.upper == q.upper && (p.circle == q.circle || *p.circle == *q.circle);
+  return arcsweep::same_support(p.a, p.b, p.circle.get(), p.upper, q.a, q.b, q.circle.get(), q.upper);
 }
 
 // The sweep over the boundary edges. Status lines are doubly linked lists over edge ids with two

@@ -355,14 +355,17 @@ std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const
   return RootPoint(x, Rational(0), c.cy(), Rational(upper ? 1 : -1), h2);
 }
 
+bool same_support(Point a1, Point b1, const Circle* circle1, bool upper1, Point a2, Point b2, const Circle* circle2,
+                  bool upper2) {
+  if (!circle1 != !circle2) return false;
+  if (!circle1) return orientation(a1, b1, a2) == Collinear && orientation(a1, b1, b2) == Collinear;
+  return upper1 == upper2 && (circle1 == circle2 || *circle1 == *circle2);
+}
+
 bool same_support(const XCurve& c1, const XCurve& c2) {
-  if (c1.is_segment() != c2.is_segment()) return false;
-  if (c1.is_segment()) {
-    return orientation(c1.line_a(), c1.line_b(), c2.line_a()) == Collinear &&
-           orientation(c1.line_a(), c1.line_b(), c2.line_b()) == Collinear;
-  }
-  return c1.is_upper() == c2.is_upper() &&
-         (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle());
+  const auto circle = [](const XCurve& c) { return c.is_arc() ? &c.circle() : nullptr; };
+  return same_support(c1.line_a(), c1.line_b(), circle(c1), c1.is_arc() && c1.is_upper(), c2.line_a(), c2.line_b(),
+                      circle(c2), c2.is_arc() && c2.is_upper());
 }
 
 namespace {

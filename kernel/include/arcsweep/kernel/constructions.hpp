@@ -63,6 +63,10 @@ std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const
 /// Whether two x-monotone curves lie on the same line or the same circle half (then they can
 /// overlap; elsewhere they meet in finitely many points).
 bool same_support(const XCurve& c1, const XCurve& c2);
+/// The same for supports given directly: the line through a1, b1 (circle1 == nullptr) or the
+/// upper or lower half of *circle1, against the second support.
+bool same_support(Point a1, Point b1, const Circle* circle1, bool upper1, Point a2, Point b2, const Circle* circle2,
+                  bool upper2);
 
 /// Cut an input curve into x-monotone pieces, in the curve's own order (source to target).
 std::vector<XCurve> make_x_monotone(const Segment& s);  ///< pre: not degenerate
