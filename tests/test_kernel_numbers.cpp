@@ -49,7 +49,13 @@ TEST_CASE("interval operations enclose the exact result", "[kernel][interval]") 
     // A sum that is exact stays a point; one that is not is widened around the exact value.
     const Interval s = Interval(a) + Interval(b);
     if (s.is_point()) CHECK(mpq_class(s.lo()) == qa + qb);
+    // An exact zero factor gives exactly zero; NaN stays undecided.
+    CHECK((Interval(0.0) * w).is_point());
+    CHECK((w * Interval(0.0)).lo() == 0);
+    CHECK((Interval(0.0) * Interval(a)).hi() == 0);
   }
+  CHECK(std::isnan((Interval(0.0) * Interval::nan()).lo()));
+  CHECK(std::isnan((Interval::nan() * Interval(0.0, 0.0)).hi()));
 }
 
 TEST_CASE("enclose() brackets rationals", "[kernel][interval]") {

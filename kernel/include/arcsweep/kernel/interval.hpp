@@ -60,10 +60,13 @@ class Interval {
     if (a.is_point() && b.is_point()) {  // the common case: two doubles
       const double p = a.lo_ * b.lo_;
       if (std::isnan(p)) return nan();
+      if (p == 0 && (a.lo_ == 0 || b.lo_ == 0)) return Interval(0);
       return widen(p, p);
     }
     const double p1 = a.lo_ * b.lo_, p2 = a.lo_ * b.hi_, p3 = a.hi_ * b.lo_, p4 = a.hi_ * b.hi_;
     if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return nan();
+    // An exact zero times any real is exactly zero (keeps "x - x" terms from widening a sum).
+    if ((a.lo_ == 0 && a.hi_ == 0) || (b.lo_ == 0 && b.hi_ == 0)) return Interval(0);
     return widen(std::min({p1, p2, p3, p4}), std::max({p1, p2, p3, p4}));
   }
   friend Interval operator/(const Interval& a, const Interval& b) {
