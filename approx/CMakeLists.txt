@@ -9,6 +9,7 @@ endif()
 
 add_library(arcsweep_approx
   src/biarc.cpp
+  src/certifier.cpp
   src/measure.cpp
   src/path.cpp
   src/scene.cpp

@@ -16,6 +16,8 @@
 #include <arcsweep/approx/svg.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 
+#include "../approx/src/certifier.hpp"
+
 using namespace arcsweep;
 using namespace arcsweep::approx;
 
@@ -192,6 +194,7 @@ TEST_CASE("biarcs: random cubics stay within the tolerance, G1, exact joints", "
   std::mt19937_64 rng(20240601);
   std::uniform_real_distribution<double> u(-1, 1);
   int with_corners = 0;
+  long ours = 0, theirs = 0;
   for (const double tol : {0.1, 0.01, 0.001}) {
     for (int k = 0; k < 25; ++k) {
       const Cubic c{{Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}}};
@@ -207,11 +210,35 @@ TEST_CASE("biarcs: random cubics stay within the tolerance, G1, exact joints", "
       // turns on a radius below the tolerance: a near-cusp); those are counted.
       check_chain(c, recs, tol, st.corners == 0);
       with_corners += st.corners > 0;
+      // The stated worst-case bound (docs/approx.md, "How many pieces"): with M1 = 3 max |P(i+1) -
+      // P(i)| >= |B'|, every piece but the last of a span is longer than T / (10 M1) in t (biarcs;
+      // T / (4 M1) for segments), and a cubic has at most three spans.
+      double m1 = 0;
+      for (int i = 0; i < 3; ++i) m1 = std::max(m1, 3 * std::hypot(c.p[i + 1].x - c.p[i].x, c.p[i + 1].y - c.p[i].y));
+      const double target = 0.99 * tol;
+      CHECK(double(st.arcs + st.segments) <= 2 * (10 * m1 / target + 3));
+      ApproxOptions lo = o;
+      lo.method = Method::Lines;
+      std::vector<CurveRecord> lines;
+      ApproxStats lst;
+      approximate_cubic(c, lo, lines, lst);
+      CHECK(double(lst.segments) <= 4 * m1 / target + 3);
+      // Against the seed's Algorithm 1 (which proves nothing) at the same tolerance.
+      ApproxOptions so = o;
+      so.method = Method::SeedBiarc;
+      std::vector<CurveRecord> seed;
+      ApproxStats sst;
+      approximate_cubic(c, so, seed, sst);
+      ours += st.arcs + st.segments;
+      theirs += sst.arcs + sst.segments;
     }
   }
-  // Measured 10 of 75 when written (random cubics often turn on a radius below the tolerance);
-  // a change that makes corner segments common fails here.
-  CHECK(with_corners <= 15);
+  // Measured when written: 544 pieces against the seed's 724 (ours fewer on 67 of 75 cubics).
+  INFO("ours " << ours << " seed " << theirs);
+  CHECK(ours < theirs);
+  // Measured 10 of 75 before tiny fits were certified by their ball (random cubics often turn
+  // on a radius below the tolerance), 0 since: G1 at every joint.
+  CHECK(with_corners == 0);
 }
 
 TEST_CASE("biarcs and lines: the degenerate families", "[approx][biarc][slow]") {
@@ -332,6 +359,8 @@ TEST_CASE("arcs and circles: exact for biarcs, certified for lines; ellipses wit
       INFO((m == Method::Biarc ? "biarc" : "lines") << " tol " << tol);
       CHECK(r->stats.uncertified == 0);
       CHECK(r->max_error <= tol);
+      CHECK(r->stats.max_bound <= tol);  // proven (circular arcs, circles, ellipses and the rect's corners)
+      CHECK(r->stats.max_bound >= r->max_error * (1 - 1e-9));
       if (m == Method::Biarc) {
         CHECK(r->stats.circles == 1);
         // circular arcs pass through: the 180-degree arc is one record, the 270... one or two
@@ -445,4 +474,126 @@ TEST_CASE("biarcs and lines: a hairpin whose last stretch rounds to its end poin
     REQUIRE(!out.empty());
     CHECK(measure_hausdorff(p, out) <= o.tolerance);
   }
+}
+
+// ---- the proofs (approx/src/certifier.hpp, white box) ----------------------------------------
+
+TEST_CASE("proof: joints whose tangents disagree are proven soundly or refused", "[approx][biarc]") {
+  // The greedy's biarcs share their joint's tangent only up to rounding; the proof takes the two
+  // joint lines apart. Kinked chains (the second arc's middle point moved, so its tangent at the
+  // joint turns) must get a bound no smaller than the measured distance, or none.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int proven = 0, kinked = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Cubic q{{Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}}};
+    ApproxOptions o;
+    o.tolerance = 0.2;
+    std::vector<CurveRecord> recs;
+    ApproxStats st;
+    approximate_cubic(q, o, recs, st);
+    if (recs.size() != 2 || !std::holds_alternative<ArcRecord>(recs[1])) continue;
+    for (const double kink : {1e-9, 1e-4, 1e-2, 0.1}) {
+      std::vector<CurveRecord> bent = recs;
+      ArcRecord& a = std::get<ArcRecord>(bent[1]);
+      a.mid = Point{a.mid.x + kink * (a.target.y - a.source.y), a.mid.y - kink * (a.target.x - a.source.x)};
+      const double bound = certified_distance(q, bent, 0.5);
+      ++kinked;
+      if (std::isinf(bound)) continue;
+      ++proven;
+      INFO("kink " << kink << " bound " << bound);
+      CHECK(bound >= hausdorff(q, bent) * (1 - 1e-9));
+    }
+  }
+  INFO("kinked " << kinked << " proven " << proven);
+  CHECK(kinked >= 40);
+  CHECK(proven >= 10);
+}
+
+TEST_CASE("proof: conic chains (polygons, shifted arcs, ellipse cubics)", "[approx][biarc]") {
+  using detail::ConicProof;
+  const double two_pi = 2 * Affine::kPi;
+  const Point c{3, -2};
+  const double r = 5;
+  for (const int n : {3, 7, 64, 1000}) {
+    std::vector<Point> pts;
+    for (int i = 0; i < n; ++i) pts.push_back({c.x + r * std::cos(two_pi * i / n), c.y + r * std::sin(two_pi * i / n)});
+    pts.push_back(pts.front());
+    auto prove = [&](const std::vector<Point>& ps, double sweep) {
+      ConicProof p(Affine::scale(r, r), c, sweep);
+      for (std::size_t i = 0; i + 1 < ps.size(); ++i) p.add_segment(ps[i], ps[i + 1]);
+      return p.finish();
+    };
+    // The Hausdorff distance between a circle and its inscribed regular polygon is the sagitta.
+    const double sagitta = r * (1 - std::cos(Affine::kPi / n)), b = prove(pts, two_pi);
+    INFO("n " << n << " bound " << b << " sagitta " << sagitta << " excess " << (b - sagitta));
+    CHECK(b >= sagitta * (1 - 1e-12));
+    CHECK(b <= sagitta + 1e-10 * r);  // the enclosures widen by ~1e-12 r on short chords
+    std::vector<Point> rev(pts.rbegin(), pts.rend());
+    CHECK(std::isinf(prove(rev, two_pi)));   // turning the wrong way
+    CHECK(std::isfinite(prove(rev, -two_pi)));
+    std::vector<Point> part(pts.begin(), pts.begin() + (n + 1) / 2 + 1);
+    CHECK(std::isinf(prove(part, two_pi)));  // half a turn is not a circle
+    if (n >= 7) CHECK(std::isinf(prove(pts, two_pi / 2)));  // a full turn is not a half
+  }
+  // A half circle drawn on a circle moved by 1e-3: at least that far from the true one, at most
+  // twice (|r' - r| + |c' - c|).
+  for (const double shift : {1e-3, 1e-9, 0.0}) {
+    ConicProof p(Affine::scale(r, r), c, Affine::kPi);
+    p.add_arc(ArcRecord{Point{c.x + r + shift, c.y}, Point{c.x + shift, c.y + r}, Point{c.x - r + shift, c.y}});
+    const double b = p.finish();
+    INFO("shift " << shift << " bound " << b);
+    CHECK(b >= shift);
+    CHECK(b <= 2 * shift + 1e-13 * r);
+  }
+  // An ellipse by four standard cubics (each quarter): the proven bound against a brute force.
+  const Affine m = Affine::rotate_deg(25) * Affine::scale(4, 1.5);
+  const double k = 4.0 / 3.0 * std::tan(Affine::kPi / 8);
+  auto at = [&](double t) { return m.apply({std::cos(t), std::sin(t)}); };
+  auto tangent = [&](double t) { return m.apply_linear({-std::sin(t), std::cos(t)}); };
+  ConicProof p(m, Point{0, 0}, two_pi);
+  std::vector<Cubic> cubics;
+  for (int i = 0; i < 4; ++i) {
+    const double t0 = two_pi * i / 4, t1 = two_pi * (i + 1) / 4;
+    const Point a = i == 0 ? at(0) : cubics.back().p[3], b = i == 3 ? at(0) : at(t1);
+    cubics.push_back(Cubic{{a, a + k * tangent(t0), b - k * tangent(t1), b}});
+    p.add_cubic(cubics.back(), 1e-6);
+  }
+  const double b = p.finish();
+  // Two-sided brute force: 2000 points of each curve, each against the other curve's nearest
+  // sample refined by ternary search on its parameter.
+  auto ellipse_at = [&](long double t) {
+    return P{m.a * std::cos(t) + m.c * std::sin(t), m.b * std::cos(t) + m.d * std::sin(t)};
+  };
+  auto chain_at = [&](long double t) {  // t in [0, 4)
+    const int i = std::min(3, int(t));
+    return cubic_at(cubics[std::size_t(i)], t - i);
+  };
+  auto nearest = [](auto&& f, long double t_end, P q) {
+    const int n = 2000;
+    long double best = 1e300, bt = 0;
+    for (int i = 0; i <= n; ++i) {
+      const P w = f(t_end * i / n);
+      const long double d = std::hypot(w.x - q.x, w.y - q.y);
+      if (d < best) best = d, bt = t_end * i / n;
+    }
+    long double lo = std::max<long double>(0, bt - t_end / n), hi = std::min(t_end, bt + t_end / n);
+    for (int it = 0; it < 100; ++it) {
+      const long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+      const P a = f(m1), b = f(m2);
+      if (std::hypot(a.x - q.x, a.y - q.y) < std::hypot(b.x - q.x, b.y - q.y)) hi = m2; else lo = m1;
+    }
+    const P w = f((lo + hi) / 2);
+    return std::min(best, std::hypot(w.x - q.x, w.y - q.y));
+  };
+  long double worst = 0;
+  const long double tau = 2 * 3.14159265358979323846264338L;
+  for (int i = 0; i < 2000; ++i) {
+    worst = std::max(worst, nearest(chain_at, 3.9999999L, ellipse_at(tau * i / 2000)));
+    worst = std::max(worst, nearest(ellipse_at, tau, chain_at(4.0L * i / 2000)));
+  }
+  INFO("ellipse bound " << b << " measured " << double(worst));
+  CHECK(std::isfinite(b));
+  CHECK(b >= double(worst) * (1 - 1e-9));
+  CHECK(b <= 4 * double(worst));
 }

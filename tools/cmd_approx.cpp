@@ -63,7 +63,9 @@ int run_approx(const ApproxCliOptions& opt) {
       std::cout << ", " << json_string(approx::curve_kind_name(approx::CurveKind(k))) << ": " << s.input[k];
     std::cout << "}, \"arcs\": " << s.arcs << ", \"segments\": " << s.segments << ", \"circles\": " << s.circles
               << ", \"max_error\": " << json_number(result->max_error) << ", \"bound\": " << json_number(s.max_bound)
-              << ", \"uncertified\": " << s.uncertified << ", \"unfilled_skipped\": " << scene->unfilled
+              << ", \"uncertified\": " << s.uncertified << ", \"corners\": " << s.corners
+              << ", \"proof_rejects\": " << s.proof_rejects << ", \"certify_nodes\": " << s.certify_nodes
+              << ", \"unfilled_skipped\": " << scene->unfilled
               << ", \"zero_length_skipped\": " << scene->build.zero_length
               << ", \"closing_segments\": " << scene->build.closing_lines << "}\n";
   } else {

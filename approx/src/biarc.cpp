@@ -16,7 +16,10 @@
 #include <optional>
 #include <variant>
 
+#include <arcsweep/kernel/interval.hpp>
 #include <arcsweep/kernel/predicates.hpp>
+
+#include "certifier.hpp"
 
 namespace arcsweep::approx {
 
@@ -38,251 +41,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = Affine::kPi;
-
-// ---- primitives: a record as the certifier sees it -------------------------------------------
-
-/// A segment or an arc of sweep < 180 degrees, with unit tangents (direction of travel) at its
-/// ends. Its "region" is {q : ua.(q-a) >= 0 and ub.(q-b) <= 0}: the slab of a segment, the wedge
-/// of an arc. Inside the region, the distance to the primitive is |n.(q-a)| (segment) or
-/// ||q-c| - r| (arc).
-struct Prim {
-  bool line = true;
-  Point a, b;
-  Vec ua, ub;
-  Vec n;          // segment: unit normal
-  Point c;        // arc: centre
-  double r = 0;   // arc: radius
-  double extra = 0;  // a very flat arc treated as its chord: the sagitta bound, added to distances
-};
-
-Prim line_prim(Point a, Point b) {
-  Prim p;
-  p.line = true;
-  p.a = a;
-  p.b = b;
-  p.ua = p.ub = unit(b - a);
-  p.n = perp(p.ua);
-  return p;
-}
-
-/// The primitive of a record; nullopt if it is degenerate or an arc of sweep >= 180 degrees.
-std::optional<Prim> prim_of(const CurveRecord& rec) {
-  if (const auto* s = std::get_if<Segment>(&rec)) {
-    if (s->source == s->target) return std::nullopt;
-    return line_prim(s->source, s->target);
-  }
-  const auto* arc = std::get_if<ArcRecord>(&rec);
-  if (!arc) return std::nullopt;
-  const Point a = arc->source, m = arc->mid, b = arc->target;
-  if (a == b) return std::nullopt;
-  // Circumcentre in long double (so the circle is the record's own, to ~1e-19 relative).
-  using LD = long double;
-  const LD bx = LD(m.x) - a.x, by = LD(m.y) - a.y, cx = LD(b.x) - a.x, cy = LD(b.y) - a.y;
-  const LD d = 2 * (bx * cy - by * cx);
-  const LD b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-  const double chord = std::sqrt(double(c2));
-  if (d == 0) return line_prim(a, b);
-  const LD ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
-  const double r = double(std::sqrt(ux * ux + uy * uy));
-  if (!(r < 1e7 * chord)) {  // so flat that its chord is a better-conditioned stand-in
-    Prim p = line_prim(a, b);
-    p.extra = chord * chord / (4 * r);
-    return p;
-  }
-  Prim p;
-  p.line = false;
-  p.a = a;
-  p.b = b;
-  p.c = Point{double(a.x + ux), double(a.y + uy)};
-  p.r = r;
-  const double orient = d > 0 ? 1 : -1;
-  p.ua = orient * unit(perp(a - p.c));
-  p.ub = orient * unit(perp(b - p.c));
-  if (!(dot(p.ua, b - a) > 0) || !(dot(p.ub, b - a) > 0)) return std::nullopt;  // sweep >= 180
-  return p;
-}
-
-/// Distance from q to the primitive (exact formula, double arithmetic): for sampling.
-double distance(const Prim& p, Point q) {
-  if (dot(p.ua, q - p.a) < 0 || dot(p.ub, q - p.b) > 0) return std::min(norm(q - p.a), norm(q - p.b));
-  if (p.line) return std::abs(dot(p.n, q - p.a)) + p.extra;
-  return std::abs(norm(q - p.c) - p.r);
-}
-
-// ---- Bernstein polynomials -----------------------------------------------------------------
-
-template <int N>
-struct Bern {
-  double c[N + 1];
-  double lo() const { return *std::min_element(c, c + N + 1); }
-  double hi() const { return *std::max_element(c, c + N + 1); }
-  /// de Casteljau at 1/2.
-  void halve(Bern& left, Bern& right) const {
-    double w[N + 1];
-    std::copy(c, c + N + 1, w);
-    for (int k = 0; k <= N; ++k) {
-      left.c[k] = w[0];
-      right.c[N - k] = w[N - k];
-      for (int i = 0; i < N - k; ++i) w[i] = (w[i] + w[i + 1]) / 2;
-    }
-  }
-};
-using B3 = Bern<3>;
-using B6 = Bern<6>;
-
-B3 linear_form(const Cubic& q, Vec u, Point o) {  // u.(Q(t) - o)
-  B3 r;
-  for (int i = 0; i < 4; ++i) r.c[i] = dot(u, q.p[i] - o);
-  return r;
-}
-
-/// (Q(t) - o + s).(Q(t) - o) for constant s: the product of two cubics, degree 6.
-B6 quadratic_form(const Cubic& q, Point o, Vec s) {
-  static constexpr double C3[4] = {1, 3, 3, 1};
-  static constexpr double C6[7] = {1, 6, 15, 20, 15, 6, 1};
-  Vec w[4], u[4];
-  for (int i = 0; i < 4; ++i) {
-    w[i] = q.p[i] - o;
-    u[i] = w[i] + s;
-  }
-  B6 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) r.c[i + j] += C3[i] * C3[j] * dot(u[i], w[j]);
-  for (int k = 0; k <= 6; ++k) r.c[k] /= C6[k];
-  return r;
-}
-
-/// The same cubic polynomial in degree 6 (degree elevation three times; exact up to rounding).
-B6 elevate(const B3& p) {
-  double c[7] = {p.c[0], p.c[1], p.c[2], p.c[3]};
-  for (int n = 3; n < 6; ++n) {  // degree n -> n + 1
-    double e[7];
-    e[0] = c[0];
-    e[n + 1] = c[n];
-    for (int i = 1; i <= n; ++i) e[i] = (double(i) * c[i - 1] + double(n + 1 - i) * c[i]) / double(n + 1);
-    std::copy(e, e + n + 2, c);
-  }
-  B6 r;
-  std::copy(c, c + 7, r.c);
-  return r;
-}
-
-// ---- the certifier ---------------------------------------------------------------------------
-
-/// The polynomials of one parameter interval (docs/approx.md, step 2).
-struct Node {
-  B3 sa, sb, sl;  // start-region, end-region and joint-line sides
-  B6 d[2];        // arcs: g = |Q-c|^2 - r^2; segments: n.(Q-a) in c[0..3] (degree 3)
-  B6 ea, eb;      // |Q-a|^2 and |Q-b|^2, for the ends (a curve may overshoot its end point)
-};
-
-class Certifier {
- public:
-  Certifier(const Cubic& q, const Prim* prims, int count, double target, ApproxStats* stats)
-      : q_(q), p_(prims), count_(count), target_(target), stats_(stats) {}
-
-  /// A proven bound <= target, or +infinity.
-  double run() {
-    // Preconditions of the proof (step 1): the curve starts and ends on the chain's ends, arcs are
-    // larger than the target (the curve cannot pass through a centre), and for two primitives the
-    // ends lie strictly on either side of the joint line.
-    if (q_.p[0] != p_[0].a || q_.p[3] != p_[count_ - 1].b) return kInf;
-    for (int k = 0; k < count_; ++k)
-      if (!p_[k].line && !(p_[k].r > target_)) return kInf;
-    Node root{};
-    root.sa = linear_form(q_, p_[0].ua, p_[0].a);
-    root.sb = linear_form(q_, p_[count_ - 1].ub, p_[count_ - 1].b);
-    if (count_ == 2) {
-      root.sl = linear_form(q_, p_[0].ub, p_[0].b);
-      if (!(root.sl.c[0] < 0) || !(root.sl.c[3] > 0)) return kInf;
-    }
-    for (int k = 0; k < count_; ++k) {
-      const Prim& p = p_[k];
-      if (p.line) {
-        root.d[k] = elevate(linear_form(q_, p.n, p.a));
-      } else {
-        // |Q - c|^2 - r^2 = (W + 2v).W with W = Q - a, v = a - c (since |v| = r): no cancellation.
-        root.d[k] = quadratic_form(q_, p.a, 2 * (p.a - p.c));
-        // The record's circle has |a - c| = r up to rounding; fold the difference in.
-        const double va = norm(p.a - p.c);
-        const double corr = (va - p.r) * (va + p.r);
-        for (double& c : root.d[k].c) c += corr;
-      }
-    }
-    root.ea = quadratic_form(q_, p_[0].a, {0, 0});
-    root.eb = quadratic_form(q_, p_[count_ - 1].b, {0, 0});
-    worst_ = 0;
-    if (!visit(root, 0, 0.0, 1.0)) return kInf;
-    return worst_;
-  }
-
- private:
-  static constexpr int kMaxDepth = 18;
-
-  double dbound(const Node& n, int k) const {
-    const Prim& p = p_[k];
-    if (p.line) {
-      return std::max(std::abs(n.d[k].lo()), std::abs(n.d[k].hi())) + p.extra;
-    }
-    const double glo = n.d[k].lo(), ghi = n.d[k].hi(), r = p.r;
-    // d^2 = r^2 + g, so d - r = g / (d + r).
-    const double up = ghi > 0 ? ghi / (std::sqrt(r * r + ghi) + r) : 0;
-    const double down = glo < 0 ? -glo / (std::sqrt(std::max(0.0, r * r + glo)) + r) : 0;
-    return std::max(up, down);
-  }
-
-  double chain_distance(Point q) const {
-    double d = kInf;
-    for (int k = 0; k < count_; ++k) d = std::min(d, distance(p_[k], q));
-    return d;
-  }
-
-  bool visit(const Node& n, int depth, double t0, double t1) {
-    if (stats_) ++stats_->certify_nodes;
-    double err = kInf;
-    if (n.sa.lo() >= 0 && n.sb.hi() <= 0) {  // every point of this piece is in some region
-      if (count_ == 1) {
-        err = dbound(n, 0);
-      } else if (n.sl.hi() <= 0) {
-        err = dbound(n, 0);
-      } else if (n.sl.lo() >= 0) {
-        err = dbound(n, 1);
-      } else {
-        err = std::max(dbound(n, 0), dbound(n, 1));
-      }
-    }
-    // Step 3: near the chain's ends the curve may leave the regions (overshoot at a cusp); there
-    // it suffices to stay within the target of the end point itself.
-    if (err > target_ && depth > 0 && t0 == 0 && (count_ == 1 || n.sl.hi() < 0))
-      err = std::min(err, std::sqrt(std::max(0.0, n.ea.hi())));
-    if (err > target_ && depth > 0 && t1 == 1 && (count_ == 1 || n.sl.lo() > 0))
-      err = std::min(err, std::sqrt(std::max(0.0, n.eb.hi())));
-    if (err <= target_) {
-      worst_ = std::max(worst_, err);
-      return true;
-    }
-    // A curve point farther than the target from the chain: no refinement can help.
-    if (chain_distance(q_.eval(t0)) > target_ || chain_distance(q_.eval(t1)) > target_) return false;
-    if (depth >= kMaxDepth) return false;
-    Node l, r;
-    n.sa.halve(l.sa, r.sa);
-    n.sb.halve(l.sb, r.sb);
-    n.sl.halve(l.sl, r.sl);
-    for (int k = 0; k < count_; ++k) n.d[k].halve(l.d[k], r.d[k]);
-    n.ea.halve(l.ea, r.ea);
-    n.eb.halve(l.eb, r.eb);
-    const double tm = (t0 + t1) / 2;
-    return visit(l, depth + 1, t0, tm) && visit(r, depth + 1, tm, t1);
-  }
-
-  const Cubic& q_;
-  const Prim* p_;
-  int count_;
-  double target_;
-  ApproxStats* stats_;
-  double worst_ = 0;
-};
-
 
 // ---- fitting -------------------------------------------------------------------------------
 
@@ -307,13 +65,34 @@ struct Fit {
   std::vector<CurveRecord> records;
   double bound = 0;
   bool corner = false;  // a segment that breaks G1 (the last resort of greedy_span)
+  Cubic q{};            // the rounded sub-curve it was fitted to (for the proof)
 };
 
 class Fitter {
  public:
-  Fitter(double target, bool lines_only, ApproxStats& stats) : target_(target), lines_only_(lines_only), stats_(stats) {}
-  /// The distance a fit must certify (the tolerance less the rounding margin).
+  Fitter(double tolerance, double target, bool lines_only, ApproxStats& stats)
+      : tolerance_(tolerance), target_(target), lines_only_(lines_only), stats_(stats) {}
+  /// The distance the double filter must certify (the tolerance less a rounding margin).
   double target() const { return target_; }
+  /// The guaranteed tolerance.
+  double tolerance() const { return tolerance_; }
+
+  /// The proof of a fit the filter accepted for q, the rounded stand-in of b over [t0, t1]:
+  /// Hausdorff(b[t0, t1], chain) <= Hausdorff(b[t0, t1], q) + Hausdorff(q, chain), the first
+  /// bounded by the control points' deviation, the second by the interval certifier. Sets
+  /// f.bound to the proven sum; false (counted) if it is not <= the tolerance.
+  bool prove(const Cubic& b, double t0, double t1, const Cubic& q, Fit& f) {
+    const double dev = detail::restriction_deviation(b, t0, t1, q);
+    const double limit = (Interval(tolerance_) - Interval(dev)).lo();
+    const double bound =
+        detail::certify_exact(q, f.records.data(), static_cast<int>(f.records.size()), limit, &stats_);
+    if (!(bound <= limit)) {
+      ++stats_.proof_rejects;
+      return false;
+    }
+    f.bound = (Interval(dev) + Interval(bound)).hi();
+    return true;
+  }
 
   /// A certified chain for q (end tangents ua, ub), or nullopt.
   /// `corner_ok`: a segment may be used even where it breaks G1 (the greedy's last resort, for
@@ -341,22 +120,7 @@ class Fitter {
   std::optional<Fit> try_chain(const Cubic& q, std::vector<CurveRecord> recs) {
     ++stats_.fits_tried;
     spend(1);
-    Prim prims[2];
-    const int count = static_cast<int>(recs.size());
-    if (count < 1 || count > 2) return std::nullopt;
-    for (int k = 0; k < count; ++k) {
-      auto p = prim_of(recs[static_cast<std::size_t>(k)]);
-      if (!p) return std::nullopt;
-      prims[k] = *p;
-    }
-    // Quick rejection: a sampled distance is a lower bound of the true one.
-    for (int k = 0; k < 8; ++k) {
-      const Point s = q.eval((k + 0.5) / 8);
-      double d = kInf;
-      for (int i = 0; i < count; ++i) d = std::min(d, distance(prims[i], s));
-      if (d > target_) return std::nullopt;
-    }
-    const double bound = Certifier(q, prims, count, target_, &stats_).run();
+    const double bound = detail::certify_fast(q, recs.data(), static_cast<int>(recs.size()), target_, &stats_);
     if (!(bound <= target_)) return std::nullopt;
     return Fit{std::move(recs), bound};
   }
@@ -432,6 +196,7 @@ class Fitter {
     return true;
   }
 
+  double tolerance_;
   double target_;
   bool lines_only_;
   ApproxStats& stats_;
@@ -480,60 +245,82 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
   bool prev_corner = false;
   while (t0 < s1) {
     const Vec ua = tangent_at(b, t0, true);
+    // The double filter chooses the piece; the interval proof then confirms it. Should the proof
+    // refuse (never seen on any test input), the search runs again proving every candidate.
+    bool strict = false;
     auto attempt = [&](double t1, bool corner_ok = false) -> std::optional<Fit> {
       const Point pb = t1 == s1 ? end : b.eval(t1);
       if (pb == pa) return std::nullopt;
       Cubic q = b.sub(t0, t1);
       q.p[0] = pa;
       q.p[3] = pb;
-      auto f = fitter.fit(q, ua, tangent_at(b, t1, false), false);
+      const Vec ub = tangent_at(b, t1, false);
+      auto f = fitter.fit(q, ua, ub, false);
+      if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
       if (!f && corner_ok) {
-        f = fitter.fit(q, ua, tangent_at(b, t1, false), true);
+        f = fitter.fit(q, ua, ub, true);
+        if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
         if (f) f->corner = true;
       }
+      if (f) f->q = q;
       return f;
     };
     std::optional<Fit> best;
     double lo = t0, hi = kInf;
-    double t1 = std::min(s1, t0 + 2 * step);
-    for (;;) {  // gallop up (after a corner segment, segments may continue across the hairpin)
-      if (auto f = attempt(t1, prev_corner)) {
-        best = std::move(f);
-        lo = t1;
-        if (t1 == s1) break;
-        t1 = std::min(s1, t0 + 2 * (t1 - t0));
-      } else {
-        hi = t1;
-        break;
+    for (;;) {
+      best.reset();
+      lo = t0;
+      hi = kInf;
+      double t1 = std::min(s1, t0 + 2 * step);
+      for (;;) {  // gallop up (after a corner segment, segments may continue across the hairpin)
+        if (auto f = attempt(t1, prev_corner)) {
+          best = std::move(f);
+          lo = t1;
+          if (t1 == s1) break;
+          t1 = std::min(s1, t0 + 2 * (t1 - t0));
+        } else {
+          hi = t1;
+          break;
+        }
       }
-    }
-    while (!best && hi - t0 > 1e-12) {  // halve down to the first success
-      t1 = t0 + (hi - t0) / 2;
-      // Far down, accept a segment even if it makes a corner (counted in stats.corners).
-      const bool corner_ok = prev_corner || hi - t0 < 1e-4 * (s1 - s0);
-      if (auto f = attempt(t1, corner_ok)) {
-        best = std::move(f);
-        lo = t1;
-      } else {
-        hi = t1;
+      while (!best && hi - t0 > 1e-12) {  // halve down to the first success
+        t1 = t0 + (hi - t0) / 2;
+        // Far down, accept a segment even if it makes a corner (counted in stats.corners).
+        const bool corner_ok = prev_corner || hi - t0 < 1e-4 * (s1 - s0);
+        if (auto f = attempt(t1, corner_ok)) {
+          best = std::move(f);
+          lo = t1;
+        } else {
+          hi = t1;
+        }
       }
+      if (!best) break;
+      while (hi != kInf && hi - lo > 0.03 * (lo - t0)) {  // refine the end
+        const double m = (lo + hi) / 2;
+        if (auto f = attempt(m, best->corner)) {
+          best = std::move(f);
+          lo = m;
+        } else {
+          hi = m;
+        }
+      }
+      if (strict || fitter.prove(b, t0, lo, best->q, *best)) break;
+      strict = true;
     }
     if (!best) {
       // The rest of the curve may lie within rounding of where we are: its extent is below the
       // resolution of its coordinates, so every point of it evaluates to pa and no piece can be
       // fitted. Its control points bound it in a ball around pa; when that ball is well inside the
       // tolerance, the chord to `end` (or nothing, if pa is already there) is certified by it.
-      Cubic rest = b.sub(t0, s1);
-      rest.p[0] = pa;
-      rest.p[3] = end;
-      double r = 0;
-      for (const Point& c : rest.p) r = std::max(r, norm(c - pa));
-      if (r <= fitter.target() / 2) {
+      // Proof: every point of the rest is within r of pa (the ball holds its exact control
+      // points), and so is end: the chord pa -> end is within 2r of the rest both ways.
+      const double r = std::max(detail::restriction_radius(b, t0, s1, pa), detail::distance_up(pa, end));
+      if ((Interval(2) * Interval(r)).hi() <= fitter.tolerance()) {
         if (end != pa) {
           out.push_back(Segment{pa, end});
           ++stats.segments;
         }
-        stats.max_bound = std::max(stats.max_bound, r);
+        stats.max_bound = std::max(stats.max_bound, (Interval(2) * Interval(r)).hi());
         break;
       }
     }
@@ -546,15 +333,6 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
       pa = pb;
       t0 = tn;
       continue;
-    }
-    while (hi != kInf && hi - lo > 0.03 * (lo - t0)) {  // refine the end
-      const double m = (lo + hi) / 2;
-      if (auto f = attempt(m, best->corner)) {
-        best = std::move(f);
-        lo = m;
-      } else {
-        hi = m;
-      }
     }
     prev_corner = best->corner;
     stats.corners += best->corner;
@@ -571,8 +349,9 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
 }
 
 /// Exactly collinear control points: the curve runs along a line, possibly turning back; emit
-/// the segments between its turning points (exact cover of the same point set).
-bool collinear_cubic(const Cubic& c, std::vector<CurveRecord>& out, ApproxStats& stats) {
+/// the segments between its turning points (the same point set up to the rounding of the
+/// turning points, which the proof bounds). False if it is not collinear or the proof fails.
+bool collinear_cubic(const Cubic& c, double tolerance, std::vector<CurveRecord>& out, ApproxStats& stats) {
   const Point p0 = c.p[0], p3 = c.p[3];
   Point base = p0, other = p3;
   if (base == other) other = c.p[1] != base ? c.p[1] : c.p[2];
@@ -596,20 +375,42 @@ bool collinear_cubic(const Cubic& c, std::vector<CurveRecord>& out, ApproxStats&
     ts = {-C / B};
   }
   std::sort(ts.begin(), ts.end());
+  // Segments between the turning points, each with the parameter range it stands for (a
+  // turning point that rounds onto its neighbour joins the ranges).
+  struct Run {
+    double t0, t1;
+    Point a, b;
+  };
+  std::vector<Run> runs;
   Point prev = p0;
+  double t_prev = 0;
   for (double t : ts) {
     if (!(t > 0 && t < 1)) continue;
     const Point q = c.eval(t);
     if (q != prev && q != p3) {
-      out.push_back(Segment{prev, q});
-      ++stats.segments;
+      runs.push_back({t_prev, t, prev, q});
       prev = q;
+      t_prev = t;
     }
   }
-  if (prev != p3) {
-    out.push_back(Segment{prev, p3});
-    ++stats.segments;
+  if (prev != p3) runs.push_back({t_prev, 1, prev, p3});
+  else if (!runs.empty()) runs.back().t1 = 1;
+  // The proof of each (as for the greedy's pieces); none: the general path takes the curve.
+  double worst = 0;
+  for (const Run& r : runs) {
+    Cubic q = c.sub(r.t0, r.t1);
+    q.p[0] = r.a;
+    q.p[3] = r.b;
+    const double dev = detail::restriction_deviation(c, r.t0, r.t1, q);
+    const double limit = (Interval(tolerance) - Interval(dev)).lo();
+    const CurveRecord seg = Segment{r.a, r.b};
+    const double bound = detail::certify_exact(q, &seg, 1, limit, &stats);
+    if (!(bound <= limit)) return false;
+    worst = std::max(worst, (Interval(dev) + Interval(bound)).hi());
   }
+  for (const Run& r : runs) out.push_back(Segment{r.a, r.b});
+  stats.segments += static_cast<long>(runs.size());
+  stats.max_bound = std::max(stats.max_bound, worst);
   return true;
 }
 
@@ -718,8 +519,53 @@ void seed_biarcs(const Cubic& q, double tol, int depth, std::vector<CurveRecord>
 
 // ---- arcs, ellipses, circles -----------------------------------------------------------------
 
-/// Circular arc pieces of sweep <= 180 degrees through the arc (exact: the points are on it up to
-/// rounding), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target).
+/// The proof of a conic piece's chain (docs/approx.md, "Arcs, circles and ellipses"): +infinity
+/// for the seed's angle rule, which promises nothing.
+/// A circular arc piece as the circle (centre, radius): unit space is the plane scaled about the
+/// centre; its sweep there has the sign of the document's turn.
+detail::ConicProof circle_proof(const Piece& p, double sweep) {
+  return detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, p.ellipse.det() < 0 ? -sweep : sweep);
+}
+
+double prove_records(detail::ConicProof proof, const std::vector<CurveRecord>& recs) {
+  for (const auto& r : recs) {
+    if (const auto* s = std::get_if<Segment>(&r)) proof.add_segment(s->source, s->target);
+    else if (const auto* a = std::get_if<ArcRecord>(&r)) proof.add_arc(*a);
+    else return kInf;
+  }
+  return proof.finish();
+}
+
+/// Appends recs to out, counts them, records their proven bound (Biarc, Lines).
+void emit(std::vector<CurveRecord>& recs, double bound, const ApproxOptions& o, std::vector<CurveRecord>& out,
+          ApproxStats& stats) {
+  if (o.method == Method::Biarc || o.method == Method::Lines) {
+    if (!(bound <= o.tolerance)) ++stats.uncertified;
+    else stats.max_bound = std::max(stats.max_bound, bound);
+  }
+  count(recs, stats);
+  for (auto& r : recs) out.push_back(std::move(r));
+}
+
+/// Points at n equal steps of the parameter (the ends exactly `from` and `to`).
+std::vector<Point> arc_points(const Piece& p, long n, bool halves) {
+  const long steps = halves ? 2 * n : n;
+  std::vector<Point> pts(static_cast<std::size_t>(steps + 1));
+  for (long i = 0; i <= steps; ++i)
+    pts[static_cast<std::size_t>(i)] = i == 0 ? p.from : i == steps ? p.to : p.arc_point(p.theta0 + p.dtheta * double(i) / double(steps));
+  return pts;
+}
+
+std::vector<CurveRecord> chords(const std::vector<Point>& pts) {
+  std::vector<CurveRecord> recs;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    if (pts[i] != pts[i + 1]) recs.push_back(Segment{pts[i], pts[i + 1]});
+  return recs;
+}
+
+/// Circular arc pieces of sweep <= 180 degrees through the arc (biarcs: the arc itself, up to the
+/// rounding of the records' middle points), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target;
+/// the proof then bounds the rounding of the points too, and more chords are used if it fails).
 void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
                   ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta);
@@ -731,93 +577,84 @@ void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::ve
   } else if (o.method == Method::AngleLines) {
     n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
   } else {
-    n = static_cast<long>(std::ceil(sweep / kPi - 1e-12));
+    n = static_cast<long>(std::ceil(sweep / kPi - 1e-12));  // each piece <= 180 degrees
   }
   n = std::max(1L, std::min(n, 1L << 24));
-  const bool lines = o.method == Method::Lines || o.method == Method::AngleLines;
-  Point prev = p.from;
-  for (long i = 1; i <= n; ++i) {
-    const Point next = i == n ? p.to : p.arc_point(p.theta0 + p.dtheta * double(i) / double(n));
-    if (lines) {
-      if (next != prev) {
-        out.push_back(Segment{prev, next});
-        ++stats.segments;
-      }
+  for (;;) {
+    std::vector<CurveRecord> recs;
+    if (o.method == Method::Biarc || o.method == Method::SeedBiarc) {
+      const std::vector<Point> pts = arc_points(p, n, true);
+      for (std::size_t i = 0; i + 2 < pts.size(); i += 2) recs.push_back(ArcRecord{pts[i], pts[i + 1], pts[i + 2]});
     } else {
-      const Point mid = p.arc_point(p.theta0 + p.dtheta * (double(i) - 0.5) / double(n));
-      out.push_back(ArcRecord{prev, mid, next});
-      ++stats.arcs;
+      recs = chords(arc_points(p, n, false));
     }
-    prev = next;
-  }
-  if (o.method == Method::Lines) {
-    const double half = sweep / double(n) / 2;
-    stats.max_bound = std::max(stats.max_bound, p.radius * (1 - std::cos(half)));
+    const double bound = o.method == Method::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
+    if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24) || o.method != Method::Lines)
+      return emit(recs, bound, o, out, stats);
+    spend(n / 64);
+    n *= 2;
   }
 }
 
-/// A certified bound on the distance between the unit arc of angle phi and its standard cubic.
-double unit_cubic_error(double phi, double limit) {
-  const double k = 4.0 / 3.0 * std::tan(phi / 4);
-  const Point a{std::cos(phi / 2), -std::sin(phi / 2)}, b{a.x, -a.y};
-  const Cubic c{{a, a + k * Vec{-a.y, a.x}, b + k * Vec{b.y, -b.x}, b}};
-  const Point m{1, 0};
-  const std::vector<CurveRecord> arc{ArcRecord{a, m, b}};
-  return certified_distance(c, arc, limit);
-}
-
-/// Elliptical arcs: the affine image of the unit circle. Lines: chords of the parameter, with the
-/// unit-circle sagitta times the largest stretch. Biarc: cubics within target/4 (the unit-circle
-/// error times the stretch), then biarcs within the rest.
+/// Elliptical arcs: the affine image of the unit circle. Lines: chords of the parameter (the
+/// unit-circle sagitta times the largest stretch within the target, then proven). Biarc: cubics
+/// proven within tol/4 of the ellipse, then biarcs within the rest (tol - their proven bound).
 void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double target, std::vector<CurveRecord>& out,
                     ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta), stretch = p.ellipse.max_stretch();
-  auto point = [&](long i, long n) { return i == 0 ? p.from : i == n ? p.to : p.arc_point(p.theta0 + p.dtheta * double(i) / double(n)); };
+  const detail::ConicProof frame(p.ellipse, p.centre, p.dtheta);
   if (o.method == Method::Lines || o.method == Method::AngleLines) {
     long n = 0;
     if (o.method == Method::Lines) {
       const double half = std::acos(std::max(-1.0, 1 - target / stretch));
       n = std::max(static_cast<long>(std::ceil(sweep / (2 * half))), static_cast<long>(std::ceil(sweep / kPi - 1e-12)));
-      stats.max_bound = std::max(stats.max_bound, stretch * (1 - std::cos(sweep / std::max(1L, n) / 2)));
     } else {
       n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
     }
     n = std::max(1L, std::min(n, 1L << 24));
-    spend(n / 64);
-    for (long i = 0; i < n; ++i) {
-      const Point a = point(i, n), b = point(i + 1, n);
-      if (a != b) {
-        out.push_back(Segment{a, b});
-        ++stats.segments;
-      }
+    for (;;) {
+      spend(n / 64);
+      std::vector<CurveRecord> recs = chords(arc_points(p, n, false));
+      const double bound = o.method == Method::AngleLines ? kInf : prove_records(frame, recs);
+      if (bound <= tol || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+      n *= 2;
     }
-    return;
   }
   long n = std::max(1L, static_cast<long>(std::ceil(sweep / (kPi / 2))));
-  double e = 0;
+  std::vector<Cubic> cubics;
+  double e = kInf;
   for (;;) {
-    e = stretch * unit_cubic_error(sweep / double(n), tol / 4 / stretch);
+    spend(n);
+    cubics.clear();
+    const std::vector<Point> pts = arc_points(p, n, false);
+    const double phi = p.dtheta / double(n), k = 4.0 / 3.0 * std::tan(phi / 4);
+    detail::ConicProof proof = frame;
+    for (long i = 0; i < n; ++i) {
+      const double th0 = p.theta0 + phi * double(i), th1 = th0 + phi;
+      const Vec d0 = p.ellipse.apply_linear({-std::sin(th0), std::cos(th0)});
+      const Vec d1 = p.ellipse.apply_linear({-std::sin(th1), std::cos(th1)});
+      const Point a = pts[static_cast<std::size_t>(i)], b = pts[static_cast<std::size_t>(i + 1)];
+      cubics.push_back(Cubic{{a, a + k * d0, b - k * d1, b}});
+      proof.add_cubic(cubics.back(), tol / 4);
+    }
+    e = proof.finish();
     if (e <= tol / 4 || n > (1L << 20)) break;
     n *= 2;
   }
-  spend(n);
   ApproxOptions inner = o;
-  inner.tolerance = tol - e;
-  const double phi = p.dtheta / double(n), k = 4.0 / 3.0 * std::tan(phi / 4);
-  for (long i = 0; i < n; ++i) {
-    const double th0 = p.theta0 + phi * double(i), th1 = th0 + phi;
-    const Vec d0 = p.ellipse.apply_linear({-std::sin(th0), std::cos(th0)});
-    const Vec d1 = p.ellipse.apply_linear({-std::sin(th1), std::cos(th1)});
-    const Point a = point(i, n), b = point(i + 1, n);
-    const Cubic c{{a, a + k * d0, b - k * d1, b}};
+  inner.tolerance = (Interval(tol) - Interval(e)).lo();
+  if (!(e <= tol / 4)) inner.tolerance = tol / 2;  // no proof: still approximate (counted below)
+  for (const Cubic& c : cubics) {
     ApproxStats local;
     approximate_cubic(c, inner, out, local);
     stats.arcs += local.arcs;
     stats.segments += local.segments;
-    stats.uncertified += local.uncertified;
+    stats.uncertified += local.uncertified + (e <= tol / 4 ? 0 : 1);
+    stats.corners += local.corners;
+    stats.proof_rejects += local.proof_rejects;
     stats.fits_tried += local.fits_tried;
     stats.certify_nodes += local.certify_nodes;
-    stats.max_bound = std::max(stats.max_bound, local.max_bound + e);
+    if (e <= tol / 4) stats.max_bound = std::max(stats.max_bound, (Interval(local.max_bound) + Interval(e)).hi());
   }
 }
 
@@ -826,21 +663,13 @@ void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double t
 // ---- public ----------------------------------------------------------------------------------
 
 double certified_distance(const Cubic& c, const std::vector<CurveRecord>& chain, double limit) {
-  if (chain.empty() || chain.size() > 2) return kInf;
-  Prim prims[2];
-  for (std::size_t k = 0; k < chain.size(); ++k) {
-    auto p = prim_of(chain[k]);
-    if (!p) return kInf;
-    prims[k] = *p;
-  }
-  if (chain.size() == 2 && prims[0].b != prims[1].a) return kInf;
-  return Certifier(c, prims, static_cast<int>(chain.size()), limit, nullptr).run();
+  return detail::certify_exact(c, chain.data(), static_cast<int>(chain.size()), limit, nullptr);
 }
 
 void approximate_cubic(const Cubic& c, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   if (c.p[0] == c.p[1] && c.p[1] == c.p[2] && c.p[2] == c.p[3]) return;
   if (o.method == Method::SeedBiarc) return seed_biarcs(c, o.tolerance, 0, out, stats);
-  if (o.method != Method::AngleLines && collinear_cubic(c, out, stats)) return;
+  if (o.method != Method::AngleLines && collinear_cubic(c, o.tolerance, out, stats)) return;
   std::vector<double> cuts{0.0};
   if (o.split_inflections)
     for (double t : split_parameters(c)) cuts.push_back(t);
@@ -852,7 +681,7 @@ void approximate_cubic(const Cubic& c, const ApproxOptions& o, std::vector<Curve
       angle_lines(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], o.angle_deg * kPi / 180, out, stats);
     return;
   }
-  Fitter fitter(target_for(o.tolerance, c.magnitude()), o.method == Method::Lines, stats);
+  Fitter fitter(o.tolerance, target_for(o.tolerance, c.magnitude()), o.method == Method::Lines, stats);
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     greedy_span(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], fitter, out, stats);
   }
@@ -883,7 +712,7 @@ void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<Curve
         ++stats.circles;
         return;
       }
-      // A polygon: n >= 3 chords of equal angle.
+      // A polygon: n >= 3 chords of equal angle, proven like an arc of 2 pi.
       long n = 0;
       if (o.method == Method::Lines) {
         n = static_cast<long>(std::ceil(2 * kPi / (2 * std::acos(std::max(-1.0, 1 - target / p.radius)))));
@@ -892,16 +721,21 @@ void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<Curve
       }
       n = std::max(3L, std::min(n, 1L << 24));
       const Point first{p.centre.x + p.radius, p.centre.y};
-      Point prev = first;
-      for (long i = 1; i <= n; ++i) {
-        const double th = 2 * kPi * double(i) / double(n);
-        const Point next = i == n ? first : Point{p.centre.x + p.radius * std::cos(th), p.centre.y + p.radius * std::sin(th)};
-        out.push_back(Segment{prev, next});
-        ++stats.segments;
-        prev = next;
+      for (;;) {
+        std::vector<Point> pts{first};
+        for (long i = 1; i < n; ++i) {
+          const double th = 2 * kPi * double(i) / double(n);
+          pts.push_back({p.centre.x + p.radius * std::cos(th), p.centre.y + p.radius * std::sin(th)});
+        }
+        pts.push_back(first);
+        std::vector<CurveRecord> recs = chords(pts);
+        const double bound = o.method == Method::AngleLines
+                                 ? kInf
+                                 : prove_records(detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, 2 * kPi), recs);
+        if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+        spend(n / 64);
+        n *= 2;
       }
-      if (o.method == Method::Lines) stats.max_bound = std::max(stats.max_bound, p.radius * (1 - std::cos(kPi / double(n))));
-      return;
     }
   }
 }

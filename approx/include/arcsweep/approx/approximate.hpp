@@ -50,6 +50,9 @@ struct ApproxStats {
   /// points where the curve's tangent is not what the biarc needs); they keep the tolerance but
   /// make a corner.
   long corners = 0;
+  /// Fits the double filter accepted and the interval proof refused (they are not used; the
+  /// greedy tries a shorter piece).
+  long proof_rejects = 0;
   /// Largest error bound the certifier proved (<= tolerance for Biarc and Lines).
   double max_bound = 0;
   long fits_tried = 0;   ///< candidate fits built (for the benchmark and the docs)
