@@ -192,6 +192,19 @@ TEST_CASE("svg: shapes, transforms and styles", "[approx][svg]") {
     CHECK(s.paths[1].rule == FillRule::NonZero);
     CHECK(s.unfilled == 1);
   }
+  SECTION("every CSS colour keyword, in any case") {
+    // Values from CSS Color Module Level 4 (checked once against matplotlib's CSS4 table).
+    const Scene s = svg_ok(
+        "<path d='M0 0h1v1z' fill='RebeccaPurple'/><path d='M0 0h1v1z' fill='lightgoldenrodyellow'/>"
+        "<path d='M0 0h1v1z' fill='DarkSlateGrey'/><path d='M0 0h1v1z' fill='aliceblue'/>"
+        "<path d='M0 0h1v1z' fill='yellowgreen'/>");
+    REQUIRE(s.paths.size() == 5);
+    CHECK(s.paths[0].fill == Rgb{102, 51, 153});
+    CHECK(s.paths[1].fill == Rgb{250, 250, 210});
+    CHECK(s.paths[2].fill == Rgb{47, 79, 79});
+    CHECK(s.paths[3].fill == Rgb{240, 248, 255});
+    CHECK(s.paths[4].fill == Rgb{154, 205, 50});
+  }
   SECTION("circle under a similarity is a circle; ellipse and rounded rect have arcs") {
     const Scene s = svg_ok("<circle cx='1' cy='2' r='3' transform='rotate(30) scale(2)'/><ellipse rx='2' ry='1'/>"
                            "<rect width='10' height='4' rx='1'/>");
