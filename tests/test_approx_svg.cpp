@@ -265,6 +265,32 @@ TEST_CASE("svg: errors carry FILE:LINE", "[approx][svg]") {
   CHECK(e.kind == Error::Kind::Value);
   e = svg_error("<svg><path d='M1e308 0 L1 1' transform='scale(10)'/></svg>");
   CHECK(e.message.find("not finite") != std::string::npos);
+  e = svg_error("<svg>\n<rect width='50%' height='1'/></svg>");
+  CHECK(e.to_string() == "t.svg:2: attribute width: a percentage length needs a viewBox or a width and height on <svg>");
+  e = svg_error("<svg width='100%'/>");
+  CHECK(e.kind == Error::Kind::Unsupported);
+}
+
+TEST_CASE("svg: percentage lengths refer to the viewport", "[approx][svg]") {
+  // viewBox 200 x 100: x-like lengths are per cent of 200, y-like of 100, r of
+  // sqrt((200^2 + 100^2) / 2) = sqrt(25000).
+  const Scene s = svg_ok("<rect x='10%' y='10%' width='50%' height='50%'/><circle cx='50%' cy='50%' r='10%'/>",
+                         " width='10cm' height='5cm' viewBox='0 0 200 100'");
+  REQUIRE(s.paths.size() == 2);
+  const auto& rect = s.paths[0].subpaths[0].pieces;
+  CHECK(rect[0].from == Point{20, 10});
+  CHECK(rect[0].to == Point{120, 10});
+  CHECK(rect[1].to == Point{120, 60});
+  const Piece& c = s.paths[1].subpaths[0].pieces[0];
+  CHECK(c.kind == CurveKind::Circle);
+  CHECK(c.centre == Point{100, 50});
+  CHECK(c.radius == Approx(std::sqrt(25000.0) / 10).epsilon(1e-15));
+  // Without a viewBox, width and height (in px) are the viewport.
+  const Scene t = svg_ok("<rect x='25%' y='0' width='50%' height='50%'/>", " width='400' height='300'");
+  REQUIRE(t.paths.size() == 1);
+  CHECK(t.paths[0].subpaths[0].pieces[0].from == Point{100, 0});
+  CHECK(t.paths[0].subpaths[0].pieces[0].to == Point{300, 0});
+  CHECK(t.paths[0].subpaths[0].pieces[1].to == Point{300, 150});
 }
 
 TEST_CASE("svg: the bundled samples read", "[approx][svg]") {

@@ -206,7 +206,16 @@ class Reader {
     return s;
   }
 
-  /// A length: a number with an optional unit (px, mm, cm, in, pt, pc); percentages are refused.
+  /// A percentage's reference length for a geometry attribute (SVG 1.1, 7.10): the viewport's
+  /// width for x-like ones, its height for y-like ones, sqrt((w^2 + h^2) / 2) for r.
+  double percent_base(std::string_view attr) const {
+    if (attr == "r") return std::sqrt((vp_w_ * vp_w_ + vp_h_ * vp_h_) / 2);
+    if (attr == "y" || attr == "cy" || attr == "ry" || attr == "y1" || attr == "y2" || attr == "height") return vp_h_;
+    return vp_w_;
+  }
+
+  /// A length: a number with an optional unit (px, mm, cm, in, pt, pc, or % of the viewport: the
+  /// root's viewBox, else its width and height).
   std::optional<Error> length(const pugi::xml_node& n, const char* attr, double& out, double fallback = 0) {
     const pugi::xml_attribute a = n.attribute(attr);
     if (!a) {
@@ -224,21 +233,36 @@ class Reader {
     else if (unit == "in") k = 96;
     else if (unit == "pt") k = 96.0 / 72;
     else if (unit == "pc") k = 16;
-    else if (unit == "%") return error(n, std::string("attribute ") + attr + ": percentage lengths are not supported", Error::Kind::Unsupported);
+    else if (unit == "%") {
+      if (in_root_)
+        return error(n, std::string("attribute ") + attr + ": a percentage on the root <svg> refers to a viewport outside the file",
+                     Error::Kind::Unsupported);
+      if (!(vp_w_ > 0 && vp_h_ > 0))
+        return error(n, std::string("attribute ") + attr + ": a percentage length needs a viewBox or a width and height on <svg>",
+                     Error::Kind::Unsupported);
+      k = percent_base(attr) / 100;
+    }
     else return error(n, std::string("attribute ") + attr + "=\"" + a.value() + "\": unknown unit \"" + unit + "\"");
     out = *v * k;
     return std::nullopt;
   }
 
   std::optional<Error> read_root(const pugi::xml_node& root) {
-    if (auto e = length(root, "width", scene_.width)) return e;
-    if (auto e = length(root, "height", scene_.height)) return e;
+    in_root_ = true;
+    auto e = length(root, "width", scene_.width);
+    if (!e) e = length(root, "height", scene_.height);
+    in_root_ = false;
+    if (e) return e;
+    vp_w_ = scene_.width;
+    vp_h_ = scene_.height;
     if (const auto vb = root.attribute("viewBox")) {
       auto v = number_list(vb.value());
       if (!v || v->size() != 4) return error(root, std::string("viewBox=\"") + vb.value() + "\" is not four numbers");
       if ((*v)[2] < 0 || (*v)[3] < 0) return error(root, "viewBox has a negative width or height", Error::Kind::Value);
       scene_.has_viewbox = true;
       std::copy(v->begin(), v->end(), scene_.viewbox);
+      vp_w_ = (*v)[2];
+      vp_h_ = (*v)[3];
     }
     return std::nullopt;
   }
@@ -561,6 +585,8 @@ class Reader {
   std::map<std::string, pugi::xml_node> ids_;
   std::set<std::string> warned_;
   Scene scene_;
+  double vp_w_ = 0, vp_h_ = 0;  // the viewport percentages refer to (0: none given)
+  bool in_root_ = false;
 };
 
 }  // namespace
