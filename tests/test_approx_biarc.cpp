@@ -188,6 +188,27 @@ void check_chain(const Cubic& c, const std::vector<CurveRecord>& recs, double to
   CHECK(h <= tol * (1 + 1e-6));
 }
 
+/// Control points uniform in [-1, 1]^2.
+Cubic random_cubic(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Cubic c;
+  for (Point& p : c.p) {
+    p.x = u(rng);
+    p.y = u(rng);
+  }
+  return c;
+}
+
+/// The library's certified biarcs of q at tolerance tol.
+std::vector<CurveRecord> biarcs(const Cubic& q, double tol) {
+  ApproxOptions o;
+  o.tolerance = tol;
+  std::vector<CurveRecord> recs;
+  ApproxStats st;
+  approximate_cubic(q, o, recs, st);
+  return recs;
+}
+
 }  // namespace
 
 TEST_CASE("biarcs: random cubics stay within the tolerance, G1, exact joints", "[approx][biarc][slow]") {
@@ -303,14 +324,9 @@ TEST_CASE("certifier: its bound is never below the measured distance, and it ref
   }
   // Two-piece chains (biarcs of the library) against the brute force.
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 30; ++k) {
-    const Cubic q{{Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}}};
-    ApproxOptions o;
-    o.tolerance = 0.05;
-    std::vector<CurveRecord> recs;
-    ApproxStats st;
-    approximate_cubic(q, o, recs, st);
+    const Cubic q = random_cubic(rng);
+    const std::vector<CurveRecord> recs = biarcs(q, 0.05);
     if (recs.size() != 2) continue;
     const double bound = certified_distance(q, recs, 0.05);
     CHECK(bound >= hausdorff(q, recs) * (1 - 1e-9));
@@ -483,15 +499,10 @@ TEST_CASE("proof: joints whose tangents disagree are proven soundly or refused",
   // joint lines apart. Kinked chains (the second arc's middle point moved, so its tangent at the
   // joint turns) must get a bound no smaller than the measured distance, or none.
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
   int proven = 0, kinked = 0;
   for (int k = 0; k < 400; ++k) {
-    const Cubic q{{Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}}};
-    ApproxOptions o;
-    o.tolerance = 0.2;
-    std::vector<CurveRecord> recs;
-    ApproxStats st;
-    approximate_cubic(q, o, recs, st);
+    const Cubic q = random_cubic(rng);
+    const std::vector<CurveRecord> recs = biarcs(q, 0.2);
     if (recs.size() != 2 || !std::holds_alternative<ArcRecord>(recs[1])) continue;
     for (const double kink : {1e-9, 1e-4, 1e-2, 0.1}) {
       std::vector<CurveRecord> bent = recs;

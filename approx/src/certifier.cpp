@@ -90,16 +90,28 @@ Prim<Interval> exact_line_prim(Point a, Point b) {
   return p;
 }
 
-/// The double primitive of a record; nullopt if it is degenerate or an arc of sweep >= 180.
-std::optional<Prim<double>> prim_of(const CurveRecord& rec) {
+enum class RecordShape { None, Segment, Arc };
+/// A record's points (m: an arc's middle point): None for circles and for zero-length records.
+RecordShape shape_of(const CurveRecord& rec, Point& a, Point& m, Point& b) {
   if (const auto* s = std::get_if<Segment>(&rec)) {
-    if (s->source == s->target) return std::nullopt;
-    return line_prim(s->source, s->target);
+    a = s->source;
+    b = s->target;
+    return a == b ? RecordShape::None : RecordShape::Segment;
   }
   const auto* arc = std::get_if<ArcRecord>(&rec);
-  if (!arc) return std::nullopt;
-  const Point a = arc->source, m = arc->mid, b = arc->target;
-  if (a == b) return std::nullopt;
+  if (!arc) return RecordShape::None;
+  a = arc->source;
+  m = arc->mid;
+  b = arc->target;
+  return a == b ? RecordShape::None : RecordShape::Arc;
+}
+
+/// The double primitive of a record; nullopt if it is degenerate or an arc of sweep >= 180.
+std::optional<Prim<double>> prim_of(const CurveRecord& rec) {
+  Point a, m, b;
+  const RecordShape shape = shape_of(rec, a, m, b);
+  if (shape == RecordShape::None) return std::nullopt;
+  if (shape == RecordShape::Segment) return line_prim(a, b);
   // Circumcentre in long double (so the circle is the record's own, to ~1e-19 relative).
   using LD = long double;
   const LD bx = LD(m.x) - a.x, by = LD(m.y) - a.y, cx = LD(b.x) - a.x, cy = LD(b.y) - a.y;
@@ -132,14 +144,10 @@ std::optional<Prim<double>> prim_of(const CurveRecord& rec) {
 /// The exact primitive of a record, enclosed; nullopt where an enclosure is too wide to decide
 /// (the caller then has no proof) or the record is degenerate or of sweep >= 180 degrees.
 std::optional<Prim<Interval>> exact_prim_of(const CurveRecord& rec) {
-  if (const auto* s = std::get_if<Segment>(&rec)) {
-    if (s->source == s->target) return std::nullopt;
-    return exact_line_prim(s->source, s->target);
-  }
-  const auto* arc = std::get_if<ArcRecord>(&rec);
-  if (!arc) return std::nullopt;
-  const Point a = arc->source, m = arc->mid, b = arc->target;
-  if (a == b) return std::nullopt;
+  Point a, m, b;
+  const RecordShape shape = shape_of(rec, a, m, b);
+  if (shape == RecordShape::None) return std::nullopt;
+  if (shape == RecordShape::Segment) return exact_line_prim(a, b);
   const Sign side = orientation(a, m, b);  // exact
   if (side == Sign::Zero) return exact_line_prim(a, b);  // collinear: the segment (as the kernel reads it)
   const V<Interval> am = diff<Interval>(m, a), ab = diff<Interval>(b, a), mb = diff<Interval>(b, m);
