@@ -568,9 +568,14 @@ TEST_CASE("proof: conic chains (polygons, shifted arcs, ellipse cubics)", "[appr
     const double t0 = two_pi * i / 4, t1 = two_pi * (i + 1) / 4;
     const Point a = i == 0 ? at(0) : cubics.back().p[3], b = i == 3 ? at(0) : at(t1);
     cubics.push_back(Cubic{{a, a + k * tangent(t0), b - k * tangent(t1), b}});
-    p.add_cubic(cubics.back(), 1e-6);
+    p.add_cubic(cubics.back(), 2e-3);
   }
   const double b = p.finish();
+  {  // a goal below the true deviation (8.6e-4, measured below) cannot be proven
+    ConicProof strict(m, Point{0, 0}, two_pi);
+    for (const Cubic& c : cubics) strict.add_cubic(c, 1e-4);
+    CHECK(std::isinf(strict.finish()));
+  }
   // Two-sided brute force: 2000 points of each curve, each against the other curve's nearest
   // sample refined by ternary search on its parameter.
   auto ellipse_at = [&](long double t) {
@@ -606,5 +611,5 @@ TEST_CASE("proof: conic chains (polygons, shifted arcs, ellipse cubics)", "[appr
   INFO("ellipse bound " << b << " measured " << double(worst));
   CHECK(std::isfinite(b));
   CHECK(b >= double(worst) * (1 - 1e-9));
-  CHECK(b <= 4 * double(worst));
+  CHECK(b <= 2e-3);
 }

@@ -690,6 +690,12 @@ void ConicProof::add_cubic(const Cubic& c, double goal) {
   // or, at the depth limit, where g > 0 with whatever bound it has.
   auto visit = [&](auto&& self, const Bern<6, Interval>& fn, const Bern<5, Interval>& gn, int depth) -> void {
     if (!fine) return;
+    // The end coefficients are the values at the ends: deviating more than the goal there, the
+    // piece cannot meet it however fine the halving (the caller then uses more pieces).
+    if (radial(Interval(1) + fn.c[0]) > unit_goal || radial(Interval(1) + fn.c[6]) > unit_goal) {
+      fine = false;
+      return;
+    }
     const double rho = radial(Interval(1) + Interval(fn.lo(), fn.hi()));
     if (gn.lo() > 0 && (rho <= unit_goal || depth >= 12)) {
       worst = std::max(worst, rho);

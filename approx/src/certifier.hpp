@@ -47,8 +47,9 @@ class ConicProof {
   void add_segment(Point p, Point q);
   /// A circular arc record (only where M is a multiple of a rotation: the circle stays a circle).
   void add_arc(const ArcRecord& a);
-  /// A cubic (its control points mapped to unit space), subdivided until its deviation is below
-  /// `goal` (in plane units) or a depth limit is reached.
+  /// A cubic (its control points mapped to unit space), halved until its deviation is proven
+  /// below `goal` (plane units); where the deviation at a halving point already exceeds the goal
+  /// the proof fails (the caller uses shorter pieces); at the depth limit the larger bound stands.
   void add_cubic(const Cubic& c, double goal);
   double finish() const;
 
