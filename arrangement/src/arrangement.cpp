@@ -70,15 +70,19 @@ class FlatLists {
   };
   void add(std::size_t n) {
     data_.resize(data_.size() + n);
-    offset_.push_back(data_.size());
+    offset_.push_back(static_cast<std::uint32_t>(data_.size()));  // ids are 32-bit: so are their counts
   }
   List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
   List operator[](std::size_t v) const {
     return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
   }
+  void shrink() {
+    offset_.shrink_to_fit();
+    data_.shrink_to_fit();
+  }
 
  private:
-  std::vector<std::size_t> offset_{0};
+  std::vector<std::uint32_t> offset_{0};
   std::vector<std::uint32_t> data_;
 };
 
@@ -120,7 +124,19 @@ class ArrangementBuilder : public SweepVisitor {
   void below(std::uint32_t v, std::uint32_t e) override { a_.below_[v] = e; }
 
   void finish() {
+    // The sweep's growth left up to half of each array unused; the peak comes later (half-edges
+    // and faces are added to all of these), so give the slack back first.
+    a_.vertices_.shrink_to_fit();
+    a_.edges_.shrink_to_fit();
+    a_.curve_refs_.shrink_to_fit();
+    a_.below_.shrink_to_fit();
+    left_.shrink();
+    right_.shrink();
+    // Exact values the sweep needed (degenerate inputs: equal x of distinct crossings) stay
+    // computable from their recipes; keeping them would hold ~200 bytes per such vertex.
+    for (const Arrangement::Vertex& v : a_.vertices_) v.point.forget_exact();
     link_halfedges();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ranks_);  // only linking needs them
     make_faces();
     compute_windings();
     compute_areas();
@@ -205,6 +221,7 @@ class ArrangementBuilder : public SweepVisitor {
       is_outer_cycle[outer_cycle[k]] = true;
     }
     // Faces: the unbounded face, then one per remaining cycle (a bounded face's outer boundary).
+    a_.faces_.reserve(1 + cycle_start.size() - leftmost.size());  // exactly: no growth peak
     a_.faces_.assign(1, Arrangement::Face{});
     std::vector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
     for (std::uint32_t c = 0; c < cycle_start.size(); ++c) {

@@ -286,6 +286,9 @@ class Sweep {
       Event e = std::move(it->second);
       events_.erase(it);
       process_event(p, e);
+      // Behind the sweep line a point is only compared again where a strand starting at it is
+      // (rarely exactly); its exact value, if it needed one, can be recomputed then.
+      p.forget_exact();
     }
     assert(status_.empty());
     return stats_;

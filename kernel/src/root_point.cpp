@@ -70,6 +70,7 @@ class RootPoint::Given final : public RootPoint::Recipe {
 
  protected:
   Exact compute() const override { return *cache_; }
+  bool recomputable() const override { return false; }
 };
 
 RootPoint RootPoint::lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe) {

@@ -46,6 +46,9 @@ class RootPoint {
 
    protected:
     virtual Exact compute() const = 0;
+    /// Whether compute() can give the value again once the cache is dropped (not for a recipe
+    /// that holds its value in the cache itself).
+    virtual bool recomputable() const { return true; }
 
    private:
     friend class RootPoint;
@@ -111,6 +114,12 @@ class RootPoint {
   Exact exact() const;
   /// The same, without a copy. pre: !is_double().
   const Exact& exact_ref() const { return rep_->get(); }
+  /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as
+  /// the arrangement does for its vertices once its sweep is done. Invalidates references from
+  /// exact_ref(); values and predicates are unchanged.
+  void forget_exact() const {
+    if (rep_ && rep_->recomputable()) rep_->cache_.reset();
+  }
   std::string to_string() const;
 
  private:
