@@ -2,6 +2,7 @@
 // counts and multiplicities follow from exact distance comparisons, x-monotone pieces are exact.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -275,4 +276,29 @@ TEST_CASE("arcs sharing an end: the mirror point and tangency, against the gener
   CHECK(tangent > 20);
   CHECK(two > 20);
   CHECK(checked > 1000);
+}
+
+TEST_CASE("forget_exact: a lazy point recomputes the same exact value", "[kernel][constructions]") {
+  // (0,0)-(3,1) and (0,1)-(3,0) cross at (3/2, 1/2); (0,0)-(1,3) and (0,1)-(3,0) at (3/10, 9/10).
+  for (const auto& [a, b, c, d] : {std::array<Point, 4>{Point{0, 0}, Point{3, 1}, Point{0, 1}, Point{3, 0}},
+                                   std::array<Point, 4>{Point{0, 0}, Point{1, 3}, Point{0, 1}, Point{3, 0}}}) {
+    RootPoint p;
+    REQUIRE(intersect_lines(a, b, c, d, &p));
+    const RootPoint copy = p;  // shares the recipe
+    const RootPoint::Exact before = p.exact();
+    const bool lazy = !p.is_double();
+    if (lazy) CHECK(p.has_exact());
+    p.forget_exact();
+    if (lazy) CHECK_FALSE(copy.has_exact());  // dropped for every sharer
+    const RootPoint::Exact after = copy.exact();
+    CHECK(after.ax == before.ax);
+    CHECK(after.ay == before.ay);
+    CHECK(after.c == before.c);
+    CHECK(compare_xy(p, copy) == Comparison::Equal);
+  }
+  // A point given by its exact coordinates keeps them (nothing to recompute from).
+  const RootPoint given(Rational(1, 3), Rational(2, 3));
+  given.forget_exact();
+  CHECK(given.has_exact());
+  CHECK(given.exact().ax == Rational(1, 3));
 }
