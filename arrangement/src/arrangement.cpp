@@ -132,9 +132,6 @@ class ArrangementBuilder : public SweepVisitor {
     a_.below_.shrink_to_fit();
     left_.shrink();
     right_.shrink();
-    // Exact values the sweep needed (degenerate inputs: equal x of distinct crossings) stay
-    // computable from their recipes; keeping them would hold ~200 bytes per such vertex.
-    for (const Arrangement::Vertex& v : a_.vertices_) v.point.forget_exact();
     link_halfedges();
     std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ranks_);  // only linking needs them
     make_faces();

@@ -287,7 +287,8 @@ class Sweep {
       events_.erase(it);
       process_event(p, e);
       // Behind the sweep line a point is only compared again where a strand starting at it is
-      // (rarely exactly); its exact value, if it needed one, can be recomputed then.
+      // (rarely exactly); its exact value, if it needed one (degenerate inputs: equal x of
+      // distinct crossings), is recomputed then. Kept, it would hold ~200 bytes per vertex.
       p.forget_exact();
     }
     assert(status_.empty());

@@ -66,11 +66,13 @@ const RootPoint::Exact& RootPoint::Recipe::get() const {
 
 class RootPoint::Given final : public RootPoint::Recipe {
  public:
-  explicit Given(Exact e) { cache_ = std::make_unique<Exact>(std::move(e)); }
+  explicit Given(Exact e) {
+    cache_ = std::make_unique<Exact>(std::move(e));
+    given_ = true;
+  }
 
  protected:
   Exact compute() const override { return *cache_; }
-  bool recomputable() const override { return false; }
 };
 
 RootPoint RootPoint::lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe) {

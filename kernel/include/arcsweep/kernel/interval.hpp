@@ -65,9 +65,11 @@ class Interval {
     }
     const double p1 = a.lo_ * b.lo_, p2 = a.lo_ * b.hi_, p3 = a.hi_ * b.lo_, p4 = a.hi_ * b.hi_;
     if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return nan();
-    // An exact zero times any real is exactly zero (keeps "x - x" terms from widening a sum).
-    if ((a.lo_ == 0 && a.hi_ == 0) || (b.lo_ == 0 && b.hi_ == 0)) return Interval(0);
-    return widen(std::min({p1, p2, p3, p4}), std::max({p1, p2, p3, p4}));
+    const double lo = std::min({p1, p2, p3, p4}), hi = std::max({p1, p2, p3, p4});
+    // An exact zero times any real is exactly zero (keeps "x - x" terms from widening a sum);
+    // all four products zero is only necessary (they may have underflowed), so check the factor.
+    if (lo == 0 && hi == 0 && ((a.lo_ == 0 && a.hi_ == 0) || (b.lo_ == 0 && b.hi_ == 0))) return Interval(0);
+    return widen(lo, hi);
   }
   friend Interval operator/(const Interval& a, const Interval& b) {
     if (!(b.lo_ > 0 || b.hi_ < 0)) return nan();  // divisor may be zero: undecided

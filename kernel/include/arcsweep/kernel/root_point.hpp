@@ -46,14 +46,12 @@ class RootPoint {
 
    protected:
     virtual Exact compute() const = 0;
-    /// Whether compute() can give the value again once the cache is dropped (not for a recipe
-    /// that holds its value in the cache itself).
-    virtual bool recomputable() const { return true; }
 
    private:
     friend class RootPoint;
     mutable std::unique_ptr<Exact> cache_;
     mutable std::uint32_t refs_ = 0;  // RootPoints sharing it (not atomic: see above)
+    bool given_ = false;              // the cache is the value itself (nothing to recompute from)
   };
   /// A lazy point. pre: x and y enclose the coordinates recipe->get() will give.
   static RootPoint lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe);
@@ -118,7 +116,7 @@ class RootPoint {
   /// the arrangement does for its vertices once its sweep is done. Invalidates references from
   /// exact_ref(); values and predicates are unchanged.
   void forget_exact() const {
-    if (rep_ && rep_->recomputable()) rep_->cache_.reset();
+    if (rep_ && rep_->cache_ && !rep_->given_) rep_->cache_.reset();
   }
   std::string to_string() const;
 
