@@ -94,9 +94,12 @@ TEST_CASE("nested and disjoint components: holes come from the sweep", "[arrange
   CHECK(a.number_of_faces() == 5);
   // The big square's face has two holes; the unbounded face has one.
   std::size_t with_two = 0;
-  for (const auto& f : a.faces()) with_two += f.holes.size() == 2;
+  for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) with_two += a.holes(FaceId(f)).size() == 2;
   CHECK(with_two == 1);
-  CHECK(a.faces()[0].holes.size() == 1);
+  CHECK(a.holes(FaceId(0)).size() == 1);
+  std::size_t all = 0;  // every component is a hole of exactly one face (the outermost: the unbounded one)
+  for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) all += a.holes(FaceId(f)).size();
+  CHECK(all == a.number_of_components());
   // Faces: 100 - 9 - 9 (winding 1), 9 - pi (2), 9 (2), pi (3).
   CHECK(a.filled_area(FillRule::NonZero).value() == Approx(100).epsilon(1e-14));
   CHECK(a.filled_area(FillRule::EvenOdd).value() == Approx(100 - 18 + kPi).epsilon(1e-14));

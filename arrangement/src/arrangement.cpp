@@ -230,6 +230,7 @@ class ArrangementBuilder : public SweepVisitor {
     }
     // Holes: a component lies in the face right above the edge below its leftmost vertex (the
     // face to the left of that edge's left-to-right half-edge), or in the unbounded face.
+    std::vector<std::uint32_t> hole_face(leftmost.size());
     for (std::size_t k = 0; k < leftmost.size(); ++k) {
       const std::uint32_t v = leftmost[k];
       std::uint32_t f = 0;
@@ -239,7 +240,20 @@ class ArrangementBuilder : public SweepVisitor {
         assert(f != kNone);  // a component's outer cycle is resolved before any to its right
       }
       face_of_cycle[outer_cycle[k]] = f;
-      a_.faces_[f].holes.push_back(cycle_start[outer_cycle[k]]);
+      hole_face[k] = f;
+      ++a_.faces_[f].holes_count;
+    }
+    // One flat list, grouped by face (counting sort; within a face in xy order of the components).
+    std::uint32_t at = 0;
+    for (Arrangement::Face& f : a_.faces_) {
+      f.holes_begin = at;
+      at += f.holes_count;
+      f.holes_count = 0;
+    }
+    a_.holes_.resize(at);
+    for (std::size_t k = 0; k < leftmost.size(); ++k) {
+      Arrangement::Face& f = a_.faces_[hole_face[k]];
+      a_.holes_[f.holes_begin + f.holes_count++] = cycle_start[outer_cycle[k]];
     }
     for (std::size_t h = 0; h < nh; ++h) a_.halfedges_[h].face = FaceId(face_of_cycle[cycle_of[h]]);
   }
@@ -273,7 +287,8 @@ class ArrangementBuilder : public SweepVisitor {
       const std::uint32_t f = queue.front();
       queue.pop_front();
       const Arrangement::Face& face = a_.faces_[f];
-      std::vector<HalfedgeId> starts = face.holes;
+      const Arrangement::HoleRange holes = a_.holes(FaceId(f));
+      std::vector<HalfedgeId> starts(holes.begin(), holes.end());
       if (face.outer.valid()) starts.push_back(face.outer);
       for (const HalfedgeId s : starts) {
         HalfedgeId h = s;
@@ -316,7 +331,7 @@ class ArrangementBuilder : public SweepVisitor {
     for (std::size_t f = 1; f < a_.faces_.size(); ++f) {
       Arrangement::Face& face = a_.faces_[f];
       double area = cycle_area(face.outer, at);
-      for (const HalfedgeId h : face.holes) area += cycle_area(h, at);
+      for (const HalfedgeId h : a_.holes(FaceId(static_cast<std::uint32_t>(f)))) area += cycle_area(h, at);
       face.area = area;
     }
   }
@@ -388,7 +403,8 @@ std::string Arrangement::validate() const {
       err << "face " << f << ": outer boundary " << (f == 0 ? "on the unbounded face" : "missing");
       return err.str();
     }
-    std::vector<HalfedgeId> starts = face.holes;
+    const HoleRange hs = holes(FaceId(f));
+    std::vector<HalfedgeId> starts(hs.begin(), hs.end());
     if (face.outer.valid()) starts.push_back(face.outer);
     for (const HalfedgeId s : starts) {
       HalfedgeId h = s;

@@ -172,7 +172,7 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
     for (std::size_t f = 1; f < a.number_of_faces(); ++f) {
       const Arrangement::Face& face = a.faces()[f];
       std::string d = cycle_path(a, face.outer);
-      for (const HalfedgeId hole : face.holes) d += cycle_path(a, hole);
+      for (const HalfedgeId hole : a.holes(FaceId(static_cast<std::uint32_t>(f)))) d += cycle_path(a, hole);
       out << "<path fill-rule=\"evenodd\" fill=\"" << winding_colour(face.winding) << "\" d=\"" << d << "\"/>\n";
     }
   }

@@ -74,17 +74,21 @@ class Arrangement {
     /// above minus that of the face below.
     int crossing = 0;
   };
-  /// A range of CurveRefs.
-  struct CurveRange {
-    const CurveRef* first;
-    const CurveRef* last;
-    const CurveRef* begin() const { return first; }
-    const CurveRef* end() const { return last; }
+  /// A range of an arrangement's flat lists (CurveRefs of an edge, hole half-edges of a face).
+  template <class T>
+  struct Range {
+    const T* first;
+    const T* last;
+    const T* begin() const { return first; }
+    const T* end() const { return last; }
     std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    bool empty() const { return first == last; }
   };
+  using CurveRange = Range<CurveRef>;
+  using HoleRange = Range<HalfedgeId>;
   struct Face {
     HalfedgeId outer;                ///< a half-edge of the outer boundary; invalid for the unbounded face
-    std::vector<HalfedgeId> holes;   ///< one half-edge of each inner boundary
+    std::uint32_t holes_begin = 0, holes_count = 0;  ///< into the flat list of holes (see holes())
     int winding = 0;                 ///< valid when closed()
     double area = 0;                 ///< area (inner boundaries subtracted); 0 for the unbounded face
   };
@@ -105,6 +109,12 @@ class Arrangement {
   /// The geometry of an edge, left to right (made on demand from its support and its vertices).
   XCurve curve(EdgeId e) const;
   /// The input curves along an edge, with their directions.
+  /// One half-edge of each inner boundary of face f (components inside it, in xy order of their
+  /// leftmost vertices).
+  HoleRange holes(FaceId f) const {
+    const Face& x = faces_[f.index];
+    return {holes_.data() + x.holes_begin, holes_.data() + x.holes_begin + x.holes_count};
+  }
   CurveRange curves(EdgeId e) const {
     const Edge& x = edges_[e.index];
     return {curve_refs_.data() + x.curves_begin, curve_refs_.data() + x.curves_begin + x.curves_count};
@@ -147,6 +157,7 @@ class Arrangement {
   std::vector<Face> faces_;
   std::vector<Support> supports_;
   std::vector<CurveRef> curve_refs_;
+  std::vector<HalfedgeId> holes_;  // per face, contiguous (Face::holes_begin, holes_count)
   std::vector<std::uint32_t> below_;  // per vertex, see below()
   std::size_t components_ = 0;
   bool closed_ = false;
