@@ -82,15 +82,13 @@ class Fitter {
   /// bounded by the control points' deviation, the second by the interval certifier. Sets
   /// f.bound to the proven sum; false (counted) if it is not <= the tolerance.
   bool prove(const Cubic& b, double t0, double t1, const Cubic& q, Fit& f) {
-    const double dev = detail::restriction_deviation(b, t0, t1, q);
-    const double limit = (Interval(tolerance_) - Interval(dev)).lo();
-    const double bound =
-        detail::certify_exact(q, f.records.data(), static_cast<int>(f.records.size()), limit, &stats_);
-    if (!(bound <= limit)) {
+    const double bound = detail::prove_piece(b, t0, t1, q, f.records.data(), static_cast<int>(f.records.size()),
+                                             tolerance_, &stats_);
+    if (!(bound <= tolerance_)) {
       ++stats_.proof_rejects;
       return false;
     }
-    f.bound = (Interval(dev) + Interval(bound)).hi();
+    f.bound = bound;
     return true;
   }
 
@@ -314,7 +312,7 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
       // tolerance, the chord to `end` (or nothing, if pa is already there) is certified by it.
       // Proof: every point of the rest is within r of pa (the ball holds its exact control
       // points), and so is end: the chord pa -> end is within 2r of the rest both ways.
-      const double r = std::max(detail::restriction_radius(b, t0, s1, pa), detail::distance_up(pa, end));
+      const double r = std::max(detail::restriction_deviation(b, t0, s1, Cubic{{pa, pa, pa, pa}}), detail::distance_up(pa, end));
       if ((Interval(2) * Interval(r)).hi() <= fitter.tolerance()) {
         if (end != pa) {
           out.push_back(Segment{pa, end});
@@ -401,12 +399,10 @@ bool collinear_cubic(const Cubic& c, double tolerance, std::vector<CurveRecord>&
     Cubic q = c.sub(r.t0, r.t1);
     q.p[0] = r.a;
     q.p[3] = r.b;
-    const double dev = detail::restriction_deviation(c, r.t0, r.t1, q);
-    const double limit = (Interval(tolerance) - Interval(dev)).lo();
     const CurveRecord seg = Segment{r.a, r.b};
-    const double bound = detail::certify_exact(q, &seg, 1, limit, &stats);
-    if (!(bound <= limit)) return false;
-    worst = std::max(worst, (Interval(dev) + Interval(bound)).hi());
+    const double bound = detail::prove_piece(c, r.t0, r.t1, q, &seg, 1, tolerance, &stats);
+    if (!(bound <= tolerance)) return false;
+    worst = std::max(worst, bound);
   }
   for (const Run& r : runs) out.push_back(Segment{r.a, r.b});
   stats.segments += static_cast<long>(runs.size());

@@ -141,6 +141,14 @@ std::optional<Prim<double>> prim_of(const CurveRecord& rec) {
   return p;
 }
 
+/// The centre of the circle through a, m and b, less a, enclosed, from am = m - a and ab = b - a
+/// (the circumcentre formula on differences, so a large a costs no precision); NaN where the
+/// enclosures cannot separate the points from a line.
+V<Interval> circumcentre_offset(const V<Interval>& am, const V<Interval>& ab) {
+  const Interval d = Interval(2) * cross(am, ab), b2 = dot(am, am), c2 = dot(ab, ab);
+  return {(ab.y * b2 - am.y * c2) / d, (am.x * c2 - ab.x * b2) / d};
+}
+
 /// The exact primitive of a record, enclosed; nullopt where an enclosure is too wide to decide
 /// (the caller then has no proof) or the record is degenerate or of sweep >= 180 degrees.
 std::optional<Prim<Interval>> exact_prim_of(const CurveRecord& rec) {
@@ -164,9 +172,7 @@ std::optional<Prim<Interval>> exact_prim_of(const CurveRecord& rec) {
     p.extra = (c2 / (Interval(4) * r)).hi();
     return p;
   }
-  const Interval d = Interval(2) * cr;
-  const Interval b2 = dot(am, am);
-  const V<Interval> u{(ab.y * b2 - am.y * c2) / d, (am.x * c2 - ab.x * b2) / d};  // c - a
+  const V<Interval> u = circumcentre_offset(am, ab);  // c - a
   Prim<Interval> p;
   p.line = false;
   p.a = a;
@@ -484,6 +490,9 @@ class Certifier {
   double worst_ = 0;
 };
 
+/// Upper bound of |d|.
+double norm_up(const V<Interval>& d) { return sqrt(dot(d, d)).hi(); }
+
 /// Exact control points of b restricted to [t0, t1] (blossoms b(t0^(3-i), t1^i)), enclosed.
 void restriction(const Cubic& b, double t0, double t1, V<Interval> out[4]) {
   for (int i = 0; i < 4; ++i) {
@@ -533,36 +542,28 @@ double certify_exact(const Cubic& q, const CurveRecord* chain, int count, double
   return Certifier<Interval>(q, prims, count, target, sampled ? sample : nullptr, stats).run();
 }
 
+double prove_piece(const Cubic& b, double t0, double t1, const Cubic& q, const CurveRecord* chain, int count,
+                   double tolerance, ApproxStats* stats) {
+  const double dev = restriction_deviation(b, t0, t1, q);
+  const double limit = (Interval(tolerance) - Interval(dev)).lo();
+  const double bound = certify_exact(q, chain, count, limit, stats);
+  if (!(bound <= limit)) return kInf;
+  return (Interval(dev) + Interval(bound)).hi();
+}
+
 double restriction_deviation(const Cubic& b, double t0, double t1, const Cubic& q) {
   V<Interval> s[4];
   restriction(b, t0, t1, s);
   double dev = 0;
   for (int i = 0; i < 4; ++i) {
-    const V<Interval> d = s[i] - vec<Interval>(q.p[i]);
-    const double e = sqrt(dot(d, d)).hi();
+    const double e = norm_up(s[i] - vec<Interval>(q.p[i]));
     if (std::isnan(e)) return kInf;
     dev = std::max(dev, e);
   }
   return dev;
 }
 
-double distance_up(Point a, Point b) {
-  const V<Interval> d = diff<Interval>(a, b);
-  return sqrt(dot(d, d)).hi();
-}
-
-double restriction_radius(const Cubic& b, double t0, double t1, Point p) {
-  V<Interval> s[4];
-  restriction(b, t0, t1, s);
-  double r = 0;
-  for (int i = 0; i < 4; ++i) {
-    const V<Interval> d = s[i] - vec<Interval>(p);
-    const double e = sqrt(dot(d, d)).hi();
-    if (std::isnan(e)) return kInf;
-    r = std::max(r, e);
-  }
-  return r;
-}
+double distance_up(Point a, Point b) { return norm_up(diff<Interval>(a, b)); }
 
 }  // namespace arcsweep::approx::detail
 
@@ -644,9 +645,7 @@ void ConicProof::add_arc(const ArcRecord& rec) {
   }
   const Interval r(m_[0]);
   const Point a = rec.source, m = rec.mid, b = rec.target;
-  const V<Interval> am = diff<Interval>(m, a), ab = diff<Interval>(b, a);
-  const Interval d = Interval(2) * cross(am, ab), b2 = dot(am, am), c2 = dot(ab, ab);
-  const V<Interval> u{(ab.y * b2 - am.y * c2) / d, (am.x * c2 - ab.x * b2) / d};  // record centre - a
+  const V<Interval> u = circumcentre_offset(diff<Interval>(m, a), diff<Interval>(b, a));  // record centre - a
   const V<Interval> off = diff<Interval>(a, centre_) + u;                          // record centre - centre
   const Interval rr = sqrt(dot(u, u)), dist = sqrt(dot(off, off));
   // Every point of the record's circle is within |r' - r| + |c' - c| of the conic's circle, and

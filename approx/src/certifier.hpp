@@ -22,14 +22,19 @@ double certify_fast(const Cubic& q, const CurveRecord* chain, int count, double 
 /// two records need not share a tangent exactly at their joint (docs/approx.md, "Rounding").
 double certify_exact(const Cubic& q, const CurveRecord* chain, int count, double target, ApproxStats* stats);
 
+/// The proof of a chain for the piece b[t0, t1] of an input cubic, fitted to q (its double
+/// stand-in: the rounded sub-curve with the joints as its ends): Hausdorff(b[t0, t1], chain) <=
+/// Hausdorff(b[t0, t1], q) + Hausdorff(q, chain), the first bounded by restriction_deviation, the
+/// second by certify_exact to the rest of the tolerance. The proven sum (<= tolerance), or
+/// +infinity.
+double prove_piece(const Cubic& b, double t0, double t1, const Cubic& q, const CurveRecord* chain, int count,
+                   double tolerance, ApproxStats* stats);
+
 /// An upper bound on sup_t |B(t0 + t (t1 - t0)) - q(t)|, t in [0, 1]: how far the cubic q (double
 /// control points, e.g. a rounded sub-curve with its end points replaced by joints) is from the
 /// exact restriction of b to [t0, t1] (enclosed by blossoming in interval arithmetic; the
 /// difference of two cubics is bounded by the largest difference of their control points).
 double restriction_deviation(const Cubic& b, double t0, double t1, const Cubic& q);
-
-/// An upper bound on |p - q| over every point q of the exact restriction of b to [t0, t1].
-double restriction_radius(const Cubic& b, double t0, double t1, Point p);
 
 /// The proof for conic arcs (docs/approx.md, "Arcs, circles and ellipses"): the input is the
 /// arc of x = M u + c, u on the unit circle, from the radial projection of the chain's first
