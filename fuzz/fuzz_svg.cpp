@@ -30,19 +30,6 @@ namespace {
   std::abort();
 }
 
-arcsweep::Point first_point(const arcsweep::CurveRecord& r) {
-  return std::visit([](const auto& x) -> arcsweep::Point {
-    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, arcsweep::CircleRecord>) return x.centre;
-    else return x.source;
-  }, r);
-}
-arcsweep::Point last_point(const arcsweep::CurveRecord& r) {
-  return std::visit([](const auto& x) -> arcsweep::Point {
-    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, arcsweep::CircleRecord>) return x.centre;
-    else return x.target;
-  }, r);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -96,8 +83,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     };
     for (const CurveRecord& rec : p.records) {
       if (std::holds_alternative<CircleRecord>(rec)) continue;
-      bump(first_point(rec), 1);
-      bump(last_point(rec), -1);
+      bump(record_start(rec), 1);
+      bump(record_end(rec), -1);
     }
     for (const auto& e : degree)
       if (e.second != 0) fail("approximated path not closed", std::to_string(e.first.x) + " " + std::to_string(e.first.y));

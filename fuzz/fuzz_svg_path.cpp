@@ -34,16 +34,6 @@ bool same_bits(const std::vector<arcsweep::approx::PathCommand>& a, const std::v
   return true;
 }
 
-arcsweep::Point start_of(const arcsweep::CurveRecord& r) {
-  if (const auto* s = std::get_if<arcsweep::Segment>(&r)) return s->source;
-  if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) return a->source;
-  return std::get<arcsweep::CircleRecord>(r).centre;
-}
-arcsweep::Point end_of(const arcsweep::CurveRecord& r) {
-  if (const auto* s = std::get_if<arcsweep::Segment>(&r)) return s->target;
-  if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) return a->target;
-  return std::get<arcsweep::CircleRecord>(r).centre;
-}
 
 }  // namespace
 
@@ -87,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const auto& v = recs.value();
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (end_of(v[i]) != start_of(v[(i + 1) % v.size()]) && !std::holds_alternative<arcsweep::CircleRecord>(v[i]))
+      if (arcsweep::record_end(v[i]) != arcsweep::record_start(v[(i + 1) % v.size()]) && !std::holds_alternative<arcsweep::CircleRecord>(v[i]))
         fail("approximation", "output is not a closed chain");
   }
   // Every piece certified (the regression input corpus/svg_path/regress_uncertified_hairpin was a

@@ -128,14 +128,6 @@ double hausdorff(const Cubic& c, const std::vector<CurveRecord>& recs) {
   return double(worst);
 }
 
-Point first_point(const CurveRecord& r) {
-  if (const auto* s = std::get_if<Segment>(&r)) return s->source;
-  return std::get<ArcRecord>(r).source;
-}
-Point last_point(const CurveRecord& r) {
-  if (const auto* s = std::get_if<Segment>(&r)) return s->target;
-  return std::get<ArcRecord>(r).target;
-}
 
 /// Unit tangent of a record at its start or end (by a tiny step along it).
 P tangent(const CurveRecord& r, bool at_end) {
@@ -173,10 +165,10 @@ std::vector<Family> degenerate_families() {
 
 void check_chain(const Cubic& c, const std::vector<CurveRecord>& recs, double tol, bool expect_g1) {
   REQUIRE(!recs.empty());
-  CHECK(first_point(recs.front()) == c.p[0]);
-  CHECK(last_point(recs.back()) == c.p[3]);
+  CHECK(record_start(recs.front()) == c.p[0]);
+  CHECK(record_end(recs.back()) == c.p[3]);
   for (std::size_t i = 0; i + 1 < recs.size(); ++i) {
-    CHECK(last_point(recs[i]) == first_point(recs[i + 1]));  // bit-exact joints
+    CHECK(record_end(recs[i]) == record_start(recs[i + 1]));  // bit-exact joints
     if (expect_g1) {
       const P u = tangent(recs[i], true), v = tangent(recs[i + 1], false);
       CHECK(double(u.x * v.y - u.y * v.x) == Approx(0).margin(1e-5));  // a corner would be far larger
@@ -393,8 +385,8 @@ TEST_CASE("arcs and circles: exact for biarcs, certified for lines; ellipses wit
               if (e.first == q) return void(e.second += d);
             degree.push_back({q, d});
           };
-          bump(first_point(rec), 1);
-          bump(last_point(rec), -1);
+          bump(record_start(rec), 1);
+          bump(record_end(rec), -1);
         }
         for (const auto& e : degree) CHECK(e.second == 0);
       }
@@ -423,13 +415,13 @@ TEST_CASE("scene output: closed paths, valid .curves that reads back bit for bit
     REQUIRE(back->records.size() == total);
     // the chain of each subpath returns to its start exactly
     const auto& recs = back->records;
-    Point start = first_point(recs[0]);
+    Point start = record_start(recs[0]);
     for (std::size_t i = 0; i < recs.size(); ++i) {
-      if (i + 1 == recs.size() || last_point(recs[i]) == start) {
-        CHECK(last_point(recs[i]) == start);
-        if (i + 1 < recs.size()) start = first_point(recs[i + 1]);
+      if (i + 1 == recs.size() || record_end(recs[i]) == start) {
+        CHECK(record_end(recs[i]) == start);
+        if (i + 1 < recs.size()) start = record_start(recs[i + 1]);
       } else {
-        CHECK(last_point(recs[i]) == first_point(recs[i + 1]));
+        CHECK(record_end(recs[i]) == record_start(recs[i + 1]));
       }
     }
   }

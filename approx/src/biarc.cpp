@@ -336,10 +336,7 @@ void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, F
     stats.corners += best->corner;
     stats.max_bound = std::max(stats.max_bound, best->bound);
     count(best->records, stats);
-    pa = lo == s1 ? end : std::visit([](const auto& r) -> Point {
-      if constexpr (std::is_same_v<std::decay_t<decltype(r)>, CircleRecord>) return r.centre;
-      else return r.target;
-    }, best->records.back());
+    pa = lo == s1 ? end : record_end(best->records.back());
     for (auto& r : best->records) out.push_back(std::move(r));
     step = lo - t0;
     t0 = lo;

@@ -34,4 +34,17 @@ struct CircleRecord {
 /// One record of a `.curves` file, as written: not yet classified (see `classify()` in curve.hpp).
 using CurveRecord = std::variant<Segment, ArcRecord, CircleRecord>;
 
+/// Where a record starts and where it ends, for chaining records (a circle is closed: both are
+/// its centre, which no chain meets).
+inline Point record_start(const CurveRecord& r) {
+  if (const auto* s = std::get_if<Segment>(&r)) return s->source;
+  if (const auto* a = std::get_if<ArcRecord>(&r)) return a->source;
+  return std::get<CircleRecord>(r).centre;
+}
+inline Point record_end(const CurveRecord& r) {
+  if (const auto* s = std::get_if<Segment>(&r)) return s->target;
+  if (const auto* a = std::get_if<ArcRecord>(&r)) return a->target;
+  return std::get<CircleRecord>(r).centre;
+}
+
 }  // namespace arcsweep
