@@ -186,23 +186,22 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
   return compare_exact(p, q, /*x=*/false);
 }
 
-Comparison compare_y_to_centre(const RootPoint& p, const Circle& c) {
-  constexpr Predicate kPred = Predicate::CompareY;
-  if (count_call(kPred)) {
-    if (auto r = compare(p.y_approx(), c.cy_approx())) return *r;
+namespace {
+
+// One coordinate of p against the same coordinate of c's centre (counted as compare_x / compare_y).
+Comparison compare_to_centre(const RootPoint& p, const Circle& c, bool x) {
+  const Predicate pred = x ? Predicate::CompareX : Predicate::CompareY;
+  if (count_call(pred)) {
+    if (auto r = compare(x ? p.x_approx() : p.y_approx(), x ? c.cx_approx() : c.cy_approx())) return *r;
   }
-  count_exact(kPred);
-  return compare(p.y(), OneRoot(c.cy()));
+  count_exact(pred);
+  return x ? compare(p.x(), OneRoot(c.cx())) : compare(p.y(), OneRoot(c.cy()));
 }
 
-Comparison compare_x_to_centre(const RootPoint& p, const Circle& c) {
-  constexpr Predicate kPred = Predicate::CompareX;
-  if (count_call(kPred)) {
-    if (auto r = compare(p.x_approx(), c.cx_approx())) return *r;
-  }
-  count_exact(kPred);
-  return compare(p.x(), OneRoot(c.cx()));
-}
+}  // namespace
+
+Comparison compare_y_to_centre(const RootPoint& p, const Circle& c) { return compare_to_centre(p, c, /*x=*/false); }
+Comparison compare_x_to_centre(const RootPoint& p, const Circle& c) { return compare_to_centre(p, c, /*x=*/true); }
 
 Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
   const Comparison cx = compare_x(p, q);
