@@ -2,10 +2,11 @@
 // Arr_circle_segment_traits_2, Epeck) on the same inputs, in the same run. Each build runs in a
 // forked child so that its peak memory (ru_maxrss growth) is its own.
 //
-//   bench_arrangement [--quick] [--family NAME] [--csv FILE]
+//   bench_arrangement [--quick] [--family NAME] [--no-cgal] [--csv FILE]
 //
 // Prints one markdown table row per input: counts (which must agree), times, the ratio
-// CGAL / arcsweep, peak memory of each and bytes per vertex.
+// CGAL / arcsweep, peak memory of each and bytes per vertex. --no-cgal runs arcsweep's side only
+// (for quick checks of a change; the ratios need both).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -101,22 +102,23 @@ struct Case {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, cgal = true;
   std::string only, csv;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     else if (a == "--family" && i + 1 < argc) only = argv[++i];
     else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
+    else if (a == "--no-cgal") cgal = false;
     else {
-      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--csv FILE]\n";
+      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--no-cgal] [--csv FILE]\n";
       return 2;
     }
   }
   using namespace families;
   std::vector<Case> cases;
   const auto add = [&](std::string fam, std::string size, std::function<std::vector<arcsweep::CurveRecord>()> f, bool cg = true) {
-    if (only.empty() || only == fam) cases.push_back({std::move(fam), std::move(size), std::move(f), cg});
+    if (only.empty() || only == fam) cases.push_back({std::move(fam), std::move(size), std::move(f), cg && cgal});
   };
   if (quick) {
     add("random segments", "300", [] { return random_segments(300, 1); });

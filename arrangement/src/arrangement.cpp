@@ -105,20 +105,15 @@ class ArrangementBuilder : public SweepVisitor {
             std::uint32_t piece, CurveRefs curves) override {
     assert(e == a_.edges_.size());
     (void)e;
-    int crossing = 0;
-    for (const CurveRef& r : curves) crossing += r.rightward ? 1 : -1;
     Arrangement::Edge x;
     x.left = VertexId(lv);
     x.right = VertexId(rv);
     x.support = piece;
     x.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
-    x.curves_count = static_cast<std::uint32_t>(curves.size());
-    x.crossing = crossing;
     a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
     a_.edges_.push_back(x);
     right_[lv][lrank] = e;
     left_[rv][rrank] = e;
-    ranks_.push_back({lrank, rrank});
   }
 
   void below(std::uint32_t v, std::uint32_t e) override { a_.below_[v] = e; }
@@ -133,7 +128,6 @@ class ArrangementBuilder : public SweepVisitor {
     left_.shrink();
     right_.shrink();
     link_halfedges();
-    std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ranks_);  // only linking needs them
     make_faces();
     compute_windings();
     compute_areas();
@@ -147,27 +141,18 @@ class ArrangementBuilder : public SweepVisitor {
   //            left[1] -- v -- right[0]        (ccw: right[0], right[1], left[1], left[0] ...)
   //
   // next(h) for h = u->v is the half-edge leaving v just clockwise of twin(h), so that the face
-  // stays on the left.
+  // stays on the left: around v, the half-edge arriving as the twin of the k-th one leaving
+  // continues with the (k-1)-th.
   void link_halfedges() {
-    const std::size_t ne = a_.edges_.size();
-    a_.halfedges_.assign(2 * ne, Arrangement::Halfedge{});
-    for (std::size_t e = 0; e < ne; ++e) {
-      a_.halfedges_[2 * e].origin = a_.edges_[e].left;
-      a_.halfedges_[2 * e + 1].origin = a_.edges_[e].right;
-    }
-    for (std::size_t v = 0; v < a_.vertices_.size(); ++v) {
-      const FlatLists::List R = right_[v];
-      if (!R.empty()) a_.vertices_[v].out = HalfedgeId(2 * R.front());
-      else if (!left_[v].empty()) a_.vertices_[v].out = HalfedgeId(2 * left_[v].front() + 1);
-    }
-    for (std::size_t e = 0; e < ne; ++e) {
-      for (const bool ltr : {true, false}) {
-        const HalfedgeId h(static_cast<std::uint32_t>(2 * e + (ltr ? 0 : 1)));
-        // twin(h) leaves w; its position in w's rotation:
-        const std::uint32_t w = ltr ? a_.edges_[e].right.index : a_.edges_[e].left.index;
-        const std::size_t nr = right_[w].size(), nl = left_[w].size(), deg = nr + nl;
-        const std::size_t pos = ltr ? nr + (nl - 1 - ranks_[e].second) : ranks_[e].first;
-        const HalfedgeId n = rotation(w, (pos + deg - 1) % deg);
+    a_.halfedges_.assign(2 * a_.edges_.size(), Arrangement::Halfedge{});
+    for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v) {
+      const std::size_t deg = right_[v].size() + left_[v].size();
+      if (deg == 0) continue;
+      // The bottom edge leaving to the right, else the bottom one arriving from the left.
+      a_.vertices_[v].out = right_[v].empty() ? HalfedgeId(2 * left_[v].front() + 1) : rotation(v, 0);
+      for (std::size_t k = 0; k < deg; ++k) {
+        const HalfedgeId h = Arrangement::twin(rotation(v, k));
+        const HalfedgeId n = rotation(v, (k + deg - 1) % deg);
         a_.halfedges_[h.index].next = n;
         a_.halfedges_[n.index].prev = h;
       }
@@ -294,7 +279,7 @@ class ArrangementBuilder : public SweepVisitor {
         HalfedgeId h = s;
         do {
           const std::uint32_t g = a_.halfedges_[Arrangement::twin(h).index].face.index;
-          const int crossing = a_.edges_[Arrangement::edge_of(h).index].crossing;
+          const int crossing = a_.crossing(Arrangement::edge_of(h));
           // h left to right: f is above, g below.
           const int wg = Arrangement::is_left_to_right(h) ? face.winding - crossing : face.winding + crossing;
           if (!done[g]) {
@@ -310,7 +295,7 @@ class ArrangementBuilder : public SweepVisitor {
   }
 
   double cycle_area(HalfedgeId s, const std::vector<Point>& at) const {
-    const Point o = at[a_.halfedges_[s.index].origin.index];
+    const Point o = at[a_.origin(s).index];
     double sum = 0;
     HalfedgeId h = s;
     do {
@@ -339,7 +324,6 @@ class ArrangementBuilder : public SweepVisitor {
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranks_;  // per edge: (left rank, right rank)
 };
 
 std::optional<double> Arrangement::filled_area(FillRule r) const {
@@ -365,7 +349,7 @@ std::string Arrangement::validate() const {
       err << "half-edge " << i << ": next/prev are not inverse";
       return err.str();
     }
-    if (halfedges_[x.next.index].origin != target(h)) {
+    if (origin(x.next) != target(h)) {
       err << "half-edge " << i << ": next does not start where it ends";
       return err.str();
     }
@@ -373,14 +357,14 @@ std::string Arrangement::validate() const {
       err << "half-edge " << i << ": face inconsistent along its cycle";
       return err.str();
     }
-    if (halfedges_[twin(h).index].origin == x.origin) {
+    if (origin(twin(h)) == origin(h)) {
       err << "half-edge " << i << ": twin starts at the same vertex";
       return err.str();
     }
   }
   for (std::uint32_t v = 0; v < vertices_.size(); ++v) {
     const HalfedgeId o = vertices_[v].out;
-    if (!o.valid() || halfedges_[o.index].origin.index != v) {
+    if (!o.valid() || o.index >= nh || origin(o).index != v) {
       err << "vertex " << v << ": its half-edge does not leave it";
       return err.str();
     }
@@ -462,7 +446,7 @@ XCurve Arrangement::curve(EdgeId e) const {
 
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   Arrangement a;
-  const Pieces pieces = make_pieces(records);
+  Pieces pieces = make_pieces(records);
   a.supports_.reserve(pieces.pieces.size());
   for (const Piece& p : pieces.pieces) {
     Arrangement::Support s;
@@ -486,6 +470,9 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.curve_refs_.reserve(pieces.pieces.size() + 2);
   ArrangementBuilder builder(a);
   a.sweep_stats_ = sweep(pieces.pieces, builder);
+  // The supports hold what the DCEL needs of the pieces (lines and circles): give the pieces'
+  // memory back before the half-edges and faces are made (the peak).
+  std::vector<Piece>().swap(pieces.pieces);
   builder.finish();
   if (options.validate) {
     const std::string problem = a.validate();

@@ -82,7 +82,7 @@ const char* winding_colour(int w) {
 }  // namespace
 
 std::string cycle_path(const Arrangement& a, HalfedgeId start) {
-  const Point p0 = a.vertex(a.halfedge(start).origin).point.approx();
+  const Point p0 = a.vertex(a.origin(start)).point.approx();
   std::string d = "M" + num(p0.x) + " " + num(p0.y);
   HalfedgeId h = start;
   do {

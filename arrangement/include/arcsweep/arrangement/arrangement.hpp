@@ -52,11 +52,11 @@ class Arrangement {
  public:
   struct Vertex {
     RootPoint point;
-    HalfedgeId out;  ///< one half-edge leaving it
+    HalfedgeId out;  ///< the bottom half-edge leaving it to the right, else the twin of the bottom one arriving
   };
-  /// Half-edge 2e runs along edge e from its left to its right end; 2e+1 is its twin.
+  /// Half-edge 2e runs along edge e from its left to its right end; 2e+1 is its twin (so its
+  /// origin is read off the edge: origin()).
   struct Halfedge {
-    VertexId origin;
     HalfedgeId next, prev;
     FaceId face;  ///< the face to its left
   };
@@ -69,10 +69,7 @@ class Arrangement {
   struct Edge {
     VertexId left, right;
     std::uint32_t support = 0;
-    std::uint32_t curves_begin = 0, curves_count = 0;  ///< into the flat list of CurveRefs
-    /// Sum over its curves of +1 (running left to right) / -1: the winding number of the face
-    /// above minus that of the face below.
-    int crossing = 0;
+    std::uint32_t curves_begin = 0;  ///< into the flat list of CurveRefs (up to the next edge's)
   };
   /// A range of an arrangement's flat lists (CurveRefs of an edge, hole half-edges of a face).
   template <class T>
@@ -116,8 +113,16 @@ class Arrangement {
     return {holes_.data() + x.holes_begin, holes_.data() + x.holes_begin + x.holes_count};
   }
   CurveRange curves(EdgeId e) const {
-    const Edge& x = edges_[e.index];
-    return {curve_refs_.data() + x.curves_begin, curve_refs_.data() + x.curves_begin + x.curves_count};
+    const std::uint32_t end = e.index + 1 < edges_.size() ? edges_[e.index + 1].curves_begin
+                                                          : static_cast<std::uint32_t>(curve_refs_.size());
+    return {curve_refs_.data() + edges_[e.index].curves_begin, curve_refs_.data() + end};
+  }
+  /// Sum over the curves along e of +1 (running left to right) or -1: the winding number of the
+  /// face above e minus that of the face below.
+  int crossing(EdgeId e) const {
+    int c = 0;
+    for (const CurveRef& r : curves(e)) c += r.rightward ? 1 : -1;
+    return c;
   }
   const Support& support(std::uint32_t s) const { return supports_[s]; }
   /// For a vertex with no edge arriving from the left: the edge right below it (as the sweep
@@ -130,7 +135,11 @@ class Arrangement {
   static HalfedgeId twin(HalfedgeId h) { return HalfedgeId(h.index ^ 1u); }
   static EdgeId edge_of(HalfedgeId h) { return EdgeId(h.index >> 1); }
   static bool is_left_to_right(HalfedgeId h) { return (h.index & 1u) == 0; }
-  VertexId target(HalfedgeId h) const { return halfedge(twin(h)).origin; }
+  VertexId origin(HalfedgeId h) const {
+    const Edge& e = edges_[edge_of(h).index];
+    return is_left_to_right(h) ? e.left : e.right;
+  }
+  VertexId target(HalfedgeId h) const { return origin(twin(h)); }
   FaceId unbounded_face() const { return FaceId(0); }
 
   /// Whether the curves form closed cycles (at every vertex as many curve ends arrive as leave):
