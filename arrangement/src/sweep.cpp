@@ -217,10 +217,15 @@ struct Strand {
 };
 
 // Open-addressing set of 64-bit keys (pairs of pieces already intersected); key 0 is never used.
+// A pair matters only while both pieces are active (live[piece] != kNone): when the table is half
+// full, the others are dropped, and it doubles only if a quarter is still in use, so it holds
+// about as many pairs as are active, not every pair ever tested. (A dropped pair that meets again
+// is intersected again: its points are found again and their events dedupe them.)
 class PairSet {
  public:
+  explicit PairSet(const std::vector<std::uint32_t>* live) : live_(live) {}
   bool insert(std::uint64_t key) {
-    if ((size_ + 1) * 2 > slots_.size()) grow();
+    if ((size_ + 1) * 2 > slots_.size()) rehash();
     std::size_t i = hash(key) & (slots_.size() - 1);
     while (slots_[i] != 0) {
       if (slots_[i] == key) return false;
@@ -238,13 +243,21 @@ class PairSet {
     k ^= k >> 33;
     return static_cast<std::size_t>(k);
   }
-  void grow() {
+  bool active(std::uint64_t k) const {
+    return (*live_)[static_cast<std::uint32_t>(k >> 32)] != kNone && (*live_)[static_cast<std::uint32_t>(k) - 1u] != kNone;
+  }
+  void rehash() {
+    std::size_t kept = 0;
+    for (const std::uint64_t k : slots_) kept += k != 0 && active(k);
     std::vector<std::uint64_t> old = std::move(slots_);
-    slots_.assign(old.empty() ? 64 : old.size() * 2, 0);
+    std::size_t n = old.empty() ? 64 : old.size();
+    if ((kept + 1) * 4 > n) n *= 2;
+    slots_.assign(n, 0);
     size_ = 0;
     for (const std::uint64_t k : old)
-      if (k != 0) insert(k);
+      if (k != 0 && active(k)) insert(k);
   }
+  const std::vector<std::uint32_t>* live_;
   std::vector<std::uint64_t> slots_;
   std::size_t size_ = 0;
 };
@@ -258,7 +271,8 @@ class Sweep {
       : visitor_(visitor),
         pieces_(pieces),
         events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
-        status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)) {
+        status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
+        tested_(&live_) {
     live_.assign(pieces.size(), kNone);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;

@@ -156,6 +156,16 @@ class LineLineRecipe final : public RootPoint::Recipe {
   Point a_, b_, c_, d_;
 };
 
+// The same for two shared lines (the sweep's pieces): two pointers instead of four points.
+class SharedLinesRecipe final : public RootPoint::Recipe {
+ public:
+  SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) {}
+  RootPoint::Exact compute() const override { return LineLineRecipe(l1_.a(), l1_.b(), l2_.a(), l2_.b()).compute(); }
+
+ private:
+  SharedLine l1_, l2_;
+};
+
 std::vector<RootIntersection> exact_line_circle(Point a, Point b, const Circle& c) {
   // Points a + t d with |a + t d - centre|^2 = r^2:  A t^2 + 2 B t + C = 0.
   const Rational ax(a.x), ay(a.y);
@@ -298,7 +308,10 @@ bool few_bits(double v) {
 }
 }  // namespace
 
-bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
+namespace {
+// intersect_lines; a lazy crossing of two shared lines (l1 through a, b; l2 through c, d) keeps
+// the lines, else the four points.
+bool intersect_lines_of(Point a, Point b, Point c, Point d, const SharedLine* l1, const SharedLine* l2, RootPoint* out) {
   if (!force_exact()) {
     const Interval ax(a.x), ay(a.y);
     const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
@@ -319,7 +332,8 @@ bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
         *out = RootPoint(cand);  // on both lines, which cross once: the crossing itself
         return true;
       }
-      *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
+      if (l1 && l2 && *l1 && *l2) *out = RootPoint::lazy(x, y, std::make_unique<const SharedLinesRecipe>(*l1, *l2));
+      else *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
       return true;
     }
   }
@@ -332,6 +346,11 @@ bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
   const Rational lambda = (wx * vy - wy * vx) / den;
   *out = RootPoint(ax + lambda * ux, ay + lambda * uy);
   return true;
+}
+}  // namespace
+
+bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
+  return intersect_lines_of(a, b, c, d, nullptr, nullptr, out);
 }
 
 RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p) {
@@ -455,7 +474,8 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     if (o1 == o2) return out;
     if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return out;
     RootPoint p;
-    if (intersect_lines(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &p) && on_piece(p, c1) && on_piece(p, c2))
+    if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1.shared_line(), &c2.shared_line(), &p) &&
+        on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});
     return out;
   }
@@ -521,7 +541,7 @@ XCurve x_monotone_segment(const Segment& s) {
   assert(!s.is_degenerate());
   const bool forward = xy_less(s.source, s.target);
   const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
-  return XCurve::segment(a, b, a, b, forward);
+  return XCurve::segment(SharedLine::make(a, b), a, b, forward);
 }
 
 std::vector<XCurve> make_x_monotone(const Segment& s) { return {x_monotone_segment(s)}; }

@@ -8,13 +8,51 @@
 //    rightmost points of the circle belong to both).
 // Every piece has a left and a right end (xy order, left < right) and remembers whether the input
 // curve runs from left to right along it (needed for winding numbers).
+#include <cstdint>
 #include <memory>
+#include <utility>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 
 namespace arcsweep {
+
+/// The line of an input segment, shared by its pieces and by the lazy crossing points computed
+/// from it, so that a crossing's recipe holds two pointers instead of four points. Reference-
+/// counted without synchronisation, like RootPoint's exact part: keep it and its copies on one
+/// thread.
+class SharedLine {
+ public:
+  SharedLine() = default;
+  /// pre: a < b in xy order.
+  static SharedLine make(Point a, Point b) {
+    SharedLine l;
+    l.p_ = new Data{a, b, 1};
+    return l;
+  }
+  SharedLine(const SharedLine& o) : p_(o.p_) {
+    if (p_) ++p_->refs;
+  }
+  SharedLine(SharedLine&& o) noexcept : p_(o.p_) { o.p_ = nullptr; }
+  SharedLine& operator=(SharedLine o) noexcept {
+    std::swap(p_, o.p_);
+    return *this;
+  }
+  ~SharedLine() {
+    if (p_ && --p_->refs == 0) delete p_;
+  }
+  explicit operator bool() const { return p_ != nullptr; }
+  Point a() const { return p_->a; }
+  Point b() const { return p_->b; }
+
+ private:
+  struct Data {
+    Point a, b;
+    std::uint32_t refs;
+  };
+  Data* p_ = nullptr;
+};
 
 class XCurve {
  public:
@@ -24,6 +62,8 @@ class XCurve {
   /// A segment piece on the line through a and b (a < b in xy order), from left to right.
   /// pre: left and right lie on that line, left < right.
   static XCurve segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right);
+  /// The same on a shared line (what make_x_monotone gives: its crossings share the line).
+  static XCurve segment(SharedLine line, RootPoint left, RootPoint right, bool directed_right);
   /// An arc piece on the upper (y >= cy) or lower half of circle. pre: the ends lie on that half.
   static XCurve arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint left, RootPoint right,
                     bool directed_right);
@@ -42,6 +82,8 @@ class XCurve {
   /// Supporting line (segments): two double points, line_a < line_b in xy order.
   Point line_a() const { return a_; }
   Point line_b() const { return b_; }
+  /// The shared line, when the piece was made on one (else empty; the points above always hold).
+  const SharedLine& shared_line() const { return line_; }
   /// Supporting circle (arcs).
   const Circle& circle() const { return *circle_; }
   const std::shared_ptr<const Circle>& circle_ptr() const { return circle_; }
@@ -56,6 +98,7 @@ class XCurve {
  private:
   RootPoint left_, right_;
   Point a_{}, b_{};
+  SharedLine line_;
   std::shared_ptr<const Circle> circle_;
   bool upper_ = false;
   bool vertical_ = false;
