@@ -80,6 +80,10 @@ class FlatLists {
     offset_.shrink_to_fit();
     data_.shrink_to_fit();
   }
+  void swap(FlatLists& o) noexcept {
+    offset_.swap(o.offset_);
+    data_.swap(o.data_);
+  }
 
  private:
   std::vector<std::uint32_t> offset_{0};
@@ -128,6 +132,8 @@ class ArrangementBuilder : public SweepVisitor {
     left_.shrink();
     right_.shrink();
     link_halfedges();
+    FlatLists().swap(left_);  // the rotations are in next/prev now
+    FlatLists().swap(right_);
     make_faces();
     compute_windings();
     compute_areas();
@@ -167,15 +173,16 @@ class ArrangementBuilder : public SweepVisitor {
 
   void make_faces() {
     const std::size_t nh = a_.halfedges_.size();
-    // Cycles of next().
-    std::vector<std::uint32_t> cycle_of(nh, kNone);
+    // Cycles of next(). Until the faces are known, a half-edge's face field holds its cycle.
+    auto& halfedges = a_.halfedges_;
+    const auto cycle_of = [&](std::uint32_t h) { return halfedges[h].face.index; };
     std::vector<HalfedgeId> cycle_start;
     for (std::size_t h = 0; h < nh; ++h) {
-      if (cycle_of[h] != kNone) continue;
-      const auto c = static_cast<std::uint32_t>(cycle_start.size());
+      if (halfedges[h].face.valid()) continue;
+      const FaceId c(static_cast<std::uint32_t>(cycle_start.size()));
       cycle_start.push_back(HalfedgeId(static_cast<std::uint32_t>(h)));
-      for (HalfedgeId x(static_cast<std::uint32_t>(h)); cycle_of[x.index] == kNone; x = a_.halfedges_[x.index].next)
-        cycle_of[x.index] = c;
+      for (HalfedgeId x(static_cast<std::uint32_t>(h)); !halfedges[x.index].face.valid(); x = halfedges[x.index].next)
+        halfedges[x.index].face = c;
     }
     // Connected components; the first vertex of each (the sweep numbers vertices in xy order) is
     // its leftmost, and the cycle through the top edge leaving it is the component's outer cycle.
@@ -196,10 +203,12 @@ class ArrangementBuilder : public SweepVisitor {
     std::vector<bool> is_outer_cycle(cycle_start.size(), false);
     std::vector<std::uint32_t> outer_cycle(leftmost.size());
     for (std::size_t k = 0; k < leftmost.size(); ++k) {
-      const std::uint32_t v = leftmost[k];
-      assert(left_[v].empty() && !right_[v].empty());
-      const HalfedgeId top(2 * right_[v].back());
-      outer_cycle[k] = cycle_of[top.index];
+      // Its out is the bottom edge leaving it, and with nothing to its left the top one comes
+      // next clockwise (link_halfedges).
+      const HalfedgeId out = a_.vertices_[leftmost[k]].out;
+      assert(Arrangement::is_left_to_right(out));
+      const HalfedgeId top = halfedges[Arrangement::twin(out).index].next;
+      outer_cycle[k] = cycle_of(top.index);
       is_outer_cycle[outer_cycle[k]] = true;
     }
     // Faces: the unbounded face, then one per remaining cycle (a bounded face's outer boundary).
@@ -220,7 +229,7 @@ class ArrangementBuilder : public SweepVisitor {
       const std::uint32_t v = leftmost[k];
       std::uint32_t f = 0;
       if (a_.below_[v] != Id<EdgeTag>::kInvalid) {
-        const std::uint32_t c = cycle_of[2 * a_.below_[v]];
+        const std::uint32_t c = cycle_of(2 * a_.below_[v]);
         f = face_of_cycle[c];
         assert(f != kNone);  // a component's outer cycle is resolved before any to its right
       }
@@ -240,7 +249,7 @@ class ArrangementBuilder : public SweepVisitor {
       Arrangement::Face& f = a_.faces_[hole_face[k]];
       a_.holes_[f.holes_begin + f.holes_count++] = cycle_start[outer_cycle[k]];
     }
-    for (std::size_t h = 0; h < nh; ++h) a_.halfedges_[h].face = FaceId(face_of_cycle[cycle_of[h]]);
+    for (std::size_t h = 0; h < nh; ++h) halfedges[h].face = FaceId(face_of_cycle[cycle_of(static_cast<std::uint32_t>(h))]);
   }
 
   void compute_windings() {
