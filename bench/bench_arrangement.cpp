@@ -144,6 +144,13 @@ int main(int argc, char** argv) {
   }
   std::printf("| family | size | V | E | F | arcsweep s | CGAL s | CGAL/arcsweep | arcsweep MB | CGAL MB | B/vertex (ours, CGAL) | counts | exact stage |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  // One small build of each in this process first, so that the children find the code of both
+  // libraries already mapped in (the page faults of loading code are not the build's memory).
+  {
+    const std::vector<arcsweep::CurveRecord> warm = random_segments(20, 7);
+    (void)run_arcsweep(warm);
+    if (cgal) (void)run_cgal(warm);
+  }
   for (const Case& c : cases) {
     const std::vector<arcsweep::CurveRecord> input = c.make();
     const Measure a = in_child([&] { return run_arcsweep(input); });

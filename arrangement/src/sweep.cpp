@@ -10,6 +10,8 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/constructions.hpp>
@@ -18,6 +20,8 @@
 namespace arcsweep {
 
 Pieces make_pieces(const std::vector<CurveRecord>& records) {
+  if (records.size() >= (std::size_t{1} << 31))  // CurveRef keeps a record's index in 31 bits
+    throw std::length_error("arrangement: " + std::to_string(records.size()) + " records; at most 2^31 - 1 are supported");
   Pieces out;
   out.pieces.reserve(records.size() + records.size() / 4);
   for (std::uint32_t i = 0; i < records.size(); ++i) {

@@ -30,9 +30,12 @@
 namespace arcsweep {
 
 /// An input curve running along an edge: its index and whether it runs left to right there.
+/// Four bytes (one per edge is the common case), so an input holds fewer than 2^31 records.
 struct CurveRef {
-  std::uint32_t curve = 0;
-  bool rightward = true;
+  std::uint32_t curve : 31;
+  std::uint32_t rightward : 1;
+  CurveRef() : curve(0), rightward(1) {}
+  CurveRef(std::uint32_t c, bool r) : curve(c), rightward(r ? 1u : 0u) {}
   friend bool operator==(const CurveRef& a, const CurveRef& b) { return a.curve == b.curve && a.rightward == b.rightward; }
 };
 
