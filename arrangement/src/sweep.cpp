@@ -280,9 +280,27 @@ class Sweep {
     live_.assign(pieces.size(), kNone);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
-    // xy order of the left ends.
-    std::sort(order_.begin(), order_.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return xy_less(pieces[a].curve.left(), pieces[b].curve.left()); });
+    // xy order of the left ends. When all are doubles (segment inputs), sort them
+    // as a compact array of keys: the comparisons then read contiguous memory, not the pieces.
+    const bool all_double = std::all_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.curve.left().is_double(); });
+    if (all_double) {
+      struct Key {
+        double x, y;
+        std::uint32_t i;
+      };
+      std::vector<Key> keys(pieces.size());
+      for (std::uint32_t i = 0; i < pieces.size(); ++i) {
+        const Point p = pieces[i].curve.left().to_point();
+        keys[i] = {p.x, p.y, i};
+      }
+      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {  // ties by index
+        return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+      });
+      for (std::size_t k = 0; k < keys.size(); ++k) order_[k] = keys[k].i;
+    } else {
+      std::sort(order_.begin(), order_.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return xy_less(pieces[a].curve.left(), pieces[b].curve.left()); });
+    }
   }
 
   SweepStats run() {
