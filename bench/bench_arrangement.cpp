@@ -2,16 +2,19 @@
 // Arr_circle_segment_traits_2, Epeck) on the same inputs, in the same run. Each build runs in a
 // forked child so that its peak memory (ru_maxrss growth) is its own.
 //
-//   bench_arrangement [--quick] [--family NAME] [--no-cgal] [--csv FILE]
+//   bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]
 //
 // Prints one markdown table row per input: counts (which must agree), times, the ratio
 // CGAL / arcsweep, peak memory of each and bytes per vertex. --no-cgal runs arcsweep's side only
-// (for quick checks of a change; the ratios need both).
+// (for quick checks of a change; the ratios need both). --repeat N builds each input N times on
+// each side and keeps the shortest time and the smallest peak (this machine's speed drifts).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -92,6 +95,15 @@ Measure run_cgal(const std::vector<arcsweep::CurveRecord>& c) {
   return m;
 }
 
+// The shorter time and the smaller peak of two runs of the same build (counts are the same).
+Measure best(const Measure& x, const Measure& y) {
+  if (!x.ok || !y.ok) return x.ok ? x : y;
+  Measure m = x.seconds <= y.seconds ? x : y;
+  m.peak_kb = std::min(x.peak_kb, y.peak_kb);
+  m.ok = x.vertices == y.vertices && x.edges == y.edges && x.faces == y.faces;
+  return m;
+}
+
 struct Case {
   std::string family;
   std::string size;
@@ -103,6 +115,7 @@ struct Case {
 
 int main(int argc, char** argv) {
   bool quick = false, cgal = true;
+  int repeat = 1;
   std::string only, csv;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -110,8 +123,9 @@ int main(int argc, char** argv) {
     else if (a == "--family" && i + 1 < argc) only = argv[++i];
     else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
     else if (a == "--no-cgal") cgal = false;
+    else if (a == "--repeat" && i + 1 < argc && std::atoi(argv[i + 1]) >= 1) repeat = std::atoi(argv[++i]);
     else {
-      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--no-cgal] [--csv FILE]\n";
+      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]\n";
       return 2;
     }
   }
@@ -153,8 +167,16 @@ int main(int argc, char** argv) {
   }
   for (const Case& c : cases) {
     const std::vector<arcsweep::CurveRecord> input = c.make();
-    const Measure a = in_child([&] { return run_arcsweep(input); });
-    const Measure g = c.with_cgal ? in_child([&] { return run_cgal(input); }) : Measure{};
+    // The best of `repeat` runs, alternating the two sides.
+    Measure a, g;
+    for (int r = 0; r < repeat; ++r) {
+      const Measure ar = in_child([&] { return run_arcsweep(input); });
+      a = r == 0 ? ar : best(a, ar);
+      if (c.with_cgal) {
+        const Measure gr = in_child([&] { return run_cgal(input); });
+        g = r == 0 ? gr : best(g, gr);
+      }
+    }
     const bool agree = g.ok && a.vertices == g.vertices && a.edges == g.edges && a.faces == g.faces;
     const double v = static_cast<double>(a.vertices);
     std::printf("| %s | %s | %zu | %zu | %zu | %.3f | %s | %s | %.1f | %s | %.0f, %s | %s | %.2f%% |\n", c.family.c_str(), c.size.c_str(),
