@@ -302,3 +302,63 @@ TEST_CASE("forget_exact: a lazy point recomputes the same exact value", "[kernel
   CHECK(given.has_exact());
   CHECK(given.exact().ax == Rational(1, 3));
 }
+
+TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic", "[kernel][constructions]") {
+  // The exact crossing runs on integers (in 128 bits when the aligned coordinates are small, on
+  // GMP integers otherwise); the reference here is the textbook formula in rationals.
+  Rng rng(20261214);
+  const auto reference = [](Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
+    const Rational ax(a.x), ay(a.y), ux = Rational(b.x) - ax, uy = Rational(b.y) - ay;
+    const Rational vx = Rational(d.x) - Rational(c.x), vy = Rational(d.y) - Rational(c.y);
+    const Rational den = ux * vy - uy * vx;
+    if (sgn(den) == 0) return false;
+    const Rational l = ((Rational(c.x) - ax) * vy - (Rational(c.y) - ay) * vx) / den;
+    *x = ax + l * ux;
+    *y = ay + l * uy;
+    return true;
+  };
+  std::uniform_int_distribution<int> small(-20, 20), kind(0, 5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int fast = 0, checked = 0, parallel = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const int k = kind(rng);
+    const auto make = [&]() -> double {
+      switch (k) {
+        case 0: return small(rng);                                   // a grid
+        case 1: return std::ldexp(small(rng), -7);                   // a grid scaled by 2^-7
+        case 2: return std::ldexp(small(rng), 28);                   // near the 2^31 limit
+        case 3: return (1 << 30) + small(rng);                       // across it (differences small)
+        case 4: return unit(rng) * 1000;                             // generic doubles
+        default: return std::ldexp(unit(rng), small(rng) * 40);      // wild exponents
+      }
+    };
+    const Point a{make(), make()}, b{make(), make()}, c{make(), make()};
+    // Every tenth grid case parallel on purpose (c + (b - a) is exact there).
+    const Point d = (k <= 1 && i % 10 == 0) ? Point{c.x + (b.x - a.x), c.y + (b.y - a.y)} : Point{make(), make()};
+    Rational rx, ry;
+    const bool crosses = reference(a, b, c, d, &rx, &ry);
+    for (const bool exact_only : {false, true}) {
+      set_force_exact(exact_only);
+      RootPoint p;
+      const bool got = intersect_lines(a, b, c, d, &p);
+      set_force_exact(false);
+      if (!crosses) {
+        // Parallel lines: the exact path says so; the filtered one never claims a crossing it
+        // cannot certify (it defers to the exact path when the determinant's sign is unknown).
+        CHECK_FALSE(got);
+        parallel += exact_only;
+        continue;
+      }
+      REQUIRE(got);
+      const RootPoint::Exact e = p.exact();
+      CHECK(e.ax == rx);
+      CHECK(e.ay == ry);
+      CHECK(sgn(e.c) == 0);
+      ++checked;
+    }
+    fast += k <= 2;
+  }
+  CHECK(checked > 7000);
+  CHECK(parallel > 100);
+  CHECK(fast > 1500);
+}

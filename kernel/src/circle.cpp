@@ -6,6 +6,8 @@
 
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "dyadic.hpp"
+
 namespace arcsweep {
 
 Circle::Circle(Rational cx, Rational cy, Rational r2) : exact_(std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)})) {
@@ -47,29 +49,6 @@ bool operator==(const Circle& a, const Circle& b) {
   return a.cx() == b.cx() && a.cy() == b.cy() && a.r2() == b.r2();
 }
 
-namespace {
-
-// A double as m * 2^e with an integer m (53 bits at most); zero as 0 * 2^0.
-void split(double v, mpz_class& m, long& e) {
-  if (v == 0) {
-    m = 0;
-    e = 0;
-    return;
-  }
-  int k = 0;
-  const double f = std::frexp(v, &k);  // v = f * 2^k, 0.5 <= |f| < 1
-  m = std::ldexp(f, 53);               // an integer, exactly
-  e = static_cast<long>(k) - 53;
-}
-
-// q * 2^k, exactly (canonical in, canonical out).
-void scale2(mpq_class& q, long k) {
-  if (k > 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
-  if (k < 0) mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
-}
-
-}  // namespace
-
 Circle Circle::through(Point a, Point b, Point c) {
   Circle k;
   k.p_[0] = a;
@@ -96,15 +75,7 @@ void Circle::compute() const {
   // cx = (Ax d + Nx) / d * 2^E, r2 = (Nx^2 + Ny^2) / d^2 * 2^2E with d = 2 (v x w) in units of 2^2E.
   const double in[6] = {p_[0].x, p_[0].y, p_[1].x, p_[1].y, p_[2].x, p_[2].y};
   mpz_class m[6];
-  long e[6];
-  long E = 0;
-  bool any = false;
-  for (int i = 0; i < 6; ++i) {
-    split(in[i], m[i], e[i]);
-    if (in[i] != 0) E = any ? std::min(E, e[i]) : e[i], any = true;
-  }
-  for (int i = 0; i < 6; ++i)
-    if (in[i] != 0 && e[i] > E) mpz_mul_2exp(m[i].get_mpz_t(), m[i].get_mpz_t(), static_cast<mp_bitcnt_t>(e[i] - E));
+  const long E = dyadic::to_integers(in, m, 6);
   const mpz_class vx = m[2] - m[0], vy = m[3] - m[1], wx = m[4] - m[0], wy = m[5] - m[1];
   const mpz_class d = 2 * (vx * wy - vy * wx);
   assert(sgn(d) != 0);
@@ -114,9 +85,9 @@ void Circle::compute() const {
   cx.canonicalize();
   cy.canonicalize();
   r2.canonicalize();
-  scale2(cx, E);
-  scale2(cy, E);
-  scale2(r2, 2 * E);
+  dyadic::scale2(cx, E);
+  dyadic::scale2(cy, E);
+  dyadic::scale2(r2, 2 * E);
   exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
   set_enclosures();  // the exact values' enclosures are tighter
 }

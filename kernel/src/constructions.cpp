@@ -11,6 +11,8 @@
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "dyadic.hpp"
+
 namespace arcsweep {
 namespace {
 
@@ -142,16 +144,62 @@ class LineAtXRecipe final : public RootPoint::Recipe {
   RootPoint p_;
 };
 
+// The crossing of the line through a and b with the line through c and d, exactly; false when they
+// are parallel (or one line). x = a.x + l (b.x - a.x), l = ((c - a) x (d - c)) / ((b - a) x (d - c)),
+// on integers: the eight coordinates are integers times 2^E (dyadic.hpp), so the formula needs one
+// gcd per coordinate at the end instead of one per rational operation (a fifth of the work).
+bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
+  const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  {  // small integers (grids): in 128 bits, GMP only for the two results
+    std::int64_t s[8];
+    long E = 0;
+    if (dyadic::to_small_integers(in, s, 8, &E)) {
+      using dyadic::Int128;
+      const std::int64_t ux = s[2] - s[0], uy = s[3] - s[1], vx = s[6] - s[4], vy = s[7] - s[5];  // |.| < 2^32
+      const Int128 den = Int128{ux} * vy - Int128{uy} * vx;                                        // < 2^65
+      if (den == 0) return false;
+      const std::int64_t wx = s[4] - s[0], wy = s[5] - s[1];
+      const Int128 num = Int128{wx} * vy - Int128{wy} * vx;  // < 2^65
+      // s[0] den + num ux: each term below 2^97, the sum below 2^98.
+      const Int128 xn = Int128{s[0]} * den + num * ux, yn = Int128{s[1]} * den + num * uy;
+      mpz_class n, dn;
+      dyadic::set_int128(dn, den);
+      dyadic::set_int128(n, xn);
+      *x = Rational(n, dn);
+      dyadic::set_int128(n, yn);
+      *y = Rational(n, dn);
+      x->canonicalize();
+      y->canonicalize();
+      dyadic::scale2(*x, E);
+      dyadic::scale2(*y, E);
+      return true;
+    }
+  }
+  mpz_class m[8];
+  const long E = dyadic::to_integers(in, m, 8);
+  const mpz_class ux = m[2] - m[0], uy = m[3] - m[1], vx = m[6] - m[4], vy = m[7] - m[5];
+  const mpz_class den = ux * vy - uy * vx;
+  if (sgn(den) == 0) return false;
+  const mpz_class wx = m[4] - m[0], wy = m[5] - m[1];
+  const mpz_class num = wx * vy - wy * vx;  // l = num / den
+  *x = Rational(m[0] * den + num * ux, den);
+  *y = Rational(m[1] * den + num * uy, den);
+  x->canonicalize();
+  y->canonicalize();
+  dyadic::scale2(*x, E);
+  dyadic::scale2(*y, E);
+  return true;
+}
+
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
   RootPoint::Exact compute() const override {
-    const Rational ax(a_.x), ay(a_.y);
-    const Rational ux = Rational(b_.x) - ax, uy = Rational(b_.y) - ay;
-    const Rational vx = Rational(d_.x) - Rational(c_.x), vy = Rational(d_.y) - Rational(c_.y);
-    const Rational wx = Rational(c_.x) - ax, wy = Rational(c_.y) - ay;
-    const Rational lambda = (wx * vy - wy * vx) / (ux * vy - uy * vx);
-    return {ax + lambda * ux, 0, ay + lambda * uy, 0, 0};
+    RootPoint::Exact e;
+    const bool crossing = exact_crossing(a_, b_, c_, d_, &e.ax, &e.ay);
+    assert(crossing);  // made only for lines whose determinant's enclosure excludes zero
+    (void)crossing;
+    return e;
   }
 
  private:
@@ -345,14 +393,9 @@ bool intersect_lines_of(Point a, Point b, Point c, Point d, const SharedLine* l1
       return true;
     }
   }
-  const Rational ax(a.x), ay(a.y);
-  const Rational ux = Rational(b.x) - ax, uy = Rational(b.y) - ay;
-  const Rational vx = Rational(d.x) - Rational(c.x), vy = Rational(d.y) - Rational(c.y);
-  const Rational den = ux * vy - uy * vx;
-  if (sgn(den) == 0) return false;
-  const Rational wx = Rational(c.x) - ax, wy = Rational(c.y) - ay;
-  const Rational lambda = (wx * vy - wy * vx) / den;
-  *out = RootPoint(ax + lambda * ux, ay + lambda * uy);
+  Rational x, y;
+  if (!exact_crossing(a, b, c, d, &x, &y)) return false;
+  *out = RootPoint(x, y);
   return true;
 }
 }  // namespace

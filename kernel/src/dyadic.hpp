@@ -1,0 +1,96 @@
+#pragma once
+// Private to the kernel: doubles as integers times a common power of two, so that exact formulas
+// over several doubles run on integers (mpz) and need one gcd per result, not one per rational
+// operation.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include <arcsweep/kernel/rational.hpp>
+
+namespace arcsweep::dyadic {
+
+/// v = m * 2^e with an odd integer m (53 bits at most); zero as 0 * 2^0. With m odd, small
+/// integers stay small (5 is 5 * 2^0, not 5 * 2^50 * 2^-50), and so do the products made of them.
+inline void split(double v, mpz_class& m, long& e) {
+  if (v == 0) {
+    m = 0;
+    e = 0;
+    return;
+  }
+  int k = 0;
+  const double f = std::frexp(v, &k);                                     // v = f * 2^k, 0.5 <= |f| < 1
+  std::int64_t i = static_cast<std::int64_t>(std::ldexp(f, 53));         // exactly, |i| < 2^53
+  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
+  i >>= tz;  // exact: the low tz bits are zero (arithmetic shift keeps the sign)
+  m = static_cast<long>(i);
+  e = static_cast<long>(k) - 53 + tz;
+}
+
+/// The n (at most 8) doubles as integers m[i] with v[i] = m[i] * 2^E, E the smallest exponent of
+/// the nonzero ones; returns E.
+inline long to_integers(const double* v, mpz_class* m, std::size_t n) {
+  assert(n <= 8);
+  long e[8] = {};
+  long E = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    split(v[i], m[i], e[i]);
+    if (v[i] != 0) E = any ? std::min(E, e[i]) : e[i], any = true;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (v[i] != 0 && e[i] > E) mpz_mul_2exp(m[i].get_mpz_t(), m[i].get_mpz_t(), static_cast<mp_bitcnt_t>(e[i] - E));
+  return E;
+}
+
+/// The same when every aligned integer is below 2^31 in magnitude (grid-like coordinates): then
+/// formulas of degree three in them fit in 128 bits and need no GMP until their result. Returns
+/// false (and leaves m and E unspecified) otherwise.
+inline bool to_small_integers(const double* v, std::int64_t* m, std::size_t n, long* E) {
+  assert(n <= 8);
+  long e[8] = {};
+  bool any = false;
+  *E = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    m[i] = 0;
+    if (v[i] == 0) continue;
+    int k = 0;
+    const double f = std::frexp(v[i], &k);
+    std::int64_t x = static_cast<std::int64_t>(std::ldexp(f, 53));
+    const int tz = __builtin_ctzll(static_cast<unsigned long long>(x < 0 ? -x : x));
+    m[i] = x >> tz;
+    e[i] = static_cast<long>(k) - 53 + tz;
+    *E = any ? std::min(*E, e[i]) : e[i];
+    any = true;
+  }
+  constexpr std::int64_t kLimit = std::int64_t{1} << 31;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (m[i] == 0) continue;
+    const long shift = e[i] - *E;
+    if (shift >= 31 || (m[i] < 0 ? -m[i] : m[i]) >= (kLimit >> shift)) return false;
+    m[i] *= std::int64_t{1} << shift;  // now below 2^31 in magnitude
+  }
+  return true;
+}
+
+__extension__ typedef __int128 Int128;
+
+/// z = v, exactly.
+inline void set_int128(mpz_class& z, Int128 v) {
+  const bool negative = v < 0;
+  __extension__ const unsigned __int128 u = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  mpz_set_ui(z.get_mpz_t(), static_cast<unsigned long>(u >> 64));
+  mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), 64);
+  mpz_add_ui(z.get_mpz_t(), z.get_mpz_t(), static_cast<unsigned long>(u));
+  if (negative) mpz_neg(z.get_mpz_t(), z.get_mpz_t());
+}
+
+/// q * 2^k, exactly (canonical in, canonical out).
+inline void scale2(mpq_class& q, long k) {
+  if (k > 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+  if (k < 0) mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
+}
+
+}  // namespace arcsweep::dyadic
