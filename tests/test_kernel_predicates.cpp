@@ -101,6 +101,35 @@ TEST_CASE("orientation near the line y = x (Shewchuk's grid) uses and counts the
   CHECK(s.exact == exact_before);
 }
 
+TEST_CASE("orientation of grid points, scaled and near the 2^31 limit: the integer exact stage",
+          "[kernel][predicates][degenerate]") {
+  // Collinear grid triples fail the filter and run the exact stage on integers: in 128 bits while
+  // the aligned coordinates are below 2^31 in magnitude, on GMP integers beyond.
+  Rng rng(31);
+  std::uniform_int_distribution<int> small(-20, 20), scale(0, 3);
+  int collinear = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int k = scale(rng);
+    const auto make = [&]() -> double {
+      switch (k) {
+        case 0: return small(rng);
+        case 1: return std::ldexp(small(rng), -60);
+        case 2: return std::ldexp(small(rng), 26);              // up to 20 * 2^26: below 2^31
+        default: return std::ldexp(1.0, 31) + small(rng);      // across the limit
+      }
+    };
+    const Point a{make(), make()}, b{make(), make()};
+    // Every other triple collinear on purpose: c = a + 2 (b - a) (exact on these grids).
+    const Point c = i % 2 == 0 ? Point{a.x + 2 * (b.x - a.x), a.y + 2 * (b.y - a.y)} : Point{make(), make()};
+    const int expected = ref::orient(a, b, c);
+    collinear += expected == 0;
+    INFO(a.x << " " << a.y << " " << b.x << " " << b.y << " " << c.x << " " << c.y);
+    CHECK(to_int(orientation(a, b, c)) == expected);
+    CHECK(to_int(orientation(b, c, a)) == expected);
+  }
+  CHECK(collinear > 9000);
+}
+
 TEST_CASE("orientation at the ends of the double range", "[kernel][predicates][degenerate]") {
   for (int e : {-1074, -1070, -1022, -1000, -500, 0, 500, 1000, 1020}) {
     const double t = std::ldexp(1.0, e);

@@ -10,6 +10,8 @@
 #include <arcsweep/kernel/one_root.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "dyadic.hpp"
+
 namespace arcsweep {
 namespace {
 
@@ -104,11 +106,17 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 
 // Exact comparison of one coordinate, without copying GMP numbers when both are rational (the
 // common case among exact comparisons: equal points built in different ways).
-Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
-  if (p.is_double() || q.is_double() || !p.is_rational() || !q.is_rational()) return x ? compare(p.x(), q.x()) : compare(p.y(), q.y());
-  const RootPoint::Exact& a = p.exact_ref();
-  const RootPoint::Exact& b = q.exact_ref();
-  return to_comparison(sign_of(x ? cmp(a.ax, b.ax) : cmp(a.ay, b.ay)));
+[[gnu::noinline]] Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
+  if (!p.is_rational() || !q.is_rational()) return x ? compare(p.x(), q.x()) : compare(p.y(), q.y());
+  // Both rational (a double point is one): compare the coordinates in place; a double side is
+  // made a rational once (a crossing of grid lines against a grid point, say).
+  const auto coordinate = [x](const RootPoint& r, Rational& scratch) -> const Rational& {
+    if (!r.is_double()) return x ? r.exact_ref().ax : r.exact_ref().ay;
+    scratch = x ? r.x_approx().lo() : r.y_approx().lo();
+    return scratch;
+  };
+  Rational sp, sq;
+  return to_comparison(sign_of(cmp(coordinate(p, sp), coordinate(q, sq))));
 }
 
 }  // namespace
@@ -138,15 +146,37 @@ inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) 
 
 }  // namespace
 
+namespace {
+
+// The exact stage of orientation(), out of line so that the filtered path stays small. On
+// integers: the six coordinates are integers times one power of two (dyadic.hpp), which the sign
+// of a determinant of degree two ignores; in 128 bits when they are small (collinear grid points
+// are the usual reason to get here), else on GMP integers. No rationals, no gcd.
+[[gnu::noinline]] Orientation orientation_exact(Point a, Point b, Point c) {
+  const double in[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  std::int64_t s[6];
+  long e = 0;
+  if (dyadic::to_small_integers(in, s, 6, &e)) {
+    using dyadic::Int128;
+    const Int128 d = Int128{s[0] - s[4]} * (s[3] - s[5]) - Int128{s[1] - s[5]} * (s[2] - s[4]);  // each product < 2^64
+    return d > 0 ? LeftTurn : (d < 0 ? RightTurn : Collinear);
+  }
+  mpz_class m[6];
+  (void)dyadic::to_integers(in, m, 6);
+  const mpz_class d = (m[0] - m[4]) * (m[3] - m[5]) - (m[1] - m[5]) * (m[2] - m[4]);
+  const int sd = sgn(d);
+  return sd > 0 ? LeftTurn : (sd < 0 ? RightTurn : Collinear);
+}
+
+}  // namespace
+
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (count_call(kPred)) {
     if (const std::optional<Orientation> o = orientation_filter(a, b, c)) return *o;
   }
   count_exact(kPred);
-  const Rational cx(c.x), cy(c.y);
-  const Rational d = (Rational(a.x) - cx) * (Rational(b.y) - cy) - (Rational(a.y) - cy) * (Rational(b.x) - cx);
-  return sign(d);
+  return orientation_exact(a, b, c);
 }
 
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
@@ -210,6 +240,32 @@ Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
 
 // ---- point against x-monotone curve --------------------------------------------------------------
 
+namespace {
+
+// The exact stages of compare_y_at_x, out of line so that the filtered path stays small.
+[[gnu::noinline]] Comparison y_at_x_segment_exact(const RootPoint& p, Point a, Point b) {
+  const RootPoint::Exact e = p.exact();
+  const Rational dx = Rational(b.x) - Rational(a.x), dy = Rational(b.y) - Rational(a.y);
+  const Rational ra = dx * (e.ay - Rational(a.y)) - dy * (e.ax - Rational(a.x));
+  const Rational rb = dx * e.by - dy * e.bx;
+  return cmp_of(sign_one_root(ra, rb, e.c));
+}
+
+[[gnu::noinline]] Comparison y_at_x_arc_exact(const RootPoint& p, const Circle& k, bool upper) {
+  const RootPoint::Exact e = p.exact();
+  const Q2 ux{e.ax - k.cx(), e.bx}, uy{e.ay - k.cy(), e.by};
+  const Sign sdy = sign(uy, e.c);
+  if (upper && sdy == Sign::Negative) return Comparison::Smaller;
+  if (!upper && sdy == Sign::Positive) return Comparison::Larger;
+  const Q2 power = mul(ux, ux, e.c) + mul(uy, uy, e.c) - Q2{k.r2(), 0};
+  const Sign s = sign(power, e.c);
+  if (s == Sign::Zero) return Comparison::Equal;
+  const bool outside = s == Sign::Positive;
+  return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+}
+
+}  // namespace
+
 Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
   constexpr Predicate kPred = Predicate::CompareYAtX;
   if (c.is_vertical()) {
@@ -229,11 +285,7 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
       if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
     }
     count_exact(kPred);
-    const RootPoint::Exact e = p.exact();
-    const Rational dx = Rational(b.x) - Rational(a.x), dy = Rational(b.y) - Rational(a.y);
-    const Rational ra = dx * (e.ay - Rational(a.y)) - dy * (e.ax - Rational(a.x));
-    const Rational rb = dx * e.by - dy * e.bx;
-    return cmp_of(sign_one_root(ra, rb, e.c));
+    return y_at_x_segment_exact(p, a, b);
   }
   // Arc on the upper (lower) half: p is below (above) it when it is below (above) the centre's
   // height; otherwise the power of p with respect to the circle decides.
@@ -254,16 +306,7 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
     }
   }
   count_exact(kPred);
-  const RootPoint::Exact e = p.exact();
-  const Q2 ux{e.ax - k.cx(), e.bx}, uy{e.ay - k.cy(), e.by};
-  const Sign sdy = sign(uy, e.c);
-  if (upper && sdy == Sign::Negative) return Comparison::Smaller;
-  if (!upper && sdy == Sign::Positive) return Comparison::Larger;
-  const Q2 power = mul(ux, ux, e.c) + mul(uy, uy, e.c) - Q2{k.r2(), 0};
-  const Sign s = sign(power, e.c);
-  if (s == Sign::Zero) return Comparison::Equal;
-  const bool outside = s == Sign::Positive;
-  return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+  return y_at_x_arc_exact(p, k, upper);
 }
 
 // ---- two curves near a common point ----------------------------------------------------------------
