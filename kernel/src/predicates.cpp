@@ -108,15 +108,20 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 // common case among exact comparisons: equal points built in different ways).
 [[gnu::noinline]] Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
   if (!p.is_rational() || !q.is_rational()) return x ? compare(p.x(), q.x()) : compare(p.y(), q.y());
-  // Both rational (a double point is one): compare the coordinates in place; a double side is
-  // made a rational once (a crossing of grid lines against a grid point, say).
-  const auto coordinate = [x](const RootPoint& r, Rational& scratch) -> const Rational& {
-    if (!r.is_double()) return x ? r.exact_ref().ax : r.exact_ref().ay;
-    scratch = x ? r.x_approx().lo() : r.y_approx().lo();
-    return scratch;
-  };
-  Rational sp, sq;
-  return to_comparison(sign_of(cmp(coordinate(p, sp), coordinate(q, sq))));
+  // Both rational (a double point is one): compare the coordinates in place. A double side (a
+  // crossing of grid lines against a grid point, say) that is a small integer is compared as one
+  // (mpq_cmp_si: no rational made), another double is made a rational once.
+  const auto coordinate = [x](const RootPoint& r) -> const Rational& { return x ? r.exact_ref().ax : r.exact_ref().ay; };
+  if (!p.is_double() && !q.is_double()) return to_comparison(sign_of(cmp(coordinate(p), coordinate(q))));
+  const bool p_double = p.is_double();
+  const RootPoint& d = p_double ? p : q;
+  const double v = x ? d.x_approx().lo() : d.y_approx().lo();
+  int c = 0;  // sign of (rational side - double side)
+  const Rational& r = coordinate(p_double ? q : p);
+  if (v == std::trunc(v) && std::fabs(v) < 0x1p62) c = mpq_cmp_si(r.get_mpq_t(), static_cast<long>(v), 1);
+  else c = cmp(r, Rational(v));
+  const Sign s = sign_of(p_double ? -c : c);
+  return to_comparison(s);
 }
 
 }  // namespace
