@@ -114,6 +114,10 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   const auto coordinate = [x](const RootPoint& r) -> const Rational& { return x ? r.exact_ref().ax : r.exact_ref().ay; };
   if (!p.is_double() && !q.is_double()) return to_comparison(sign_of(cmp(coordinate(p), coordinate(q))));
   const bool p_double = p.is_double();
+  if (p_double && q.is_double()) {  // (when the filter is skipped: tests)
+    const double u = x ? p.x_approx().lo() : p.y_approx().lo(), w = x ? q.x_approx().lo() : q.y_approx().lo();
+    return u < w ? Comparison::Smaller : (w < u ? Comparison::Larger : Comparison::Equal);
+  }
   const RootPoint& d = p_double ? p : q;
   const double v = x ? d.x_approx().lo() : d.y_approx().lo();
   int c = 0;  // sign of (rational side - double side)
