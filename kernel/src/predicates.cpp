@@ -75,6 +75,25 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
 }
 
 // Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
+// The sign of (b1 - a1) x (b2 - a2), exactly. On integers: the eight coordinates are integers
+// times one power of two (dyadic.hpp), which the sign of this determinant of degree two ignores;
+// in 128 bits when they are small (grid points), else on GMP integers. No rationals, no gcd.
+[[gnu::noinline]] Sign cross_sign_exact(Point a1, Point b1, Point a2, Point b2) {
+  const double in[8] = {a1.x, a1.y, b1.x, b1.y, a2.x, a2.y, b2.x, b2.y};
+  std::int64_t s[8];
+  long e = 0;
+  if (dyadic::to_small_integers(in, s, 8, &e)) {
+    using dyadic::Int128;
+    const Int128 d = Int128{s[2] - s[0]} * (s[7] - s[5]) - Int128{s[3] - s[1]} * (s[6] - s[4]);  // each product < 2^64
+    return d > 0 ? Sign::Positive : (d < 0 ? Sign::Negative : Sign::Zero);
+  }
+  mpz_class m[8];
+  (void)dyadic::to_integers(in, m, 8);
+  const mpz_class d = (m[2] - m[0]) * (m[7] - m[5]) - (m[3] - m[1]) * (m[6] - m[4]);
+  const int sd = sgn(d);
+  return sd > 0 ? Sign::Positive : (sd < 0 ? Sign::Negative : Sign::Zero);
+}
+
 Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
   constexpr Predicate kPred = Predicate::CompareYNear;
   std::optional<Sign> cross_sign;
@@ -86,6 +105,15 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   if (cross_sign) return *cross_sign == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
 
   count_exact(kPred);
+  if (c1.is_segment() && c2.is_segment()) {
+    // Two segments: their directions are differences of doubles, so p's exact value is not
+    // needed. Going left mirrors both in x, which flips the sign. Parallel segments leaving p the
+    // same way overlap (verticals never get here: compare_y_right_of orders them first).
+    Sign cr = cross_sign_exact(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b());
+    if (!right) cr = cr == Sign::Positive ? Sign::Negative : (cr == Sign::Negative ? Sign::Positive : Sign::Zero);
+    if (cr == Sign::Zero) return Comparison::Equal;
+    return cr == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+  }
   const RootPoint::Exact e = p.exact();
   const DirExact d1 = direction_exact(c1, e, right), d2 = direction_exact(c2, e, right);
   const Sign cr = sign(mul(d1.dx, d2.dy, e.c) - mul(d1.dy, d2.dx, e.c), e.c);
@@ -157,25 +185,9 @@ inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) 
 
 namespace {
 
-// The exact stage of orientation(), out of line so that the filtered path stays small. On
-// integers: the six coordinates are integers times one power of two (dyadic.hpp), which the sign
-// of a determinant of degree two ignores; in 128 bits when they are small (collinear grid points
-// are the usual reason to get here), else on GMP integers. No rationals, no gcd.
-[[gnu::noinline]] Orientation orientation_exact(Point a, Point b, Point c) {
-  const double in[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
-  std::int64_t s[6];
-  long e = 0;
-  if (dyadic::to_small_integers(in, s, 6, &e)) {
-    using dyadic::Int128;
-    const Int128 d = Int128{s[0] - s[4]} * (s[3] - s[5]) - Int128{s[1] - s[5]} * (s[2] - s[4]);  // each product < 2^64
-    return d > 0 ? LeftTurn : (d < 0 ? RightTurn : Collinear);
-  }
-  mpz_class m[6];
-  (void)dyadic::to_integers(in, m, 6);
-  const mpz_class d = (m[0] - m[4]) * (m[3] - m[5]) - (m[1] - m[5]) * (m[2] - m[4]);
-  const int sd = sgn(d);
-  return sd > 0 ? LeftTurn : (sd < 0 ? RightTurn : Collinear);
-}
+// The exact stage of orientation(), out of line so that the filtered path stays small: the sign
+// of (a - c) x (b - c) on integers (collinear grid points are the usual reason to get here).
+[[gnu::noinline]] Orientation orientation_exact(Point a, Point b, Point c) { return cross_sign_exact(c, a, c, b); }
 
 }  // namespace
 
