@@ -462,3 +462,33 @@ TEST_CASE("filtered answers equal forced-exact answers", "[kernel][predicates]")
   set_force_exact(false);
   CHECK(filtered == exact);
 }
+
+TEST_CASE("compare_x of a rational point against double points of every exponent", "[kernel][predicates][degenerate]") {
+  // The exact stage compares a rational coordinate with a double one without making the double a
+  // rational when it fits mpq_cmp_si (i / 2^k or i * 2^k): check it against rational arithmetic
+  // at and next to the double, over the whole exponent range.
+  Rng rng(77);
+  std::uniform_int_distribution<int> expo(-1070, 1020), small(-40, 40);
+  std::uniform_real_distribution<double> unit(0.5, 1);
+  int equal = 0;
+  set_force_exact(true);
+  for (int i = 0; i < 6000; ++i) {
+    const int e = i % 3 == 0 ? small(rng) : expo(rng);
+    const double v = (i % 2 ? -1 : 1) * (i % 5 == 0 ? std::ldexp(small(rng), e / 20) : std::ldexp(unit(rng), e));
+    const Point dp{v, 0};
+    // A rational point (not a double: a third of a tiny amount away) and one exactly at v.
+    const Rational off = Rational(1, 3) * Rational(std::ldexp(1.0, e - 60));
+    for (const Rational& rx : {Rational(Rational(v) + off), Rational(Rational(v) - off)}) {
+      const RootPoint rp(rx, Rational(1, 3));
+      REQUIRE_FALSE(rp.is_double());
+      const int expected = sgn(rx - Rational(v));
+      CHECK(to_int(compare_x(rp, RootPoint(dp))) == expected);
+      CHECK(to_int(compare_x(RootPoint(dp), rp)) == -expected);
+    }
+    const RootPoint at(Rational(v), Rational(1, 3));  // x exactly v, y not a double
+    REQUIRE_FALSE(at.is_double());
+    equal += compare_x(at, RootPoint(dp)) == Comparison::Equal;
+  }
+  set_force_exact(false);
+  CHECK(equal == 6000);
+}

@@ -162,14 +162,8 @@ bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y
       const Int128 num = Int128{wx} * vy - Int128{wy} * vx;  // < 2^65
       // s[0] den + num ux: each term below 2^97, the sum below 2^98.
       const Int128 xn = Int128{s[0]} * den + num * ux, yn = Int128{s[1]} * den + num * uy;
-      mpz_class n, dn;
-      dyadic::set_int128(dn, den);
-      dyadic::set_int128(n, xn);
-      *x = Rational(n, dn);
-      dyadic::set_int128(n, yn);
-      *y = Rational(n, dn);
-      x->canonicalize();
-      y->canonicalize();
+      dyadic::set_quotient(*x, xn, den);
+      dyadic::set_quotient(*y, yn, den);
       dyadic::scale2(*x, E);
       dyadic::scale2(*y, E);
       return true;

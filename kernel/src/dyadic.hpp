@@ -78,13 +78,44 @@ inline bool to_small_integers(const double* v, std::int64_t* m, std::size_t n, l
 __extension__ typedef __int128 Int128;
 
 /// z = v, exactly.
-inline void set_int128(mpz_class& z, Int128 v) {
+inline void set_int128(mpz_ptr z, Int128 v) {
   const bool negative = v < 0;
   __extension__ const unsigned __int128 u = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
-  mpz_set_ui(z.get_mpz_t(), static_cast<unsigned long>(u >> 64));
-  mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), 64);
-  mpz_add_ui(z.get_mpz_t(), z.get_mpz_t(), static_cast<unsigned long>(u));
-  if (negative) mpz_neg(z.get_mpz_t(), z.get_mpz_t());
+  const auto hi = static_cast<unsigned long>(u >> 64), lo = static_cast<unsigned long>(u);
+  if (hi == 0) {
+    mpz_set_ui(z, lo);
+  } else {
+    mpz_set_ui(z, hi);
+    mpz_mul_2exp(z, z, 64);
+    mpz_add_ui(z, z, lo);
+  }
+  if (negative) mpz_neg(z, z);
+}
+
+/// q = n / d exactly, canonical. pre: d != 0.
+inline void set_quotient(mpq_class& q, Int128 n, Int128 d) {
+  set_int128(mpq_numref(q.get_mpq_t()), n);
+  set_int128(mpq_denref(q.get_mpq_t()), d);
+  if (d < 0) {
+    mpz_neg(mpq_numref(q.get_mpq_t()), mpq_numref(q.get_mpq_t()));
+    mpz_neg(mpq_denref(q.get_mpq_t()), mpq_denref(q.get_mpq_t()));
+  }
+  mpq_canonicalize(q.get_mpq_t());
+}
+
+/// The sign of r - v, without making v a rational when it is an integer times a power of two
+/// that fits mpq_cmp_si (every double of a grid, and most crossings recognised as doubles).
+inline int compare_to_double(const mpq_class& r, double v) {
+  if (v == 0) return mpq_sgn(r.get_mpq_t());
+  int k = 0;
+  const double f = std::frexp(v, &k);
+  std::int64_t i = static_cast<std::int64_t>(std::ldexp(f, 53));  // v = i * 2^(k - 53)
+  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
+  i >>= tz;
+  const int e = k - 53 + tz;  // v = i * 2^e, i odd
+  if (e <= 0 && e > -64) return mpq_cmp_si(r.get_mpq_t(), static_cast<long>(i), 1ul << -e);
+  if (e > 0 && e < 62 && (i < 0 ? -i : i) < (std::int64_t{1} << (62 - e))) return mpq_cmp_si(r.get_mpq_t(), static_cast<long>(i * (std::int64_t{1} << e)), 1);
+  return mpq_cmp(r.get_mpq_t(), mpq_class(v).get_mpq_t());
 }
 
 /// q * 2^k, exactly (canonical in, canonical out).

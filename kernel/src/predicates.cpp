@@ -137,8 +137,8 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 [[gnu::noinline]] Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
   if (!p.is_rational() || !q.is_rational()) return x ? compare(p.x(), q.x()) : compare(p.y(), q.y());
   // Both rational (a double point is one): compare the coordinates in place. A double side (a
-  // crossing of grid lines against a grid point, say) that is a small integer is compared as one
-  // (mpq_cmp_si: no rational made), another double is made a rational once.
+  // crossing of grid lines against a grid point, say) is compared by mpq_cmp_si when it fits
+  // (no rational made).
   const auto coordinate = [x](const RootPoint& r) -> const Rational& { return x ? r.exact_ref().ax : r.exact_ref().ay; };
   if (!p.is_double() && !q.is_double()) return to_comparison(sign_of(cmp(coordinate(p), coordinate(q))));
   const bool p_double = p.is_double();
@@ -147,11 +147,7 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
     return u < w ? Comparison::Smaller : (w < u ? Comparison::Larger : Comparison::Equal);
   }
   const RootPoint& d = p_double ? p : q;
-  const double v = x ? d.x_approx().lo() : d.y_approx().lo();
-  int c = 0;  // sign of (rational side - double side)
-  const Rational& r = coordinate(p_double ? q : p);
-  if (v == std::trunc(v) && std::fabs(v) < 0x1p62) c = mpq_cmp_si(r.get_mpq_t(), static_cast<long>(v), 1);
-  else c = cmp(r, Rational(v));
+  const int c = dyadic::compare_to_double(coordinate(p_double ? q : p), x ? d.x_approx().lo() : d.y_approx().lo());
   const Sign s = sign_of(p_double ? -c : c);
   return to_comparison(s);
 }
