@@ -12,21 +12,27 @@
 
 namespace arcsweep::dyadic {
 
-/// v = m * 2^e with an odd integer m (53 bits at most); zero as 0 * 2^0. With m odd, small
-/// integers stay small (5 is 5 * 2^0, not 5 * 2^50 * 2^-50), and so do the products made of them.
+/// v = i * 2^e with an odd integer i, |i| < 2^53. pre: v is finite and not zero. With i odd,
+/// small integers stay small (5 is 5 * 2^0, not 5 * 2^50 * 2^-50), and so do products of them.
+inline void odd_split(double v, std::int64_t& i, long& e) {
+  int k = 0;
+  const double f = std::frexp(v, &k);                      // v = f * 2^k, 0.5 <= |f| < 1
+  i = static_cast<std::int64_t>(std::ldexp(f, 53));        // exactly
+  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
+  i >>= tz;  // exact: the low tz bits are zero (arithmetic shift keeps the sign)
+  e = static_cast<long>(k) - 53 + tz;
+}
+
+/// v = m * 2^e with an odd integer m; zero as 0 * 2^0.
 inline void split(double v, mpz_class& m, long& e) {
   if (v == 0) {
     m = 0;
     e = 0;
     return;
   }
-  int k = 0;
-  const double f = std::frexp(v, &k);                                     // v = f * 2^k, 0.5 <= |f| < 1
-  std::int64_t i = static_cast<std::int64_t>(std::ldexp(f, 53));         // exactly, |i| < 2^53
-  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
-  i >>= tz;  // exact: the low tz bits are zero (arithmetic shift keeps the sign)
+  std::int64_t i = 0;
+  odd_split(v, i, e);
   m = static_cast<long>(i);
-  e = static_cast<long>(k) - 53 + tz;
 }
 
 /// The n (at most 8) doubles as integers m[i] with v[i] = m[i] * 2^E, E the smallest exponent of
@@ -56,12 +62,7 @@ inline bool to_small_integers(const double* v, std::int64_t* m, std::size_t n, l
   for (std::size_t i = 0; i < n; ++i) {
     m[i] = 0;
     if (v[i] == 0) continue;
-    int k = 0;
-    const double f = std::frexp(v[i], &k);
-    std::int64_t x = static_cast<std::int64_t>(std::ldexp(f, 53));
-    const int tz = __builtin_ctzll(static_cast<unsigned long long>(x < 0 ? -x : x));
-    m[i] = x >> tz;
-    e[i] = static_cast<long>(k) - 53 + tz;
+    odd_split(v[i], m[i], e[i]);
     *E = any ? std::min(*E, e[i]) : e[i];
     any = true;
   }
@@ -107,12 +108,9 @@ inline void set_quotient(mpq_class& q, Int128 n, Int128 d) {
 /// that fits mpq_cmp_si (every double of a grid, and most crossings recognised as doubles).
 inline int compare_to_double(const mpq_class& r, double v) {
   if (v == 0) return mpq_sgn(r.get_mpq_t());
-  int k = 0;
-  const double f = std::frexp(v, &k);
-  std::int64_t i = static_cast<std::int64_t>(std::ldexp(f, 53));  // v = i * 2^(k - 53)
-  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
-  i >>= tz;
-  const int e = k - 53 + tz;  // v = i * 2^e, i odd
+  std::int64_t i = 0;
+  long e = 0;
+  odd_split(v, i, e);  // v = i * 2^e
   if (e <= 0 && e > -64) return mpq_cmp_si(r.get_mpq_t(), static_cast<long>(i), 1ul << -e);
   if (e > 0 && e < 62 && (i < 0 ? -i : i) < (std::int64_t{1} << (62 - e))) return mpq_cmp_si(r.get_mpq_t(), static_cast<long>(i * (std::int64_t{1} << e)), 1);
   return mpq_cmp(r.get_mpq_t(), mpq_class(v).get_mpq_t());
