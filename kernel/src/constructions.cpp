@@ -359,9 +359,9 @@ bool few_bits(double v) {
 }  // namespace
 
 namespace {
-// intersect_lines; a lazy crossing of two shared lines (l1 through a, b; l2 through c, d) keeps
-// the lines, else the four points.
-bool intersect_lines_of(Point a, Point b, Point c, Point d, const SharedLine* l1, const SharedLine* l2, RootPoint* out) {
+// intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through
+// c, d) keeps their shared lines, else the four points.
+bool intersect_lines_of(Point a, Point b, Point c, Point d, const XCurve* s1, const XCurve* s2, RootPoint* out) {
   if (!force_exact()) {
     const Interval ax(a.x), ay(a.y);
     const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
@@ -382,7 +382,7 @@ bool intersect_lines_of(Point a, Point b, Point c, Point d, const SharedLine* l1
         *out = RootPoint(cand);  // on both lines, which cross once: the crossing itself
         return true;
       }
-      if (l1 && l2 && *l1 && *l2) *out = RootPoint::lazy(x, y, std::make_unique<const SharedLinesRecipe>(*l1, *l2));
+      if (s1 && s2) *out = RootPoint::lazy(x, y, std::make_unique<const SharedLinesRecipe>(s1->shared_line(), s2->shared_line()));
       else *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
       return true;
     }
@@ -519,7 +519,7 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     if (o1 == o2) return out;
     if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return out;
     RootPoint p;
-    if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1.shared_line(), &c2.shared_line(), &p) &&
+    if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) &&
         on_piece(p, c1) && on_piece(p, c2))
       out.points.push_back({std::move(p), 1});
     return out;
@@ -586,7 +586,7 @@ XCurve x_monotone_segment(const Segment& s) {
   assert(!s.is_degenerate());
   const bool forward = xy_less(s.source, s.target);
   const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
-  return XCurve::segment(SharedLine::make(a, b), a, b, forward);
+  return XCurve::segment(a, b, a, b, forward);
 }
 
 std::vector<XCurve> make_x_monotone(const Segment& s) { return {x_monotone_segment(s)}; }

@@ -17,12 +17,6 @@ XCurve XCurve::segment(Point a, Point b, RootPoint left, RootPoint right, bool d
   return c;
 }
 
-XCurve XCurve::segment(SharedLine line, RootPoint left, RootPoint right, bool directed_right) {
-  XCurve c = segment(line.a(), line.b(), std::move(left), std::move(right), directed_right);
-  c.line_ = std::move(line);
-  return c;
-}
-
 XCurve XCurve::arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint left, RootPoint right,
                    bool directed_right) {
   XCurve c;

@@ -62,8 +62,6 @@ class XCurve {
   /// A segment piece on the line through a and b (a < b in xy order), from left to right.
   /// pre: left and right lie on that line, left < right.
   static XCurve segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right);
-  /// The same on a shared line (what make_x_monotone gives: its crossings share the line).
-  static XCurve segment(SharedLine line, RootPoint left, RootPoint right, bool directed_right);
   /// An arc piece on the upper (y >= cy) or lower half of circle. pre: the ends lie on that half.
   static XCurve arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint left, RootPoint right,
                     bool directed_right);
@@ -82,8 +80,13 @@ class XCurve {
   /// Supporting line (segments): two double points, line_a < line_b in xy order.
   Point line_a() const { return a_; }
   Point line_b() const { return b_; }
-  /// The shared line, when the piece was made on one (else empty; the points above always hold).
-  const SharedLine& shared_line() const { return line_; }
+  /// The line as a shared object, for segments (empty for arcs): made on first use, then shared by
+  /// the copies of this piece made afterwards (so only pieces that cross something allocate one).
+  /// Like the points, not synchronised: keep a piece and its copies on one thread.
+  const SharedLine& shared_line() const {
+    if (!line_ && !circle_) line_ = SharedLine::make(a_, b_);
+    return line_;
+  }
   /// Supporting circle (arcs).
   const Circle& circle() const { return *circle_; }
   const std::shared_ptr<const Circle>& circle_ptr() const { return circle_; }
@@ -98,7 +101,7 @@ class XCurve {
  private:
   RootPoint left_, right_;
   Point a_{}, b_{};
-  SharedLine line_;
+  mutable SharedLine line_;  // see shared_line()
   std::shared_ptr<const Circle> circle_;
   bool upper_ = false;
   bool vertical_ = false;
