@@ -343,18 +343,12 @@ CircleIntersection intersect(const Circle& c1, const Circle& c2) {
 namespace {
 // A finite double with at most 26 significant bits (zero included).
 bool few_bits(double v) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &v, sizeof bits);
-  const std::uint64_t exponent = (bits >> 52) & 0x7ff, fraction = bits & ((std::uint64_t{1} << 52) - 1);
-  if (exponent == 0x7ff) return false;  // infinite or NaN
-  // A normal double's significand is 1.fraction (53 bits): at most 26 significant ones when the
-  // low 27 bits of the fraction are zero (one bit test instead of frexp and ldexp).
-  if (exponent != 0) return (fraction & ((std::uint64_t{1} << 27) - 1)) == 0;
+  if (!std::isfinite(v)) return false;
   if (v == 0) return true;
-  int e = 0;  // subnormal (rare): the general test
-  const double m = std::frexp(v, &e);              // |m| in [0.5, 1)
-  const double scaled = std::ldexp(m, 26);         // exact
-  return scaled == std::trunc(scaled);
+  std::int64_t i = 0;
+  long e = 0;
+  dyadic::odd_split(v, i, e);
+  return (i < 0 ? -i : i) < (std::int64_t{1} << 26);
 }
 }  // namespace
 

@@ -7,47 +7,54 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include <arcsweep/kernel/rational.hpp>
 
 namespace arcsweep::dyadic {
 
-/// v = i * 2^e with an odd integer i, |i| < 2^53. pre: v is finite and not zero. With i odd,
-/// small integers stay small (5 is 5 * 2^0, not 5 * 2^50 * 2^-50), and so do products of them.
+/// v = i * 2^e with an odd integer i, |i| < 2^53, read off the bits. pre: v is finite and not
+/// zero. With i odd, small integers stay small (5 is 5 * 2^0, not 5 * 2^50 * 2^-50), and so do
+/// products of them.
 inline void odd_split(double v, std::int64_t& i, long& e) {
-  int k = 0;
-  const double f = std::frexp(v, &k);                      // v = f * 2^k, 0.5 <= |f| < 1
-  i = static_cast<std::int64_t>(std::ldexp(f, 53));        // exactly
-  const int tz = __builtin_ctzll(static_cast<unsigned long long>(i < 0 ? -i : i));
-  i >>= tz;  // exact: the low tz bits are zero (arithmetic shift keeps the sign)
-  e = static_cast<long>(k) - 53 + tz;
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  const auto exponent = static_cast<long>((bits >> 52) & 0x7ff);
+  std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
+  if (exponent != 0) m |= std::uint64_t{1} << 52;  // normal: the hidden bit
+  e = (exponent != 0 ? exponent : 1) - 1075;       // v = m * 2^e
+  const int tz = __builtin_ctzll(m);
+  m >>= tz;
+  e += tz;
+  i = (bits >> 63) ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
 }
 
-/// v = m * 2^e with an odd integer m; zero as 0 * 2^0.
-inline void split(double v, mpz_class& m, long& e) {
-  if (v == 0) {
-    m = 0;
-    e = 0;
-    return;
-  }
-  std::int64_t i = 0;
-  odd_split(v, i, e);
-  m = static_cast<long>(i);
-}
-
-/// The n (at most 8) doubles as integers m[i] with v[i] = m[i] * 2^E, E the smallest exponent of
-/// the nonzero ones; returns E.
-inline long to_integers(const double* v, mpz_class* m, std::size_t n) {
+/// The n (at most 8) doubles as i[k] * 2^e[k] (odd_split; zero as 0); returns E, the smallest
+/// exponent of the nonzero ones (0 when all are zero).
+inline long split_all(const double* v, std::int64_t* i, long* e, std::size_t n) {
   assert(n <= 8);
-  long e[8] = {};
   long E = 0;
   bool any = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    split(v[i], m[i], e[i]);
-    if (v[i] != 0) E = any ? std::min(E, e[i]) : e[i], any = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    i[k] = 0;
+    e[k] = 0;
+    if (v[k] == 0) continue;
+    odd_split(v[k], i[k], e[k]);
+    E = any ? std::min(E, e[k]) : e[k];
+    any = true;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (v[i] != 0 && e[i] > E) mpz_mul_2exp(m[i].get_mpz_t(), m[i].get_mpz_t(), static_cast<mp_bitcnt_t>(e[i] - E));
+  return E;
+}
+
+/// The n (at most 8) doubles as integers m[k] with v[k] = m[k] * 2^E; returns E.
+inline long to_integers(const double* v, mpz_class* m, std::size_t n) {
+  std::int64_t i[8];
+  long e[8];
+  const long E = split_all(v, i, e, n);
+  for (std::size_t k = 0; k < n; ++k) {
+    m[k] = static_cast<long>(i[k]);
+    if (e[k] > E) mpz_mul_2exp(m[k].get_mpz_t(), m[k].get_mpz_t(), static_cast<mp_bitcnt_t>(e[k] - E));
+  }
   return E;
 }
 
@@ -55,23 +62,14 @@ inline long to_integers(const double* v, mpz_class* m, std::size_t n) {
 /// formulas of degree three in them fit in 128 bits and need no GMP until their result. Returns
 /// false (and leaves m and E unspecified) otherwise.
 inline bool to_small_integers(const double* v, std::int64_t* m, std::size_t n, long* E) {
-  assert(n <= 8);
-  long e[8] = {};
-  bool any = false;
-  *E = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    m[i] = 0;
-    if (v[i] == 0) continue;
-    odd_split(v[i], m[i], e[i]);
-    *E = any ? std::min(*E, e[i]) : e[i];
-    any = true;
-  }
+  long e[8];
+  *E = split_all(v, m, e, n);
   constexpr std::int64_t kLimit = std::int64_t{1} << 31;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (m[i] == 0) continue;
-    const long shift = e[i] - *E;
-    if (shift >= 31 || (m[i] < 0 ? -m[i] : m[i]) >= (kLimit >> shift)) return false;
-    m[i] *= std::int64_t{1} << shift;  // now below 2^31 in magnitude
+  for (std::size_t k = 0; k < n; ++k) {
+    if (m[k] == 0) continue;
+    const long shift = e[k] - *E;
+    if (shift >= 31 || (m[k] < 0 ? -m[k] : m[k]) >= (kLimit >> shift)) return false;
+    m[k] *= std::int64_t{1} << shift;  // now below 2^31 in magnitude
   }
   return true;
 }
