@@ -150,51 +150,36 @@ class LineAtXRecipe final : public RootPoint::Recipe {
 // gcd per coordinate at the end instead of one per rational operation (a fifth of the work).
 bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
   const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
-  {  // small integers (grids): in 128 bits, GMP only for the two results
-    std::int64_t s[8];
-    long E = 0;
-    if (dyadic::to_small_integers(in, s, 8, &E)) {
-      using dyadic::Int128;
-      const std::int64_t ux = s[2] - s[0], uy = s[3] - s[1], vx = s[6] - s[4], vy = s[7] - s[5];  // |.| < 2^32
-      const Int128 den = Int128{ux} * vy - Int128{uy} * vx;                                        // < 2^65
-      if (den == 0) return false;
-      const std::int64_t wx = s[4] - s[0], wy = s[5] - s[1];
-      const Int128 num = Int128{wx} * vy - Int128{wy} * vx;  // < 2^65
-      // s[0] den + num ux: each term below 2^97, the sum below 2^98.
-      const Int128 xn = Int128{s[0]} * den + num * ux, yn = Int128{s[1]} * den + num * uy;
-      dyadic::set_quotient(*x, xn, den);
-      dyadic::set_quotient(*y, yn, den);
-      dyadic::scale2(*x, E);
-      dyadic::scale2(*y, E);
-      return true;
-    }
-  }
-  mpz_class m[8];
-  const long E = dyadic::to_integers(in, m, 8);
-  const mpz_class ux = m[2] - m[0], uy = m[3] - m[1], vx = m[6] - m[4], vy = m[7] - m[5];
-  const mpz_class den = ux * vy - uy * vx;
-  if (sgn(den) == 0) return false;
-  const mpz_class wx = m[4] - m[0], wy = m[5] - m[1];
-  const mpz_class num = wx * vy - wy * vx;  // l = num / den
-  *x = Rational(m[0] * den + num * ux, den);
-  *y = Rational(m[1] * den + num * uy, den);
-  x->canonicalize();
-  y->canonicalize();
-  dyadic::scale2(*x, E);
-  dyadic::scale2(*y, E);
-  return true;
+  return dyadic::with_integers(in, 8, [&](const auto* m, long E, auto zero) {
+    using Z = decltype(zero);  // Int128 for grid-like inputs: |u|, |v| < 2^32, den, num < 2^65
+    const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
+    const Z den = ux * vy - uy * vx;
+    if (den == 0) return false;
+    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;  // l = num / den
+    // m[0] den + num ux: in 128 bits each term is below 2^97, the sum below 2^98.
+    const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
+    dyadic::set_quotient(*x, xn, den);
+    dyadic::set_quotient(*y, yn, den);
+    dyadic::scale2(*x, E);
+    dyadic::scale2(*y, E);
+    return true;
+  });
+}
+
+// The exact value of a lazy crossing (made only for lines whose determinant's enclosure excludes
+// zero, so they cross).
+RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
+  RootPoint::Exact e;
+  const bool crossing = exact_crossing(a, b, c, d, &e.ax, &e.ay);
+  assert(crossing);
+  (void)crossing;
+  return e;
 }
 
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
-  RootPoint::Exact compute() const override {
-    RootPoint::Exact e;
-    const bool crossing = exact_crossing(a_, b_, c_, d_, &e.ax, &e.ay);
-    assert(crossing);  // made only for lines whose determinant's enclosure excludes zero
-    (void)crossing;
-    return e;
-  }
+  RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
 
  private:
   Point a_, b_, c_, d_;
@@ -204,7 +189,7 @@ class LineLineRecipe final : public RootPoint::Recipe {
 class SharedLinesRecipe final : public RootPoint::Recipe {
  public:
   SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) {}
-  RootPoint::Exact compute() const override { return LineLineRecipe(l1_.a(), l1_.b(), l2_.a(), l2_.b()).compute(); }
+  RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
 
  private:
   SharedLine l1_, l2_;

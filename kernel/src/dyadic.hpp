@@ -102,6 +102,25 @@ inline void set_quotient(mpq_class& q, Int128 n, Int128 d) {
   mpq_canonicalize(q.get_mpq_t());
 }
 
+/// q = n / d exactly, canonical. pre: d != 0.
+inline void set_quotient(mpq_class& q, const mpz_class& n, const mpz_class& d) {
+  q = mpq_class(n, d);
+  q.canonicalize();
+}
+
+/// Calls f(m, E, Z{}) with the n (at most 8) doubles as integers, v[k] = m[k] * 2^E: int64_t below
+/// 2^31 in magnitude when they all fit (then Z is Int128, enough for formulas of degree three),
+/// else mpz_class (and Z is mpz_class). So an exact formula is written once, for both.
+template <class F>
+decltype(auto) with_integers(const double* v, std::size_t n, F&& f) {
+  std::int64_t s[8];
+  long E = 0;
+  if (to_small_integers(v, s, n, &E)) return f(static_cast<const std::int64_t*>(s), E, Int128{});
+  mpz_class m[8];
+  E = to_integers(v, m, n);
+  return f(static_cast<const mpz_class*>(m), E, mpz_class{});
+}
+
 /// The sign of r - v, without making v a rational when it is an integer times a power of two
 /// that fits mpq_cmp_si (every double of a grid, and most crossings recognised as doubles).
 inline int compare_to_double(const mpq_class& r, double v) {

@@ -80,18 +80,11 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
 // in 128 bits when they are small (grid points), else on GMP integers. No rationals, no gcd.
 [[gnu::noinline]] Sign cross_sign_exact(Point a1, Point b1, Point a2, Point b2) {
   const double in[8] = {a1.x, a1.y, b1.x, b1.y, a2.x, a2.y, b2.x, b2.y};
-  std::int64_t s[8];
-  long e = 0;
-  if (dyadic::to_small_integers(in, s, 8, &e)) {
-    using dyadic::Int128;
-    const Int128 d = Int128{s[2] - s[0]} * (s[7] - s[5]) - Int128{s[3] - s[1]} * (s[6] - s[4]);  // each product < 2^64
+  return dyadic::with_integers(in, 8, [](const auto* m, long, auto zero) {
+    using Z = decltype(zero);  // in 128 bits each product is below 2^64
+    const Z d = (Z(m[2]) - m[0]) * (Z(m[7]) - m[5]) - (Z(m[3]) - m[1]) * (Z(m[6]) - m[4]);
     return d > 0 ? Sign::Positive : (d < 0 ? Sign::Negative : Sign::Zero);
-  }
-  mpz_class m[8];
-  (void)dyadic::to_integers(in, m, 8);
-  const mpz_class d = (m[2] - m[0]) * (m[7] - m[5]) - (m[3] - m[1]) * (m[6] - m[4]);
-  const int sd = sgn(d);
-  return sd > 0 ? Sign::Positive : (sd < 0 ? Sign::Negative : Sign::Zero);
+  });
 }
 
 Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
