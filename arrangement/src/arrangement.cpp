@@ -80,10 +80,6 @@ class FlatLists {
     offset_.shrink_to_fit();
     data_.shrink_to_fit();
   }
-  void swap(FlatLists& o) noexcept {
-    offset_.swap(o.offset_);
-    data_.swap(o.data_);
-  }
 
  private:
   std::vector<std::uint32_t> offset_{0};
@@ -132,8 +128,8 @@ class ArrangementBuilder : public SweepVisitor {
     left_.shrink();
     right_.shrink();
     link_halfedges();
-    FlatLists().swap(left_);  // the rotations are in next/prev now
-    FlatLists().swap(right_);
+    left_ = FlatLists();  // the rotations are in next/prev now
+    right_ = FlatLists();
     make_faces();
     compute_windings();
     compute_areas();
