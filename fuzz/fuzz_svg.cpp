@@ -23,6 +23,8 @@
 #include <arcsweep/approx/scene.hpp>
 #include <arcsweep/approx/svg.hpp>
 
+#include "../tests/closed_paths.hpp"
+
 namespace {
 
 [[noreturn]] void fail(const char* what, const std::string& detail) {
@@ -74,20 +76,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (r->stats.uncertified != 0) fail("uncertified pieces", std::to_string(r->stats.uncertified));
   if (!(r->stats.max_bound <= o.tolerance)) fail("bound above the tolerance", std::to_string(r->stats.max_bound));
-  for (const ApproxPath& p : r->paths) {
-    std::vector<std::pair<Point, long>> degree;  // arrivals minus departures at each point
-    auto bump = [&](Point q, long d) {
-      for (auto& e : degree)
-        if (e.first == q) return void(e.second += d);
-      degree.push_back({q, d});
-    };
-    for (const CurveRecord& rec : p.records) {
-      if (std::holds_alternative<CircleRecord>(rec)) continue;
-      bump(record_start(rec), 1);
-      bump(record_end(rec), -1);
-    }
-    for (const auto& e : degree)
-      if (e.second != 0) fail("approximated path not closed", std::to_string(e.first.x) + " " + std::to_string(e.first.y));
-  }
+  for (const ApproxPath& p : r->paths)
+    for (const auto& e : closed_paths::unbalanced(p.records))
+      fail("approximated path not closed", std::to_string(e.first.x) + " " + std::to_string(e.first.y));
   return 0;
 }

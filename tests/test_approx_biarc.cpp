@@ -17,6 +17,7 @@
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "../approx/src/certifier.hpp"
+#include "closed_paths.hpp"
 
 using namespace arcsweep;
 using namespace arcsweep::approx;
@@ -376,20 +377,7 @@ TEST_CASE("arcs and circles: exact for biarcs, certified for lines; ellipses wit
         CHECK(recs.size() <= 5);
       }
       // every output path is a closed chain (circles aside): arrivals = departures at each point
-      for (const auto& p : r->paths) {
-        std::vector<std::pair<Point, int>> degree;
-        for (const auto& rec : p.records) {
-          if (std::holds_alternative<CircleRecord>(rec)) continue;
-          auto bump = [&](Point q, int d) {
-            for (auto& e : degree)
-              if (e.first == q) return void(e.second += d);
-            degree.push_back({q, d});
-          };
-          bump(record_start(rec), 1);
-          bump(record_end(rec), -1);
-        }
-        for (const auto& e : degree) CHECK(e.second == 0);
-      }
+      for (const auto& p : r->paths) CHECK(closed_paths::unbalanced(p.records).empty());
     }
   }
 }
