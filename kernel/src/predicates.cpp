@@ -172,21 +172,13 @@ inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) 
 
 }  // namespace
 
-namespace {
-
-// The exact stage of orientation(), out of line so that the filtered path stays small: the sign
-// of (a - c) x (b - c) on integers (collinear grid points are the usual reason to get here).
-[[gnu::noinline]] Orientation orientation_exact(Point a, Point b, Point c) { return cross_sign_exact(c, a, c, b); }
-
-}  // namespace
-
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (count_call(kPred)) {
     if (const std::optional<Orientation> o = orientation_filter(a, b, c)) return *o;
   }
   count_exact(kPred);
-  return orientation_exact(a, b, c);
+  return cross_sign_exact(c, a, c, b);  // (a - c) x (b - c) on integers, out of line
 }
 
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
