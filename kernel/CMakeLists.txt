@@ -3,6 +3,7 @@ add_library(arcsweep_kernel
   src/circle.cpp
   src/constructions.cpp
   src/curves_io.cpp
+  src/huge_pages.cpp
   src/one_root.cpp
   src/predicates.cpp
   src/rational.cpp

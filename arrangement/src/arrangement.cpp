@@ -76,14 +76,10 @@ class FlatLists {
   List operator[](std::size_t v) const {
     return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
   }
-  void shrink() {
-    offset_.shrink_to_fit();
-    data_.shrink_to_fit();
-  }
 
  private:
-  std::vector<std::uint32_t> offset_{0};
-  std::vector<std::uint32_t> data_;
+  BigVector<std::uint32_t> offset_{0};
+  BigVector<std::uint32_t> data_;
 };
 
 }  // namespace
@@ -119,14 +115,6 @@ class ArrangementBuilder : public SweepVisitor {
   void below(std::uint32_t v, std::uint32_t e) override { a_.below_[v] = e; }
 
   void finish() {
-    // The sweep's growth left up to half of each array unused; the peak comes later (half-edges
-    // and faces are added to all of these), so give the slack back first.
-    a_.vertices_.shrink_to_fit();
-    a_.edges_.shrink_to_fit();
-    a_.curve_refs_.shrink_to_fit();
-    a_.below_.shrink_to_fit();
-    left_.shrink();
-    right_.shrink();
     link_halfedges();
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
@@ -172,7 +160,7 @@ class ArrangementBuilder : public SweepVisitor {
     // Cycles of next(). Until the faces are known, a half-edge's face field holds its cycle.
     auto& halfedges = a_.halfedges_;
     const auto cycle_of = [&](std::uint32_t h) { return halfedges[h].face.index; };
-    std::vector<HalfedgeId> cycle_start;
+    BigVector<HalfedgeId> cycle_start;
     for (std::size_t h = 0; h < nh; ++h) {
       if (halfedges[h].face.valid()) continue;
       const FaceId c(static_cast<std::uint32_t>(cycle_start.size()));
@@ -182,7 +170,7 @@ class ArrangementBuilder : public SweepVisitor {
     }
     // Connected components; the first vertex of each (the sweep numbers vertices in xy order) is
     // its leftmost, and the cycle through the top edge leaving it is the component's outer cycle.
-    std::vector<std::uint32_t> parent(a_.vertices_.size());
+    BigVector<std::uint32_t> parent(a_.vertices_.size());
     std::iota(parent.begin(), parent.end(), 0u);
     const auto find = [&](std::uint32_t x) {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -210,7 +198,7 @@ class ArrangementBuilder : public SweepVisitor {
     // Faces: the unbounded face, then one per remaining cycle (a bounded face's outer boundary).
     a_.faces_.reserve(1 + cycle_start.size() - leftmost.size());  // exactly: no growth peak
     a_.faces_.assign(1, Arrangement::Face{});
-    std::vector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
+    BigVector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
     for (std::uint32_t c = 0; c < cycle_start.size(); ++c) {
       if (is_outer_cycle[c]) continue;
       face_of_cycle[c] = static_cast<std::uint32_t>(a_.faces_.size());
@@ -250,7 +238,7 @@ class ArrangementBuilder : public SweepVisitor {
 
   void compute_windings() {
     // Closed cycles: at every vertex as many curve ends arrive as leave.
-    std::vector<long> balance(a_.vertices_.size(), 0);
+    BigVector<long> balance(a_.vertices_.size(), 0);
     for (std::uint32_t i = 0; i < a_.edges_.size(); ++i) {
       const Arrangement::Edge& e = a_.edges_[i];
       for (const CurveRef& r : a_.curves(EdgeId(i))) {
@@ -299,7 +287,7 @@ class ArrangementBuilder : public SweepVisitor {
     }
   }
 
-  double cycle_area(HalfedgeId s, const std::vector<Point>& at) const {
+  double cycle_area(HalfedgeId s, const BigVector<Point>& at) const {
     const Point o = at[a_.origin(s).index];
     double sum = 0;
     HalfedgeId h = s;
@@ -315,7 +303,7 @@ class ArrangementBuilder : public SweepVisitor {
   }
 
   void compute_areas() {
-    std::vector<Point> at;  // vertex positions as doubles, once
+    BigVector<Point> at;  // vertex positions as doubles, once
     at.reserve(a_.vertices_.size());
     for (const Arrangement::Vertex& v : a_.vertices_) at.push_back(v.point.approx());
     for (std::size_t f = 1; f < a_.faces_.size(); ++f) {
@@ -477,7 +465,7 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.sweep_stats_ = sweep(pieces.pieces, builder);
   // The supports hold what the DCEL needs of the pieces (lines and circles): give the pieces'
   // memory back before the half-edges and faces are made (the peak).
-  std::vector<Piece>().swap(pieces.pieces);
+  BigVector<Piece>().swap(pieces.pieces);
   builder.finish();
   if (options.validate) {
     const std::string problem = a.validate();

@@ -253,7 +253,7 @@ class PairSet {
   void rehash() {
     std::size_t kept = 0;
     for (const std::uint64_t k : slots_) kept += k != 0 && active(k);
-    std::vector<std::uint64_t> old = std::move(slots_);
+    BigVector<std::uint64_t> old = std::move(slots_);
     std::size_t n = old.empty() ? 64 : old.size();
     if ((kept + 1) * 4 > n) n *= 2;
     slots_.assign(n, 0);
@@ -262,7 +262,7 @@ class PairSet {
       if (k != 0 && active(k)) insert(k);
   }
   const std::vector<std::uint32_t>* live_;
-  std::vector<std::uint64_t> slots_;
+  BigVector<std::uint64_t> slots_;
   std::size_t size_ = 0;
 };
 
@@ -271,7 +271,7 @@ class Sweep {
   // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it: the
   // event queue then holds only the right ends of active strands and pending intersections, and
   // strand slots only the active strands.
-  Sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor)
+  Sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor)
       : visitor_(visitor),
         pieces_(pieces),
         events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
@@ -603,7 +603,7 @@ class Sweep {
   }
 
   SweepVisitor& visitor_;
-  const std::vector<Piece>& pieces_;
+  const BigVector<Piece>& pieces_;
   std::vector<std::uint32_t> order_;   // pieces in xy order of their left ends
   std::vector<Strand> strands_;        // slots; free_ lists the reusable ones
   std::vector<std::uint32_t> free_;
@@ -640,6 +640,6 @@ bool StatusLess::operator()(const Slot& a, const Probe& q) const {
 
 }  // namespace
 
-SweepStats sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
+SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
 
 }  // namespace arcsweep

@@ -17,6 +17,7 @@
 #include <arcsweep/arrangement/ids.hpp>
 #include <arcsweep/arrangement/sweep.hpp>
 #include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
@@ -100,9 +101,9 @@ class Arrangement {
   const Halfedge& halfedge(HalfedgeId h) const { return halfedges_[h.index]; }
   const Edge& edge(EdgeId e) const { return edges_[e.index]; }
   const Face& face(FaceId f) const { return faces_[f.index]; }
-  const std::vector<Vertex>& vertices() const { return vertices_; }
-  const std::vector<Edge>& edges() const { return edges_; }
-  const std::vector<Face>& faces() const { return faces_; }
+  const BigVector<Vertex>& vertices() const { return vertices_; }
+  const BigVector<Edge>& edges() const { return edges_; }
+  const BigVector<Face>& faces() const { return faces_; }
   /// The geometry of an edge, left to right (made on demand from its support and its vertices).
   XCurve curve(EdgeId e) const;
   /// The input curves along an edge, with their directions.
@@ -160,14 +161,15 @@ class Arrangement {
  private:
   friend class ArrangementBuilder;
   friend Arrangement build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
-  std::vector<Vertex> vertices_;
-  std::vector<Halfedge> halfedges_;
-  std::vector<Edge> edges_;
-  std::vector<Face> faces_;
-  std::vector<Support> supports_;
-  std::vector<CurveRef> curve_refs_;
-  std::vector<HalfedgeId> holes_;  // per face, contiguous (Face::holes_begin, holes_count)
-  std::vector<std::uint32_t> below_;  // per vertex, see below()
+  // Arrays that reach megabytes are BigVectors (kernel/huge_pages.hpp: fewer page faults).
+  BigVector<Vertex> vertices_;
+  BigVector<Halfedge> halfedges_;
+  BigVector<Edge> edges_;
+  BigVector<Face> faces_;
+  BigVector<Support> supports_;
+  BigVector<CurveRef> curve_refs_;
+  BigVector<HalfedgeId> holes_;  // per face, contiguous (Face::holes_begin, holes_count)
+  BigVector<std::uint32_t> below_;  // per vertex, see below()
   std::size_t components_ = 0;
   bool closed_ = false;
   std::uint32_t curves_ = 0, skipped_ = 0;

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
@@ -56,7 +57,7 @@ struct Piece {
 
 /// The x-monotone pieces of the input, and what was skipped.
 struct Pieces {
-  std::vector<Piece> pieces;
+  BigVector<Piece> pieces;
   std::uint32_t curves = 0;    ///< input records that became pieces
   std::uint32_t skipped = 0;   ///< degenerate records (zero-length segments, ...), counted, not lost
   std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
@@ -86,6 +87,6 @@ struct SweepStats {
 };
 
 /// Runs the sweep over the pieces. Deterministic: the output depends only on the input.
-SweepStats sweep(const std::vector<Piece>& pieces, SweepVisitor& visitor);
+SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor);
 
 }  // namespace arcsweep
