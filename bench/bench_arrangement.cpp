@@ -8,6 +8,7 @@
 // CGAL / arcsweep, peak memory of each and bytes per vertex. --no-cgal runs arcsweep's side only
 // (for quick checks of a change; the ratios need both). --repeat N builds each input N times on
 // each side and keeps the shortest time and the smallest peak (this machine's speed drifts).
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,6 +48,9 @@ long maxrss_kb() {
 
 // Runs f in a child process; the child reports its measure through a pipe.
 Measure in_child(const std::function<Measure()>& f) {
+  // Free memory the parent's heap still holds is resident: a child reusing it would not count it
+  // as its own, so how much it counted would depend on what the parent did before. Return it first.
+  malloc_trim(0);
   int fd[2];
   if (pipe(fd) != 0) return {};
   const pid_t pid = fork();
