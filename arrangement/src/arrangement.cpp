@@ -440,6 +440,23 @@ XCurve Arrangement::curve(EdgeId e) const {
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   Arrangement a;
   Pieces pieces = make_pieces(records);
+  a.curves_ = pieces.curves;
+  a.skipped_ = pieces.skipped;
+  if (pieces.skipped > 0)
+    a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
+  // Capacity never written costs no memory (it is not resident), and growing copies the array:
+  // room for 4 vertices and edges per piece covers inputs with few crossings per curve (short
+  // segments have about 3) without a copy.
+  const std::size_t guess = 4 * pieces.pieces.size() + 2;
+  a.vertices_.reserve(guess);
+  a.edges_.reserve(guess);
+  a.below_.reserve(guess);
+  a.curve_refs_.reserve(guess);
+  ArrangementBuilder builder(a);
+  a.sweep_stats_ = sweep(pieces.pieces, builder);
+  // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
+  // that they and the sweep's structures are never in memory together; then the pieces go,
+  // before the half-edges and faces are made.
   a.supports_.reserve(pieces.pieces.size());
   for (const Piece& p : pieces.pieces) {
     Arrangement::Support s;
@@ -452,19 +469,6 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
     }
     a.supports_.push_back(std::move(s));
   }
-  a.curves_ = pieces.curves;
-  a.skipped_ = pieces.skipped;
-  if (pieces.skipped > 0)
-    a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
-  // Without crossings there are about as many vertices and edges as pieces.
-  a.vertices_.reserve(pieces.pieces.size() + 2);
-  a.edges_.reserve(pieces.pieces.size() + 2);
-  a.below_.reserve(pieces.pieces.size() + 2);
-  a.curve_refs_.reserve(pieces.pieces.size() + 2);
-  ArrangementBuilder builder(a);
-  a.sweep_stats_ = sweep(pieces.pieces, builder);
-  // The supports hold what the DCEL needs of the pieces (lines and circles): give the pieces'
-  // memory back before the half-edges and faces are made (the peak).
   BigVector<Piece>().swap(pieces.pieces);
   builder.finish();
   if (options.validate) {
