@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Plots of bench_arrangement's CSV (bench/bench_arrangement --csv FILE) for docs/benchmarks.md.
 
-    /usr/bin/python3 scripts/plot_bench_arrangement.py bench.csv docs/
+    /usr/bin/python3 scripts/plot_bench_arrangement.py bench.csv docs/ [bench_thp.csv]
 
 Writes bench_arrangement_ratio.png (CGAL time / arcsweep time per family, memory per vertex) and
-bench_arrangement_scaling.png (arcsweep time against (n + k) log2 n). Run by hand with Debian's
+bench_arrangement_scaling.png (arcsweep time against (n + k) log2 n). With a second CSV (a run
+with both sides on huge pages, GLIBC_TUNABLES=glibc.malloc.hugetlb=1) its ratios are drawn
+beside the first's. Run by hand with Debian's
 python3 (python3-matplotlib); the plots are committed, nothing in the build runs this.
 """
 import csv
@@ -17,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(path, outdir):
+def main(path, outdir, thp_path=None):
     rows = list(csv.DictReader(open(path)))
     with_cgal = [r for r in rows if float(r["cgal_s"]) > 0]
     labels = [f'{r["family"]}\n{r["size"]}' for r in with_cgal]
@@ -25,14 +27,27 @@ def main(path, outdir):
     mem = [(float(r["arcsweep_kb"]) * 1024 / int(r["vertices"]), float(r["cgal_kb"]) * 1024 / int(r["vertices"])) for r in with_cgal]
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 4.8))
-    ax1.bar(range(len(ratios)), ratios, color="#3182bd")
+    thp = {}
+    if thp_path:
+        for r in csv.DictReader(open(thp_path)):
+            if float(r["cgal_s"]) > 0:
+                thp[(r["family"], r["size"])] = float(r["cgal_s"]) / float(r["arcsweep_s"])
+    bw = 0.4 if thp else 0.8
+    off = -bw / 2 if thp else 0
+    ax1.bar([i + off for i in range(len(ratios))], ratios, bw, color="#3182bd", label="default memory settings")
+    if thp:
+        tr = [thp.get((r["family"], r["size"]), 0) for r in with_cgal]
+        ax1.bar([i + bw / 2 for i in range(len(tr))], tr, bw, color="#9ecae1", label="both on huge pages (hugetlb=1)")
+        for i, v in enumerate(tr):
+            ax1.text(i + bw / 2, v + 0.1, f"{v:.1f}", ha="center", fontsize=7)
     ax1.axhline(10, color="#de2d26", linestyle="--", label="target 10x")
     ax1.set_xticks(range(len(labels)), labels, rotation=60, ha="right", fontsize=8)
     ax1.set_ylabel("CGAL time / arcsweep time")
     ax1.set_title("Build time, same inputs, same run")
     for i, v in enumerate(ratios):
-        ax1.text(i, v + 0.1, f"{v:.1f}x", ha="center", fontsize=8)
-    ax1.legend()
+        ax1.text(i + off, v + 0.1, f"{v:.1f}", ha="center", fontsize=7)
+    ax1.set_ylim(0, 1.45 * max(ratios + list(thp.values()) + [10]))  # room for the legend
+    ax1.legend(loc="upper left", fontsize=8)
     w = 0.4
     ax2.bar([i - w / 2 for i in range(len(mem))], [m[0] for m in mem], w, label="arcsweep", color="#3182bd")
     ax2.bar([i + w / 2 for i in range(len(mem))], [m[1] for m in mem], w, label="CGAL", color="#bdbdbd")
@@ -76,4 +91,4 @@ def main(path, outdir):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else ".")
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else ".", sys.argv[3] if len(sys.argv) > 3 else None)

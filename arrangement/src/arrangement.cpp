@@ -84,6 +84,9 @@ class FlatLists {
 
 }  // namespace
 
+// below() lives in the padding after the vertex's half-edge id (so storing it costs nothing).
+static_assert(sizeof(Arrangement::Vertex) <= sizeof(RootPoint) + 8, "Vertex grew: below() is meant to fit its padding");
+
 class ArrangementBuilder : public SweepVisitor {
  public:
   explicit ArrangementBuilder(Arrangement& a) : a_(a) {}
@@ -91,10 +94,9 @@ class ArrangementBuilder : public SweepVisitor {
   void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) override {
     assert(v == a_.vertices_.size());
     (void)v;
-    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId()});
+    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId(), EdgeId()});
     left_.add(n_left);
     right_.add(n_right);
-    a_.below_.push_back(Id<EdgeTag>::kInvalid);
   }
 
   void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
@@ -112,7 +114,7 @@ class ArrangementBuilder : public SweepVisitor {
     left_[rv][rrank] = e;
   }
 
-  void below(std::uint32_t v, std::uint32_t e) override { a_.below_[v] = e; }
+  void below(std::uint32_t v, std::uint32_t e) override { a_.vertices_[v].below = EdgeId(e); }
 
   void finish() {
     link_halfedges();
@@ -212,8 +214,8 @@ class ArrangementBuilder : public SweepVisitor {
     for (std::size_t k = 0; k < leftmost.size(); ++k) {
       const std::uint32_t v = leftmost[k];
       std::uint32_t f = 0;
-      if (a_.below_[v] != Id<EdgeTag>::kInvalid) {
-        const std::uint32_t c = cycle_of(2 * a_.below_[v]);
+      if (const EdgeId b = a_.vertices_[v].below; b.valid()) {
+        const std::uint32_t c = cycle_of(2 * b.index);
         f = face_of_cycle[c];
         assert(f != kNone);  // a component's outer cycle is resolved before any to its right
       }
@@ -293,10 +295,9 @@ class ArrangementBuilder : public SweepVisitor {
     HalfedgeId h = s;
     do {
       const Arrangement::Edge& e = a_.edges_[Arrangement::edge_of(h).index];
-      const Arrangement::Support& sup = a_.supports_[e.support];
       const bool ltr = Arrangement::is_left_to_right(h);
       const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
-      sum += area_term(u, v, sup.circle.get(), sup.upper, ltr, o);
+      sum += area_term(u, v, nullptr, false, ltr, o);  // the arcs' circular segments: compute_areas
       h = a_.halfedges_[h.index].next;
     } while (h != s);
     return sum;
@@ -311,6 +312,18 @@ class ArrangementBuilder : public SweepVisitor {
       double area = cycle_area(face.outer, at);
       for (const HalfedgeId h : a_.holes(FaceId(static_cast<std::uint32_t>(f)))) area += cycle_area(h, at);
       face.area = area;
+    }
+    // The circular segment of an arc edge, once per edge: it adds to the face on one side what it
+    // takes from the face on the other (the chord terms above are the polygon of the vertices).
+    for (std::uint32_t i = 0; i < a_.edges_.size(); ++i) {
+      const Arrangement::Edge& e = a_.edges_[i];
+      const Arrangement::Support& sup = a_.supports_[e.support];
+      if (!sup.circle) continue;
+      const Point u = at[e.left.index];
+      const double segment = area_term(u, at[e.right.index], sup.circle.get(), sup.upper, true, u);  // chord term 0
+      const std::uint32_t above = a_.halfedges_[2 * i].face.index, below = a_.halfedges_[2 * i + 1].face.index;
+      if (above != 0) a_.faces_[above].area += segment;
+      if (below != 0) a_.faces_[below].area -= segment;
     }
   }
 
@@ -450,7 +463,6 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   const std::size_t guess = 4 * pieces.pieces.size() + 2;
   a.vertices_.reserve(guess);
   a.edges_.reserve(guess);
-  a.below_.reserve(guess);
   a.curve_refs_.reserve(guess);
   ArrangementBuilder builder(a);
   a.sweep_stats_ = sweep(pieces.pieces, builder);

@@ -261,6 +261,7 @@ std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared
     if (sd && *sd == Sign::Negative) return {};
     if (sd && *sd == Sign::Positive) {
       std::vector<RootIntersection> out;
+      out.reserve(2);  // one allocation, not two
       const Interval root = sqrt(disc);
       for (const int sign : {-1, 1}) {
         const Interval t = (-B + (sign > 0 ? root : -root)) / A;
@@ -307,6 +308,7 @@ CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std:
         const Interval bx = c1->cx_approx() + t0 * dx, by = c1->cy_approx() + t0 * dy;
         const Interval root = sqrt(h2 / D);
         CircleIntersection out;
+        out.points.reserve(2);  // one allocation, not two
         for (const int sign : {1, -1}) {
           const Interval r = sign > 0 ? root : -root;
           out.points.push_back({RootPoint::lazy(bx - r * dy, by + r * dx, std::make_unique<const CircleCircleRecipe>(c1, c2, sign)), 1});
@@ -471,10 +473,17 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
       if (pts[i].point.enclosure_meets(*common)) ++near, which = i;
     if (near == 1) pts[which].point = *common;
   }
+  // Filtered in place and handed over (out->points is empty): no allocation.
+  std::size_t kept = 0;
   for (RootIntersection& r : pts) {
     const bool is_common = common && same_point(r.point, *common);  // an end of both: on both
-    if (is_common || (on_piece(r.point, c1) && on_piece(r.point, c2))) out->points.push_back(std::move(r));
+    if (is_common || (on_piece(r.point, c1) && on_piece(r.point, c2))) {
+      if (&pts[kept] != &r) pts[kept] = std::move(r);
+      ++kept;
+    }
   }
+  pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(kept), pts.end());
+  out->points = std::move(pts);
 }
 
 }  // namespace

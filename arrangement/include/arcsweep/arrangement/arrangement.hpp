@@ -54,6 +54,7 @@ class Arrangement {
   struct Vertex {
     RootPoint point;
     HalfedgeId out;  ///< the bottom half-edge leaving it to the right, else the twin of the bottom one arriving
+    EdgeId below;    ///< see below() (in what would be the record's padding: it costs no memory)
   };
   /// Half-edge 2e runs along edge e from its left to its right end; 2e+1 is its twin (so its
   /// origin is read off the edge: origin()).
@@ -128,7 +129,7 @@ class Arrangement {
   const Support& support(std::uint32_t s) const { return supports_[s]; }
   /// For a vertex with no edge arriving from the left: the edge right below it (as the sweep
   /// found it), or an invalid id when nothing lies below; invalid for the other vertices.
-  EdgeId below(VertexId v) const { return EdgeId(below_[v.index]); }
+  EdgeId below(VertexId v) const { return vertices_[v.index].below; }
   /// The edges arriving at v from the left and those leaving it to the right, each bottom to top
   /// (read off the rotation around v, so no geometry).
   void incident_edges(VertexId v, std::vector<EdgeId>& left, std::vector<EdgeId>& right) const;
@@ -169,7 +170,6 @@ class Arrangement {
   BigVector<Support> supports_;
   BigVector<CurveRef> curve_refs_;
   BigVector<HalfedgeId> holes_;  // per face, contiguous (Face::holes_begin, holes_count)
-  BigVector<std::uint32_t> below_;  // per vertex, see below()
   std::size_t components_ = 0;
   bool closed_ = false;
   std::uint32_t curves_ = 0, skipped_ = 0;
