@@ -362,3 +362,70 @@ TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic
   CHECK(parallel > 100);
   CHECK(fast > 1500);
 }
+
+TEST_CASE("circle-circle crossings on integers agree with the rational formula", "[kernel][constructions]") {
+  // Circles through three points: the exact crossings (forced, and lazy points' recipes) run on
+  // the circles' integer forms; the reference is the textbook formula on their rational centres
+  // and squared radii. Small grids give tangencies (one point, multiplicity 2).
+  Rng rng(20261215);
+  std::uniform_int_distribution<int> small(-2, 2), kind(0, 5), e(-40, 40);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto reference = [](const Circle& c1, const Circle& c2) {
+    std::vector<RootIntersection> out;
+    const Rational dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy();
+    const Rational D = dx * dx + dy * dy;
+    const Rational t0 = (D + c1.r2() - c2.r2()) / (2 * D);
+    const Rational h2 = c1.r2() - t0 * t0 * D;
+    const Rational bx = c1.cx() + t0 * dx, by = c1.cy() + t0 * dy;
+    if (sgn(h2) == 0) out.push_back({RootPoint(bx, by), 2});
+    if (sgn(h2) > 0) {
+      const Rational k = h2 / D;
+      out.push_back({RootPoint(bx, -dy, by, dx, k), 1});
+      out.push_back({RootPoint(bx, dy, by, -dx, k), 1});
+    }
+    return out;
+  };
+  int tangent = 0, two = 0, checked = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const int k = kind(rng);
+    const int scale = e(rng);
+    const auto make = [&]() -> Point {
+      switch (k) {
+        case 0:
+        case 4: return {double(small(rng)), double(small(rng))};                                     // a grid
+        case 1:
+        case 5: return {std::ldexp(small(rng), scale), std::ldexp(small(rng), scale)};               // scaled
+        case 2: return {std::ldexp(unit(rng), scale), std::ldexp(unit(rng), scale)};                 // generic
+        default: return {std::ldexp(unit(rng), e(rng) / 4), std::ldexp(unit(rng), e(rng) / 4)};      // mixed exponents
+      }
+    };
+    const Point a = make(), b = make(), c = make(), p = make(), q = make(), r = make();
+    if (orientation(a, b, c) == Collinear || orientation(p, q, r) == Collinear) continue;
+    const Circle c1 = Circle::through(a, b, c), c2 = Circle::through(p, q, r);
+    if (c1.cx() == c2.cx() && c1.cy() == c2.cy()) continue;  // same centre: the rational path
+    const std::vector<RootIntersection> want = reference(c1, c2);
+    for (const bool force : {true, false}) {
+      set_force_exact(force);
+      // Fresh circles: their exact values not yet computed, so the integer path runs.
+      const CircleIntersection got = intersect(Circle::through(a, b, c), Circle::through(p, q, r));
+      set_force_exact(false);
+      REQUIRE(got.points.size() == want.size());
+      for (const RootIntersection& g : got.points) {
+        const RootPoint::Exact x = g.point.exact();  // a lazy point computes it by its recipe
+        bool found = false;
+        for (const RootIntersection& w : want) {
+          const RootPoint::Exact y = w.point.exact();
+          found = found || (x.ax == y.ax && x.bx == y.bx && x.ay == y.ay && x.by == y.by && x.c == y.c &&
+                            g.multiplicity == w.multiplicity);
+        }
+        CHECK(found);
+      }
+    }
+    tangent += want.size() == 1;
+    two += want.size() == 2;
+    ++checked;
+  }
+  CHECK(checked > 4000);
+  CHECK(tangent > 10);
+  CHECK(two > 400);
+}

@@ -21,11 +21,13 @@ Circle::Circle(Point centre, double radius)
 Circle::Circle(const Circle& o)
     : exact_(o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr), icx_(o.icx_), icy_(o.icy_), ir2_(o.ir2_) {
   for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
+  through_ = o.through_;
 }
 
 Circle& Circle::operator=(const Circle& o) {
   if (this != &o) {
     for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
+    through_ = o.through_;
     exact_ = o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr;
     icx_ = o.icx_;
     icy_ = o.icy_;
@@ -54,6 +56,7 @@ Circle Circle::through(Point a, Point b, Point c) {
   k.p_[0] = a;
   k.p_[1] = b;
   k.p_[2] = c;
+  k.through_ = true;
   // Enclosures by the circumcentre formula in interval arithmetic (every operation certified).
   const Interval ax(a.x), ay(a.y);
   const Interval vx = Interval(b.x) - ax, vy = Interval(b.y) - ay, wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
@@ -68,20 +71,46 @@ Circle Circle::through(Point a, Point b, Point c) {
   return k;
 }
 
-void Circle::compute() const {
-  // Circumcentre relative to a: u = a + (w * |v|^2 - v * |w|^2)^perp / (2 v x w), v = b - a, w = c - a.
-  // All six coordinates are integers times 2^E (E the smallest exponent), so the formula runs on
-  // integers and needs one gcd per coordinate at the end, not one per rational operation:
-  // cx = (Ax d + Nx) / d * 2^E, r2 = (Nx^2 + Ny^2) / d^2 * 2^2E with d = 2 (v x w) in units of 2^2E.
-  const double in[6] = {p_[0].x, p_[0].y, p_[1].x, p_[1].y, p_[2].x, p_[2].y};
+namespace {
+// Circumcentre relative to a: u = a + (w * |v|^2 - v * |w|^2)^perp / (2 v x w), v = b - a, w = c - a.
+// All six coordinates are integers times 2^E (E the smallest exponent), so the formula runs on
+// integers and needs one gcd per coordinate at the end, not one per rational operation:
+// cx = (Ax d + Nx) / d * 2^E, r2 = (Nx^2 + Ny^2) / d^2 * 2^2E with d = 2 (v x w) in units of 2^2E.
+// Returns E; cx = X / d * 2^E, cy = Y / d * 2^E, r2 = R / d^2 * 2^2E.
+long circumcentre_integers(const Point* p, mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& d) {
+  const double in[6] = {p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y};
   mpz_class m[6];
   const long E = dyadic::to_integers(in, m, 6);
   const mpz_class vx = m[2] - m[0], vy = m[3] - m[1], wx = m[4] - m[0], wy = m[5] - m[1];
-  const mpz_class d = 2 * (vx * wy - vy * wx);
+  d = 2 * (vx * wy - vy * wx);
   assert(sgn(d) != 0);
   const mpz_class v2 = vx * vx + vy * vy, w2 = wx * wx + wy * wy;
   const mpz_class nx = wy * v2 - vy * w2, ny = vx * w2 - wx * v2;
-  Rational cx(m[0] * d + nx, d), cy(m[1] * d + ny, d), r2(nx * nx + ny * ny, d * d);
+  X = m[0] * d + nx;
+  Y = m[1] * d + ny;
+  R = nx * nx + ny * ny;
+  return E;
+}
+}  // namespace
+
+bool Circle::integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& den) const {
+  if (!through_) return false;
+  const long E = circumcentre_integers(p_, X, Y, R, den);
+  // Fold 2^E in: into the numerators when E >= 0, into the denominator otherwise.
+  if (E > 0) {
+    mpz_mul_2exp(X.get_mpz_t(), X.get_mpz_t(), static_cast<mp_bitcnt_t>(E));
+    mpz_mul_2exp(Y.get_mpz_t(), Y.get_mpz_t(), static_cast<mp_bitcnt_t>(E));
+    mpz_mul_2exp(R.get_mpz_t(), R.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * E));
+  } else if (E < 0) {
+    mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(-E));
+  }
+  return true;
+}
+
+void Circle::compute() const {
+  mpz_class X, Y, R, d;
+  const long E = circumcentre_integers(p_, X, Y, R, d);
+  Rational cx(X, d), cy(Y, d), r2(R, d * d);
   cx.canonicalize();
   cy.canonicalize();
   r2.canonicalize();

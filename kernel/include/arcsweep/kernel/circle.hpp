@@ -39,6 +39,11 @@ class Circle {
   const Interval& r2_approx() const { return ir2_; }
   /// Whether the exact values are at hand without computation.
   bool has_exact() const { return static_cast<bool>(exact_); }
+  /// For a circle through three points: its centre and squared radius over one integer
+  /// denominator, cx = X / den, cy = Y / den, r2 = R / den^2 (not reduced: what the circumcentre
+  /// formula gives on the points' integers), so that constructions on two circles can run on
+  /// integers. false for circles given by centre and radius.
+  bool integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& den) const;
 
   /// Leftmost and rightmost points (cx -+ sqrt(r2), cy), lazy.
   RootPoint leftmost() const;
@@ -60,6 +65,7 @@ class Circle {
   void compute() const;   // the exact values from the three points; tightens the enclosures
   void set_enclosures() const;
   Point p_[3] = {};       // through(): the points (the exact values follow from them)
+  bool through_ = false;  // p_ defines the circle
   mutable std::unique_ptr<Exact> exact_;
   mutable Interval icx_, icy_, ir2_;
 };
