@@ -74,7 +74,6 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
   return c.is_upper() ? DirExact{uy, ux} : DirExact{-uy, -ux};
 }
 
-// Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
 // The sign of (b1 - a1) x (b2 - a2), exactly. On integers: the eight coordinates are integers
 // times one power of two (dyadic.hpp), which the sign of this determinant of degree two ignores;
 // in 128 bits when they are small (grid points), else on GMP integers. No rationals, no gcd.
@@ -87,6 +86,7 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
   });
 }
 
+// Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
 Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
   constexpr Predicate kPred = Predicate::CompareYNear;
   std::optional<Sign> cross_sign;
@@ -102,8 +102,8 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
     // Two segments: their directions are differences of doubles, so p's exact value is not
     // needed. Going left mirrors both in x, which flips the sign. Parallel segments leaving p the
     // same way overlap (verticals never get here: compare_y_right_of orders them first).
-    Sign cr = cross_sign_exact(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b());
-    if (!right) cr = cr == Sign::Positive ? Sign::Negative : (cr == Sign::Negative ? Sign::Positive : Sign::Zero);
+    const Sign s = cross_sign_exact(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b());
+    const Sign cr = right ? s : -s;
     if (cr == Sign::Zero) return Comparison::Equal;
     return cr == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
   }
