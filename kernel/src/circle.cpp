@@ -71,31 +71,22 @@ Circle Circle::through(Point a, Point b, Point c) {
   return k;
 }
 
-namespace {
-// Circumcentre relative to a: u = a + (w * |v|^2 - v * |w|^2)^perp / (2 v x w), v = b - a, w = c - a.
-// All six coordinates are integers times 2^E (E the smallest exponent), so the formula runs on
-// integers and needs one gcd per coordinate at the end, not one per rational operation:
-// cx = (Ax d + Nx) / d * 2^E, r2 = (Nx^2 + Ny^2) / d^2 * 2^2E with d = 2 (v x w) in units of 2^2E.
-// Returns E; cx = X / d * 2^E, cy = Y / d * 2^E, r2 = R / d^2 * 2^2E.
-long circumcentre_integers(const Point* p, mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& d) {
-  const double in[6] = {p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y};
+bool Circle::integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& den) const {
+  if (!through_) return false;
+  // Circumcentre relative to a: u = a + (w |v|^2 - v |w|^2)^perp / (2 v x w), v = b - a, w = c - a.
+  // All six coordinates are integers times 2^E (E the smallest exponent), so the formula runs on
+  // integers: cx = (Ax d + Nx) / d, r2 = (Nx^2 + Ny^2) / d^2 with d = 2 (v x w), in units of 2^E.
+  const double in[6] = {p_[0].x, p_[0].y, p_[1].x, p_[1].y, p_[2].x, p_[2].y};
   mpz_class m[6];
   const long E = dyadic::to_integers(in, m, 6);
   const mpz_class vx = m[2] - m[0], vy = m[3] - m[1], wx = m[4] - m[0], wy = m[5] - m[1];
-  d = 2 * (vx * wy - vy * wx);
-  assert(sgn(d) != 0);
+  den = 2 * (vx * wy - vy * wx);
+  assert(sgn(den) != 0);
   const mpz_class v2 = vx * vx + vy * vy, w2 = wx * wx + wy * wy;
   const mpz_class nx = wy * v2 - vy * w2, ny = vx * w2 - wx * v2;
-  X = m[0] * d + nx;
-  Y = m[1] * d + ny;
+  X = m[0] * den + nx;
+  Y = m[1] * den + ny;
   R = nx * nx + ny * ny;
-  return E;
-}
-}  // namespace
-
-bool Circle::integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& den) const {
-  if (!through_) return false;
-  const long E = circumcentre_integers(p_, X, Y, R, den);
   // Fold 2^E in: into the numerators when E >= 0, into the denominator otherwise.
   if (E > 0) {
     mpz_mul_2exp(X.get_mpz_t(), X.get_mpz_t(), static_cast<mp_bitcnt_t>(E));
@@ -108,15 +99,16 @@ bool Circle::integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& d
 }
 
 void Circle::compute() const {
-  mpz_class X, Y, R, d;
-  const long E = circumcentre_integers(p_, X, Y, R, d);
-  Rational cx(X, d), cy(Y, d), r2(R, d * d);
-  cx.canonicalize();
-  cy.canonicalize();
-  r2.canonicalize();
-  dyadic::scale2(cx, E);
-  dyadic::scale2(cy, E);
-  dyadic::scale2(r2, 2 * E);
+  // Only circles through three points are lazy (the others are made with their exact values), so
+  // the integer form is there; one gcd per value.
+  mpz_class X, Y, R, den;
+  const bool through = integer_form(X, Y, R, den);
+  assert(through);
+  (void)through;
+  Rational cx, cy, r2;
+  dyadic::set_quotient(cx, X, den);
+  dyadic::set_quotient(cy, Y, den);
+  dyadic::set_quotient(r2, R, den * den);
   exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
   set_enclosures();  // the exact values' enclosures are tighter
 }

@@ -92,59 +92,59 @@ class LineCircleRecipe final : public RootPoint::Recipe {
   int sign_;
 };
 
-// Point b + sign sqrt(k) (-dy, dx) of two circles (see exact_circles).
-// Two circles through three points each, on integers: with cx_i = X_i / d_i, cy_i = Y_i / d_i,
-// r2_i = R_i / d_i^2 (Circle::integer_form) and e = d1 d2, the centres differ by (DX, DY) / e,
-// DX = X2 d1 - X1 d2; D = |c2 - c1|^2 = Dn / e^2 with Dn = DX^2 + DY^2; the radical line meets the
-// centre line at c1 + t0 (c2 - c1), t0 = (Dn + Rn) / (2 Dn), Rn = R1 d2^2 - R2 d1^2; the foot is
-// (X1 d2 Td + Tn DX, Y1 d2 Td + Tn DY) / (e Td) (Tn, Td: t0's numerator and denominator), and
-// h^2 / D = Hn / (Td^2 Dn), Hn = R1 d2^2 Td^2 - Tn^2 Dn. The same values as the rational formula
-// of exact_circles, with one gcd per coordinate at the end instead of one per operation.
-struct CirclePair {
-  mpz_class fx, fy, fden;  // the foot on the centre line: (fx, fy) / fden
-  mpz_class dx, dy, e;     // c2 - c1 = (dx, dy) / e
-  mpz_class hn, kd;        // h^2 / D = hn / kd, kd > 0; sign(hn) = sign(h^2)
+// The crossings of two circles with distinct centres: b -+ sqrt(k) (-dy, dx), where b is the foot
+// of their radical line on the centre line, d = c2 - c1 and k = h^2 / D (h the half chord,
+// D = |d|^2): none when k < 0, the one point b (a tangency) when k = 0. false when the centres
+// coincide.
+//
+// Circles through three points run on integers: with cx_i = X_i / d_i, cy_i = Y_i / d_i,
+// r2_i = R_i / d_i^2 (Circle::integer_form) and e = d1 d2, d = (DX, DY) / e with
+// DX = X2 d1 - X1 d2; D = Dn / e^2, Dn = DX^2 + DY^2; b = c1 + t0 d with t0 = Tn / Td,
+// Tn = Dn + R1 d2^2 - R2 d1^2, Td = 2 Dn, so b = (X1 d2 Td + Tn DX, Y1 d2 Td + Tn DY) / (e Td); and
+// k = Hn / (Td^2 Dn), Hn = R1 d2^2 Td^2 - Tn^2 Dn. The same values as the rational formula below,
+// with one gcd per coordinate at the end instead of one per operation (and neither circle's own
+// rationals computed).
+struct CircleCrossings {
+  Rational bx, by, dx, dy, k;
 };
-// false when either circle is not through three points, or the centres coincide.
-bool circle_pair(const Circle& c1, const Circle& c2, CirclePair* out) {
+bool circle_crossings(const Circle& c1, const Circle& c2, CircleCrossings* out) {
   mpz_class X1, Y1, R1, d1, X2, Y2, R2, d2;
-  if (!c1.integer_form(X1, Y1, R1, d1) || !c2.integer_form(X2, Y2, R2, d2)) return false;
-  out->e = d1 * d2;
-  out->dx = X2 * d1 - X1 * d2;
-  out->dy = Y2 * d1 - Y1 * d2;
-  const mpz_class Dn = out->dx * out->dx + out->dy * out->dy;
-  if (sgn(Dn) == 0) return false;
-  const mpz_class d1s = d1 * d1, d2s = d2 * d2;
-  const mpz_class Tn = Dn + R1 * d2s - R2 * d1s, Td = 2 * Dn;
-  out->fx = X1 * d2 * Td + Tn * out->dx;
-  out->fy = Y1 * d2 * Td + Tn * out->dy;
-  out->fden = out->e * Td;
-  const mpz_class Td2 = Td * Td;
-  out->hn = R1 * d2s * Td2 - Tn * Tn * Dn;
-  out->kd = Td2 * Dn;
+  if (c1.integer_form(X1, Y1, R1, d1) && c2.integer_form(X2, Y2, R2, d2)) {
+    const mpz_class e = d1 * d2, DX = X2 * d1 - X1 * d2, DY = Y2 * d1 - Y1 * d2;
+    const mpz_class Dn = DX * DX + DY * DY;
+    if (sgn(Dn) == 0) return false;
+    const mpz_class d1s = d1 * d1, d2s = d2 * d2;
+    const mpz_class Tn = Dn + R1 * d2s - R2 * d1s, Td = 2 * Dn, Td2 = Td * Td;
+    const mpz_class fden = e * Td;
+    dyadic::set_quotient(out->bx, X1 * d2 * Td + Tn * DX, fden);
+    dyadic::set_quotient(out->by, Y1 * d2 * Td + Tn * DY, fden);
+    dyadic::set_quotient(out->dx, DX, e);
+    dyadic::set_quotient(out->dy, DY, e);
+    dyadic::set_quotient(out->k, R1 * d2s * Td2 - Tn * Tn * Dn, Td2 * Dn);
+    return true;
+  }
+  out->dx = c2.cx() - c1.cx();
+  out->dy = c2.cy() - c1.cy();
+  const Rational D = out->dx * out->dx + out->dy * out->dy;
+  if (sgn(D) == 0) return false;
+  const Rational t0 = (D + c1.r2() - c2.r2()) / (2 * D);
+  out->bx = c1.cx() + t0 * out->dx;
+  out->by = c1.cy() + t0 * out->dy;
+  out->k = (c1.r2() - t0 * t0 * D) / D;
   return true;
 }
-Rational quotient(const mpz_class& n, const mpz_class& d) {
-  Rational q(n, d);
-  q.canonicalize();
-  return q;
-}
 
+// Point b + sign sqrt(k) (-dy, dx) of two circles (circle_crossings).
 class CircleCircleRecipe final : public RootPoint::Recipe {
  public:
   CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
       : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign) {}
   RootPoint::Exact compute() const override {
-    if (CirclePair k; circle_pair(*c1_, *c2_, &k)) {
-      const mpz_class s(sign_);
-      return {quotient(k.fx, k.fden), quotient(-s * k.dy, k.e), quotient(k.fy, k.fden), quotient(s * k.dx, k.e),
-              quotient(k.hn, k.kd)};
-    }
-    const Rational dx = c2_->cx() - c1_->cx(), dy = c2_->cy() - c1_->cy();
-    const Rational D = dx * dx + dy * dy;
-    const Rational t0 = (D + c1_->r2() - c2_->r2()) / (2 * D);
-    const Rational h2 = c1_->r2() - t0 * t0 * D;
-    return {c1_->cx() + t0 * dx, -sign_ * dy, c1_->cy() + t0 * dy, sign_ * dx, h2 / D};
+    CircleCrossings k;
+    const bool distinct = circle_crossings(*c1_, *c2_, &k);  // made only for circles that cross
+    assert(distinct);
+    (void)distinct;
+    return {k.bx, -sign_ * k.dy, k.by, sign_ * k.dx, k.k};
   }
 
  private:
@@ -263,41 +263,20 @@ std::vector<RootIntersection> exact_line_circle(Point a, Point b, const Circle& 
 
 CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
   CircleIntersection out;
-  if (CirclePair k; circle_pair(c1, c2, &k)) {
-    const int sh = sgn(k.hn);
-    if (sh < 0) return out;
-    const Rational bx = quotient(k.fx, k.fden), by = quotient(k.fy, k.fden);
-    if (sh == 0) {
-      out.points.push_back({RootPoint(bx, by), 2});
-      return out;
-    }
-    const Rational dx = quotient(k.dx, k.e), dy = quotient(k.dy, k.e), kk = quotient(k.hn, k.kd);
-    out.points.reserve(2);
-    out.points.push_back({RootPoint(bx, -dy, by, dx, kk), 1});
-    out.points.push_back({RootPoint(bx, dy, by, -dx, kk), 1});
-    sort_xy(out.points);
-    return out;
-  }
-  const Rational dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy();
-  const Rational D = dx * dx + dy * dy;
-  if (sgn(D) == 0) {
+  CircleCrossings k;
+  if (!circle_crossings(c1, c2, &k)) {
     out.same_circle = c1.r2() == c2.r2();
     return out;
   }
-  // The radical line meets the centre line at c1 + t0 d; the half chord h satisfies h^2 = r1^2 - t0^2 D.
-  const Rational t0 = (D + c1.r2() - c2.r2()) / (2 * D);
-  const Rational h2 = c1.r2() - t0 * t0 * D;
-  const int sh = sgn(h2);
-  if (sh < 0) return out;
-  const Rational bx = c1.cx() + t0 * dx, by = c1.cy() + t0 * dy;
-  if (sh == 0) {
-    out.points.push_back({RootPoint(bx, by), 2});
+  const int sk = sgn(k.k);
+  if (sk < 0) return out;
+  if (sk == 0) {
+    out.points.push_back({RootPoint(k.bx, k.by), 2});
     return out;
   }
-  // Points b -+ sqrt(h^2 / D) * (-dy, dx).
-  const Rational k = h2 / D;
-  out.points.push_back({RootPoint(bx, -dy, by, dx, k), 1});
-  out.points.push_back({RootPoint(bx, dy, by, -dx, k), 1});
+  out.points.reserve(2);
+  out.points.push_back({RootPoint(k.bx, -k.dy, k.by, k.dx, k.k), 1});
+  out.points.push_back({RootPoint(k.bx, k.dy, k.by, -k.dx, k.k), 1});
   sort_xy(out.points);
   return out;
 }
