@@ -35,17 +35,25 @@ double theta_minus_sin(double t) {
   return t * t2 * (1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800))));
 }
 
-}  // namespace
+// The shoelace term of u -> v about o.
+double chord_term(Point u, Point v, Point o) { return 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x)); }
 
-double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_to_right, Point o) {
-  const double chord = 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x));
-  if (!circle) return chord;
-  const double cx = circle->cx_approx().mid(), cy = circle->cy_approx().mid(), r2 = circle->r2_approx().mid();
+// The signed area between the chord u -> v and the arc of circle's upper or lower half over it.
+double circular_segment(Point u, Point v, const Circle& circle, bool upper, bool left_to_right) {
+  const double cx = circle.cx_approx().mid(), cy = circle.cy_approx().mid(), r2 = circle.r2_approx().mid();
   const double ax = u.x - cx, ay = u.y - cy, bx = v.x - cx, by = v.y - cy;
   const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);  // in [0, pi]
   const bool ccw = upper != left_to_right;  // lower halves run counterclockwise left to right
   const double segment = 0.5 * r2 * theta_minus_sin(theta);
-  return chord + (ccw ? segment : -segment);
+  return ccw ? segment : -segment;
+}
+
+}  // namespace
+
+double area_term(Point u, Point v, const Circle* circle, bool upper, bool left_to_right, Point o) {
+  const double chord = chord_term(u, v, o);
+  if (!circle) return chord;
+  return chord + circular_segment(u, v, *circle, upper, left_to_right);
 }
 
 double area_term(const XCurve& c, bool left_to_right, Point o) {
@@ -297,7 +305,7 @@ class ArrangementBuilder : public SweepVisitor {
       const Arrangement::Edge& e = a_.edges_[Arrangement::edge_of(h).index];
       const bool ltr = Arrangement::is_left_to_right(h);
       const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
-      sum += area_term(u, v, nullptr, false, ltr, o);  // the arcs' circular segments: compute_areas
+      sum += chord_term(u, v, o);  // the arcs' circular segments: compute_areas
       h = a_.halfedges_[h.index].next;
     } while (h != s);
     return sum;
@@ -319,8 +327,7 @@ class ArrangementBuilder : public SweepVisitor {
       const Arrangement::Edge& e = a_.edges_[i];
       const Arrangement::Support& sup = a_.supports_[e.support];
       if (!sup.circle) continue;
-      const Point u = at[e.left.index];
-      const double segment = area_term(u, at[e.right.index], sup.circle.get(), sup.upper, true, u);  // chord term 0
+      const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle, sup.upper, true);
       const std::uint32_t above = a_.halfedges_[2 * i].face.index, below = a_.halfedges_[2 * i + 1].face.index;
       if (above != 0) a_.faces_[above].area += segment;
       if (below != 0) a_.faces_[below].area -= segment;
