@@ -9,23 +9,12 @@
 
 using namespace arcsweep;
 
-// huge_pages.cpp hands every block to operator new under AddressSanitizer.
-#if defined(__SANITIZE_ADDRESS__)
-#define TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEST_ASAN 1
-#endif
-#endif
-
 TEST_CASE("huge-page blocks are usable memory of the size asked for", "[kernel][memory]") {
   for (const std::size_t bytes : {std::size_t{1}, std::size_t{4096}, kHugePageBytes - 1, kHugePageBytes,
                                   kHugePageBytes + 1, 3 * kHugePageBytes + 12345}) {
     auto* p = static_cast<unsigned char*>(huge_page_allocate(bytes));
     REQUIRE(p != nullptr);
-#if defined(__linux__) && !defined(TEST_ASAN)
-    if (bytes >= kHugePageBytes) CHECK(reinterpret_cast<std::uintptr_t>(p) % kHugePageBytes == 0);
-#endif
+    if (kHugePageBlocksMapped && bytes >= kHugePageBytes) CHECK(reinterpret_cast<std::uintptr_t>(p) % kHugePageBytes == 0);
     for (std::size_t i = 0; i < bytes; ++i) p[i] = static_cast<unsigned char>(i * 7);
     bool same = true;
     for (std::size_t i = 0; i < bytes; ++i) same = same && p[i] == static_cast<unsigned char>(i * 7);

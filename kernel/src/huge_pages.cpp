@@ -7,19 +7,9 @@
 #include <sys/mman.h>
 #endif
 
-// Under AddressSanitizer every block comes from operator new, so that ASan keeps checking the
-// large arrays too (it cannot see into blocks mapped here).
-#if defined(__SANITIZE_ADDRESS__)
-#define ARCSWEEP_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ARCSWEEP_ASAN 1
-#endif
-#endif
-
 namespace arcsweep {
 
-#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(ARCSWEEP_ASAN)
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(ARCSWEEP_HUGE_PAGES_ASAN)
 namespace {
 constexpr std::size_t round_up(std::size_t bytes) { return (bytes + kHugePageBytes - 1) & ~(kHugePageBytes - 1); }
 }  // namespace

@@ -21,6 +21,22 @@ namespace arcsweep {
 /// Blocks at least this large (bytes) are mapped on their own and advised.
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
+// Under AddressSanitizer every block comes from operator new, so that ASan keeps checking the
+// large arrays too (it cannot see into blocks mapped by hand).
+#if defined(__SANITIZE_ADDRESS__)
+#define ARCSWEEP_HUGE_PAGES_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARCSWEEP_HUGE_PAGES_ASAN 1
+#endif
+#endif
+/// Whether large blocks are mapped (2 MiB-aligned) here, rather than taken from operator new.
+#if defined(__linux__) && !defined(ARCSWEEP_HUGE_PAGES_ASAN)
+inline constexpr bool kHugePageBlocksMapped = true;
+#else
+inline constexpr bool kHugePageBlocksMapped = false;
+#endif
+
 /// A block of `bytes` (throws std::bad_alloc); large blocks as described above.
 void* huge_page_allocate(std::size_t bytes);
 /// Releases a block from huge_page_allocate(bytes), the same `bytes`.
