@@ -303,7 +303,7 @@ TEST_CASE("forget_exact: a lazy point recomputes the same exact value", "[kernel
   CHECK(given.exact().ax == Rational(1, 3));
 }
 
-TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic", "[kernel][constructions]") {
+TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in their enclosures", "[kernel][constructions]") {
   // The exact crossing runs on integers (in 128 bits when the aligned coordinates are small, on
   // GMP integers otherwise); the reference here is the textbook formula in rationals.
   Rng rng(20261214);
@@ -317,13 +317,13 @@ TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic
     *y = ay + l * uy;
     return true;
   };
-  std::uniform_int_distribution<int> small(-20, 20), kind(0, 5);
+  std::uniform_int_distribution<int> small(-20, 20), kind(0, 7);
   std::uniform_real_distribution<double> unit(-1, 1);
-  int fast = 0, checked = 0, parallel = 0;
-  for (int i = 0; i < 4000; ++i) {
+  int fast = 0, checked = 0, parallel = 0, enclosed = 0, narrow = 0;
+  for (int i = 0; i < 8000; ++i) {
     const int k = kind(rng);
     const auto make = [&]() -> double {
-      switch (k) {
+      switch (k >= 6 ? 4 : k) {  // kinds 6 and 7: generic points, made ill-conditioned below
         case 0: return small(rng);                                   // a grid
         case 1: return std::ldexp(small(rng), -7);                   // a grid scaled by 2^-7
         case 2: return std::ldexp(small(rng), 28);                   // near the 2^31 limit
@@ -333,14 +333,18 @@ TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic
       }
     };
     const Point a{make(), make()}, b{make(), make()}, c{make(), make()};
-    // Every tenth grid case parallel on purpose (c + (b - a) is exact there).
-    const Point d = (k <= 1 && i % 10 == 0) ? Point{c.x + (b.x - a.x), c.y + (b.y - a.y)} : Point{make(), make()};
+    Point d{make(), make()};
+    if (k <= 1 && i % 10 == 0) d = Point{c.x + (b.x - a.x), c.y + (b.y - a.y)};  // parallel on purpose (exact there)
+    // Nearly parallel lines (the crossing far from its inputs' accuracy: the enclosure is wide), and
+    // lines crossing near an end of one of them (N nearly zero).
+    if (k == 6) d = Point{c.x + (b.x - a.x) * (1 + std::ldexp(unit(rng), -small(rng) - 30)), c.y + (b.y - a.y)};
+    const Point c2 = k == 7 ? Point{a.x + std::ldexp(unit(rng), -40), a.y + std::ldexp(unit(rng), -40)} : c;
     Rational rx, ry;
-    const bool crosses = reference(a, b, c, d, &rx, &ry);
+    const bool crosses = reference(a, b, c2, d, &rx, &ry);
     for (const bool exact_only : {false, true}) {
       set_force_exact(exact_only);
       RootPoint p;
-      const bool got = intersect_lines(a, b, c, d, &p);
+      const bool got = intersect_lines(a, b, c2, d, &p);
       set_force_exact(false);
       if (!crosses) {
         // Parallel lines: the exact path says so; the filtered one never claims a crossing it
@@ -350,6 +354,18 @@ TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic
         continue;
       }
       REQUIRE(got);
+      // The enclosure made before any exact arithmetic contains the exact crossing.
+      const Interval ex = p.x_approx(), ey = p.y_approx();
+      const auto in = [](const Interval& v, const Rational& r) {  // (overflowed bounds are infinite)
+        if (std::isnan(v.lo()) || std::isnan(v.hi())) return true;  // no enclosure: every filter defers
+        return (std::isinf(v.lo()) || Rational(v.lo()) <= r) && (std::isinf(v.hi()) || r <= Rational(v.hi()));
+      };
+      const bool inside = in(ex, rx) && in(ey, ry);
+      CHECK(inside);
+      enclosed += inside && !exact_only;
+      const double w = std::max(ex.hi() - ex.lo(), ey.hi() - ey.lo());
+      const double m = std::max({std::fabs(rx.get_d()), std::fabs(ry.get_d()), 1e-300});
+      narrow += !exact_only && w <= 1e-13 * m;
       const RootPoint::Exact e = p.exact();
       CHECK(e.ax == rx);
       CHECK(e.ay == ry);
@@ -358,9 +374,11 @@ TEST_CASE("intersect_lines: crossings on integers agree with rational arithmetic
     }
     fast += k <= 2;
   }
-  CHECK(checked > 7000);
+  CHECK(checked > 14000);
   CHECK(parallel > 100);
   CHECK(fast > 1500);
+  CHECK(enclosed > 7000);
+  CHECK(narrow > 4000);  // most enclosures are a few ulps wide (the generic and grid cases)
 }
 
 TEST_CASE("circle-circle crossings on integers agree with the rational formula", "[kernel][constructions]") {

@@ -375,20 +375,79 @@ bool few_bits(double v) {
 }
 }  // namespace
 
+// The crossing X = a + L (b - a), L = N / D, N = (c - a) x (d - c), D = (b - a) x (d - c), of the
+// lines through a, b and c, d, evaluated once in doubles, with a forward error bound instead of
+// interval arithmetic (about a tenth of the work, and a tighter enclosure). u = 2^-53; every
+// operation is fl(s) = s (1 + e), |e| <= u, because the guards below keep every nonzero
+// intermediate within 2^-900 .. 2^700 (no underflow, no overflow).
+//  * A difference ux = fl(bx - ax) is within 1.01u |ux| of the exact one (zero exactly when the
+//    exact one is). A product of two differences, t = fl(ux vy), is within 3.02u |t| of the exact
+//    product; so d = fl(t1 - t2) is within Ed = 5u (|t1| + |t2|) of D (4.1u would do; the slack
+//    also covers computing Ed itself), and n likewise within En of N.
+//  * |d| > 2 Ed: D has d's sign and |D| >= |d| - Ed. Then |n/d - N/D| <= (|n/d| Ed + En) / (|d| - Ed),
+//    and l = fl(n/d) is within 1.01u |l| of n/d: |l - L| <= El.
+//  * x = fl(ax + fl(l ux)) is within 1.01u |x| + 1.01u |l ux| + El |ux| + (|l| + El) 1.01u |ux| of X.
+//    The bound used, Ex, has 3u |x| instead of 1.01u |x| and a factor 1 + 2^-40 on the whole: that
+//    covers the rounding of the bound's own arithmetic and of x - Ex and x + Ex, so the interval
+//    [fl(x - Ex), fl(x + Ex)] contains X.
+// Exact cases stay exact: ux == 0 means X = ax; En == 0 (both products of N zero, so N = 0) means
+// X = a. False when a guard fails or the sign of D is not certain: the interval code decides then.
 namespace {
+bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
+  constexpr double u = 0x1p-53, kMax = 0x1p200, kMin = 0x1p-200;
+  for (const double v : {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})
+    if (!(std::fabs(v) <= kMax)) return false;  // also NaN
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = d.x - c.x, vy = d.y - c.y, wx = c.x - a.x, wy = c.y - a.y;
+  for (const double v : {ux, uy, vx, vy, wx, wy})
+    if (v != 0 && std::fabs(v) < kMin) return false;
+  const double t1 = ux * vy, t2 = uy * vx, t3 = wx * vy, t4 = wy * vx;
+  const double den = t1 - t2, num = t3 - t4;
+  const double ed = 5 * u * (std::fabs(t1) + std::fabs(t2)), en = 5 * u * (std::fabs(t3) + std::fabs(t4));
+  if (!(std::fabs(den) > 2 * ed)) return false;
+  if (en == 0) {  // N = 0 exactly: the crossing is a
+    *x = Interval(a.x);
+    *y = Interval(a.y);
+    return true;
+  }
+  const double l = num / den, al = std::fabs(l);
+  if (l != 0 && (al < kMin || al > kMax)) return false;
+  const double el = (al * (1 + 2 * u) * ed + en) / (std::fabs(den) - ed) + 2 * u * al;
+  const auto coordinate = [&](double a0, double du) {
+    if (du == 0) return Interval(a0);  // the line through a, b has this coordinate exactly
+    const double p = l * du, v = a0 + p, adu = std::fabs(du);
+    const double e = (1 + 0x1p-40) * (3 * u * std::fabs(v) + 2 * u * std::fabs(p) + el * adu * (1 + 2 * u) + 2 * u * al * adu);
+    return Interval(v - e, v + e);
+  };
+  *x = coordinate(a.x, ux);
+  *y = coordinate(a.y, uy);
+  return true;
+}
+
 // intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through
 // c, d) keeps their shared lines, else the four points.
 bool intersect_lines_of(Point a, Point b, Point c, Point d, const XCurve* s1, const XCurve* s2, RootPoint* out) {
   if (!force_exact()) {
-    const Interval ax(a.x), ay(a.y);
-    const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
-    const Interval vx = Interval(d.x) - Interval(c.x), vy = Interval(d.y) - Interval(c.y);
-    const Interval den = ux * vy - uy * vx;
-    const std::optional<Sign> sd = den.sign();
-    if (sd && *sd != Sign::Zero) {
-      const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
-      const Interval lambda = (wx * vy - wy * vx) / den;
-      const Interval x = ax + lambda * ux, y = ay + lambda * uy;
+    Interval x, y;
+    bool known = crossing_enclosure(a, b, c, d, &x, &y);
+    if (!known) {
+      const Interval ax(a.x), ay(a.y);
+      const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
+      const Interval vx = Interval(d.x) - Interval(c.x), vy = Interval(d.y) - Interval(c.y);
+      const Interval den = ux * vy - uy * vx;
+      const std::optional<Sign> sd = den.sign();
+      if (sd && *sd != Sign::Zero) {
+        const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
+        const Interval lambda = (wx * vy - wy * vx) / den;
+        x = ax + lambda * ux;
+        y = ay + lambda * uy;
+        known = true;
+      }
+    }
+    if (known && x.is_point() && y.is_point()) {  // certified enclosures of width zero: exact
+      *out = RootPoint(Point{x.lo(), y.lo()});
+      return true;
+    }
+    if (known) {
       // Inputs on a grid cross at grid-like points, which are often doubles. When the middle of
       // both enclosures is a double with few significant bits, test exactly whether it is the
       // crossing: then the point is a plain double and later comparisons need no GMP. (Generic
