@@ -281,6 +281,14 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
       // p above the line through a and b (a left of b) is a left turn a -> b -> p.
       if (p.is_double()) {
         if (const std::optional<Orientation> o = orientation_filter(a, b, p.to_point())) return cmp_of(*o);
+      } else {
+        // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner (lowest
+        // y; largest x when the line rises, else smallest) and greatest at the opposite one: the
+        // filter at those two double corners decides without interval products.
+        const bool rises = b.y > a.y;
+        const Interval &px = p.x_approx(), &py = p.y_approx();
+        if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
+        if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
       }
       const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
                          (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
