@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <deque>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -76,6 +75,10 @@ class FlatLists {
     std::uint32_t front() const { return p[0]; }
     std::uint32_t back() const { return p[n - 1]; }
   };
+  void reserve(std::size_t lists, std::size_t items) {
+    offset_.reserve(lists + 1);
+    data_.reserve(items);
+  }
   void add(std::size_t n) {
     data_.resize(data_.size() + n);
     offset_.push_back(static_cast<std::uint32_t>(data_.size()));  // ids are 32-bit: so are their counts
@@ -97,7 +100,12 @@ static_assert(sizeof(Arrangement::Vertex) <= sizeof(RootPoint) + 8, "Vertex grew
 
 class ArrangementBuilder : public SweepVisitor {
  public:
-  explicit ArrangementBuilder(Arrangement& a) : a_(a) {}
+  // Room for `vertices` vertices and `edges` edges in the rotation lists (each edge is in one left
+  // and one right list), so that they do not grow by copies.
+  ArrangementBuilder(Arrangement& a, std::size_t vertices, std::size_t edges) : a_(a) {
+    left_.reserve(vertices, edges);
+    right_.reserve(vertices, edges);
+  }
 
   void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) override {
     assert(v == a_.vertices_.size());
@@ -269,14 +277,15 @@ class ArrangementBuilder : public SweepVisitor {
     // Breadth-first over faces from the unbounded one (winding 0): crossing an edge upwards adds
     // its crossing number.
     std::vector<bool> done(a_.faces_.size(), false);
-    std::deque<std::uint32_t> queue{0};
+    std::vector<std::uint32_t> queue{0};  // every face enters once: a vector, read from `next`
+    queue.reserve(a_.faces_.size());
     done[0] = true;
-    while (!queue.empty()) {
-      const std::uint32_t f = queue.front();
-      queue.pop_front();
+    std::vector<HalfedgeId> starts;
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const std::uint32_t f = queue[next];
       const Arrangement::Face& face = a_.faces_[f];
       const Arrangement::HoleRange holes = a_.holes(FaceId(f));
-      std::vector<HalfedgeId> starts(holes.begin(), holes.end());
+      starts.assign(holes.begin(), holes.end());
       if (face.outer.valid()) starts.push_back(face.outer);
       for (const HalfedgeId s : starts) {
         HalfedgeId h = s;
@@ -471,7 +480,7 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.vertices_.reserve(guess);
   a.edges_.reserve(guess);
   a.curve_refs_.reserve(guess);
-  ArrangementBuilder builder(a);
+  ArrangementBuilder builder(a, guess, guess);
   a.sweep_stats_ = sweep(pieces.pieces, builder);
   // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
   // that they and the sweep's structures are never in memory together; then the pieces go,

@@ -52,10 +52,15 @@ class RegionSweep {
     up_[bot_] = bup_[bot_] = top_;
     down_[top_] = bdown_[top_] = bot_;
     gap_.assign(ne + 1, Gap{});
+    // About one piece per vertex (walls from every vertex); the per-vertex lists are reused.
+    out_.trapezoids.reserve(a.number_of_vertices());
+    for (std::vector<std::uint32_t>* l : {&L_, &R_, &LB_, &RB_}) l->reserve(8);
   }
 
   void run() {
     std::vector<EdgeId> left, right;
+    left.reserve(8);
+    right.reserve(8);
     for (std::uint32_t v = 0; v < a_.number_of_vertices(); ++v) {
       a_.incident_edges(VertexId(v), left, right);
       step(v, left, right);
@@ -449,6 +454,7 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   Triangulation out;
   Corners corners(a, out);
   out.triangles.reserve(2 * d.trapezoids.size());
+  out.vertices.reserve(a.number_of_vertices() + d.trapezoids.size());
   const auto corners_of = [&](const Trapezoid& t) {
     std::uint32_t k[4];
     for (int i = 0; i < 4; ++i) k[i] = corners.key(corner_edge(t, i).index, corner_wall(t, i), i == 0 || i == 3, i >= 2);
@@ -469,6 +475,11 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   }
   std::vector<PieceCorners> run;
   Scratch scratch;
+  run.reserve(16);
+  for (std::vector<std::uint32_t>* v : {&scratch.lower, &scratch.upper}) v->reserve(32);
+  scratch.u.reserve(64);
+  scratch.st.reserve(64);
+  scratch.tris.reserve(64);
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) {
     run.clear();
     for (std::uint32_t i = start[p]; i < start[p + 1]; ++i) run.push_back(corners_of(d.trapezoids[order[i]]));

@@ -278,6 +278,7 @@ class Sweep {
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
         tested_(&live_) {
     live_.assign(pieces.size(), kNone);
+    for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
     // xy order of the left ends. When all are doubles (segment inputs), sort them
