@@ -6,6 +6,7 @@
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/sign.hpp>
+#include <arcsweep/kernel/stats.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
 
 namespace arcsweep {
@@ -24,9 +25,17 @@ Comparison compare_xy(const RootPoint& p, const RootPoint& q);
 /// xy-lexicographic order of two double points (exact).
 inline bool xy_less(Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 /// compare_xy(p, q) == Smaller; two double points (input ends, most events of a sweep) are
-/// compared as doubles inline, which is exact.
+/// compared as doubles inline, which is exact, and disjoint x enclosures (certified) decide inline
+/// too, counted as compare_x's filter counts them: the event queue's comparisons mostly end there.
 inline bool xy_less(const RootPoint& p, const RootPoint& q) {
   if (p.is_double() && q.is_double()) return xy_less(p.to_point(), q.to_point());
+  if (!force_exact()) {
+    const Interval &px = p.x_approx(), &qx = q.x_approx();
+    if (px.hi() < qx.lo() || px.lo() > qx.hi()) {
+      ++filter_stats(Predicate::CompareX).calls;
+      return px.hi() < qx.lo();
+    }
+  }
   return compare_xy(p, q) == Comparison::Smaller;
 }
 /// Compare p's y with the y of the circle's centre.
