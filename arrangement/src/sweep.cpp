@@ -554,7 +554,8 @@ class Sweep {
       if (!tested_.insert(key)) return;
     }
     ++stats_.intersection_tests;
-    XIntersection x = intersect(sa.curve, sb.curve);
+    XIntersection& x = crossing_;
+    intersect(sa.curve, sb.curve, &x);
     assert(!x.overlap || compare_xy(x.overlap_right, p) != Comparison::Larger);
     if (both_leave_p) {
       std::size_t near = 0, which = 0;
@@ -618,6 +619,7 @@ class Sweep {
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
+  XIntersection crossing_;                                // find_intersections' result, reused
 
   friend struct StatusLess;
 };

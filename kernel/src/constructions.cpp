@@ -583,28 +583,48 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
 
 }  // namespace
 
+namespace {
+// Two segment pieces; common is an end they visibly share, if any; out->points is empty.
+void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
+  // The points defining each line against the other line, exactly (the filter nearly always
+  // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
+  // them, and so the piece, misses the other line: no common point, and no lazy point built.
+  const Orientation o1 = orientation(c1.line_a(), c1.line_b(), c2.line_a());
+  const Orientation o2 = orientation(c1.line_a(), c1.line_b(), c2.line_b());
+  if (o1 == Collinear && o2 == Collinear) {
+    *out = overlap_of(c1, c2);
+    return;
+  }
+  if (common) {
+    out->points.push_back({*common, 1});
+    return;
+  }
+  if (o1 == o2) return;
+  if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return;
+  RootPoint p;
+  if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) && on_piece(p, c1) &&
+      on_piece(p, c2))
+    out->points.push_back({std::move(p), 1});
+}
+}  // namespace
+
+void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  if (!c1.is_segment() || !c2.is_segment()) {
+    *out = intersect(c1, c2);
+    return;
+  }
+  out->points.clear();  // its storage stays: no allocation
+  out->overlap = false;
+  intersect_segments(c1, c2, shared_end(c1, c2), out);
+}
+
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
   // Curves that share an end meet there; report that very point (not a computed copy of it, which
   // would need exact arithmetic to be recognised).
   const RootPoint* common = shared_end(c1, c2);
   if (c1.is_segment() && c2.is_segment()) {
-    // The points defining each line against the other line, exactly (the filter nearly always
-    // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
-    // them, and so the piece, misses the other line: no common point, and no lazy point built.
-    const Orientation o1 = orientation(c1.line_a(), c1.line_b(), c2.line_a());
-    const Orientation o2 = orientation(c1.line_a(), c1.line_b(), c2.line_b());
-    if (o1 == Collinear && o2 == Collinear) return overlap_of(c1, c2);
-    if (common) {
-      out.points.push_back({*common, 1});
-      return out;
-    }
-    if (o1 == o2) return out;
-    if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return out;
-    RootPoint p;
-    if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) &&
-        on_piece(p, c1) && on_piece(p, c2))
-      out.points.push_back({std::move(p), 1});
+    intersect_segments(c1, c2, common, &out);
     return out;
   }
   if (c1.is_segment() != c2.is_segment()) {

@@ -53,6 +53,8 @@ struct XIntersection {
   RootPoint overlap_left, overlap_right; ///< ... from here to here (overlap only)
 };
 XIntersection intersect(const XCurve& c1, const XCurve& c2);
+/// The same into *out, reusing its storage: no allocation for two segments (a sweep's common case).
+void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out);
 /// The point of the line through a and b (a.x != b.x) at the x-coordinate of p: exact and lazy
 /// (rational for rational x, one-root in p's root otherwise).
 RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p);
