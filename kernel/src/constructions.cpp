@@ -395,11 +395,12 @@ bool few_bits(double v) {
 namespace {
 bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
   constexpr double u = 0x1p-53, kMax = 0x1p200, kMin = 0x1p-200;
-  for (const double v : {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})
-    if (!(std::fabs(v) <= kMax)) return false;  // also NaN
+  const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
+  if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
+    return false;
   const double ux = b.x - a.x, uy = b.y - a.y, vx = d.x - c.x, vy = d.y - c.y, wx = c.x - a.x, wy = c.y - a.y;
-  for (const double v : {ux, uy, vx, vy, wx, wy})
-    if (v != 0 && std::fabs(v) < kMin) return false;
+  const auto fine = [&](double v) { return v == 0 || std::fabs(v) >= kMin; };
+  if (!(fine(ux) && fine(uy) && fine(vx) && fine(vy) && fine(wx) && fine(wy))) return false;
   const double t1 = ux * vy, t2 = uy * vx, t3 = wx * vy, t4 = wy * vx;
   const double den = t1 - t2, num = t3 - t4;
   const double ed = 5 * u * (std::fabs(t1) + std::fabs(t2)), en = 5 * u * (std::fabs(t3) + std::fabs(t4));
