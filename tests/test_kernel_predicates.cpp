@@ -438,6 +438,37 @@ TEST_CASE("order of random curves next to a common point agrees with a numeric c
   CHECK(checked > 5000);
 }
 
+TEST_CASE("order of segments leaving a common point in nearly the same direction: the exact cross product",
+          "[kernel][predicates][degenerate]") {
+  // The second direction is the first scaled by a factor that is not a power of two and rounded,
+  // so the two are parallel up to rounding: the sign of the cross product is in the last bits of
+  // its products, where a filter with too small an error bound answers from noise.
+  Rng rng(20261216);
+  std::uniform_real_distribution<double> unit(-1, 1), factor(1.1, 7.9);
+  int decided = 0, equal_dirs = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Point p{unit(rng) * 100, unit(rng) * 100};
+    // Every 50th a power of two: exactly parallel (one overlapping line, Equal).
+    const double dx = 1 + std::fabs(unit(rng)) * 50, dy = unit(rng) * 50, k = i % 50 == 0 ? 4 : factor(rng);
+    const bool right = i % 2 == 0;
+    const double s = right ? 1 : -1;
+    const Point q1{p.x + s * dx, p.y + dy}, q2{p.x + s * (k * dx), p.y + k * dy};
+    const XCurve c1 = seg(p, q1), c2 = seg(p, q2);
+    const Rational ux1 = Rational(q1.x) - Rational(p.x), uy1 = Rational(q1.y) - Rational(p.y);
+    const Rational ux2 = Rational(q2.x) - Rational(p.x), uy2 = Rational(q2.y) - Rational(p.y);
+    const int cross = sgn(ux1 * uy2 - uy1 * ux2);  // > 0: c2 turns left of c1
+    // Right of p, c2 turning left of c1 is above it; left of p (mirrored) below it.
+    const int expected = cross == 0 ? 0 : ((cross > 0) == right ? -1 : 1);
+    const RootPoint rp = p;
+    const Comparison c = right ? compare_y_right_of(c1, c2, rp) : compare_y_left_of(c1, c2, rp);
+    CHECK(to_int(c) == expected);
+    decided += expected != 0;
+    equal_dirs += expected == 0;
+  }
+  CHECK(decided > 15000);
+  CHECK(equal_dirs > 10);
+}
+
 TEST_CASE("filtered answers equal forced-exact answers", "[kernel][predicates]") {
   Rng rng(18);
   std::vector<RootPoint> pool = vertex_pool(rng);

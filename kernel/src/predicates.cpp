@@ -86,11 +86,30 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
   });
 }
 
+// The sign of (b1 - a1) x (b2 - a2) when the rounded determinant is farther from zero than its
+// error bound: each difference within u of its value relatively (u = 2^-53), each product
+// within 3.02u |t| of the exact one, so |d - D| <= 4.1u (|t1| + |t2|) < 5u (|t1| + |t2|). A product
+// that underflowed is off by at most 2^-1075, far below the bound once |t1| + |t2| >= 2^-960.
+std::optional<Sign> cross_sign_filter(Point a1, Point b1, Point a2, Point b2) {
+  const double t1 = (b1.x - a1.x) * (b2.y - a2.y), t2 = (b1.y - a1.y) * (b2.x - a2.x);
+  const double d = t1 - t2, sum = std::fabs(t1) + std::fabs(t2);
+  if (!(sum >= 0x1p-960) || !std::isfinite(sum)) return std::nullopt;
+  const double err = 5 * 0x1p-53 * sum;
+  if (d > err) return Sign::Positive;
+  if (-d > err) return Sign::Negative;
+  return std::nullopt;
+}
+
 // Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
 Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
   constexpr Predicate kPred = Predicate::CompareYNear;
   std::optional<Sign> cross_sign;
   if (count_call(kPred)) {
+    // Two segments: their directions are differences of doubles (no enclosure of p needed).
+    if (c1.is_segment() && c2.is_segment()) {
+      if (const std::optional<Sign> s = cross_sign_filter(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b()))
+        return (right ? *s : -*s) == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+    }
     const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
     cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
     if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
