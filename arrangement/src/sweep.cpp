@@ -216,7 +216,6 @@ struct Strand {
   std::uint32_t generation = 0;         // bumped when the slot is reused
   std::uint32_t mark = 0;               // event number that last listed it as ending there
   bool alive = false;                   // false once closed or merged into a bundle
-  EventMap::iterator right_event;       // the event of its right end (map iterators are stable)
   StatusIter at;                        // its node in the status line, when in_status
 };
 
@@ -268,9 +267,9 @@ class PairSet {
 
 class Sweep {
  public:
-  // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it: the
-  // event queue then holds only the right ends of active strands and pending intersections, and
-  // strand slots only the active strands.
+  // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it, and
+  // leave it in xy order of their right ends: the event queue holds only pending intersections
+  // (and the starts of bundles' rests), and strand slots only the active strands.
   Sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor)
       : visitor_(visitor),
         pieces_(pieces),
@@ -281,47 +280,67 @@ class Sweep {
     for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
-    // xy order of the left ends. When all are doubles (segment inputs), sort them
-    // as a compact array of keys: the comparisons then read contiguous memory, not the pieces.
-    const bool all_double = std::all_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.curve.left().is_double(); });
+    ends_ = order_;
+    sort_by(order_, [](const Piece& p) -> const RootPoint& { return p.curve.left(); });
+    sort_by(ends_, [](const Piece& p) -> const RootPoint& { return p.curve.right(); });
+  }
+
+  // Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
+  // (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
+  template <class End>
+  void sort_by(std::vector<std::uint32_t>& ids, End end) const {
+    const bool all_double = std::all_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return end(p).is_double(); });
     if (all_double) {
       struct Key {
         double x, y;
         std::uint32_t i;
       };
-      std::vector<Key> keys(pieces.size());
-      for (std::uint32_t i = 0; i < pieces.size(); ++i) {
-        const Point p = pieces[i].curve.left().to_point();
-        keys[i] = {p.x, p.y, i};
+      std::vector<Key> keys(ids.size());
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const Point p = end(pieces_[ids[k]]).to_point();
+        keys[k] = {p.x, p.y, ids[k]};
       }
-      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {  // ties by index
+      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
         return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
       });
-      for (std::size_t k = 0; k < keys.size(); ++k) order_[k] = keys[k].i;
+      for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
     } else {
-      std::sort(order_.begin(), order_.end(),
-                [&](std::uint32_t a, std::uint32_t b) { return xy_less(pieces[a].curve.left(), pieces[b].curve.left()); });
+      std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const RootPoint &pa = end(pieces_[a]), &pb = end(pieces_[b]);
+        return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
+      });
     }
   }
 
   SweepStats run() {
-    std::size_t next = 0;
     for (;;) {
-      // Feed the pieces whose left end comes no later than the first pending event.
-      while (next < order_.size()) {
-        const std::uint32_t i = order_[next];
-        const Piece& pc = pieces_[i];
-        if (!events_.empty() && xy_less(events_.begin()->first, pc.curve.left())) break;
-        const std::uint32_t id =
-            new_strand(pc.curve, Refs(CurveRef{pc.input, pc.curve.directed_right()}), i);
-        events_.try_emplace(events_.begin(), pc.curve.left())->second.items.push_back({Event::Start, id, 0});
-        ++next;
+      // The next event point: the least of the next left end, the next right end and the first
+      // pending intersection (the queue holds only those, and the starts of bundles' rests).
+      const RootPoint* next = nullptr;
+      const auto consider = [&](const RootPoint& q) {
+        if (!next || xy_less(q, *next)) next = &q;
+      };
+      if (next_start_ < order_.size()) consider(pieces_[order_[next_start_]].curve.left());
+      if (next_end_ < ends_.size()) consider(pieces_[ends_[next_end_]].curve.right());
+      if (!events_.empty()) consider(events_.begin()->first);
+      if (!next) break;
+      const RootPoint p = *next;
+      // Everything at p (each source's next point is >= p, so "not after p" means "at p"): the
+      // queued event, then the pieces starting at p (made strands now), then the strands ending.
+      Event e;
+      if (!events_.empty() && !xy_less(p, events_.begin()->first)) {
+        e = std::move(events_.begin()->second);
+        events_.erase(events_.begin());
       }
-      if (events_.empty()) break;
-      auto it = events_.begin();
-      const RootPoint p = it->first;
-      Event e = std::move(it->second);
-      events_.erase(it);
+      for (; next_start_ < order_.size() && !xy_less(p, pieces_[order_[next_start_]].curve.left()); ++next_start_) {
+        const std::uint32_t i = order_[next_start_];
+        const Piece& pc = pieces_[i];
+        e.items.push_back({Event::Start, new_strand(pc.curve, Refs(CurveRef{pc.input, pc.curve.directed_right()}), i), 0});
+      }
+      for (; next_end_ < ends_.size() && !xy_less(p, pieces_[ends_[next_end_]].curve.right()); ++next_end_) {
+        const std::uint32_t s = live_[ends_[next_end_]];
+        if (s != kNone) e.items.push_back({Event::End, s, strands_[s].generation});
+      }
       process_event(p, e);
       // Behind the sweep line a point is only compared again where a strand starting at it is
       // (rarely exactly); its exact value, if it needed one (degenerate inputs: equal x of
@@ -332,7 +351,6 @@ class Sweep {
     return stats_;
   }
 
- private:
   // 1. find the strands through p; 2. close them (edges) and split those that go on;
   // 3. order and bundle the strands leaving p; 4. report the vertex; 5. replace the range in the
   // status line; 6. test the new neighbours for intersections right of p.
@@ -355,7 +373,7 @@ class Sweep {
         XCurve rest = strands_[s].curve.with_ends(p, strands_[s].curve.right());
         Refs refs = strands_[s].refs;
         const std::uint32_t piece = strands_[s].piece;
-        right.push_back(new_strand(std::move(rest), std::move(refs), piece, strands_[s].right_event));
+        right.push_back(new_strand(std::move(rest), std::move(refs), piece));
       }
     }
     e.items.for_each([&](const Event::Item& it) {
@@ -572,14 +590,10 @@ class Sweep {
       }
   }
 
-  // Every strand is registered at the event of its right end when it is made; live_[piece] is the
-  // strand that now carries the piece (the geometry owner of a bundle).
+  // live_[piece] is the strand that now carries the piece (the geometry owner of a bundle). Every
+  // strand ends where its piece ends (splits keep the right end, a bundle ends where its owner
+  // does, rests keep their member's), so the event of a strand's end is found through its piece.
   std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece) {
-    const EventMap::iterator ev = events_.try_emplace(c.right()).first;
-    return new_strand(std::move(c), std::move(refs), piece, ev);
-  }
-  // The same, for a strand whose right end is a known event (a split keeps its right end).
-  std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece, EventMap::iterator right_event) {
     std::uint32_t id;
     if (!free_.empty()) {
       id = free_.back();
@@ -590,8 +604,6 @@ class Sweep {
     }
     Strand& s = strands_[id];
     ++s.generation;
-    right_event->second.items.push_back({Event::End, id, s.generation});
-    s.right_event = right_event;
     s.curve = std::move(c);
     s.refs = std::move(refs);
     s.left_vertex = kNone;
@@ -607,6 +619,8 @@ class Sweep {
   SweepVisitor& visitor_;
   const BigVector<Piece>& pieces_;
   std::vector<std::uint32_t> order_;   // pieces in xy order of their left ends
+  std::vector<std::uint32_t> ends_;    // pieces in xy order of their right ends
+  std::size_t next_start_ = 0, next_end_ = 0;  // the next of each to reach
   std::vector<Strand> strands_;        // slots; free_ lists the reusable ones
   std::vector<std::uint32_t> free_;
   NodeArena arena_;                    // before the containers whose nodes it holds
