@@ -369,8 +369,10 @@ class Sweep {
     right.clear();
     for (const std::uint32_t s : ending) {
       if (strands_[s].mark != mark + kEnds) {
-        // Passes through p: its part right of p goes on as a new strand.
-        XCurve rest = strands_[s].curve.with_ends(p, strands_[s].curve.right());
+        // Passes through p: its part right of p goes on as a new strand. The curve moves there
+        // (closing the old strand reports its edge without it).
+        XCurve rest = std::move(strands_[s].curve);
+        rest.set_left(p);
         Refs refs = strands_[s].refs;
         const std::uint32_t piece = strands_[s].piece;
         right.push_back(new_strand(std::move(rest), std::move(refs), piece));

@@ -95,6 +95,8 @@ class XCurve {
 
   /// The same piece with its ends replaced (for splitting). pre: the new ends lie on the piece.
   XCurve with_ends(RootPoint left, RootPoint right) const;
+  /// Moves the left end to `left`, a point of the curve before its right end (a split in place).
+  void set_left(RootPoint left) { left_ = std::move(left); }
   /// The same piece, direction flipped.
   XCurve reversed() const;
 
