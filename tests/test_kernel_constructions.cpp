@@ -447,3 +447,43 @@ TEST_CASE("circle-circle crossings on integers agree with the rational formula",
   CHECK(tangent > 10);
   CHECK(two > 400);
 }
+
+TEST_CASE("a crossing met again through other pieces of the same supports is the piece end it equals",
+          "[kernel][constructions]") {
+  // A strand starting at a crossing of two circles (or of a line and a circle) is intersected
+  // again with a piece of the same supports: the crossing is computed anew, and is recognised as
+  // that end (the same representation) instead of being compared with it exactly.
+  Rng rng(20261216);
+  int checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto k1 = std::make_shared<const Circle>(Circle::through({coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}));
+    const bool line = i % 2 == 1;
+    const auto k2 = std::make_shared<const Circle>(Circle::through({coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}));
+    std::vector<XCurve> first;  // the two halves of k1
+    for (const bool upper : {false, true}) first.push_back(XCurve::arc(k1, upper, k1->leftmost(), k1->rightmost(), true));
+    std::vector<XCurve> second;
+    if (line) {
+      const Point a{coord(rng), coord(rng)}, b{coord(rng), coord(rng)};
+      if (a.x == b.x) continue;
+      second.push_back(make_x_monotone(Segment{a, b}).front());
+    } else {
+      for (const bool upper : {false, true}) second.push_back(XCurve::arc(k2, upper, k2->leftmost(), k2->rightmost(), true));
+    }
+    for (const XCurve& c1 : first)
+      for (const XCurve& c2 : second) {
+        for (const RootIntersection& r : intersect(c1, c2).points) {
+          if (r.point.is_double() || compare_xy(r.point, c1.right()) != Comparison::Smaller) continue;
+          const XCurve rest = c1.with_ends(r.point, c1.right());  // a strand of c1 starting there
+          reset_filter_stats();
+          const XIntersection again = intersect(rest, c2);
+          const std::uint64_t exact = filter_stats_total().exact;
+          bool found = false;
+          for (const RootIntersection& q : again.points) found = found || q.point.shares_exact(r.point);
+          CHECK(found);
+          CHECK(exact == 0);
+          ++checked;
+        }
+      }
+  }
+  CHECK(checked > 100);
+}

@@ -77,6 +77,10 @@ namespace {
 class LineCircleRecipe final : public RootPoint::Recipe {
  public:
   LineCircleRecipe(Point a, Point b, std::shared_ptr<const Circle> c, int sign) : a_(a), b_(b), c_(std::move(c)), sign_(sign) {}
+  // Whether this is a crossing of the line through a, b (either way round) and circle c.
+  bool of(Point a, Point b, const Circle* c) const {
+    return c_.get() == c && ((a_ == a && b_ == b) || (a_ == b && b_ == a));
+  }
   RootPoint::Exact compute() const override {
     const Rational ax(a_.x), ay(a_.y);
     const Rational dx = Rational(b_.x) - ax, dy = Rational(b_.y) - ay;
@@ -139,6 +143,10 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
  public:
   CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
       : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign) {}
+  // Whether this is a crossing of circles k1 and k2 (either order).
+  bool of(const Circle* k1, const Circle* k2) const {
+    return (c1_.get() == k1 && c2_.get() == k2) || (c1_.get() == k2 && c2_.get() == k1);
+  }
   RootPoint::Exact compute() const override {
     CircleCrossings k;
     const bool distinct = circle_crossings(*c1_, *c2_, &k);  // made only for circles that cross
@@ -560,6 +568,19 @@ bool on_piece(const RootPoint& q, const XCurve& c) {
   return h == Comparison::Equal || (h == Comparison::Larger) == c.is_upper();
 }
 
+// Whether p was made as a crossing of the supports of c1 and c2 (a circle and a line, or two
+// circles), by the lazy constructions above.
+bool made_by(const RootPoint& p, const XCurve& c1, const XCurve& c2) {
+  if (c1.is_arc() && c2.is_arc()) {
+    const auto* r = dynamic_cast<const CircleCircleRecipe*>(p.recipe());
+    return r && r->of(&c1.circle(), &c2.circle());
+  }
+  const XCurve& s = c1.is_segment() ? c1 : c2;
+  const XCurve& a = c1.is_segment() ? c2 : c1;
+  const auto* r = dynamic_cast<const LineCircleRecipe*>(p.recipe());
+  return r && r->of(s.line_a(), s.line_b(), &a.circle());
+}
+
 void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common,
                   XIntersection* out) {
   // Of the (at most two) points, the one whose enclosure meets a visibly shared end is that end.
@@ -568,6 +589,17 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (pts[i].point.enclosure_meets(*common)) ++near, which = i;
     if (near == 1) pts[which].point = *common;
+  }
+  // A strand of one of the curves may start or end at a crossing of the same two supports that an
+  // earlier intersection of other pieces of them made (a circle's other half, the next piece of
+  // an arc): that point is one of these, the one whose enclosure meets it when only one does.
+  // Taking it (the same representation) spares the exact comparisons of two copies of one point.
+  for (const RootPoint* e : {&c1.left(), &c1.right(), &c2.left(), &c2.right()}) {
+    if (e->is_double()) continue;
+    std::size_t near = 0, which = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (pts[i].point.enclosure_meets(*e)) ++near, which = i;
+    if (near == 1 && !pts[which].point.shares_exact(*e) && made_by(*e, c1, c2)) pts[which].point = *e;
   }
   // Filtered in place and handed over (out->points is empty): no allocation.
   std::size_t kept = 0;

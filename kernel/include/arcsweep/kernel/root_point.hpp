@@ -104,6 +104,9 @@ class RootPoint {
   }
   /// True when both points share one exact representation (then they are equal). Cheap.
   bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
+  /// The shared exact representation (null for a double point): constructions recognise their own
+  /// points by it.
+  const Recipe* recipe() const { return rep_; }
 
   OneRoot x() const;
   OneRoot y() const;
