@@ -113,6 +113,14 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
     const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
     cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
     if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
+    if (!cross_sign) {
+      // Both directions have x components >= 0, so when one certainly goes up and the other
+      // down, the one going up is above (the exact stages agree: a negative cross product, or
+      // opposite vertical tangents). The two halves of a circle leaving its leftmost point do.
+      const std::optional<Sign> s1 = d1.dy.sign(), s2 = d2.dy.sign();
+      if (s1 && s2 && *s1 != Sign::Zero && *s2 != Sign::Zero && *s1 != *s2)
+        return *s1 == Sign::Positive ? Comparison::Larger : Comparison::Smaller;
+    }
   }
   if (cross_sign) return *cross_sign == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
 
