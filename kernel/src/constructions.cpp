@@ -17,9 +17,11 @@ namespace arcsweep {
 namespace {
 
 void sort_xy(std::vector<RootIntersection>& v) {
-  std::sort(v.begin(), v.end(), [](const RootIntersection& a, const RootIntersection& b) {
-    return compare_xy(a.point, b.point) == Comparison::Smaller;
-  });
+  if (v.size() == 2) {  // the common case (two crossings): one comparison, no sort
+    if (xy_less(v[1].point, v[0].point)) std::swap(v[0], v[1]);
+    return;
+  }
+  std::sort(v.begin(), v.end(), [](const RootIntersection& a, const RootIntersection& b) { return xy_less(a.point, b.point); });
 }
 
 }  // namespace
