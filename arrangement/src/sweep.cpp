@@ -285,33 +285,6 @@ class Sweep {
     sort_by(ends_, [](const Piece& p) -> const RootPoint& { return p.curve.right(); });
   }
 
-  // Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
-  // (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
-  template <class End>
-  void sort_by(std::vector<std::uint32_t>& ids, End end) const {
-    const bool all_double = std::all_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return end(p).is_double(); });
-    if (all_double) {
-      struct Key {
-        double x, y;
-        std::uint32_t i;
-      };
-      std::vector<Key> keys(ids.size());
-      for (std::size_t k = 0; k < ids.size(); ++k) {
-        const Point p = end(pieces_[ids[k]]).to_point();
-        keys[k] = {p.x, p.y, ids[k]};
-      }
-      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-        return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-      });
-      for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
-    } else {
-      std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const RootPoint &pa = end(pieces_[a]), &pb = end(pieces_[b]);
-        return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
-      });
-    }
-  }
-
   SweepStats run() {
     for (;;) {
       // The next event point: the least of the next left end, the next right end and the first
@@ -349,6 +322,34 @@ class Sweep {
     }
     assert(status_.empty());
     return stats_;
+  }
+
+ private:
+  // Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
+  // (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
+  template <class End>
+  void sort_by(std::vector<std::uint32_t>& ids, End end) const {
+    const bool all_double = std::all_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return end(p).is_double(); });
+    if (all_double) {
+      struct Key {
+        double x, y;
+        std::uint32_t i;
+      };
+      std::vector<Key> keys(ids.size());
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const Point p = end(pieces_[ids[k]]).to_point();
+        keys[k] = {p.x, p.y, ids[k]};
+      }
+      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+        return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+      });
+      for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
+    } else {
+      std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const RootPoint &pa = end(pieces_[a]), &pb = end(pieces_[b]);
+        return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
+      });
+    }
   }
 
   // 1. find the strands through p; 2. close them (edges) and split those that go on;
