@@ -583,25 +583,31 @@ bool made_by(const RootPoint& p, const XCurve& c1, const XCurve& c2) {
   return r && r->of(s.line_a(), s.line_b(), &a.circle());
 }
 
+// Of the (at most two) points, the only one whose enclosure meets e's, if just one does. When e is
+// known to be one of them exactly, that one is e.
+RootIntersection* only_one_meeting(std::vector<RootIntersection>& pts, const RootPoint& e) {
+  RootIntersection* found = nullptr;
+  for (RootIntersection& r : pts) {
+    if (!r.point.enclosure_meets(e)) continue;
+    if (found) return nullptr;
+    found = &r;
+  }
+  return found;
+}
+
 void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common,
                   XIntersection* out) {
-  // Of the (at most two) points, the one whose enclosure meets a visibly shared end is that end.
+  // A visibly shared end is one of the points.
   if (common) {
-    std::size_t near = 0, which = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (pts[i].point.enclosure_meets(*common)) ++near, which = i;
-    if (near == 1) pts[which].point = *common;
+    if (RootIntersection* r = only_one_meeting(pts, *common)) r->point = *common;
   }
-  // A strand of one of the curves may start or end at a crossing of the same two supports that an
-  // earlier intersection of other pieces of them made (a circle's other half, the next piece of
-  // an arc): that point is one of these, the one whose enclosure meets it when only one does.
+  // So is a piece end that an earlier intersection of other pieces of the same two supports made
+  // (a strand of a circle's other half, or of the next piece of an arc, starts or ends there).
   // Taking it (the same representation) spares the exact comparisons of two copies of one point.
   for (const RootPoint* e : {&c1.left(), &c1.right(), &c2.left(), &c2.right()}) {
     if (e->is_double()) continue;
-    std::size_t near = 0, which = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (pts[i].point.enclosure_meets(*e)) ++near, which = i;
-    if (near == 1 && !pts[which].point.shares_exact(*e) && made_by(*e, c1, c2)) pts[which].point = *e;
+    RootIntersection* r = only_one_meeting(pts, *e);
+    if (r && !r->point.shares_exact(*e) && made_by(*e, c1, c2)) r->point = *e;
   }
   // Filtered in place and handed over (out->points is empty): no allocation.
   std::size_t kept = 0;
