@@ -11,6 +11,7 @@
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "cross_bound.hpp"
 #include "dyadic.hpp"
 
 namespace arcsweep {
@@ -391,9 +392,8 @@ bool few_bits(double v) {
 // operation is fl(s) = s (1 + e), |e| <= u, because the guards below keep every nonzero
 // intermediate within 2^-900 .. 2^700 (no underflow, no overflow).
 //  * A difference ux = fl(bx - ax) is within 1.01u |ux| of the exact one (zero exactly when the
-//    exact one is). A product of two differences, t = fl(ux vy), is within 3.02u |t| of the exact
-//    product; so d = fl(t1 - t2) is within Ed = 5u (|t1| + |t2|) of D (4.1u would do; the slack
-//    also covers computing Ed itself), and n likewise within En of N.
+//    exact one is). d = fl(D) is within Ed = 5u (|t1| + |t2|) of D for its two rounded products t
+//    (cross_bound.hpp), and n likewise within En of N.
 //  * |d| > 2 Ed: D has d's sign and |D| >= |d| - Ed. Then |n/d - N/D| <= (|n/d| Ed + En) / (|d| - Ed),
 //    and l = fl(n/d) is within 1.01u |l| of n/d: |l - L| <= El.
 //  * x = fl(ax + fl(l ux)) is within 1.01u |x| + 1.01u |l ux| + El |ux| + (|l| + El) 1.01u |ux| of X.
@@ -411,9 +411,8 @@ bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interva
   const double ux = b.x - a.x, uy = b.y - a.y, vx = d.x - c.x, vy = d.y - c.y, wx = c.x - a.x, wy = c.y - a.y;
   const auto fine = [&](double v) { return v == 0 || std::fabs(v) >= kMin; };
   if (!(fine(ux) && fine(uy) && fine(vx) && fine(vy) && fine(wx) && fine(wy))) return false;
-  const double t1 = ux * vy, t2 = uy * vx, t3 = wx * vy, t4 = wy * vx;
-  const double den = t1 - t2, num = t3 - t4;
-  const double ed = 5 * u * (std::fabs(t1) + std::fabs(t2)), en = 5 * u * (std::fabs(t3) + std::fabs(t4));
+  const detail::CrossBound dd = detail::cross_bound(a, b, c, d), nn = detail::cross_bound(a, c, c, d);
+  const double den = dd.d, num = nn.d, ed = dd.err, en = nn.err;
   if (!(std::fabs(den) > 2 * ed)) return false;
   if (en == 0) {  // N = 0 exactly: the crossing is a
     *x = Interval(a.x);

@@ -10,6 +10,7 @@
 #include <arcsweep/kernel/one_root.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "cross_bound.hpp"
 #include "dyadic.hpp"
 
 namespace arcsweep {
@@ -87,16 +88,14 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
 }
 
 // The sign of (b1 - a1) x (b2 - a2) when the rounded determinant is farther from zero than its
-// error bound: each difference within u of its value relatively (u = 2^-53), each product
-// within 3.02u |t| of the exact one, so |d - D| <= 4.1u (|t1| + |t2|) < 5u (|t1| + |t2|). A product
-// that underflowed is off by at most 2^-1075, far below the bound once |t1| + |t2| >= 2^-960.
+// error bound (cross_bound.hpp). A product that underflowed is off by at most 2^-1075, far below
+// the bound once |t1| + |t2| >= 2^-960.
 std::optional<Sign> cross_sign_filter(Point a1, Point b1, Point a2, Point b2) {
-  const double t1 = (b1.x - a1.x) * (b2.y - a2.y), t2 = (b1.y - a1.y) * (b2.x - a2.x);
-  const double d = t1 - t2, sum = std::fabs(t1) + std::fabs(t2);
+  const detail::CrossBound c = detail::cross_bound(a1, b1, a2, b2);
+  const double sum = std::fabs(c.t1) + std::fabs(c.t2);
   if (!(sum >= 0x1p-960) || !std::isfinite(sum)) return std::nullopt;
-  const double err = 5 * 0x1p-53 * sum;
-  if (d > err) return Sign::Positive;
-  if (-d > err) return Sign::Negative;
+  if (c.d > c.err) return Sign::Positive;
+  if (-c.d > c.err) return Sign::Negative;
   return std::nullopt;
 }
 
