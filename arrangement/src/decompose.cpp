@@ -368,6 +368,15 @@ struct V {
 };
 // Reused buffers of monotone_triangles.
 struct Scratch {
+  Scratch() {  // room for typical pieces, so that the first ones do not grow the buffers
+    run.reserve(16);
+    lower.reserve(32);
+    upper.reserve(32);
+    u.reserve(64);
+    st.reserve(64);
+    tris.reserve(64);
+  }
+  std::vector<PieceCorners> run;  // the trapezoids of one piece, left to right (triangulate's)
   std::vector<std::uint32_t> lower, upper;
   std::vector<V> u, st;
   std::vector<std::array<std::uint32_t, 3>> tris;
@@ -473,13 +482,8 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].piece]++] = k;
   }
-  std::vector<PieceCorners> run;
   Scratch scratch;
-  run.reserve(16);
-  for (std::vector<std::uint32_t>* v : {&scratch.lower, &scratch.upper}) v->reserve(32);
-  scratch.u.reserve(64);
-  scratch.st.reserve(64);
-  scratch.tris.reserve(64);
+  std::vector<PieceCorners>& run = scratch.run;
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) {
     run.clear();
     for (std::uint32_t i = start[p]; i < start[p + 1]; ++i) run.push_back(corners_of(d.trapezoids[order[i]]));
