@@ -469,6 +469,28 @@ TEST_CASE("order of segments leaving a common point in nearly the same direction
   CHECK(equal_dirs > 10);
 }
 
+TEST_CASE("cross_sign of two nearly parallel directions agrees with rationals", "[kernel][predicates][degenerate]") {
+  // Directions of two segments with different ends (as the decomposition compares two edges
+  // through one vertex), the second a rounded multiple of the first: the sign lies in the last bits.
+  Rng rng(20261217);
+  std::uniform_real_distribution<double> unit(-1, 1), factor(1.1, 7.9);
+  int zero = 0, nonzero = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Point a1{unit(rng) * 100, unit(rng) * 100}, a2{unit(rng) * 100, unit(rng) * 100};
+    const double dx = unit(rng) * 50, dy = i % 7 == 0 ? 0.0 : unit(rng) * 50;  // some horizontal
+    const double k = i % 40 == 0 ? -2 : factor(rng);                           // some exactly parallel
+    const Point b1{a1.x + dx, a1.y + dy}, b2{a2.x + k * dx, a2.y + k * dy};
+    const Rational cross = (Rational(b1.x) - Rational(a1.x)) * (Rational(b2.y) - Rational(a2.y)) -
+                           (Rational(b1.y) - Rational(a1.y)) * (Rational(b2.x) - Rational(a2.x));
+    const int expected = sgn(cross);
+    const Sign s = cross_sign(a1, b1, a2, b2);
+    CHECK((s == Sign::Positive ? 1 : s == Sign::Negative ? -1 : 0) == expected);
+    (expected == 0 ? zero : nonzero)++;
+  }
+  CHECK(zero > 100);
+  CHECK(nonzero > 15000);
+}
+
 TEST_CASE("filtered answers equal forced-exact answers", "[kernel][predicates]") {
   Rng rng(18);
   std::vector<RootPoint> pool = vertex_pool(rng);

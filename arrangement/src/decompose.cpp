@@ -15,11 +15,15 @@ namespace {
 constexpr std::uint32_t kNone = 0xffffffffu;
 
 // Whether two edges lie on the same line or the same circle half (exact).
+// Whether edges e1 and e2, which both pass through one vertex, lie on one line or circle half.
+// Two lines through a common point are one line exactly when their directions are parallel: one
+// cross product instead of two orientations.
 bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   const std::uint32_t s1 = a.edges()[e1].support, s2 = a.edges()[e2].support;
   if (s1 == s2) return true;
   const Arrangement::Support& p = a.support(s1);
   const Arrangement::Support& q = a.support(s2);
+  if (!p.circle && !q.circle) return cross_sign(p.a, p.b, q.a, q.b) == Sign::Zero;
   return arcsweep::same_support(p.a, p.b, p.circle.get(), p.upper, q.a, q.b, q.circle.get(), q.upper);
 }
 

@@ -207,6 +207,15 @@ Orientation orientation(Point a, Point b, Point c) {
   return cross_sign_exact(c, a, c, b);  // (a - c) x (b - c) on integers, out of line
 }
 
+Sign cross_sign(Point a1, Point b1, Point a2, Point b2) {
+  constexpr Predicate kPred = Predicate::Orientation;
+  if (count_call(kPred)) {
+    if (const std::optional<Sign> s = cross_sign_filter(a1, b1, a2, b2)) return *s;
+  }
+  count_exact(kPred);
+  return cross_sign_exact(a1, b1, a2, b2);
+}
+
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (a.is_double() && b.is_double() && c.is_double()) return orientation(a.to_point(), b.to_point(), c.to_point());

@@ -17,6 +17,9 @@ Orientation orientation(Point a, Point b, Point c);
 /// points of lines at rational x...): certified interval filter, then exact rationals. nullopt
 /// when the filter cannot decide and a coordinate is irrational (not handled here).
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c);
+/// Sign of the cross product (b1 - a1) x (b2 - a2) of two directions: Zero exactly when they are
+/// parallel (or one is zero). Counted as an orientation.
+Sign cross_sign(Point a1, Point b1, Point a2, Point b2);
 
 /// Compare x coordinates / y coordinates / xy-lexicographically (x first, then y).
 Comparison compare_x(const RootPoint& p, const RootPoint& q);
