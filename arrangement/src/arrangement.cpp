@@ -80,13 +80,15 @@ class FlatLists {
     data_.reserve(items);
   }
   void add(std::size_t n) {
-    data_.resize(data_.size() + n);
+    data_.resize(data_.size() + n, kEmpty);
     offset_.push_back(static_cast<std::uint32_t>(data_.size()));  // ids are 32-bit: so are their counts
   }
   List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
   List operator[](std::size_t v) const {
     return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
   }
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;  // a slot no edge has taken yet
+  std::size_t items() const { return data_.size(); }
 
  private:
   BigVector<std::uint32_t> offset_{0};
@@ -126,13 +128,19 @@ class ArrangementBuilder : public SweepVisitor {
     x.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
     a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
     a_.edges_.push_back(x);
-    right_[lv][lrank] = e;
-    left_[rv][rrank] = e;
+    take(right_, lv, lrank, e);
+    take(left_, rv, rrank, e);
   }
 
   void below(std::uint32_t v, std::uint32_t e) override { a_.vertices_[v].below = EdgeId(e); }
 
   void finish() {
+    // Every rotation slot taken by exactly one edge (each edge takes one of each kind, so that
+    // holds when the counts match): next() is then a permutation and every face walk closes.
+    if (left_.items() != a_.edges_.size() || right_.items() != a_.edges_.size())
+      inconsistent("vertices announced " + std::to_string(left_.items()) + " edge ends from the left and " +
+                   std::to_string(right_.items()) + " to the right, " + std::to_string(a_.edges_.size()) +
+                   " edges arrived");
     link_halfedges();
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
@@ -142,6 +150,23 @@ class ArrangementBuilder : public SweepVisitor {
   }
 
  private:
+  // The sweep's reports contradict each other: only a kernel whose predicates disagree can do that
+  // (never valid input). An error instead of a walk around a face that never closes.
+  [[noreturn, gnu::cold, gnu::noinline]] static void inconsistent(const std::string& what) {
+    throw std::logic_error("internal error: the sweep's output is inconsistent (" + what + ")");
+  }
+  [[noreturn, gnu::cold, gnu::noinline]] static void bad_rank(std::uint32_t e, std::uint32_t rank, std::uint32_t v,
+                                                              std::size_t n) {
+    inconsistent("edge " + std::to_string(e) + " reported at rank " + std::to_string(rank) + " of vertex " +
+                 std::to_string(v) + ", which has " + std::to_string(n));
+  }
+  static void take(FlatLists& lists, std::uint32_t v, std::uint32_t rank, std::uint32_t e) {
+    const FlatLists::List l = lists[v];
+    if (rank >= l.size() || l[rank] != FlatLists::kEmpty) [[unlikely]]
+      bad_rank(e, rank, v, l.size());
+    l[rank] = e;
+  }
+
   // Around each vertex, counterclockwise from straight down: the edges leaving to the right from
   // bottom to top, then the edges arriving from the left from top to bottom.
   //

@@ -320,7 +320,11 @@ class Sweep {
       // distinct crossings), is recomputed then. Kept, it would hold ~200 bytes per vertex.
       p.forget_exact();
     }
-    assert(status_.empty());
+    // Every strand ends at its piece's right end; one still in the status line means predicates
+    // that contradict each other (a kernel bug, never the input): an error, not a wrong picture.
+    if (!status_.empty())
+      throw std::logic_error("internal error: the sweep ended with " + std::to_string(status_.size()) +
+                             " strands still in the status line");
     return stats_;
   }
 
