@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -319,7 +320,7 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
   };
   std::uniform_int_distribution<int> small(-20, 20), kind(0, 7);
   std::uniform_real_distribution<double> unit(-1, 1);
-  int fast = 0, checked = 0, parallel = 0, enclosed = 0, narrow = 0;
+  int fast = 0, checked = 0, parallel = 0, enclosed = 0, narrow = 0, tightened = 0, much_tighter = 0;
   for (int i = 0; i < 8000; ++i) {
     const int k = kind(rng);
     const auto make = [&]() -> double {
@@ -366,6 +367,27 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
       const double w = std::max(ex.hi() - ex.lo(), ey.hi() - ey.lo());
       const double m = std::max({std::fabs(rx.get_d()), std::fabs(ry.get_d()), 1e-300});
       narrow += !exact_only && w <= 1e-13 * m;
+      // The second stage (RootPoint::tighten): still contains the crossing, within the first.
+      if (!exact_only && !p.is_double()) {
+        RootPoint::TightBox box;
+        if (p.tight_box(&box)) {  // its long double bounds too (as two doubles each: exact)
+          const auto exact = [](long double v) -> Rational {  // (a Rational, not a gmpxx expression)
+            const double hi = static_cast<double>(v);
+            return Rational(hi) + Rational(static_cast<double>(v - hi));
+          };
+          const bool okb = exact(box.x0) <= rx && rx <= exact(box.x1) && exact(box.y0) <= ry && ry <= exact(box.y1);
+          CHECK(okb);
+        }
+        const RootPoint q = p;
+        if (q.tighten()) {
+          const Interval tx = q.x_approx(), ty = q.y_approx();
+          CHECK(in(tx, rx));
+          CHECK(in(ty, ry));
+          CHECK((ex.lo() <= tx.lo() && tx.hi() <= ex.hi() && ey.lo() <= ty.lo() && ty.hi() <= ey.hi()));
+          ++tightened;
+          much_tighter += std::max(tx.hi() - tx.lo(), ty.hi() - ty.lo()) * 100 <= w;
+        }
+      }
       const RootPoint::Exact e = p.exact();
       CHECK(e.ax == rx);
       CHECK(e.ay == ry);
@@ -379,6 +401,28 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
   CHECK(fast > 1500);
   CHECK(enclosed > 7000);
   CHECK(narrow > 4000);  // most enclosures are a few ulps wide (the generic and grid cases)
+  if (std::numeric_limits<long double>::digits >= 64) {  // x87 extended: the second stage exists
+    CHECK(tightened > 2000);
+    CHECK(much_tighter > 1000);  // wide first enclosures (ill-conditioned kinds) shrink the most
+  }
+}
+
+TEST_CASE("a crossing a few ulps from a vertex is told apart without exact arithmetic", "[kernel][constructions][degenerate]") {
+  // From the tiger (SVG relative coordinates): a path closes 7e-15 below its start, so two of its
+  // segments cross about 4 ulps left of x = 50.399. The first enclosure (12 ulps wide) contains
+  // 50.399; the second stage's does not.
+  const Point a{41.57, 55.617}, b{50.399, 59.933}, c{45.455, 58.833999999999996}, d{50.399, 59.93299999999999};
+  RootPoint p;
+  REQUIRE(intersect_lines(a, b, c, d, &p));
+  REQUIRE_FALSE(p.is_double());
+  const RootPoint end(b);
+  reset_filter_stats();
+  CHECK(compare_x(p, end) == Comparison::Smaller);
+  CHECK(compare_y(p, end) == Comparison::Smaller);
+  const Rational x = p.exact().ax, y = p.exact().ay;
+  CHECK(x < Rational(b.x));
+  CHECK(y < Rational(b.y));
+  if (std::numeric_limits<long double>::digits >= 64) CHECK(filter_stats(Predicate::CompareX).exact == 0);
 }
 
 TEST_CASE("circle-circle crossings on integers agree with the rational formula", "[kernel][constructions]") {

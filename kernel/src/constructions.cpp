@@ -229,10 +229,13 @@ RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
   return e;
 }
 
+bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box);  // below
+
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
   RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
+  bool tighter(RootPoint::TightBox* box) const override { return tighter_crossing(a_, b_, c_, d_, box); }
 
  private:
   Point a_, b_, c_, d_;
@@ -243,6 +246,7 @@ class SharedLinesRecipe final : public RootPoint::Recipe {
  public:
   SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) {}
   RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
+  bool tighter(RootPoint::TightBox* box) const override { return tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
 
  private:
   SharedLine l1_, l2_;
@@ -403,34 +407,72 @@ bool few_bits(double v) {
 // Exact cases stay exact: ux == 0 means X = ax; En == 0 (both products of N zero, so N = 0) means
 // X = a. False when a guard fails or the sign of D is not certain: the interval code decides then.
 namespace {
-bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
-  constexpr double u = 0x1p-53, kMax = 0x1p200, kMin = 0x1p-200;
+// The same derivation holds in any binary precision T with unit roundoff u (epsilon / 2): double
+// for the first enclosure; x87 long double (u = 2^-64, about 2000 times tighter) for the second
+// stage (tighter_crossing). Bounds [x0, x1] x [y0, y1] in T.
+template <class T>
+bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T* y1) {
+  constexpr T u = std::numeric_limits<T>::epsilon() / 2, kMax = 0x1p200, kMin = 0x1p-200;
   const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
   if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
     return false;
-  const double ux = b.x - a.x, uy = b.y - a.y, vx = d.x - c.x, vy = d.y - c.y, wx = c.x - a.x, wy = c.y - a.y;
-  const auto fine = [&](double v) { return v == 0 || std::fabs(v) >= kMin; };
+  const T ux = T(b.x) - T(a.x), uy = T(b.y) - T(a.y), vx = T(d.x) - T(c.x), vy = T(d.y) - T(c.y),
+          wx = T(c.x) - T(a.x), wy = T(c.y) - T(a.y);
+  const auto fine = [&](T v) { return v == 0 || std::fabs(v) >= kMin; };
   if (!(fine(ux) && fine(uy) && fine(vx) && fine(vy) && fine(wx) && fine(wy))) return false;
-  const detail::CrossBound dd = detail::cross_bound(a, b, c, d), nn = detail::cross_bound(a, c, c, d);
-  const double den = dd.d, num = nn.d, ed = dd.err, en = nn.err;
+  const detail::CrossBoundOf<T> dd = detail::cross_bound<T>(a, b, c, d), nn = detail::cross_bound<T>(a, c, c, d);
+  const T den = dd.d, num = nn.d, ed = dd.err, en = nn.err;
   if (!(std::fabs(den) > 2 * ed)) return false;
   if (en == 0) {  // N = 0 exactly: the crossing is a
-    *x = Interval(a.x);
-    *y = Interval(a.y);
+    *x0 = *x1 = a.x;
+    *y0 = *y1 = a.y;
     return true;
   }
-  const double l = num / den, al = std::fabs(l);
+  const T l = num / den, al = std::fabs(l);
   if (l != 0 && (al < kMin || al > kMax)) return false;
-  const double el = (al * (1 + 2 * u) * ed + en) / (std::fabs(den) - ed) + 2 * u * al;
-  const auto coordinate = [&](double a0, double du) {
-    if (du == 0) return Interval(a0);  // the line through a, b has this coordinate exactly
-    const double p = l * du, v = a0 + p, adu = std::fabs(du);
-    const double e = (1 + 0x1p-40) * (3 * u * std::fabs(v) + 2 * u * std::fabs(p) + el * adu * (1 + 2 * u) + 2 * u * al * adu);
-    return Interval(v - e, v + e);
+  const T el = (al * (1 + 2 * u) * ed + en) / (std::fabs(den) - ed) + 2 * u * al;
+  const auto coordinate = [&](double a0, T du, T* lo, T* hi) {
+    if (du == 0) {  // the line through a, b has this coordinate exactly
+      *lo = *hi = a0;
+      return;
+    }
+    const T p = l * du, v = T(a0) + p, adu = std::fabs(du);
+    const T e = (1 + T(0x1p-40)) * (3 * u * std::fabs(v) + 2 * u * std::fabs(p) + el * adu * (1 + 2 * u) + 2 * u * al * adu);
+    *lo = v - e;
+    *hi = v + e;
   };
-  *x = coordinate(a.x, ux);
-  *y = coordinate(a.y, uy);
+  coordinate(a.x, ux, x0, x1);
+  coordinate(a.y, uy, y0, y1);
   return true;
+}
+
+bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
+  double x0, x1, y0, y1;
+  if (!crossing_bounds<double>(a, b, c, d, &x0, &x1, &y0, &y1)) return false;
+  *x = Interval(x0, x1);
+  *y = Interval(y0, y1);
+  return true;
+}
+
+// Whether long double arithmetic runs at its declared precision right now: the x87 precision
+// control can round it to double, and emulators (valgrind) compute it in double. The bound of the
+// second stage assumes the declared precision, so it is checked on every use (volatile: at run
+// time, not folded by the compiler).
+bool long_double_precise() {
+  constexpr int p = std::numeric_limits<long double>::digits;
+  if constexpr (p < 60) {
+    return false;  // no more precise than double here: nothing to gain
+  } else {
+    volatile long double one = 1, tiny = std::ldexp(1.0L, -(p - 4));
+    const long double s = one + tiny;
+    volatile long double sq = s * s;
+    return sq - one == 2 * tiny;  // (1 + t)^2 - 1 = 2t + t^2, rounded to 2t at precision p, 0 at 53
+  }
+}
+
+// The second stage for the crossing of two lines: the same bounds in long double.
+bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box) {
+  return long_double_precise() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
 }
 
 // intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through

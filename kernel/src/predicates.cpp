@@ -33,6 +33,27 @@ bool count_call(Predicate p) {
 }
 void count_exact(Predicate p) { ++filter_stats(p).exact; }
 
+// The second filter stage: before an exact stage, the lazy points narrow their enclosures with
+// their recipes' tighter ones (RootPoint::tighten); true when one did, so the first filter is
+// worth running again. Points a few units in the last place from a vertex (a crossing next to it)
+// are told apart there, without GMP.
+bool tighten(const RootPoint& p) { return p.tighten(); }
+bool tighten(const RootPoint& p, const RootPoint& q) {
+  const bool a = p.tighten();
+  const bool b = q.tighten();
+  return a || b;
+}
+// One coordinate of p and q by their long double bounds (RootPoint::tight_box): decides points
+// less than one double ulp apart, which no pair of double intervals can.
+std::optional<Comparison> compare_tight(const RootPoint& p, const RootPoint& q, bool x) {
+  RootPoint::TightBox a, b;
+  if (!p.tight_box(&a) || !q.tight_box(&b)) return std::nullopt;
+  const long double a0 = x ? a.x0 : a.y0, a1 = x ? a.x1 : a.y1, b0 = x ? b.x0 : b.y0, b1 = x ? b.x1 : b.y1;
+  if (a1 < b0) return Comparison::Smaller;
+  if (a0 > b1) return Comparison::Larger;
+  return std::nullopt;
+}
+
 Comparison cmp_of(Sign s) { return to_comparison(s); }
 
 // ---- directions of curves at a point -------------------------------------------------------------
@@ -220,9 +241,16 @@ std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, c
   constexpr Predicate kPred = Predicate::Orientation;
   if (a.is_double() && b.is_double() && c.is_double()) return orientation(a.to_point(), b.to_point(), c.to_point());
   if (count_call(kPred)) {
-    const Interval d = (a.x_approx() - c.x_approx()) * (b.y_approx() - c.y_approx()) -
-                       (a.y_approx() - c.y_approx()) * (b.x_approx() - c.x_approx());
-    if (const auto s = d.sign(); s && *s != Sign::Zero) return *s;
+    const auto filter = [&]() -> std::optional<Sign> {
+      const Interval d = (a.x_approx() - c.x_approx()) * (b.y_approx() - c.y_approx()) -
+                         (a.y_approx() - c.y_approx()) * (b.x_approx() - c.x_approx());
+      if (const auto s = d.sign(); s && *s != Sign::Zero) return *s;
+      return std::nullopt;
+    };
+    if (const auto s = filter()) return *s;
+    const bool ta = a.tighten(), tb = b.tighten(), tc = c.tighten();
+    if (ta || tb || tc)
+      if (const auto s = filter()) return *s;
   }
   count_exact(kPred);
   if (!a.is_rational() || !b.is_rational() || !c.is_rational()) return std::nullopt;
@@ -238,6 +266,9 @@ Comparison compare_x(const RootPoint& p, const RootPoint& q) {
   if (p.shares_exact(q)) return Comparison::Equal;
   if (count_call(kPred)) {
     if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
+    if (tighten(p, q))
+      if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
+    if (auto r = compare_tight(p, q, /*x=*/true)) return *r;
   }
   count_exact(kPred);
   return compare_exact(p, q, /*x=*/true);
@@ -248,6 +279,9 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
   if (p.shares_exact(q)) return Comparison::Equal;
   if (count_call(kPred)) {
     if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
+    if (tighten(p, q))
+      if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
+    if (auto r = compare_tight(p, q, /*x=*/false)) return *r;
   }
   count_exact(kPred);
   return compare_exact(p, q, /*x=*/false);
@@ -260,6 +294,8 @@ Comparison compare_to_centre(const RootPoint& p, const Circle& c, bool x) {
   const Predicate pred = x ? Predicate::CompareX : Predicate::CompareY;
   if (count_call(pred)) {
     if (auto r = compare(x ? p.x_approx() : p.y_approx(), x ? c.cx_approx() : c.cy_approx())) return *r;
+    if (tighten(p))
+      if (auto r = compare(x ? p.x_approx() : p.y_approx(), x ? c.cx_approx() : c.cy_approx())) return *r;
   }
   count_exact(pred);
   return x ? compare(p.x(), OneRoot(c.cx())) : compare(p.y(), OneRoot(c.cy()));
@@ -316,18 +352,25 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
       // p above the line through a and b (a left of b) is a left turn a -> b -> p.
       if (p.is_double()) {
         if (const std::optional<Orientation> o = orientation_filter(a, b, p.to_point())) return cmp_of(*o);
-      } else {
-        // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner (lowest
-        // y; largest x when the line rises, else smallest) and greatest at the opposite one: the
-        // filter at those two double corners decides without interval products.
-        const bool rises = b.y > a.y;
-        const Interval &px = p.x_approx(), &py = p.y_approx();
-        if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
-        if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
       }
-      const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
-                         (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
-      if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
+      const auto filter = [&]() -> std::optional<Comparison> {
+        if (!p.is_double()) {
+          // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner
+          // (lowest y; largest x when the line rises, else smallest) and greatest at the opposite
+          // one: the filter at those two double corners decides without interval products.
+          const bool rises = b.y > a.y;
+          const Interval &px = p.x_approx(), &py = p.y_approx();
+          if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
+          if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
+        }
+        const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
+                           (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
+        if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
+        return std::nullopt;
+      };
+      if (const auto r = filter()) return *r;
+      if (tighten(p))
+        if (const auto r = filter()) return *r;
     }
     count_exact(kPred);
     return y_at_x_segment_exact(p, a, b);
@@ -337,18 +380,24 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
   const Circle& k = c.circle();
   const bool upper = c.is_upper();
   if (count_call(kPred)) {
-    const Interval dy = p.y_approx() - k.cy_approx();
-    const std::optional<Sign> sdy = dy.sign();
-    if (sdy && upper && *sdy == Sign::Negative) return Comparison::Smaller;
-    if (sdy && !upper && *sdy == Sign::Positive) return Comparison::Larger;
-    if (sdy) {
-      const Interval power = square(p.x_approx() - k.cx_approx()) + square(dy) - k.r2_approx();
-      if (auto s = power.sign(); s && *s != Sign::Zero) {
-        // Outside the circle: above an upper arc, below a lower one.
-        const bool outside = *s == Sign::Positive;
-        return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+    const auto filter = [&]() -> std::optional<Comparison> {
+      const Interval dy = p.y_approx() - k.cy_approx();
+      const std::optional<Sign> sdy = dy.sign();
+      if (sdy && upper && *sdy == Sign::Negative) return Comparison::Smaller;
+      if (sdy && !upper && *sdy == Sign::Positive) return Comparison::Larger;
+      if (sdy) {
+        const Interval power = square(p.x_approx() - k.cx_approx()) + square(dy) - k.r2_approx();
+        if (auto s = power.sign(); s && *s != Sign::Zero) {
+          // Outside the circle: above an upper arc, below a lower one.
+          const bool outside = *s == Sign::Positive;
+          return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+        }
       }
-    }
+      return std::nullopt;
+    };
+    if (const auto r = filter()) return *r;
+    if (tighten(p))
+      if (const auto r = filter()) return *r;
   }
   count_exact(kPred);
   return y_at_x_arc_exact(p, k, upper);

@@ -1,5 +1,6 @@
 #include <arcsweep/kernel/root_point.hpp>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -53,6 +54,39 @@ void RootPoint::normalise(Exact& e) {
     mpq_div_2exp(e.bx.get_mpq_t(), e.bx.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
     mpq_div_2exp(e.by.get_mpq_t(), e.by.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
   }
+}
+
+namespace {
+// A long double bound rounded outward to a double.
+double round_down(long double v) {
+  const double d = static_cast<double>(v);
+  return static_cast<long double>(d) > v ? std::nextafter(d, -HUGE_VAL) : d;
+}
+double round_up(long double v) {
+  const double d = static_cast<double>(v);
+  return static_cast<long double>(d) < v ? std::nextafter(d, HUGE_VAL) : d;
+}
+}  // namespace
+
+bool RootPoint::tight_box(TightBox* box) const {
+  if (!rep_) {
+    *box = TightBox{x_.lo(), x_.lo(), y_.lo(), y_.lo()};
+    return true;
+  }
+  return rep_->tighter(box);
+}
+
+bool RootPoint::tighten() const {
+  TightBox b;
+  if (!rep_ || !rep_->tighter(&b)) return false;
+  // Both enclosures contain the point, so their intersection does.
+  const Interval nx(std::max(round_down(b.x0), x_.lo()), std::min(round_up(b.x1), x_.hi()));
+  const Interval ny(std::max(round_down(b.y0), y_.lo()), std::min(round_up(b.y1), y_.hi()));
+  assert(nx.lo() <= nx.hi() && ny.lo() <= ny.hi());
+  const bool narrower = nx.lo() > x_.lo() || nx.hi() < x_.hi() || ny.lo() > y_.lo() || ny.hi() < y_.hi();
+  x_ = nx;
+  y_ = ny;
+  return narrower;
 }
 
 const RootPoint::Exact& RootPoint::Recipe::get() const {

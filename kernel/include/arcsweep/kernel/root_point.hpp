@@ -34,6 +34,12 @@ class RootPoint {
 
   /// The exact part of a point: how to compute its coordinates, and the cached result. A
   /// construction derives from it; one is allocated per point and shared by its copies.
+  /// Bounds of a point in long double (a second filter stage, Recipe::tighter): x0 <= x <= x1,
+  /// y0 <= y <= y1.
+  struct TightBox {
+    long double x0, x1, y0, y1;
+  };
+
   class Recipe {
    public:
     Recipe() = default;
@@ -43,6 +49,12 @@ class RootPoint {
     /// The exact coordinates, normalised; computed on first use.
     const Exact& get() const;
     bool computed() const { return static_cast<bool>(cache_); }
+    /// A second filter stage: bounds of the point tighter than the first enclosures (computed in
+    /// more precision), when the recipe can make them; false otherwise. Certified like the first.
+    virtual bool tighter(TightBox* box) const {
+      (void)box;
+      return false;
+    }
 
    protected:
     virtual Exact compute() const = 0;
@@ -104,6 +116,13 @@ class RootPoint {
   }
   /// True when both points share one exact representation (then they are equal). Cheap.
   bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
+  /// Narrows this point's enclosures with its recipe's tighter ones (Recipe::tighter), before a
+  /// predicate falls back to exact arithmetic; true when they became narrower (the predicate's
+  /// filter is worth running again). Only this object changes (copies narrow when they are asked).
+  bool tighten() const;
+  /// The point's bounds in long double: its coordinates when they are doubles, else its recipe's
+  /// tighter bounds (false when it has none). For comparisons closer than one double ulp.
+  bool tight_box(TightBox* box) const;
   /// The shared exact representation (null for a double point): constructions recognise their own
   /// points by it.
   const Recipe* recipe() const { return rep_; }
@@ -135,7 +154,7 @@ class RootPoint {
     rep_ = nullptr;
   }
 
-  Interval x_, y_;
+  mutable Interval x_, y_;  // narrowed only by tighten(): the exact value stays inside
   const Recipe* rep_ = nullptr;  // shared, reference-counted; null iff both coordinates are doubles
 };
 
