@@ -9,6 +9,7 @@ add_library(arcsweep_kernel
   src/rational.cpp
   src/root_point.cpp
   src/stats.cpp
+  src/tighter.cpp
   src/xcurve.cpp
 )
 add_library(arcsweep::kernel ALIAS arcsweep_kernel)

@@ -367,7 +367,7 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
       const double w = std::max(ex.hi() - ex.lo(), ey.hi() - ey.lo());
       const double m = std::max({std::fabs(rx.get_d()), std::fabs(ry.get_d()), 1e-300});
       narrow += !exact_only && w <= 1e-13 * m;
-      // The second stage (RootPoint::tighten): still contains the crossing, within the first.
+      // The second stage (RootPoint::tightened): still contains the crossing, within the first.
       if (!exact_only && !p.is_double()) {
         RootPoint::TightBox box;
         if (p.tight_box(&box)) {  // its long double bounds too (as two doubles each: exact)
@@ -378,9 +378,8 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
           const bool okb = exact(box.x0) <= rx && rx <= exact(box.x1) && exact(box.y0) <= ry && ry <= exact(box.y1);
           CHECK(okb);
         }
-        const RootPoint q = p;
-        if (q.tighten()) {
-          const Interval tx = q.x_approx(), ty = q.y_approx();
+        Interval tx, ty;
+        if (p.tightened(&tx, &ty)) {
           CHECK(in(tx, rx));
           CHECK(in(ty, ry));
           CHECK((ex.lo() <= tx.lo() && tx.hi() <= ex.hi() && ey.lo() <= ty.lo() && ty.hi() <= ey.hi()));

@@ -80,14 +80,13 @@ class FlatLists {
     data_.reserve(items);
   }
   void add(std::size_t n) {
-    data_.resize(data_.size() + n, kEmpty);
+    data_.resize(data_.size() + n);  // zeros: empty slots
     offset_.push_back(static_cast<std::uint32_t>(data_.size()));  // ids are 32-bit: so are their counts
   }
   List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
   List operator[](std::size_t v) const {
     return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
   }
-  static constexpr std::uint32_t kEmpty = 0xffffffffu;  // a slot no edge has taken yet
   std::size_t items() const { return data_.size(); }
 
  private:
@@ -162,9 +161,9 @@ class ArrangementBuilder : public SweepVisitor {
   }
   static void take(FlatLists& lists, std::uint32_t v, std::uint32_t rank, std::uint32_t e) {
     const FlatLists::List l = lists[v];
-    if (rank >= l.size() || l[rank] != FlatLists::kEmpty) [[unlikely]]
+    if (rank >= l.size() || l[rank] != 0) [[unlikely]]
       bad_rank(e, rank, v, l.size());
-    l[rank] = e;
+    l[rank] = e + 1;  // (0 is an empty slot)
   }
 
   // Around each vertex, counterclockwise from straight down: the edges leaving to the right from
@@ -182,7 +181,7 @@ class ArrangementBuilder : public SweepVisitor {
       const std::size_t deg = right_[v].size() + left_[v].size();
       if (deg == 0) continue;
       // The bottom edge leaving to the right, else the bottom one arriving from the left.
-      a_.vertices_[v].out = right_[v].empty() ? HalfedgeId(2 * left_[v].front() + 1) : rotation(v, 0);
+      a_.vertices_[v].out = right_[v].empty() ? HalfedgeId(2 * (left_[v].front() - 1) + 1) : rotation(v, 0);
       for (std::size_t k = 0; k < deg; ++k) {
         const HalfedgeId h = Arrangement::twin(rotation(v, k));
         const HalfedgeId n = rotation(v, (k + deg - 1) % deg);
@@ -194,8 +193,8 @@ class ArrangementBuilder : public SweepVisitor {
 
   HalfedgeId rotation(std::uint32_t v, std::size_t k) const {
     const std::size_t nr = right_[v].size();
-    if (k < nr) return HalfedgeId(2 * right_[v][k]);
-    return HalfedgeId(2 * left_[v][left_[v].size() - 1 - (k - nr)] + 1);
+    if (k < nr) return HalfedgeId(2 * (right_[v][k] - 1));  // the lists hold edge ids + 1
+    return HalfedgeId(2 * (left_[v][left_[v].size() - 1 - (k - nr)] - 1) + 1);
   }
 
   void make_faces() {

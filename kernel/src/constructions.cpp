@@ -12,7 +12,9 @@
 #include <arcsweep/kernel/stats.hpp>
 
 #include "cross_bound.hpp"
+#include "crossing_bounds.hpp"
 #include "dyadic.hpp"
+#include "tighter.hpp"
 
 namespace arcsweep {
 namespace {
@@ -229,13 +231,11 @@ RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
   return e;
 }
 
-bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box);  // below
-
 class LineLineRecipe final : public RootPoint::Recipe {
  public:
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
   RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
-  bool tighter(RootPoint::TightBox* box) const override { return tighter_crossing(a_, b_, c_, d_, box); }
+  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(a_, b_, c_, d_, box); }
 
  private:
   Point a_, b_, c_, d_;
@@ -246,7 +246,7 @@ class SharedLinesRecipe final : public RootPoint::Recipe {
  public:
   SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) {}
   RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
-  bool tighter(RootPoint::TightBox* box) const override { return tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
+  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
 
  private:
   SharedLine l1_, l2_;
@@ -390,89 +390,15 @@ bool few_bits(double v) {
 }
 }  // namespace
 
-// The crossing X = a + L (b - a), L = N / D, N = (c - a) x (d - c), D = (b - a) x (d - c), of the
-// lines through a, b and c, d, evaluated once in doubles, with a forward error bound instead of
-// interval arithmetic (about a tenth of the work, and a tighter enclosure). u = 2^-53; every
-// operation is fl(s) = s (1 + e), |e| <= u, because the guards below keep every nonzero
-// intermediate within 2^-900 .. 2^700 (no underflow, no overflow).
-//  * A difference ux = fl(bx - ax) is within 1.01u |ux| of the exact one (zero exactly when the
-//    exact one is). d = fl(D) is within Ed = 5u (|t1| + |t2|) of D for its two rounded products t
-//    (cross_bound.hpp), and n likewise within En of N.
-//  * |d| > 2 Ed: D has d's sign and |D| >= |d| - Ed. Then |n/d - N/D| <= (|n/d| Ed + En) / (|d| - Ed),
-//    and l = fl(n/d) is within 1.01u |l| of n/d: |l - L| <= El.
-//  * x = fl(ax + fl(l ux)) is within 1.01u |x| + 1.01u |l ux| + El |ux| + (|l| + El) 1.01u |ux| of X.
-//    The bound used, Ex, has 3u |x| instead of 1.01u |x| and a factor 1 + 2^-40 on the whole: that
-//    covers the rounding of the bound's own arithmetic and of x - Ex and x + Ex, so the interval
-//    [fl(x - Ex), fl(x + Ex)] contains X.
-// Exact cases stay exact: ux == 0 means X = ax; En == 0 (both products of N zero, so N = 0) means
-// X = a. False when a guard fails or the sign of D is not certain: the interval code decides then.
 namespace {
-// The same derivation holds in any binary precision T with unit roundoff u (epsilon / 2): double
-// for the first enclosure; x87 long double (u = 2^-64, about 2000 times tighter) for the second
-// stage (tighter_crossing). Bounds [x0, x1] x [y0, y1] in T.
-template <class T>
-bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T* y1) {
-  constexpr T u = std::numeric_limits<T>::epsilon() / 2, kMax = 0x1p200, kMin = 0x1p-200;
-  const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
-  if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
-    return false;
-  const T ux = T(b.x) - T(a.x), uy = T(b.y) - T(a.y), vx = T(d.x) - T(c.x), vy = T(d.y) - T(c.y),
-          wx = T(c.x) - T(a.x), wy = T(c.y) - T(a.y);
-  const auto fine = [&](T v) { return v == 0 || std::fabs(v) >= kMin; };
-  if (!(fine(ux) && fine(uy) && fine(vx) && fine(vy) && fine(wx) && fine(wy))) return false;
-  const detail::CrossBoundOf<T> dd = detail::cross_bound<T>(a, b, c, d), nn = detail::cross_bound<T>(a, c, c, d);
-  const T den = dd.d, num = nn.d, ed = dd.err, en = nn.err;
-  if (!(std::fabs(den) > 2 * ed)) return false;
-  if (en == 0) {  // N = 0 exactly: the crossing is a
-    *x0 = *x1 = a.x;
-    *y0 = *y1 = a.y;
-    return true;
-  }
-  const T l = num / den, al = std::fabs(l);
-  if (l != 0 && (al < kMin || al > kMax)) return false;
-  const T el = (al * (1 + 2 * u) * ed + en) / (std::fabs(den) - ed) + 2 * u * al;
-  const auto coordinate = [&](double a0, T du, T* lo, T* hi) {
-    if (du == 0) {  // the line through a, b has this coordinate exactly
-      *lo = *hi = a0;
-      return;
-    }
-    const T p = l * du, v = T(a0) + p, adu = std::fabs(du);
-    const T e = (1 + T(0x1p-40)) * (3 * u * std::fabs(v) + 2 * u * std::fabs(p) + el * adu * (1 + 2 * u) + 2 * u * al * adu);
-    *lo = v - e;
-    *hi = v + e;
-  };
-  coordinate(a.x, ux, x0, x1);
-  coordinate(a.y, uy, y0, y1);
-  return true;
-}
-
+// The first enclosure of the crossing of two lines: the forward error bound of crossing_bounds.hpp
+// (its derivation is there) in doubles.
 bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
   double x0, x1, y0, y1;
-  if (!crossing_bounds<double>(a, b, c, d, &x0, &x1, &y0, &y1)) return false;
+  if (!detail::crossing_bounds<double>(a, b, c, d, &x0, &x1, &y0, &y1)) return false;
   *x = Interval(x0, x1);
   *y = Interval(y0, y1);
   return true;
-}
-
-// Whether long double arithmetic runs at its declared precision right now: the x87 precision
-// control can round it to double, and emulators (valgrind) compute it in double. The bound of the
-// second stage assumes the declared precision, so it is checked on every use (volatile: at run
-// time, not folded by the compiler).
-bool long_double_precise() {
-  constexpr int p = std::numeric_limits<long double>::digits;
-  if constexpr (p < 60) {
-    return false;  // no more precise than double here: nothing to gain
-  } else {
-    volatile long double one = 1, tiny = std::ldexp(1.0L, -(p - 4));
-    const long double s = one + tiny;
-    volatile long double sq = s * s;
-    return sq - one == 2 * tiny;  // (1 + t)^2 - 1 = 2t + t^2, rounded to 2t at precision p, 0 at 53
-  }
-}
-
-// The second stage for the crossing of two lines: the same bounds in long double.
-bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box) {
-  return long_double_precise() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
 }
 
 // intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through

@@ -33,19 +33,24 @@ bool count_call(Predicate p) {
 }
 void count_exact(Predicate p) { ++filter_stats(p).exact; }
 
-// The second filter stage: before an exact stage, the lazy points narrow their enclosures with
-// their recipes' tighter ones (RootPoint::tighten); true when one did, so the first filter is
-// worth running again. Points a few units in the last place from a vertex (a crossing next to it)
-// are told apart there, without GMP.
-bool tighten(const RootPoint& p) { return p.tighten(); }
-bool tighten(const RootPoint& p, const RootPoint& q) {
-  const bool a = p.tighten();
-  const bool b = q.tighten();
-  return a || b;
+// The second filter stage, out of line (the first stage stays small), before an exact stage: the
+// enclosures of lazy points narrowed by their recipes' tighter bounds (RootPoint::tightened), on
+// which the first filter runs again. Points a few units in the last place from a vertex (a
+// crossing next to it) are told apart there, without GMP.
+struct Enclosure {
+  Interval x, y;
+  bool narrower = false;  // than the point's own enclosure
+};
+Enclosure tightened(const RootPoint& p) {
+  Enclosure e{p.x_approx(), p.y_approx()};
+  Interval x, y;
+  if (p.tightened(&x, &y)) e = Enclosure{x, y, true};
+  return e;
 }
-// One coordinate of p and q by their long double bounds (RootPoint::tight_box): decides points
-// less than one double ulp apart, which no pair of double intervals can.
-std::optional<Comparison> compare_tight(const RootPoint& p, const RootPoint& q, bool x) {
+
+// One coordinate of p and q by their long double bounds (RootPoint::tight_box), which decide points
+// less than one double ulp apart (no pair of double intervals can).
+std::optional<Comparison> compare_coordinate_tighter(const RootPoint& p, const RootPoint& q, bool x) {
   RootPoint::TightBox a, b;
   if (!p.tight_box(&a) || !q.tight_box(&b)) return std::nullopt;
   const long double a0 = x ? a.x0 : a.y0, a1 = x ? a.x1 : a.y1, b0 = x ? b.x0 : b.y0, b1 = x ? b.x1 : b.y1;
@@ -192,6 +197,15 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   return to_comparison(s);
 }
 
+// What follows a failed first stage of compare_x / compare_y, out of line (so that the first stage
+// ends in a tail call): the second stage, then the exact stage.
+[[gnu::noinline]] Comparison compare_coordinate_slow(const RootPoint& p, const RootPoint& q, bool x, bool second_stage) {
+  if (second_stage)
+    if (const auto r = compare_coordinate_tighter(p, q, x)) return *r;
+  count_exact(x ? Predicate::CompareX : Predicate::CompareY);
+  return compare_exact(p, q, x);
+}
+
 }  // namespace
 
 // ---- orientation ---------------------------------------------------------------------------------
@@ -237,20 +251,28 @@ Sign cross_sign(Point a1, Point b1, Point a2, Point b2) {
   return cross_sign_exact(a1, b1, a2, b2);
 }
 
+namespace {
+[[gnu::always_inline]] inline std::optional<Sign> orientation_interval(const Interval& ax, const Interval& ay,
+                                                                      const Interval& bx, const Interval& by,
+                                                                      const Interval& cx, const Interval& cy) {
+  const Interval d = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
+  if (const auto s = d.sign(); s && *s != Sign::Zero) return *s;
+  return std::nullopt;
+}
+[[gnu::noinline, gnu::cold]] std::optional<Sign> orientation_tighter(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
+  const Enclosure ea = tightened(a), eb = tightened(b), ec = tightened(c);
+  if (!(ea.narrower || eb.narrower || ec.narrower)) return std::nullopt;
+  return orientation_interval(ea.x, ea.y, eb.x, eb.y, ec.x, ec.y);
+}
+}  // namespace
+
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (a.is_double() && b.is_double() && c.is_double()) return orientation(a.to_point(), b.to_point(), c.to_point());
   if (count_call(kPred)) {
-    const auto filter = [&]() -> std::optional<Sign> {
-      const Interval d = (a.x_approx() - c.x_approx()) * (b.y_approx() - c.y_approx()) -
-                         (a.y_approx() - c.y_approx()) * (b.x_approx() - c.x_approx());
-      if (const auto s = d.sign(); s && *s != Sign::Zero) return *s;
-      return std::nullopt;
-    };
-    if (const auto s = filter()) return *s;
-    const bool ta = a.tighten(), tb = b.tighten(), tc = c.tighten();
-    if (ta || tb || tc)
-      if (const auto s = filter()) return *s;
+    if (const auto s = orientation_interval(a.x_approx(), a.y_approx(), b.x_approx(), b.y_approx(), c.x_approx(), c.y_approx()))
+      return *s;
+    if (const auto s = orientation_tighter(a, b, c)) return *s;
   }
   count_exact(kPred);
   if (!a.is_rational() || !b.is_rational() || !c.is_rational()) return std::nullopt;
@@ -266,12 +288,9 @@ Comparison compare_x(const RootPoint& p, const RootPoint& q) {
   if (p.shares_exact(q)) return Comparison::Equal;
   if (count_call(kPred)) {
     if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
-    if (tighten(p, q))
-      if (auto r = compare(p.x_approx(), q.x_approx())) return *r;
-    if (auto r = compare_tight(p, q, /*x=*/true)) return *r;
+    return compare_coordinate_slow(p, q, /*x=*/true, /*second_stage=*/true);
   }
-  count_exact(kPred);
-  return compare_exact(p, q, /*x=*/true);
+  return compare_coordinate_slow(p, q, /*x=*/true, /*second_stage=*/false);
 }
 
 Comparison compare_y(const RootPoint& p, const RootPoint& q) {
@@ -279,23 +298,25 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
   if (p.shares_exact(q)) return Comparison::Equal;
   if (count_call(kPred)) {
     if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
-    if (tighten(p, q))
-      if (auto r = compare(p.y_approx(), q.y_approx())) return *r;
-    if (auto r = compare_tight(p, q, /*x=*/false)) return *r;
+    return compare_coordinate_slow(p, q, /*x=*/false, /*second_stage=*/true);
   }
-  count_exact(kPred);
-  return compare_exact(p, q, /*x=*/false);
+  return compare_coordinate_slow(p, q, /*x=*/false, /*second_stage=*/false);
 }
 
 namespace {
+
+[[gnu::noinline, gnu::cold]] std::optional<Comparison> compare_to_centre_tighter(const RootPoint& p, const Circle& c, bool x) {
+  const Enclosure e = tightened(p);
+  if (!e.narrower) return std::nullopt;
+  return compare(x ? e.x : e.y, x ? c.cx_approx() : c.cy_approx());
+}
 
 // One coordinate of p against the same coordinate of c's centre (counted as compare_x / compare_y).
 Comparison compare_to_centre(const RootPoint& p, const Circle& c, bool x) {
   const Predicate pred = x ? Predicate::CompareX : Predicate::CompareY;
   if (count_call(pred)) {
     if (auto r = compare(x ? p.x_approx() : p.y_approx(), x ? c.cx_approx() : c.cy_approx())) return *r;
-    if (tighten(p))
-      if (auto r = compare(x ? p.x_approx() : p.y_approx(), x ? c.cx_approx() : c.cy_approx())) return *r;
+    if (auto r = compare_to_centre_tighter(p, c, x)) return *r;
   }
   count_exact(pred);
   return x ? compare(p.x(), OneRoot(c.cx())) : compare(p.y(), OneRoot(c.cy()));
@@ -314,6 +335,62 @@ Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
 // ---- point against x-monotone curve --------------------------------------------------------------
 
 namespace {
+
+// The filters of compare_y_at_x for a point that is not a double pair, and their second stages.
+[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_segment_filter(const Interval& px, const Interval& py,
+                                                                             bool is_double, Point a, Point b) {
+  if (!is_double) {
+    // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner (lowest y;
+    // largest x when the line rises, else smallest) and greatest at the opposite one: the filter
+    // at those two double corners decides without interval products.
+    const bool rises = b.y > a.y;
+    if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
+    if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
+  }
+  const Interval v = (Interval(b.x) - Interval(a.x)) * (py - Interval(a.y)) - (Interval(b.y) - Interval(a.y)) * (px - Interval(a.x));
+  if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
+  return std::nullopt;
+}
+[[gnu::noinline]] Comparison y_at_x_segment_exact(const RootPoint& p, Point a, Point b);
+// After a failed first stage (out of line, a tail call): the second stage, then the exact one.
+[[gnu::noinline]] Comparison y_at_x_segment_slow(const RootPoint& p, Point a, Point b, bool second_stage) {
+  if (second_stage) {
+    const Enclosure e = tightened(p);
+    if (e.narrower)
+      if (const auto r = y_at_x_segment_filter(e.x, e.y, false, a, b)) return *r;
+  }
+  count_exact(Predicate::CompareYAtX);
+  return y_at_x_segment_exact(p, a, b);
+}
+
+// Arc on the upper (lower) half: p is below (above) it when it is below (above) the centre's
+// height; otherwise the power of p with respect to the circle decides.
+[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_arc_filter(const Interval& px, const Interval& py,
+                                                                         const Circle& k, bool upper) {
+  const Interval dy = py - k.cy_approx();
+  const std::optional<Sign> sdy = dy.sign();
+  if (sdy && upper && *sdy == Sign::Negative) return Comparison::Smaller;
+  if (sdy && !upper && *sdy == Sign::Positive) return Comparison::Larger;
+  if (sdy) {
+    const Interval power = square(px - k.cx_approx()) + square(dy) - k.r2_approx();
+    if (auto s = power.sign(); s && *s != Sign::Zero) {
+      // Outside the circle: above an upper arc, below a lower one.
+      const bool outside = *s == Sign::Positive;
+      return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
+    }
+  }
+  return std::nullopt;
+}
+[[gnu::noinline]] Comparison y_at_x_arc_exact(const RootPoint& p, const Circle& k, bool upper);
+[[gnu::noinline]] Comparison y_at_x_arc_slow(const RootPoint& p, const Circle& k, bool upper, bool second_stage) {
+  if (second_stage) {
+    const Enclosure e = tightened(p);
+    if (e.narrower)
+      if (const auto r = y_at_x_arc_filter(e.x, e.y, k, upper)) return *r;
+  }
+  count_exact(Predicate::CompareYAtX);
+  return y_at_x_arc_exact(p, k, upper);
+}
 
 // The exact stages of compare_y_at_x, out of line so that the filtered path stays small.
 [[gnu::noinline]] Comparison y_at_x_segment_exact(const RootPoint& p, Point a, Point b) {
@@ -353,54 +430,18 @@ Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
       if (p.is_double()) {
         if (const std::optional<Orientation> o = orientation_filter(a, b, p.to_point())) return cmp_of(*o);
       }
-      const auto filter = [&]() -> std::optional<Comparison> {
-        if (!p.is_double()) {
-          // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner
-          // (lowest y; largest x when the line rises, else smallest) and greatest at the opposite
-          // one: the filter at those two double corners decides without interval products.
-          const bool rises = b.y > a.y;
-          const Interval &px = p.x_approx(), &py = p.y_approx();
-          if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
-          if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
-        }
-        const Interval v = (Interval(b.x) - Interval(a.x)) * (p.y_approx() - Interval(a.y)) -
-                           (Interval(b.y) - Interval(a.y)) * (p.x_approx() - Interval(a.x));
-        if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
-        return std::nullopt;
-      };
-      if (const auto r = filter()) return *r;
-      if (tighten(p))
-        if (const auto r = filter()) return *r;
+      if (const auto r = y_at_x_segment_filter(p.x_approx(), p.y_approx(), p.is_double(), a, b)) return *r;
+      return y_at_x_segment_slow(p, a, b, /*second_stage=*/true);
     }
-    count_exact(kPred);
-    return y_at_x_segment_exact(p, a, b);
+    return y_at_x_segment_slow(p, a, b, /*second_stage=*/false);
   }
-  // Arc on the upper (lower) half: p is below (above) it when it is below (above) the centre's
-  // height; otherwise the power of p with respect to the circle decides.
   const Circle& k = c.circle();
   const bool upper = c.is_upper();
   if (count_call(kPred)) {
-    const auto filter = [&]() -> std::optional<Comparison> {
-      const Interval dy = p.y_approx() - k.cy_approx();
-      const std::optional<Sign> sdy = dy.sign();
-      if (sdy && upper && *sdy == Sign::Negative) return Comparison::Smaller;
-      if (sdy && !upper && *sdy == Sign::Positive) return Comparison::Larger;
-      if (sdy) {
-        const Interval power = square(p.x_approx() - k.cx_approx()) + square(dy) - k.r2_approx();
-        if (auto s = power.sign(); s && *s != Sign::Zero) {
-          // Outside the circle: above an upper arc, below a lower one.
-          const bool outside = *s == Sign::Positive;
-          return (outside == upper) ? Comparison::Larger : Comparison::Smaller;
-        }
-      }
-      return std::nullopt;
-    };
-    if (const auto r = filter()) return *r;
-    if (tighten(p))
-      if (const auto r = filter()) return *r;
+    if (const auto r = y_at_x_arc_filter(p.x_approx(), p.y_approx(), k, upper)) return *r;
+    return y_at_x_arc_slow(p, k, upper, /*second_stage=*/true);
   }
-  count_exact(kPred);
-  return y_at_x_arc_exact(p, k, upper);
+  return y_at_x_arc_slow(p, k, upper, /*second_stage=*/false);
 }
 
 // ---- two curves near a common point ----------------------------------------------------------------

@@ -76,17 +76,14 @@ bool RootPoint::tight_box(TightBox* box) const {
   return rep_->tighter(box);
 }
 
-bool RootPoint::tighten() const {
+bool RootPoint::tightened(Interval* x, Interval* y) const {
   TightBox b;
   if (!rep_ || !rep_->tighter(&b)) return false;
   // Both enclosures contain the point, so their intersection does.
-  const Interval nx(std::max(round_down(b.x0), x_.lo()), std::min(round_up(b.x1), x_.hi()));
-  const Interval ny(std::max(round_down(b.y0), y_.lo()), std::min(round_up(b.y1), y_.hi()));
-  assert(nx.lo() <= nx.hi() && ny.lo() <= ny.hi());
-  const bool narrower = nx.lo() > x_.lo() || nx.hi() < x_.hi() || ny.lo() > y_.lo() || ny.hi() < y_.hi();
-  x_ = nx;
-  y_ = ny;
-  return narrower;
+  *x = Interval(std::max(round_down(b.x0), x_.lo()), std::min(round_up(b.x1), x_.hi()));
+  *y = Interval(std::max(round_down(b.y0), y_.lo()), std::min(round_up(b.y1), y_.hi()));
+  assert(x->lo() <= x->hi() && y->lo() <= y->hi());
+  return x->lo() > x_.lo() || x->hi() < x_.hi() || y->lo() > y_.lo() || y->hi() < y_.hi();
 }
 
 const RootPoint::Exact& RootPoint::Recipe::get() const {

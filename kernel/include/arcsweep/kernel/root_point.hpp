@@ -116,10 +116,10 @@ class RootPoint {
   }
   /// True when both points share one exact representation (then they are equal). Cheap.
   bool shares_exact(const RootPoint& o) const { return rep_ && rep_ == o.rep_; }
-  /// Narrows this point's enclosures with its recipe's tighter ones (Recipe::tighter), before a
-  /// predicate falls back to exact arithmetic; true when they became narrower (the predicate's
-  /// filter is worth running again). Only this object changes (copies narrow when they are asked).
-  bool tighten() const;
+  /// This point's enclosures narrowed by its recipe's tighter bounds (Recipe::tighter), for a
+  /// predicate about to fall back to exact arithmetic; true when they are narrower than
+  /// x_approx() and y_approx() (the filter is worth running again on them).
+  bool tightened(Interval* x, Interval* y) const;
   /// The point's bounds in long double: its coordinates when they are doubles, else its recipe's
   /// tighter bounds (false when it has none). For comparisons closer than one double ulp.
   bool tight_box(TightBox* box) const;
@@ -154,7 +154,7 @@ class RootPoint {
     rep_ = nullptr;
   }
 
-  mutable Interval x_, y_;  // narrowed only by tighten(): the exact value stays inside
+  Interval x_, y_;
   const Recipe* rep_ = nullptr;  // shared, reference-counted; null iff both coordinates are doubles
 };
 

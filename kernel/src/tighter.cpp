@@ -1,0 +1,35 @@
+// The second filter stage for crossings of lines (RootPoint::Recipe::tighter): the crossing's
+// forward error bound evaluated in x87 long double. In its own translation unit, so that the first
+// stage's code (constructions.cpp) is compiled exactly as without it.
+#include "tighter.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "crossing_bounds.hpp"
+
+namespace arcsweep::detail {
+
+namespace {
+// Whether long double arithmetic runs at its declared precision right now: the x87 precision
+// control can round it to double, and emulators (valgrind) compute it in double. The bound assumes
+// the declared precision, so it is checked on every use (volatile: at run time, not folded by the
+// compiler).
+bool long_double_precise() {
+  constexpr int p = std::numeric_limits<long double>::digits;
+  if constexpr (p < 60) {
+    return false;  // no more precise than double here: nothing to gain
+  } else {
+    volatile long double one = 1, tiny = std::ldexp(1.0L, -(p - 4));
+    const long double s = one + tiny;
+    volatile long double sq = s * s;
+    return sq - one == 2 * tiny;  // (1 + t)^2 - 1 = 2t + t^2, rounded to 2t at precision p, 0 at 53
+  }
+}
+}  // namespace
+
+bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box) {
+  return long_double_precise() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
+}
+
+}  // namespace arcsweep::detail
