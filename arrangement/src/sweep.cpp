@@ -219,7 +219,8 @@ struct Strand {
   StatusIter at;                        // its node in the status line, when in_status
 };
 
-// Open-addressing set of 64-bit keys (pairs of pieces already intersected); key 0 is never used.
+// Open-addressing set of 64-bit keys (pairs of pieces whose meeting points right of the sweep are
+// registered as events); key 0 is never used.
 // A pair matters only while both pieces are active (live[piece] != kNone): when the table is half
 // full, the others are dropped, and it doubles only if a quarter is still in use, so it holds
 // about as many pairs as are active, not every pair ever tested. (A dropped pair that meets again
@@ -227,16 +228,19 @@ struct Strand {
 class PairSet {
  public:
   explicit PairSet(const std::vector<std::uint32_t>* live) : live_(live) {}
-  bool insert(std::uint64_t key) {
+  bool contains(std::uint64_t key) const {
+    if (size_ == 0) return false;
+    for (std::size_t i = hash(key) & (slots_.size() - 1); slots_[i] != 0; i = (i + 1) & (slots_.size() - 1))
+      if (slots_[i] == key) return true;
+    return false;
+  }
+  // pre: !contains(key)
+  void insert(std::uint64_t key) {
     if ((size_ + 1) * 2 > slots_.size()) rehash();
     std::size_t i = hash(key) & (slots_.size() - 1);
-    while (slots_[i] != 0) {
-      if (slots_[i] == key) return false;
-      i = (i + 1) & (slots_.size() - 1);
-    }
+    while (slots_[i] != 0) i = (i + 1) & (slots_.size() - 1);
     slots_[i] = key;
     ++size_;
-    return true;
   }
 
  private:
@@ -572,11 +576,14 @@ class Sweep {
     const Strand& sb = strands_[b];
     const bool both_leave_p = sa.left_vertex == v && sb.left_vertex == v;
     if (both_leave_p && sa.curve.is_segment() && sb.curve.is_segment()) return;
-    // A pair of pieces is intersected once: every meeting point right of where they first became
-    // neighbours was registered then (by piece, so it survives later splits).
+    // A pair of pieces that meets right of p is intersected once: every such point was registered
+    // the first time they were neighbours (by piece, so it survives later splits). Two segments
+    // that do not are not remembered (most pairs of short segments): testing them again finds
+    // nothing again, and costs less than the table's upkeep.
+    std::uint64_t key = 0;
     if (sa.piece != sb.piece) {
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(sa.piece, sb.piece)) << 32) | (std::max(sa.piece, sb.piece) + 1u);
-      if (!tested_.insert(key)) return;
+      key = (static_cast<std::uint64_t>(std::min(sa.piece, sb.piece)) << 32) | (std::max(sa.piece, sb.piece) + 1u);
+      if (tested_.contains(key)) return;
     }
     ++stats_.intersection_tests;
     XIntersection& x = crossing_;
@@ -589,12 +596,16 @@ class Sweep {
       if (near == 1) x.points.erase(x.points.begin() + static_cast<std::ptrdiff_t>(which));
     }
     const std::uint32_t pa = sa.piece, pb = sb.piece;
+    bool registered = false;
     for (const RootIntersection& r : x.points)
       if (compare_xy(r.point, p) == Comparison::Larger) {
         Event& ev = events_[r.point];
         ev.items.push_back({Event::Through, pa, 0});
         ev.items.push_back({Event::Through, pb, 0});
+        registered = true;
       }
+    // (Arcs are remembered either way: testing them again costs more than remembering them.)
+    if (key != 0 && (registered || !sa.curve.is_segment() || !sb.curve.is_segment())) tested_.insert(key);
   }
 
   // live_[piece] is the strand that now carries the piece (the geometry owner of a bundle). Every
