@@ -279,6 +279,62 @@ TEST_CASE("arcs sharing an end: the mirror point and tangency, against the gener
   CHECK(checked > 1000);
 }
 
+TEST_CASE("crossings of arcs on different circles equal the general construction filtered by the pieces",
+          "[kernel][constructions]") {
+  // intersect() of two arc pieces drops a circle crossing that is visibly off a piece before making
+  // a point for it; the expected answer is every crossing of the two circles that lies on both
+  // pieces. Pieces are also split at their crossings (as the sweep does), so that a crossing is a
+  // piece end made by the same construction; both overloads, filtered and forced-exact.
+  Rng rng(20261217);
+  std::uniform_int_distribution<int> small(-6, 6);
+  int checked = 0, found = 0, split = 0;
+  for (const bool force : {false, true}) {
+    set_force_exact(force);
+    for (int round = 0; round < 1500; ++round) {
+      const bool grid = round % 3 == 0;
+      auto P = [&] { return grid ? Point{double(small(rng)), double(small(rng))} : Point{coord(rng), coord(rng)}; };
+      const ArcRecord r1{P(), P(), P()}, r2{P(), P(), P()};
+      if (classify(r1) != ArcKind::Arc || classify(r2) != ArcKind::Arc) continue;
+      const CircularArc a1 = make_arc(r1), a2 = make_arc(r2);
+      if (a1.circle == a2.circle) continue;
+      const CircleIntersection general = intersect(a1.circle, a2.circle);
+      const auto check = [&](const XCurve& c1, const XCurve& c2) {
+        std::vector<RootIntersection> expected;
+        for (const RootIntersection& q : general.points)
+          if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
+        const XIntersection x = intersect(c1, c2);
+        XIntersection reused;
+        reused.points.push_back({RootPoint(Point{1e300, 1e300}), 1});  // stale content is replaced
+        intersect(c1, c2, &reused);
+        for (const XIntersection* got : {&x, static_cast<const XIntersection*>(&reused)}) {
+          REQUIRE(got->points.size() == expected.size());
+          for (std::size_t i = 0; i < expected.size(); ++i) {
+            CHECK(equal(got->points[i].point, expected[i].point));
+            CHECK(got->points[i].multiplicity == expected[i].multiplicity);
+          }
+        }
+        ++checked;
+        return x;
+      };
+      for (const XCurve& c1 : make_x_monotone(a1))
+        for (const XCurve& c2 : make_x_monotone(a2)) {
+          const XIntersection x = check(c1, c2);
+          found += static_cast<int>(x.points.size());
+          for (const RootIntersection& q : x.points)
+            if (compare_xy(q.point, c1.left()) == Comparison::Larger && compare_xy(q.point, c1.right()) == Comparison::Smaller) {
+              check(c1.with_ends(q.point, c1.right()), c2);
+              check(c1.with_ends(c1.left(), q.point), c2);
+              split += 2;
+            }
+        }
+    }
+  }
+  set_force_exact(false);
+  CHECK(checked > 3000);
+  CHECK(found > 500);
+  CHECK(split > 500);
+}
+
 TEST_CASE("forget_exact: a lazy point recomputes the same exact value", "[kernel][constructions]") {
   // (0,0)-(3,1) and (0,1)-(3,0) cross at (3/2, 1/2); (0,0)-(1,3) and (0,1)-(3,0) at (3/10, 9/10).
   for (const auto& [a, b, c, d] : {std::array<Point, 4>{Point{0, 0}, Point{3, 1}, Point{0, 1}, Point{3, 0}},

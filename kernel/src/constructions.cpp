@@ -345,29 +345,53 @@ std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
 
 // ---- circle / circle -----------------------------------------------------------------------------
 
+namespace {
+
+// The crossings of two circles as enclosures, before any point is made: none (the circles surely
+// miss each other) or two (surely cross), the one of sign s at b + s sqrt(h2 / D) (-dy, dx).
+// False when intervals cannot tell (tangency, concentric circles...): the exact construction
+// decides then.
+struct CircleCandidates {
+  int n = 0;
+  Interval x[2], y[2];
+  int sign[2] = {1, -1};
+};
+bool circle_candidates(const Circle& c1, const Circle& c2, CircleCandidates* out) {
+  const Interval dx = c2.cx_approx() - c1.cx_approx(), dy = c2.cy_approx() - c1.cy_approx();
+  const Interval D = square(dx) + square(dy);
+  const std::optional<Sign> sD = D.sign();
+  if (!sD || *sD != Sign::Positive) return false;
+  const Interval t0 = (D + c1.r2_approx() - c2.r2_approx()) / (Interval(2) * D);
+  const Interval h2 = c1.r2_approx() - square(t0) * D;
+  const std::optional<Sign> sh = h2.sign();
+  if (sh && *sh == Sign::Negative) {
+    out->n = 0;
+    return true;
+  }
+  if (!sh || *sh != Sign::Positive) return false;
+  const Interval bx = c1.cx_approx() + t0 * dx, by = c1.cy_approx() + t0 * dy;
+  const Interval root = sqrt(h2 / D);
+  out->n = 2;
+  for (int i = 0; i < 2; ++i) {
+    const Interval r = out->sign[i] > 0 ? root : -root;
+    out->x[i] = bx - r * dy;
+    out->y[i] = by + r * dx;
+  }
+  return true;
+}
+
+}  // namespace
+
 CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2) {
-  if (!force_exact()) {
-    const Interval dx = c2->cx_approx() - c1->cx_approx(), dy = c2->cy_approx() - c1->cy_approx();
-    const Interval D = square(dx) + square(dy);
-    const std::optional<Sign> sD = D.sign();
-    if (sD && *sD == Sign::Positive) {
-      const Interval t0 = (D + c1->r2_approx() - c2->r2_approx()) / (Interval(2) * D);
-      const Interval h2 = c1->r2_approx() - square(t0) * D;
-      const std::optional<Sign> sh = h2.sign();
-      if (sh && *sh == Sign::Negative) return {};
-      if (sh && *sh == Sign::Positive) {
-        const Interval bx = c1->cx_approx() + t0 * dx, by = c1->cy_approx() + t0 * dy;
-        const Interval root = sqrt(h2 / D);
-        CircleIntersection out;
-        out.points.reserve(2);  // one allocation, not two
-        for (const int sign : {1, -1}) {
-          const Interval r = sign > 0 ? root : -root;
-          out.points.push_back({RootPoint::lazy(bx - r * dy, by + r * dx, std::make_unique<const CircleCircleRecipe>(c1, c2, sign)), 1});
-        }
-        sort_xy(out.points);
-        return out;
-      }
-    }
+  CircleCandidates k;
+  if (!force_exact() && circle_candidates(*c1, *c2, &k)) {
+    CircleIntersection out;
+    if (k.n == 0) return out;
+    out.points.reserve(2);  // one allocation, not two
+    for (int i = 0; i < 2; ++i)
+      out.points.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const CircleCircleRecipe>(c1, c2, k.sign[i])), 1});
+    sort_xy(out.points);
+    return out;
   }
   return exact_circles(*c1, *c2);
 }
@@ -562,8 +586,7 @@ RootIntersection* only_one_meeting(std::vector<RootIntersection>& pts, const Roo
   return found;
 }
 
-void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common,
-                  XIntersection* out) {
+void filter_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common) {
   // A visibly shared end is one of the points.
   if (common) {
     if (RootIntersection* r = only_one_meeting(pts, *common)) r->point = *common;
@@ -576,7 +599,7 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
     RootIntersection* r = only_one_meeting(pts, *e);
     if (r && !r->point.shares_exact(*e) && made_by(*e, c1, c2)) r->point = *e;
   }
-  // Filtered in place and handed over (out->points is empty): no allocation.
+  // Filtered in place: no allocation.
   std::size_t kept = 0;
   for (RootIntersection& r : pts) {
     const bool is_common = common && same_point(r.point, *common);  // an end of both: on both
@@ -586,7 +609,44 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
     }
   }
   pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(kept), pts.end());
+}
+
+// The same, handed over to out (whose points are empty).
+void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XCurve& c2, const RootPoint* common,
+                  XIntersection* out) {
+  filter_on_both(pts, c1, c2, common);
   out->points = std::move(pts);
+}
+
+// Two arcs of different circles without a visibly shared double end: the crossings of their
+// circles that lie on both pieces, appended to out->points (its storage reused). A candidate whose
+// enclosure shows it off a piece, and meets the enclosure of none of the pieces' ends, is dropped
+// before a point is made for it (no recipe, no reference counts): it could not have been taken
+// for one of those ends (filter_on_both), so the result is the same. False when the circles'
+// intervals cannot decide (the general construction runs then).
+bool arc_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
+  CircleCandidates k;
+  if (force_exact() || !circle_candidates(c1.circle(), c2.circle(), &k)) return false;
+  const auto meets = [](const Interval& x, const Interval& y, const RootPoint& e) {
+    const Interval &ex = e.x_approx(), &ey = e.y_approx();
+    return !(x.hi() < ex.lo() || ex.hi() < x.lo() || y.hi() < ey.lo() || ey.hi() < y.lo());
+  };
+  const auto surely_off = [](const Interval& x, const Interval& y, const XCurve& c) {
+    if (x.hi() < c.left().x_approx().lo() || x.lo() > c.right().x_approx().hi()) return true;  // left or right of it
+    const Interval& cy = c.circle().cy_approx();
+    return c.is_upper() ? y.hi() < cy.lo() : y.lo() > cy.hi();  // on the circle's other half
+  };
+  std::vector<RootIntersection>& pts = out->points;
+  for (int i = 0; i < k.n; ++i) {
+    const Interval &x = k.x[i], &y = k.y[i];
+    if ((surely_off(x, y, c1) || surely_off(x, y, c2)) && !(common && meets(x, y, *common)) &&
+        !meets(x, y, c1.left()) && !meets(x, y, c1.right()) && !meets(x, y, c2.left()) && !meets(x, y, c2.right()))
+      continue;
+    pts.push_back({RootPoint::lazy(x, y, std::make_unique<const CircleCircleRecipe>(c1.circle_ptr(), c2.circle_ptr(), k.sign[i])), 1});
+  }
+  sort_xy(pts);
+  filter_on_both(pts, c1, c2, common);
+  return true;
 }
 
 }  // namespace
@@ -618,6 +678,15 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
 
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   if (!c1.is_segment() || !c2.is_segment()) {
+    // Two arcs on different circles (the common case among arcs): into out's storage.
+    if (c1.is_arc() && c2.is_arc() && c1.circle_ptr() != c2.circle_ptr() && !(c1.circle() == c2.circle())) {
+      const RootPoint* common = shared_end(c1, c2);
+      if (!(common && common->is_double())) {
+        out->points.clear();
+        out->overlap = false;
+        if (arc_crossings(c1, c2, common, out)) return;
+      }
+    }
     *out = intersect(c1, c2);
     return;
   }
@@ -686,6 +755,7 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     if (q_on_both && compare_xy(q, *common) == Comparison::Larger) out.points.push_back({std::move(q), 1});
     return out;
   }
+  if (arc_crossings(c1, c2, common, &out)) return out;
   CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
   keep_on_both(ci.points, c1, c2, common, &out);
   return out;
