@@ -335,6 +335,64 @@ TEST_CASE("crossings of arcs on different circles equal the general construction
   CHECK(split > 500);
 }
 
+TEST_CASE("crossings of a segment and an arc equal the line's crossings filtered by the pieces", "[kernel][constructions]") {
+  // As above, for a segment piece (vertical ones included) against arc pieces: the expected answer
+  // is every crossing of the line and the circle that lies on both pieces.
+  Rng rng(20261218);
+  std::uniform_int_distribution<int> small(-6, 6);
+  int checked = 0, found = 0, split = 0, vertical = 0;
+  for (const bool force : {false, true}) {
+    set_force_exact(force);
+    for (int round = 0; round < 2000; ++round) {
+      const bool grid = round % 3 == 0;
+      auto P = [&] { return grid ? Point{double(small(rng)), double(small(rng))} : Point{coord(rng), coord(rng)}; };
+      const ArcRecord r{P(), P(), P()};
+      Point s0 = P(), s1 = P();
+      if (round % 5 == 0) s1.x = s0.x;  // vertical
+      if (classify(r) != ArcKind::Arc || s0 == s1) continue;
+      const CircularArc arc = make_arc(r);
+      const XCurve seg = x_monotone_segment(Segment{s0, s1});
+      const std::vector<RootIntersection> general = intersect_line(s0, s1, arc.circle);
+      const auto check = [&](const XCurve& c1, const XCurve& c2) {
+        std::vector<RootIntersection> expected;
+        for (const RootIntersection& q : general)
+          if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
+        const XIntersection x = intersect(c1, c2);
+        XIntersection reused;
+        reused.points.push_back({RootPoint(Point{1e300, 1e300}), 1});
+        intersect(c1, c2, &reused);
+        for (const XIntersection* got : {&x, static_cast<const XIntersection*>(&reused)}) {
+          REQUIRE(got->points.size() == expected.size());
+          for (std::size_t i = 0; i < expected.size(); ++i) {
+            CHECK(equal(got->points[i].point, expected[i].point));
+            CHECK(got->points[i].multiplicity == expected[i].multiplicity);
+          }
+        }
+        ++checked;
+        return x;
+      };
+      for (const XCurve& a : make_x_monotone(arc)) {
+        for (const bool seg_first : {true, false}) {
+          const XIntersection x = seg_first ? check(seg, a) : check(a, seg);
+          found += static_cast<int>(x.points.size());
+          vertical += seg.is_vertical();
+          for (const RootIntersection& q : x.points)
+            if (compare_xy(q.point, a.left()) == Comparison::Larger && compare_xy(q.point, a.right()) == Comparison::Smaller) {
+              check(seg, a.with_ends(q.point, a.right()));
+              check(a.with_ends(a.left(), q.point), seg);
+              split += 2;
+            }
+        }
+      }
+    }
+  }
+  set_force_exact(false);
+  CHECK(checked > 4000);
+  CHECK(found > 500);
+  CHECK(split > 300);
+  CHECK(vertical > 500);
+}
+
 TEST_CASE("forget_exact: a lazy point recomputes the same exact value", "[kernel][constructions]") {
   // (0,0)-(3,1) and (0,1)-(3,0) cross at (3/2, 1/2); (0,0)-(1,3) and (0,1)-(3,0) at (3/10, 9/10).
   for (const auto& [a, b, c, d] : {std::array<Point, 4>{Point{0, 0}, Point{3, 1}, Point{0, 1}, Point{3, 0}},

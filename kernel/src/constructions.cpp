@@ -298,30 +298,58 @@ CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
 
 }  // namespace
 
+namespace {
+
+// The crossings of a line or circle with a circle as enclosures, before any point is made: none
+// (surely none) or two (surely two), candidate i of sign sign[i]. False when intervals cannot
+// tell (tangency...): the exact construction decides then.
+struct Candidates {
+  int n = 0;
+  Interval x[2], y[2];
+  int sign[2] = {1, -1};
+};
+
+// The line through a and b against circle c: points a + t (b - a), in xy order.
+bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
+  const Interval ax(a.x), ay(a.y);
+  const Interval dx = Interval(b.x) - ax, dy = Interval(b.y) - ay;
+  const Interval ex = ax - c.cx_approx(), ey = ay - c.cy_approx();
+  const Interval A = square(dx) + square(dy);
+  const Interval B = dx * ex + dy * ey;
+  const Interval C = square(ex) + square(ey) - c.r2_approx();
+  const Interval disc = square(B) - A * C;
+  const std::optional<Sign> sd = disc.sign();
+  if (sd && *sd == Sign::Negative) {
+    out->n = 0;
+    return true;
+  }
+  if (!sd || *sd != Sign::Positive) return false;
+  const Interval root = sqrt(disc);
+  // Smaller t first; that is xy order when b is after a in xy order.
+  const bool flip = xy_less(b, a);
+  out->n = 2;
+  for (int i = 0; i < 2; ++i) {
+    const int sign = (i == 0) != flip ? -1 : 1;
+    const Interval t = (-B + (sign > 0 ? root : -root)) / A;
+    out->sign[i] = sign;
+    out->x[i] = ax + t * dx;
+    out->y[i] = ay + t * dy;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared_ptr<const Circle>& c) {
   assert(a != b);
-  if (!force_exact()) {
-    const Interval ax(a.x), ay(a.y);
-    const Interval dx = Interval(b.x) - ax, dy = Interval(b.y) - ay;
-    const Interval ex = ax - c->cx_approx(), ey = ay - c->cy_approx();
-    const Interval A = square(dx) + square(dy);
-    const Interval B = dx * ex + dy * ey;
-    const Interval C = square(ex) + square(ey) - c->r2_approx();
-    const Interval disc = square(B) - A * C;
-    const std::optional<Sign> sd = disc.sign();
-    if (sd && *sd == Sign::Negative) return {};
-    if (sd && *sd == Sign::Positive) {
-      std::vector<RootIntersection> out;
-      out.reserve(2);  // one allocation, not two
-      const Interval root = sqrt(disc);
-      for (const int sign : {-1, 1}) {
-        const Interval t = (-B + (sign > 0 ? root : -root)) / A;
-        out.push_back({RootPoint::lazy(ax + t * dx, ay + t * dy, std::make_unique<const LineCircleRecipe>(a, b, c, sign)), 1});
-      }
-      // Smaller t first; that is xy order when b is after a in xy order.
-      if (xy_less(b, a)) std::swap(out[0], out[1]);
-      return out;
-    }
+  Candidates k;
+  if (!force_exact() && line_circle_candidates(a, b, *c, &k)) {
+    std::vector<RootIntersection> out;
+    if (k.n == 0) return out;
+    out.reserve(2);  // one allocation, not two
+    for (int i = 0; i < 2; ++i)
+      out.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const LineCircleRecipe>(a, b, c, k.sign[i])), 1});
+    return out;
   }
   return exact_line_circle(a, b, *c);
 }
@@ -347,16 +375,8 @@ std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
 
 namespace {
 
-// The crossings of two circles as enclosures, before any point is made: none (the circles surely
-// miss each other) or two (surely cross), the one of sign s at b + s sqrt(h2 / D) (-dy, dx).
-// False when intervals cannot tell (tangency, concentric circles...): the exact construction
-// decides then.
-struct CircleCandidates {
-  int n = 0;
-  Interval x[2], y[2];
-  int sign[2] = {1, -1};
-};
-bool circle_candidates(const Circle& c1, const Circle& c2, CircleCandidates* out) {
+// Two circles: the candidate of sign s at b + s sqrt(h2 / D) (-dy, dx) (not sorted).
+bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
   const Interval dx = c2.cx_approx() - c1.cx_approx(), dy = c2.cy_approx() - c1.cy_approx();
   const Interval D = square(dx) + square(dy);
   const std::optional<Sign> sD = D.sign();
@@ -383,7 +403,7 @@ bool circle_candidates(const Circle& c1, const Circle& c2, CircleCandidates* out
 }  // namespace
 
 CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2) {
-  CircleCandidates k;
+  Candidates k;
   if (!force_exact() && circle_candidates(*c1, *c2, &k)) {
     CircleIntersection out;
     if (k.n == 0) return out;
@@ -618,21 +638,30 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
   out->points = std::move(pts);
 }
 
-// Two arcs of different circles without a visibly shared double end: the crossings of their
-// circles that lie on both pieces, appended to out->points (its storage reused). A candidate whose
-// enclosure shows it off a piece, and meets the enclosure of none of the pieces' ends, is dropped
-// before a point is made for it (no recipe, no reference counts): it could not have been taken
-// for one of those ends (filter_on_both), so the result is the same. False when the circles'
-// intervals cannot decide (the general construction runs then).
-bool arc_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
-  CircleCandidates k;
-  if (force_exact() || !circle_candidates(c1.circle(), c2.circle(), &k)) return false;
+// The candidates that may lie on both pieces, as points appended to out->points (its storage
+// reused), then filtered as filter_on_both does. A candidate whose enclosure shows it off a piece,
+// and meets the enclosure of none of the pieces' ends, is dropped before a point is made for it
+// (no recipe, no reference counts): it could not have been taken for one of those ends
+// (filter_on_both), so the result is the same point for point.
+template <class MakeRecipe>
+void keep_candidates(const Candidates& k, const XCurve& c1, const XCurve& c2, const RootPoint* common,
+                     XIntersection* out, MakeRecipe make_recipe) {
   const auto meets = [](const Interval& x, const Interval& y, const RootPoint& e) {
     const Interval &ex = e.x_approx(), &ey = e.y_approx();
     return !(x.hi() < ex.lo() || ex.hi() < x.lo() || y.hi() < ey.lo() || ey.hi() < y.lo());
   };
-  const auto surely_off = [](const Interval& x, const Interval& y, const XCurve& c) {
-    if (x.hi() < c.left().x_approx().lo() || x.lo() > c.right().x_approx().hi()) return true;  // left or right of it
+  // Surely before e in xy order: left of it, or (a vertical segment's points) at its x and below.
+  const auto before = [](const Interval& x, const Interval& y, const RootPoint& e) {
+    const Interval &ex = e.x_approx(), &ey = e.y_approx();
+    return x.hi() < ex.lo() || (x.is_point() && ex.is_point() && x.lo() == ex.lo() && y.hi() < ey.lo());
+  };
+  const auto after = [](const Interval& x, const Interval& y, const RootPoint& e) {
+    const Interval &ex = e.x_approx(), &ey = e.y_approx();
+    return x.lo() > ex.hi() || (x.is_point() && ex.is_point() && x.lo() == ex.lo() && y.lo() > ey.hi());
+  };
+  const auto surely_off = [&](const Interval& x, const Interval& y, const XCurve& c) {
+    if (before(x, y, c.left()) || after(x, y, c.right())) return true;
+    if (c.is_segment()) return false;
     const Interval& cy = c.circle().cy_approx();
     return c.is_upper() ? y.hi() < cy.lo() : y.lo() > cy.hi();  // on the circle's other half
   };
@@ -642,10 +671,31 @@ bool arc_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, 
     if ((surely_off(x, y, c1) || surely_off(x, y, c2)) && !(common && meets(x, y, *common)) &&
         !meets(x, y, c1.left()) && !meets(x, y, c1.right()) && !meets(x, y, c2.left()) && !meets(x, y, c2.right()))
       continue;
-    pts.push_back({RootPoint::lazy(x, y, std::make_unique<const CircleCircleRecipe>(c1.circle_ptr(), c2.circle_ptr(), k.sign[i])), 1});
+    pts.push_back({RootPoint::lazy(x, y, make_recipe(k.sign[i])), 1});
   }
-  sort_xy(pts);
-  filter_on_both(pts, c1, c2, common);
+}
+
+// Two arcs of different circles without a visibly shared double end, or a segment and an arc: the
+// crossings of their supports that lie on both pieces, into out->points (empty, its storage
+// reused). False when the supports' intervals cannot decide (the general construction runs then).
+bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
+  if (force_exact()) return false;
+  Candidates k;
+  if (c1.is_arc() && c2.is_arc()) {
+    if (!circle_candidates(c1.circle(), c2.circle(), &k)) return false;
+    keep_candidates(k, c1, c2, common, out, [&](int sign) {
+      return std::make_unique<const CircleCircleRecipe>(c1.circle_ptr(), c2.circle_ptr(), sign);
+    });
+    sort_xy(out->points);
+  } else {
+    const XCurve& s = c1.is_segment() ? c1 : c2;
+    const XCurve& a = c1.is_segment() ? c2 : c1;
+    if (!line_circle_candidates(s.line_a(), s.line_b(), a.circle(), &k)) return false;
+    keep_candidates(k, c1, c2, common, out, [&](int sign) {
+      return std::make_unique<const LineCircleRecipe>(s.line_a(), s.line_b(), a.circle_ptr(), sign);
+    });
+  }
+  filter_on_both(out->points, c1, c2, common);
   return true;
 }
 
@@ -678,13 +728,15 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
 
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   if (!c1.is_segment() || !c2.is_segment()) {
-    // Two arcs on different circles (the common case among arcs): into out's storage.
-    if (c1.is_arc() && c2.is_arc() && c1.circle_ptr() != c2.circle_ptr() && !(c1.circle() == c2.circle())) {
+    // A segment and an arc, or two arcs on different circles without a shared double end (the
+    // common cases): into out's storage.
+    const bool arcs = c1.is_arc() && c2.is_arc();
+    if (!arcs || (c1.circle_ptr() != c2.circle_ptr() && !(c1.circle() == c2.circle()))) {
       const RootPoint* common = shared_end(c1, c2);
-      if (!(common && common->is_double())) {
+      if (!arcs || !(common && common->is_double())) {
         out->points.clear();
         out->overlap = false;
-        if (arc_crossings(c1, c2, common, out)) return;
+        if (curve_crossings(c1, c2, common, out)) return;
       }
     }
     *out = intersect(c1, c2);
@@ -705,6 +757,7 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     return out;
   }
   if (c1.is_segment() != c2.is_segment()) {
+    if (curve_crossings(c1, c2, common, &out)) return out;
     const XCurve& s = c1.is_segment() ? c1 : c2;
     const XCurve& a = c1.is_segment() ? c2 : c1;
     std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
@@ -755,7 +808,7 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     if (q_on_both && compare_xy(q, *common) == Comparison::Larger) out.points.push_back({std::move(q), 1});
     return out;
   }
-  if (arc_crossings(c1, c2, common, &out)) return out;
+  if (curve_crossings(c1, c2, common, &out)) return out;
   CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
   keep_on_both(ci.points, c1, c2, common, &out);
   return out;
