@@ -12,6 +12,7 @@
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "../kernel/src/tighter.hpp"  // white box: the long double stage itself
 #include "kernel_test_util.hpp"
 #include "reference.hpp"
 
@@ -536,6 +537,81 @@ TEST_CASE("a crossing a few ulps from a vertex is told apart without exact arith
   CHECK(x < Rational(b.x));
   CHECK(y < Rational(b.y));
   if (std::numeric_limits<long double>::digits >= 64) CHECK(filter_stats(Predicate::CompareX).exact == 0);
+}
+
+TEST_CASE("orientation of two doubles and a crossing nearly on their line: the long double stage agrees with rationals",
+          "[kernel][predicates][degenerate]") {
+  // b is a rounded point of the line from a through (about) the crossing q, so (a, b, q) is a
+  // sliver: the sign lies far below the double enclosure's width. Each answer is checked against
+  // the forced-exact one; where long double is wider than double, most need no exact stage.
+  Rng rng(20261219);
+  std::uniform_real_distribution<double> unit(-1, 1), far(1.5, 40);
+  int checked = 0, undecided_before = 0, exact_after = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Point p0{unit(rng) * 100, unit(rng) * 100}, p1{unit(rng) * 100, unit(rng) * 100};
+    const Point p2{unit(rng) * 100, unit(rng) * 100}, p3{unit(rng) * 100, unit(rng) * 100};
+    RootPoint q;
+    if (!intersect_lines(p0, p1, p2, p3, &q) || q.is_double()) continue;
+    const Point qa = q.approx();
+    const Point a{unit(rng) * 100, unit(rng) * 100};
+    const double k = far(rng);
+    const Point b{a.x + k * (qa.x - a.x), a.y + k * (qa.y - a.y)};
+    set_force_exact(true);
+    const std::optional<Orientation> expected = orientation(RootPoint(a), RootPoint(b), q);
+    set_force_exact(false);
+    REQUIRE(expected);
+    for (int rot = 0; rot < 3; ++rot) {  // the lazy point in each position
+      reset_filter_stats();
+      const std::optional<Orientation> got = rot == 0 ? orientation(RootPoint(a), RootPoint(b), q)
+                                             : rot == 1 ? orientation(q, RootPoint(a), RootPoint(b))
+                                                        : orientation(RootPoint(b), q, RootPoint(a));
+      REQUIRE(got);
+      CHECK(*got == *expected);
+      exact_after += filter_stats(Predicate::Orientation).exact > 0;
+      ++checked;
+    }
+    // Exactly on the line of two of its inputs: collinear, whatever the bounds say about the box.
+    CHECK(orientation(RootPoint(p0), RootPoint(p1), q) == Collinear);
+    CHECK(orientation(q, RootPoint(p2), RootPoint(p3)) == Collinear);
+    const Interval d = (Interval(a.x) - q.x_approx()) * (Interval(b.y) - q.y_approx()) -
+                       (Interval(a.y) - q.y_approx()) * (Interval(b.x) - q.x_approx());
+    undecided_before += !d.sign() || *d.sign() == Sign::Zero;
+  }
+  CHECK(checked > 50000);
+  CHECK(undecided_before > 5000);  // the first stage alone cannot decide these
+  if (std::numeric_limits<long double>::digits >= 64) CHECK(exact_after * 4 < checked);
+}
+
+TEST_CASE("orientation over a long double box claims only certain signs at the rounding noise", "[kernel][predicates][degenerate]") {
+  // Corners a + s (b - a), moved off the line by about the rounding noise of long double: an
+  // evaluation without its error bound gets many signs wrong. Every sign claimed must be
+  // the exact one (the corner converted exactly through two doubles).
+  if (std::numeric_limits<long double>::digits < 64) return;  // no long double stage here
+  Rng rng(20261220);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto exact = [](long double v) -> Rational {
+    const double hi = static_cast<double>(v);
+    return Rational(hi) + Rational(static_cast<double>(v - hi));
+  };
+  int claimed = 0, zero = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Point a{unit(rng) * 100, unit(rng) * 100}, b{unit(rng) * 100, unit(rng) * 100};
+    const long double s = 0.1L + static_cast<long double>(std::fabs(unit(rng)));
+    // ... moved off the line by 2^-72 .. 2^-56 of the segment's length squared: around the noise.
+    const long double dx = static_cast<long double>(b.x) - a.x, dy = static_cast<long double>(b.y) - a.y;
+    const long double off = std::ldexp(static_cast<long double>(unit(rng)), -56 - static_cast<int>(std::fabs(unit(rng)) * 16));
+    const long double qx = a.x + s * dx - off * dy, qy = a.y + s * dy + off * dx;
+    const RootPoint::TightBox box{qx, qx, qy, qy};
+    const Rational d = (Rational(b.x) - Rational(a.x)) * (exact(qy) - Rational(a.y)) -
+                       (Rational(b.y) - Rational(a.y)) * (exact(qx) - Rational(a.x));
+    zero += sgn(d) == 0;
+    const std::optional<Sign> got = detail::orientation_box(a, b, box);
+    if (!got) continue;
+    ++claimed;
+    CHECK(static_cast<int>(*got) == sgn(d));
+  }
+  CHECK(claimed < 20000);  // most are noise: no claim
+  CHECK(zero < 20000);
 }
 
 TEST_CASE("circle-circle crossings on integers agree with the rational formula", "[kernel][constructions]") {

@@ -12,6 +12,7 @@
 
 #include "cross_bound.hpp"
 #include "dyadic.hpp"
+#include "tighter.hpp"
 
 namespace arcsweep {
 namespace {
@@ -261,8 +262,18 @@ namespace {
 }
 [[gnu::noinline, gnu::cold]] std::optional<Sign> orientation_tighter(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
   const Enclosure ea = tightened(a), eb = tightened(b), ec = tightened(c);
-  if (!(ea.narrower || eb.narrower || ec.narrower)) return std::nullopt;
-  return orientation_interval(ea.x, ea.y, eb.x, eb.y, ec.x, ec.y);
+  if (ea.narrower || eb.narrower || ec.narrower)
+    if (const auto s = orientation_interval(ea.x, ea.y, eb.x, eb.y, ec.x, ec.y)) return s;
+  // One lazy point and two doubles (a corner of a sliver): the orientation, rotated so that the
+  // lazy point comes last (a rotation keeps it), over that point's long double box.
+  const int lazy = !a.is_double() + !b.is_double() + !c.is_double();
+  if (lazy != 1) return std::nullopt;
+  const RootPoint& q = !a.is_double() ? a : (!b.is_double() ? b : c);
+  const RootPoint& p0 = !a.is_double() ? b : (!b.is_double() ? c : a);
+  const RootPoint& p1 = !a.is_double() ? c : (!b.is_double() ? a : b);
+  RootPoint::TightBox box;
+  if (!q.tight_box(&box)) return std::nullopt;
+  return detail::orientation_box(p0.to_point(), p1.to_point(), box);
 }
 }  // namespace
 

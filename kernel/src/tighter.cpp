@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "crossing_bounds.hpp"
 
@@ -27,6 +28,27 @@ bool long_double_precise() {
   }
 }
 }  // namespace
+
+std::optional<Sign> orientation_box(Point a, Point b, const RootPoint::TightBox& c) {
+  if (!long_double_precise()) return std::nullopt;
+  // (b - a) x (q - a) is linear in q, so over the box its sign is the sign shared by the corners,
+  // if they share one. Each corner is exact in long double; cross_bound's bound holds for its
+  // evaluation there.
+  std::optional<Sign> s;
+  for (const long double qx : {c.x0, c.x1})
+    for (const long double qy : {c.y0, c.y1}) {
+      constexpr long double u = std::numeric_limits<long double>::epsilon() / 2;
+      const long double t1 = (static_cast<long double>(b.x) - a.x) * (qy - a.y);
+      const long double t2 = (static_cast<long double>(b.y) - a.y) * (qx - a.x);
+      const long double d = t1 - t2, err = 5 * u * (std::fabs(t1) + std::fabs(t2));
+      const long double sum = std::fabs(t1) + std::fabs(t2);
+      if (!(sum >= 0x1p-960L) || !std::isfinite(sum)) return std::nullopt;  // (products may have underflowed)
+      const Sign corner = d > err ? Sign::Positive : (-d > err ? Sign::Negative : Sign::Zero);
+      if (corner == Sign::Zero || (s && *s != corner)) return std::nullopt;
+      s = corner;
+    }
+  return s;
+}
 
 bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box) {
   return long_double_precise() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
