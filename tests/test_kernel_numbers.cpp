@@ -58,6 +58,42 @@ TEST_CASE("interval operations enclose the exact result", "[kernel][interval]") 
   CHECK(std::isnan((Interval::nan() * Interval(0.0, 0.0)).hi()));
 }
 
+TEST_CASE("products of wide intervals of every sign enclose every product of their members", "[kernel][interval]") {
+  // The product's extremes are among the four corner products; enclosing those four exactly (and
+  // not being undecided when no factor holds zero) is the whole contract. Signs: both positive,
+  // both negative, mixed, one or both straddling zero, touching zero.
+  testutil::Rng rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int one_signed = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const int kind = i % 5;
+    const auto pick = [&](int k) {
+      double u = std::ldexp(unit(rng), static_cast<int>(unit(rng) * 60)), v = std::ldexp(unit(rng), static_cast<int>(unit(rng) * 60));
+      if (k == 0) u = std::fabs(u), v = std::fabs(v);            // positive
+      if (k == 1) u = -std::fabs(u), v = -std::fabs(v);          // negative
+      if (k == 2) u = -std::fabs(u), v = std::fabs(v);           // straddles zero
+      if (k == 3) u = 0, v = std::fabs(v);                       // touches zero
+      if (k == 4) u = any_double(rng), v = any_double(rng);      // anything
+      return Interval(std::min(u, v), std::max(u, v));
+    };
+    const Interval a = pick(kind), b = pick((i / 5) % 5);
+    const Interval p = a * b;
+    for (const double x : {a.lo(), a.hi()})
+      for (const double y : {b.lo(), b.hi()}) {
+        if (!std::isfinite(x) || !std::isfinite(y)) continue;
+        INFO("a = [" << a.lo() << ", " << a.hi() << "], b = [" << b.lo() << ", " << b.hi() << "]");
+        CHECK(contains(p, mpq_class(x) * mpq_class(y)));
+      }
+    const bool signed_a = a.lo() > 0 || a.hi() < 0, signed_b = b.lo() > 0 || b.hi() < 0;
+    if (signed_a && signed_b && std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi())) {
+      CHECK_FALSE(std::isnan(p.lo()));
+      CHECK(p.lo() <= p.hi());
+      ++one_signed;
+    }
+  }
+  CHECK(one_signed > 8000);
+}
+
 TEST_CASE("enclose() brackets rationals", "[kernel][interval]") {
   testutil::Rng rng(2);
   for (int i = 0; i < 5000; ++i) {

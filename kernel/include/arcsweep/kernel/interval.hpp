@@ -63,6 +63,14 @@ class Interval {
       if (p == 0 && (a.lo_ == 0 || b.lo_ == 0)) return Interval(0);
       return widen(p, p);
     }
+    // Factors that do not contain zero (the common case for wider intervals): the extremes are two
+    // of the four corner products, known from the signs (the same rounded products the general
+    // case takes the least and greatest of, so the same result). No 0 x inf there, hence no NaN.
+    const bool a_pos = a.lo_ > 0, a_neg = a.hi_ < 0, b_pos = b.lo_ > 0, b_neg = b.hi_ < 0;
+    if ((a_pos || a_neg) && (b_pos || b_neg)) {
+      if (a_pos) return b_pos ? widen(a.lo_ * b.lo_, a.hi_ * b.hi_) : widen(a.hi_ * b.lo_, a.lo_ * b.hi_);
+      return b_pos ? widen(a.lo_ * b.hi_, a.hi_ * b.lo_) : widen(a.hi_ * b.hi_, a.lo_ * b.lo_);
+    }
     const double p1 = a.lo_ * b.lo_, p2 = a.lo_ * b.hi_, p3 = a.hi_ * b.lo_, p4 = a.hi_ * b.hi_;
     if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return nan();
     const double lo = std::min({p1, p2, p3, p4}), hi = std::max({p1, p2, p3, p4});
