@@ -58,7 +58,7 @@ TEST_CASE("interval operations enclose the exact result", "[kernel][interval]") 
   CHECK(std::isnan((Interval::nan() * Interval(0.0, 0.0)).hi()));
 }
 
-TEST_CASE("products of wide intervals of every sign enclose every product of their members", "[kernel][interval]") {
+TEST_CASE("products and quotients of wide intervals of every sign enclose those of their members", "[kernel][interval]") {
   // The product's extremes are among the four corner products; enclosing those four exactly (and
   // not being undecided when no factor holds zero) is the whole contract. Signs: both positive,
   // both negative, mixed, one or both straddling zero, touching zero.
@@ -78,12 +78,17 @@ TEST_CASE("products of wide intervals of every sign enclose every product of the
     };
     const Interval a = pick(kind), b = pick((i / 5) % 5);
     const Interval p = a * b;
+    const bool divisor = b.lo() > 0 || b.hi() < 0;  // (else the quotient is undecided)
+    const Interval q = divisor ? a / b : Interval::nan();
     for (const double x : {a.lo(), a.hi()})
       for (const double y : {b.lo(), b.hi()}) {
         if (!std::isfinite(x) || !std::isfinite(y)) continue;
         INFO("a = [" << a.lo() << ", " << a.hi() << "], b = [" << b.lo() << ", " << b.hi() << "]");
         CHECK(contains(p, mpq_class(x) * mpq_class(y)));
+        if (divisor) CHECK(contains(q, mpq_class(x) / mpq_class(y)));  // the quotient's extremes are corners too
       }
+    if (divisor && std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi()))
+      CHECK_FALSE(std::isnan(q.lo()));
     const bool signed_a = a.lo() > 0 || a.hi() < 0, signed_b = b.lo() > 0 || b.hi() < 0;
     if (signed_a && signed_b && std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi())) {
       CHECK_FALSE(std::isnan(p.lo()));

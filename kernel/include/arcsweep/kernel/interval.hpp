@@ -81,9 +81,11 @@ class Interval {
   }
   friend Interval operator/(const Interval& a, const Interval& b) {
     if (!(b.lo_ > 0 || b.hi_ < 0)) return nan();  // divisor may be zero: undecided
-    const double q1 = a.lo_ / b.lo_, q2 = a.lo_ / b.hi_, q3 = a.hi_ / b.lo_, q4 = a.hi_ / b.hi_;
-    if (std::isnan(q1) || std::isnan(q2) || std::isnan(q3) || std::isnan(q4)) return nan();
-    return widen(std::min({q1, q2, q3, q4}), std::max({q1, q2, q3, q4}));
+    // x / y is monotone in each argument on a divisor of one sign: each extreme is one quotient,
+    // its corner chosen by the signs (a NaN one, inf / inf, makes the result undecided).
+    if (b.lo_ > 0)
+      return widen(a.lo_ / (a.lo_ >= 0 ? b.hi_ : b.lo_), a.hi_ / (a.hi_ >= 0 ? b.lo_ : b.hi_));
+    return widen(a.hi_ / (a.hi_ >= 0 ? b.hi_ : b.lo_), a.lo_ / (a.lo_ >= 0 ? b.lo_ : b.hi_));
   }
   Interval& operator+=(const Interval& b) { return *this = *this + b; }
   Interval& operator-=(const Interval& b) { return *this = *this - b; }
