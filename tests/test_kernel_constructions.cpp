@@ -560,6 +560,7 @@ TEST_CASE("orientation of two doubles and a crossing nearly on their line: the l
     const std::optional<Orientation> expected = orientation(RootPoint(a), RootPoint(b), q);
     set_force_exact(false);
     REQUIRE(expected);
+    q.forget_exact();  // (a point with a known exact value skips the second stage)
     for (int rot = 0; rot < 3; ++rot) {  // the lazy point in each position
       reset_filter_stats();
       const std::optional<Orientation> got = rot == 0 ? orientation(RootPoint(a), RootPoint(b), q)

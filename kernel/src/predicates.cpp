@@ -38,6 +38,12 @@ void count_exact(Predicate p) { ++filter_stats(p).exact; }
 // enclosures of lazy points narrowed by their recipes' tighter bounds (RootPoint::tightened), on
 // which the first filter runs again. Points a few units in the last place from a vertex (a
 // crossing next to it) are told apart there, without GMP.
+// The second stage is skipped for a lazy point whose exact value is already known: it has been
+// through an exact stage, so it is degenerate (equal to another point, on another curve), where no
+// bound can decide, and its exact comparisons are cheap now. (Without this, the 17 M exact stages
+// of the 10k grid segments each paid for long double bounds first: +60 % build time.)
+bool known_exactly(const RootPoint& p) { return !p.is_double() && p.has_exact(); }
+
 struct Enclosure {
   Interval x, y;
   bool narrower = false;  // than the point's own enclosure
@@ -201,7 +207,7 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 // What follows a failed first stage of compare_x / compare_y, out of line (so that the first stage
 // ends in a tail call): the second stage, then the exact stage.
 [[gnu::noinline]] Comparison compare_coordinate_slow(const RootPoint& p, const RootPoint& q, bool x, bool second_stage) {
-  if (second_stage)
+  if (second_stage && !known_exactly(p) && !known_exactly(q))
     if (const auto r = compare_coordinate_tighter(p, q, x)) return *r;
   count_exact(x ? Predicate::CompareX : Predicate::CompareY);
   return compare_exact(p, q, x);
@@ -261,6 +267,7 @@ namespace {
   return std::nullopt;
 }
 [[gnu::noinline, gnu::cold]] std::optional<Sign> orientation_tighter(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
+  if (known_exactly(a) || known_exactly(b) || known_exactly(c)) return std::nullopt;
   const Enclosure ea = tightened(a), eb = tightened(b), ec = tightened(c);
   if (ea.narrower || eb.narrower || ec.narrower)
     if (const auto s = orientation_interval(ea.x, ea.y, eb.x, eb.y, ec.x, ec.y)) return s;
@@ -317,6 +324,7 @@ Comparison compare_y(const RootPoint& p, const RootPoint& q) {
 namespace {
 
 [[gnu::noinline, gnu::cold]] std::optional<Comparison> compare_to_centre_tighter(const RootPoint& p, const Circle& c, bool x) {
+  if (known_exactly(p)) return std::nullopt;
   const Enclosure e = tightened(p);
   if (!e.narrower) return std::nullopt;
   return compare(x ? e.x : e.y, x ? c.cx_approx() : c.cy_approx());
@@ -365,7 +373,7 @@ namespace {
 [[gnu::noinline]] Comparison y_at_x_segment_exact(const RootPoint& p, Point a, Point b);
 // After a failed first stage (out of line, a tail call): the second stage, then the exact one.
 [[gnu::noinline]] Comparison y_at_x_segment_slow(const RootPoint& p, Point a, Point b, bool second_stage) {
-  if (second_stage) {
+  if (second_stage && !known_exactly(p)) {
     const Enclosure e = tightened(p);
     if (e.narrower)
       if (const auto r = y_at_x_segment_filter(e.x, e.y, false, a, b)) return *r;
@@ -394,7 +402,7 @@ namespace {
 }
 [[gnu::noinline]] Comparison y_at_x_arc_exact(const RootPoint& p, const Circle& k, bool upper);
 [[gnu::noinline]] Comparison y_at_x_arc_slow(const RootPoint& p, const Circle& k, bool upper, bool second_stage) {
-  if (second_stage) {
+  if (second_stage && !known_exactly(p)) {
     const Enclosure e = tightened(p);
     if (e.narrower)
       if (const auto r = y_at_x_arc_filter(e.x, e.y, k, upper)) return *r;
