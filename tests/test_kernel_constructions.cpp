@@ -24,6 +24,25 @@ using testutil::to_ref;
 namespace {
 bool on_circle(const RootPoint& p, const Circle& c) { return ref::power(to_ref(p), c.cx(), c.cy(), c.r2()) == 0; }
 bool on_line(const RootPoint& p, Point a, Point b) { return ref::orient(a, b, to_ref(p)) == 0; }
+// intersect(c1, c2), both overloads (the reused one given stale content), against the crossings of
+// the two supports (`general`) that lie on both pieces; returns the first.
+XIntersection intersect_checked(const std::vector<RootIntersection>& general, const XCurve& c1, const XCurve& c2) {
+  std::vector<RootIntersection> expected;
+  for (const RootIntersection& q : general)
+    if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
+  const XIntersection x = intersect(c1, c2);
+  XIntersection reused;
+  reused.points.push_back({RootPoint(Point{1e300, 1e300}), 1});
+  intersect(c1, c2, &reused);
+  for (const XIntersection* got : {&x, static_cast<const XIntersection*>(&reused)}) {
+    REQUIRE(got->points.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      CHECK(equal(got->points[i].point, expected[i].point));
+      CHECK(got->points[i].multiplicity == expected[i].multiplicity);
+    }
+  }
+  return x;
+}
 }  // namespace
 
 TEST_CASE("segment intersections: crossing, touching, overlapping, disjoint", "[kernel][constructions]") {
@@ -300,22 +319,8 @@ TEST_CASE("crossings of arcs on different circles equal the general construction
       if (a1.circle == a2.circle) continue;
       const CircleIntersection general = intersect(a1.circle, a2.circle);
       const auto check = [&](const XCurve& c1, const XCurve& c2) {
-        std::vector<RootIntersection> expected;
-        for (const RootIntersection& q : general.points)
-          if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
-        const XIntersection x = intersect(c1, c2);
-        XIntersection reused;
-        reused.points.push_back({RootPoint(Point{1e300, 1e300}), 1});  // stale content is replaced
-        intersect(c1, c2, &reused);
-        for (const XIntersection* got : {&x, static_cast<const XIntersection*>(&reused)}) {
-          REQUIRE(got->points.size() == expected.size());
-          for (std::size_t i = 0; i < expected.size(); ++i) {
-            CHECK(equal(got->points[i].point, expected[i].point));
-            CHECK(got->points[i].multiplicity == expected[i].multiplicity);
-          }
-        }
         ++checked;
-        return x;
+        return intersect_checked(general.points, c1, c2);
       };
       for (const XCurve& c1 : make_x_monotone(a1))
         for (const XCurve& c2 : make_x_monotone(a2)) {
@@ -355,22 +360,8 @@ TEST_CASE("crossings of a segment and an arc equal the line's crossings filtered
       const XCurve seg = x_monotone_segment(Segment{s0, s1});
       const std::vector<RootIntersection> general = intersect_line(s0, s1, arc.circle);
       const auto check = [&](const XCurve& c1, const XCurve& c2) {
-        std::vector<RootIntersection> expected;
-        for (const RootIntersection& q : general)
-          if (on_curve(q.point, c1) && on_curve(q.point, c2)) expected.push_back(q);
-        const XIntersection x = intersect(c1, c2);
-        XIntersection reused;
-        reused.points.push_back({RootPoint(Point{1e300, 1e300}), 1});
-        intersect(c1, c2, &reused);
-        for (const XIntersection* got : {&x, static_cast<const XIntersection*>(&reused)}) {
-          REQUIRE(got->points.size() == expected.size());
-          for (std::size_t i = 0; i < expected.size(); ++i) {
-            CHECK(equal(got->points[i].point, expected[i].point));
-            CHECK(got->points[i].multiplicity == expected[i].multiplicity);
-          }
-        }
         ++checked;
-        return x;
+        return intersect_checked(general, c1, c2);
       };
       for (const XCurve& a : make_x_monotone(arc)) {
         for (const bool seg_first : {true, false}) {
