@@ -161,7 +161,7 @@ class ArrangementBuilder : public SweepVisitor {
   }
   static void take(FlatLists& lists, std::uint32_t v, std::uint32_t rank, std::uint32_t e) {
     const FlatLists::List l = lists[v];
-    if (rank >= l.size() || l[rank] != 0) [[unlikely]]
+    if (rank >= l.size() || l[rank] != 0)  // (bad_rank is cold: the branch is laid out as unlikely)
       bad_rank(e, rank, v, l.size());
     l[rank] = e + 1;  // (0 is an empty slot)
   }
