@@ -557,10 +557,8 @@ std::vector<CurveRecord> chords(const std::vector<Point>& pts) {
 }
 
 /// Circular arc pieces of sweep <= 180 degrees through the arc (biarcs: the arc itself, up to the
-/// rounding of the records' points), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target; the
-/// proof then bounds the rounding of the points too). More pieces are used while the proof fails:
-/// for chords, and for arcs whose rounding is large against the tolerance (a large arc of a circle
-/// of radius 1e22 through two points 9 apart, found by fuzz_svg_path).
+/// rounding of the records' middle points), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target;
+/// the proof then bounds the rounding of the points too, and more chords are used if it fails).
 void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
                   ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta);
@@ -584,7 +582,7 @@ void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::ve
       recs = chords(arc_points(p, n, false));
     }
     const double bound = o.method == Method::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
-    if (bound <= o.tolerance || o.method == Method::AngleLines || o.method == Method::SeedBiarc || n >= (1L << 24))
+    if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24) || o.method != Method::Lines)
       return emit(recs, bound, o, out, stats);
     spend(n / 64);
     n *= 2;
