@@ -24,6 +24,12 @@ using testutil::to_ref;
 namespace {
 bool on_circle(const RootPoint& p, const Circle& c) { return ref::power(to_ref(p), c.cx(), c.cy(), c.r2()) == 0; }
 bool on_line(const RootPoint& p, Point a, Point b) { return ref::orient(a, b, to_ref(p)) == 0; }
+// A long double as the exact rational it is: the double nearest it plus the rest, which is a double
+// too (x87's 64-bit significand); a Rational, not a gmpxx expression of temporaries.
+Rational exact_value(long double v) {
+  const double hi = static_cast<double>(v);
+  return Rational(hi) + Rational(static_cast<double>(v - hi));
+}
 // intersect(c1, c2), both overloads (the reused one given stale content), against the crossings of
 // the two supports (`general`) that lie on both pieces; returns the first.
 XIntersection intersect_checked(const std::vector<RootIntersection>& general, const XCurve& c1, const XCurve& c2) {
@@ -477,11 +483,7 @@ TEST_CASE("intersect_lines: crossings agree with rational arithmetic and lie in 
       if (!exact_only && !p.is_double()) {
         RootPoint::TightBox box;
         if (p.tight_box(&box)) {  // its long double bounds too (as two doubles each: exact)
-          const auto exact = [](long double v) -> Rational {  // (a Rational, not a gmpxx expression)
-            const double hi = static_cast<double>(v);
-            return Rational(hi) + Rational(static_cast<double>(v - hi));
-          };
-          const bool okb = exact(box.x0) <= rx && rx <= exact(box.x1) && exact(box.y0) <= ry && ry <= exact(box.y1);
+          const bool okb = exact_value(box.x0) <= rx && rx <= exact_value(box.x1) && exact_value(box.y0) <= ry && ry <= exact_value(box.y1);
           CHECK(okb);
         }
         Interval tx, ty;
@@ -581,10 +583,6 @@ TEST_CASE("orientation over a long double box claims only certain signs at the r
   if (std::numeric_limits<long double>::digits < 64) return;  // no long double stage here
   Rng rng(20261220);
   std::uniform_real_distribution<double> unit(-1, 1);
-  const auto exact = [](long double v) -> Rational {
-    const double hi = static_cast<double>(v);
-    return Rational(hi) + Rational(static_cast<double>(v - hi));
-  };
   int claimed = 0, zero = 0;
   for (int i = 0; i < 20000; ++i) {
     const Point a{unit(rng) * 100, unit(rng) * 100}, b{unit(rng) * 100, unit(rng) * 100};
@@ -594,8 +592,8 @@ TEST_CASE("orientation over a long double box claims only certain signs at the r
     const long double off = std::ldexp(static_cast<long double>(unit(rng)), -56 - static_cast<int>(std::fabs(unit(rng)) * 16));
     const long double qx = a.x + s * dx - off * dy, qy = a.y + s * dy + off * dx;
     const RootPoint::TightBox box{qx, qx, qy, qy};
-    const Rational d = (Rational(b.x) - Rational(a.x)) * (exact(qy) - Rational(a.y)) -
-                       (Rational(b.y) - Rational(a.y)) * (exact(qx) - Rational(a.x));
+    const Rational d = (Rational(b.x) - Rational(a.x)) * (exact_value(qy) - Rational(a.y)) -
+                       (Rational(b.y) - Rational(a.y)) * (exact_value(qx) - Rational(a.x));
     zero += sgn(d) == 0;
     const std::optional<Sign> got = detail::orientation_box(a, b, box);
     if (!got) continue;

@@ -24,6 +24,8 @@ using CrossBound = CrossBoundOf<double>;
 // In precision T (double, or long double for a tighter second stage): u is T's unit roundoff.
 template <class T = double>
 inline CrossBoundOf<T> cross_bound(Point a1, Point b1, Point a2, Point b2) {
+  // Certified error bound, not a tolerance: u is the unit roundoff of T (the largest relative
+  // rounding error of one operation), and 5u (|t1| + |t2|) bounds the error derived above.
   constexpr T u = std::numeric_limits<T>::epsilon() / 2;
   const T t1 = (T(b1.x) - T(a1.x)) * (T(b2.y) - T(a2.y)), t2 = (T(b1.y) - T(a1.y)) * (T(b2.x) - T(a2.x));
   return {t1, t2, t1 - t2, 5 * u * (std::fabs(t1) + std::fabs(t2))};

@@ -33,6 +33,9 @@ namespace arcsweep::detail {
 // stage (tighter_crossing). Bounds [x0, x1] x [y0, y1] in T.
 template <class T>
 bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T* y1) {
+  // Certified error bound, not a tolerance: u is T's unit roundoff (the derivation above). kMax
+  // and kMin are range guards that keep every intermediate far from overflow and underflow, where
+  // the derivation holds; outside them the interval code decides.
   constexpr T u = std::numeric_limits<T>::epsilon() / 2, kMax = 0x1p200, kMin = 0x1p-200;
   const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
   if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
