@@ -5,7 +5,8 @@
 #   3. clang libFuzzer build in build-fuzz/, every fuzz target run for a few seconds over a copy of
 #      its seed corpus; a crash fails the script (the input is kept in build-fuzz/artifacts/).
 # Environment: ARCSWEEP_QUICK=1 runs stage 1 only; ARCSWEEP_JOBS=N parallel jobs (default nproc);
-# ARCSWEEP_FUZZ_SECONDS=S seconds per fuzz target (default 5).
+# ARCSWEEP_FUZZ_SECONDS=S seconds per fuzz target (default 5); ARCSWEEP_FUZZ_SEED=N its seed (default 1,
+# 0: random).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/deps.sh
@@ -14,6 +15,10 @@ arcsweep_require_packages "${ARCSWEEP_PACKAGES_TEST[@]}"
 
 jobs="${ARCSWEEP_JOBS:-$(nproc)}"
 fuzz_seconds="${ARCSWEEP_FUZZ_SECONDS:-5}"
+# A fixed seed by default, so that a commit's CI result is reproducible (two old approximation
+# bugs in fuzz/known/ were found by random seeds in CI); ARCSWEEP_FUZZ_SEED=0 lets libFuzzer pick
+# one, for exploration.
+fuzz_seed="${ARCSWEEP_FUZZ_SEED:-1}"
 summary=()
 stage=""
 started=$SECONDS
@@ -86,7 +91,7 @@ for source in fuzz/fuzz_*.cpp; do
     dict=("-dict=fuzz/dict/${short}.dict")
   fi
   log="build-fuzz/${name}.log"
-  if ! "build-fuzz/fuzz/${name}" "${dict[@]}" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "build-fuzz/fuzz/${name}" "${dict[@]}" -max_total_time="$fuzz_seconds" -seed="$fuzz_seed" -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="build-fuzz/artifacts/${short}-" -print_final_stats=1 "$work" >"$log" 2>&1; then
     tail -n 40 "$log"
     echo "fuzz target ${name} failed; its input is in build-fuzz/artifacts/ (full log: ${log})" >&2
