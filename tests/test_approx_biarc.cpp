@@ -472,6 +472,37 @@ TEST_CASE("biarcs and lines: a hairpin whose last stretch rounds to its end poin
   }
 }
 
+TEST_CASE("arcs whose radius is huge or tiny against the distance or size of their ends", "[approx][biarc]") {
+  // Found by fuzz_svg_path: a large arc of radius 1.1e22 between ends 9 apart, which came out as a
+  // tiny one (corpus/svg_path/regress_huge_circle_large_arc), and arcs of radius 1 to 1e9 at
+  // x = 7e25, where their points round onto a few doubles and no record of them could be proven
+  // (corpus/svg_path/regress_tiny_arc_far_out). Tolerance 1e-3 of the extent, as the target sets it.
+  for (const char* d : {"M1 9 A1.1111111111111111e22 1.1111111111111111e22 8058 1 0 1 0",
+                        "M7.1111111111111111e25 12 a1 1 0 1 0 1 1", "M7.1111111111111111e25 12 a1 3 20 1 0 1 1",
+                        "M7.1111111111111111e25 12 a1e9 1e9 20 0 1 1 1"}) {
+    const auto commands = parse_path_data(d);
+    REQUIRE(commands.ok());
+    const auto sub = build_subpaths(commands.value(), Affine{});
+    REQUIRE(sub.ok());
+    const double mag = extent(sub.value());
+    for (const Method m : {Method::Biarc, Method::Lines}) {
+      ApproxOptions o;
+      o.method = m;
+      o.tolerance = 1e-3 * mag;
+      for (const Piece& piece : sub.value()[0].pieces) {
+        if (piece.kind == CurveKind::Line) continue;
+        INFO(d << (m == Method::Biarc ? " biarc" : " lines") << ", piece sweep " << piece.dtheta);
+        std::vector<CurveRecord> out;
+        ApproxStats st;
+        approximate_piece(piece, o, out, st);
+        CHECK(st.uncertified == 0);
+        CHECK(st.max_bound <= o.tolerance);
+        CHECK(measure_hausdorff(piece, out) <= o.tolerance);
+      }
+    }
+  }
+}
+
 // ---- the proofs (approx/src/certifier.hpp, white box) ----------------------------------------
 
 TEST_CASE("proof: joints whose tangents disagree are proven soundly or refused", "[approx][biarc]") {

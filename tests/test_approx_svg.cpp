@@ -155,6 +155,28 @@ TEST_CASE("path geometry: circular and elliptical arcs", "[approx][svg]") {
     CHECK(p.radius == Approx(5));
     CHECK(near(p.arc_point(p.theta0 + p.dtheta / 2), Point{5, -5}, 1e-9));  // sweep=1: y-down clockwise on screen
   }
+  SECTION("the flags decide the sweep when the ends are within rounding as seen from the centre") {
+    // Radius 1e16, ends 1 apart: the computed angle between them is rounding noise (here exactly
+    // 0); F.6.5.6's "add 2 pi by its sign" turned such large arcs into tiny ones (a fuzz input,
+    // fuzz/corpus/svg_path/regress_huge_circle_large_arc). Each flag combination.
+    for (const bool large : {false, true})
+      for (const bool sweep : {false, true}) {
+        const std::string d = std::string("M0 0 A1e16 1e16 30 ") + (large ? "1 " : "0 ") + (sweep ? "1" : "0") + " 0 1";
+        auto sub = build_subpaths(parse_ok(d), Affine{});
+        REQUIRE(sub.ok());
+        const Piece& p = sub.value()[0].pieces[0];
+        INFO(d << ": dtheta " << p.dtheta);
+        const Point mid = p.arc_point(p.theta0 + p.dtheta / 2);
+        if (large) {
+          CHECK((p.dtheta > 0) == sweep);
+          CHECK(std::abs(p.dtheta) > M_PI);
+          CHECK(std::hypot(mid.x, mid.y) > 1.9e16);  // the other side of the circle
+        } else {
+          CHECK(std::abs(p.dtheta) < 1e-15);  // (0 here: the chord, to rounding)
+          CHECK(std::hypot(mid.x, mid.y) < 2);
+        }
+      }
+  }
   SECTION("zero radius is a line") {
     auto sub = build_subpaths(parse_ok("M0 0 A0 1 0 0 1 10 0"), Affine{});
     REQUIRE(sub.ok());

@@ -680,11 +680,51 @@ void approximate_cubic(const Cubic& c, const ApproxOptions& o, std::vector<Curve
   }
 }
 
+namespace {
+
+/// A conic so small against its coordinates that its points round onto a few doubles (a circle of
+/// radius 1 at x = 7e25, found by fuzz_svg_path): no record or chord of it turns monotonically
+/// about its centre, so no proof through them can hold (they came out uncertified). The curve lies
+/// in the disc of its largest stretch s about its centre c, and the chord from -> to within the
+/// larger distance d of its ends from c: each is within s + d of every point of the other. Where
+/// s is below 2^-40 of the coordinates' magnitude (the proofs above need more than a few thousand
+/// units in the last place per radius) and s + d is within the tolerance, that chord is emitted
+/// (nothing for a closed curve), with s + d as its proven bound. Certified methods only, and not
+/// for a biarc circle (emitted exactly).
+bool tiny_conic(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
+  if (o.method != Method::Biarc && o.method != Method::Lines) return false;
+  if (p.kind == CurveKind::Circle && o.method == Method::Biarc) return false;
+  const double coords = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
+                                  std::abs(p.centre.x), std::abs(p.centre.y)});
+  // s: the radius (it defines a circle), or the Frobenius norm of the ellipse's matrix, an upper
+  // bound of its largest singular value.
+  const Interval s = p.kind == CurveKind::EllipticalArc
+                         ? sqrt(square(Interval(p.ellipse.a)) + square(Interval(p.ellipse.b)) +
+                                square(Interval(p.ellipse.c)) + square(Interval(p.ellipse.d)))
+                         : Interval(p.radius);
+  if (!(s.hi() <= 0x1p-40 * coords)) return false;
+  const Point ends[2] = {p.from, p.to};
+  double d = 0;
+  for (const Point& e : ends) d = std::max(d, detail::distance_up(e, p.centre));
+  const double bound = (s + Interval(d)).hi();
+  if (!(bound <= o.tolerance)) return false;
+  if (p.from != p.to) {
+    out.push_back(Segment{p.from, p.to});
+    ++stats.segments;
+  }
+  stats.max_bound = std::max(stats.max_bound, bound);
+  return true;
+}
+
+}  // namespace
+
 void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   ++stats.input[static_cast<std::size_t>(p.kind)];
   const double mag = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
                                std::abs(p.centre.x) + p.radius, std::abs(p.centre.y) + p.radius});
   const double target = target_for(o.tolerance, mag);
+  const bool conic = p.kind == CurveKind::CircularArc || p.kind == CurveKind::EllipticalArc || p.kind == CurveKind::Circle;
+  if (conic && tiny_conic(p, o, out, stats)) return;
   switch (p.kind) {
     case CurveKind::Line:
       if (p.from != p.to) {

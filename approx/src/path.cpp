@@ -378,9 +378,16 @@ class Builder {
     const Point c{cp * cx1 - sp * cy1 + (p1.x + p.x) / 2, sp * cx1 + cp * cy1 + (p1.y + p.y) / 2};
     const double ux = (x1 - cx1) / rx, uy = (y1 - cy1) / ry, vx = (-x1 - cx1) / rx, vy = (-y1 - cy1) / ry;
     const double theta1 = std::atan2(uy, ux);
-    double dtheta = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
-    if (!sweep && dtheta > 0) dtheta -= 2 * Affine::kPi;
-    if (sweep && dtheta < 0) dtheta += 2 * Affine::kPi;
+    // F.6.5.6 adds or subtracts 2 pi after the fact by the sign of the computed angle; when the
+    // two ends are within rounding of each other as seen from the centre (a radius far larger
+    // than their distance), that sign is noise, and a large arc came out as a tiny one. The
+    // flags decide instead: the angle between u and v, in [0, pi], is the small arc's sweep, the
+    // large arc sweeps the rest of the turn, and the sweep flag gives the sign. Where the
+    // computed sign agrees with the flags (always, unless the angle is within rounding of 0 or
+    // pi) this is the same value, bit for bit.
+    const double small = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+    const double magnitude = large ? 2 * Affine::kPi - small : small;
+    const double dtheta = sweep ? magnitude : -magnitude;
     if (!std::isfinite(dtheta) || !std::isfinite(c.x) || !std::isfinite(c.y)) return line_to(p);
 
     const Point d = t_.apply(p);
