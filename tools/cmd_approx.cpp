@@ -52,6 +52,7 @@ int run_approx(const ApproxCliOptions& opt) {
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.output, 0});
   }
+  warn_uncertified(opt.input, result->stats);
   const approx::ApproxStats& s = result->stats;
   long input_total = 0;
   for (long n : s.input) input_total += n;

@@ -147,6 +147,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
       e.file = opt.input;
       return report(e);
     }
+    warn_uncertified(opt.input, result->stats);
     for (std::size_t i = 0; i < result->paths.size(); ++i) {
       fills.push_back({approx::to_hex(scene->paths[i].fill), scene->paths[i].opacity});
       paths.push_back(std::move(result->paths[i].records));

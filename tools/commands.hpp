@@ -38,6 +38,10 @@ std::string json_number(double v);
 approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, double tolerance,
                                      const char** name = nullptr);
 
+/// Warns on stderr when the approximation of `file` emitted pieces without a proof of the tolerance
+/// (ApproxStats::uncertified; none in any test or bundled file), so that it never passes unseen.
+void warn_uncertified(const std::string& file, const approx::ApproxStats& stats);
+
 Command add_check(CLI::App& app);
 Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp
 Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp

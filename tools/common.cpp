@@ -63,4 +63,11 @@ approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, do
   return o;
 }
 
+void warn_uncertified(const std::string& file, const approx::ApproxStats& stats) {
+  if (stats.uncertified == 0) return;
+  std::cerr << "arcsweep: warning: " << file << ": " << stats.uncertified
+            << " approximated piece(s) could not be proven within the tolerance (emitted anyway; their error is not"
+               " guaranteed)\n";
+}
+
 }  // namespace arcsweep::cli
