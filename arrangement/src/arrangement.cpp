@@ -80,18 +80,22 @@ class FlatLists {
     data_.reserve(items);
   }
   void add(std::size_t n) {
-    data_.resize(data_.size() + n);  // zeros: empty slots
-    offset_.push_back(static_cast<std::uint32_t>(data_.size()));  // ids are 32-bit: so are their counts
+    size_ += n;
+    // Zeros (empty slots) past size_, grown by a quarter at a time rather than per list (a resize
+    // per vertex cost ~100 instructions); reserved capacity is touched only as it is reached.
+    if (size_ > data_.size()) data_.resize(std::max(size_, data_.size() + data_.size() / 4 + 4096));
+    offset_.push_back(static_cast<std::uint32_t>(size_));  // ids are 32-bit: so are their counts
   }
   List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
   List operator[](std::size_t v) const {
     return {const_cast<std::uint32_t*>(data_.data()) + offset_[v], offset_[v + 1] - offset_[v]};
   }
-  std::size_t items() const { return data_.size(); }
+  std::size_t items() const { return size_; }
 
  private:
   BigVector<std::uint32_t> offset_{0};
   BigVector<std::uint32_t> data_;
+  std::size_t size_ = 0;  // slots in use (data_ holds zeros past it)
 };
 
 }  // namespace

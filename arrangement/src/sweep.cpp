@@ -306,8 +306,8 @@ class Sweep {
       // queued event, then the pieces starting at p (made strands now), then the strands ending.
       Event e;
       if (!events_.empty() && !xy_less(p, events_.begin()->first)) {
-        e = std::move(events_.begin()->second);
-        events_.erase(events_.begin());
+        auto node = events_.extract(events_.begin());  // (erase() would also find the next node)
+        e = std::move(node.mapped());
       }
       for (; next_start_ < order_.size() && !xy_less(p, pieces_[order_[next_start_]].curve.left()); ++next_start_) {
         const std::uint32_t i = order_[next_start_];
@@ -374,7 +374,8 @@ class Sweep {
 
     std::vector<std::uint32_t>& ending = ending_;  // bottom to top
     std::vector<std::uint32_t>& right = right_;    // strands leaving p
-    ending.assign(first, last);
+    ending.clear();
+    for (StatusIter it = first; it != last; ++it) ending.push_back(*it);  // (assign() walks twice)
     right.clear();
     for (const std::uint32_t s : ending) {
       if (strands_[s].mark != mark + kEnds) {
@@ -424,10 +425,11 @@ class Sweep {
     // leave p together can meet again: an arc and a segment, or two arcs).
     StatusIter lo = right.empty() ? after : strands_[right.front()].at;
     if (lo != status_.begin()) lo = std::prev(lo);
-    for (StatusIter it = lo; it != status_.end() && it != after; ++it) {
+    for (StatusIter it = lo; it != status_.end() && it != after;) {
       const StatusIter next = std::next(it);
       if (next == status_.end()) break;
       find_intersections(*it, *next, p, v);
+      it = next;
     }
   }
 
