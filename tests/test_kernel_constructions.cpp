@@ -92,6 +92,59 @@ TEST_CASE("segment intersections: crossing, touching, overlapping, disjoint", "[
   CHECK(kinds[2] > 20);
 }
 
+TEST_CASE("intersect_input_segments: the input segments' crossing, which intersect() also gives where it is on the pieces",
+          "[kernel][constructions]") {
+  // Pieces as a sweep has them: from a point of the input segment (a crossing with a third
+  // segment, or its left end) to the input's right end.
+  Rng rng(23);
+  std::uniform_int_distribution<int> grid(0, 6);
+  int extra = 0, same = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const bool g = i % 2 == 0;
+    auto P = [&] { return g ? Point{double(grid(rng)), double(grid(rng))} : Point{coord(rng), coord(rng)}; };
+    const Segment s{P(), P()}, t{P(), P()}, u{P(), P()};
+    if (s.is_degenerate() || t.is_degenerate() || u.is_degenerate()) continue;
+    const XCurve cu = x_monotone_segment(u);
+    const auto cut = [&](const Segment& in) {  // the piece from its crossing with u, if any
+      const XCurve c = x_monotone_segment(in);
+      const XIntersection x = intersect(c, cu);
+      if (x.overlap || x.points.empty() || equal(x.points.front().point, c.right())) return c;
+      return c.with_ends(x.points.front().point, c.right());
+    };
+    const XCurve a = cut(s), b = cut(t);
+    XIntersection got;
+    intersect_input_segments(a, b, &got);
+    const XIntersection want = intersect(a, b);
+    REQUIRE(got.overlap == want.overlap);
+    if (got.overlap) {
+      CHECK(equal(got.overlap_left, want.overlap_left));
+      CHECK(equal(got.overlap_right, want.overlap_right));
+      continue;
+    }
+    REQUIRE(got.points.size() <= 1);
+    REQUIRE(want.points.size() <= got.points.size());
+    if (got.points.empty()) continue;
+    const RootPoint& q = got.points.front().point;
+    // On both input segments (closed), by exact predicates.
+    for (const XCurve* c : {&a, &b}) {
+      CHECK(orientation(c->line_a(), c->line_b(), q) == Collinear);
+      CHECK(compare_xy(q, RootPoint(c->line_a())) != Comparison::Smaller);
+      CHECK(compare_xy(q, RootPoint(c->line_b())) != Comparison::Larger);
+    }
+    const bool before_a_piece = compare_xy(q, a.left()) == Comparison::Smaller || compare_xy(q, b.left()) == Comparison::Smaller;
+    if (want.points.empty()) {
+      CHECK(before_a_piece);  // only a crossing left of a piece is missing from intersect()
+      ++extra;
+    } else {
+      CHECK(equal(q, want.points.front().point));
+      CHECK(!before_a_piece);
+      ++same;
+    }
+  }
+  CHECK(extra > 100);
+  CHECK(same > 100);
+}
+
 TEST_CASE("line and circle: secant, tangent, miss", "[kernel][constructions]") {
   Rng rng(22);
   int counts[3] = {0, 0, 0};

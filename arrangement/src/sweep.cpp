@@ -589,7 +589,15 @@ class Sweep {
     }
     ++stats_.intersection_tests;
     XIntersection& x = crossing_;
-    intersect(sa.curve, sb.curve, &x);
+    if (sa.curve.is_segment() && sb.curve.is_segment()) {
+      // Both pieces run from a left end not after p to their input's right end (splits and
+      // bundles keep it), so a crossing of the inputs right of p is on both: kept below.
+      assert(sa.curve.right().is_double() && sa.curve.right().to_point() == sa.curve.line_b());
+      assert(sb.curve.right().is_double() && sb.curve.right().to_point() == sb.curve.line_b());
+      intersect_input_segments(sa.curve, sb.curve, &x);
+    } else {
+      intersect(sa.curve, sb.curve, &x);
+    }
     assert(!x.overlap || compare_xy(x.overlap_right, p) != Comparison::Larger);
     if (both_leave_p) {
       std::size_t near = 0, which = 0;

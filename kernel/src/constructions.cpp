@@ -703,7 +703,9 @@ bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common
 
 namespace {
 // Two segment pieces; common is an end they visibly share, if any; out->points is empty.
-void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
+// on_pieces: also test that a crossing lies on the pieces (not only on their input segments).
+void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out,
+                        bool on_pieces = true) {
   // The points defining each line against the other line, exactly (the filter nearly always
   // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
   // them, and so the piece, misses the other line: no common point, and no lazy point built.
@@ -720,8 +722,9 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
   if (o1 == o2) return;
   if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return;
   RootPoint p;
-  if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) && on_piece(p, c1) &&
-      on_piece(p, c2))
+  // The four orientations put the crossing on both input segments (line_a - line_b).
+  if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) &&
+      (!on_pieces || (on_piece(p, c1) && on_piece(p, c2))))
     out->points.push_back({std::move(p), 1});
 }
 }  // namespace
@@ -745,6 +748,13 @@ void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   out->points.clear();  // its storage stays: no allocation
   out->overlap = false;
   intersect_segments(c1, c2, shared_end(c1, c2), out);
+}
+
+void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  assert(c1.is_segment() && c2.is_segment());
+  out->points.clear();
+  out->overlap = false;
+  intersect_segments(c1, c2, shared_end(c1, c2), out, /*on_pieces=*/false);
 }
 
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {

@@ -55,6 +55,13 @@ struct XIntersection {
 XIntersection intersect(const XCurve& c1, const XCurve& c2);
 /// The same into *out, reusing its storage: no allocation for two segments (a sweep's common case).
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out);
+/// For two segment pieces: the common point of their input segments (the closed segments
+/// line_a() - line_b()), or the pieces' common point or overlap as intersect() gives them, into
+/// *out: intersect() without its test that a crossing lies on the pieces themselves. A sweep's
+/// pieces run from a left end not after the event to their input's right end (line_b()), so a
+/// crossing of the inputs after the event is on both pieces, and the sweep keeps only those.
+/// pre: both are segments.
+void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out);
 /// The point of the line through a and b (a.x != b.x) at the x-coordinate of p: exact and lazy
 /// (rational for rational x, one-root in p's root otherwise).
 RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p);
