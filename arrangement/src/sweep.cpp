@@ -216,6 +216,7 @@ struct Strand {
   std::uint32_t generation = 0;         // bumped when the slot is reused
   std::uint32_t mark = 0;               // event number that last listed it as ending there
   bool alive = false;                   // false once closed or merged into a bundle
+  bool bundle = false;                  // a bundle of coinciding pieces (Sweep::bundles_ counts them)
   StatusIter at;                        // its node in the status line, when in_status
 };
 
@@ -471,9 +472,16 @@ class Sweep {
       if (it.kind == Event::End && is_current(it.id, it.generation)) take(it.id);
       if (it.kind == Event::Through && live_[it.id] != kNone) take(live_[it.id]);
     });
+    // While no bundle is in the status line every strand through p is marked when one is: the
+    // strands through p are adjacent just left of p, every adjacent pair was intersected when it
+    // became adjacent, and each common point right of that event was queued with both pieces
+    // (which then name their strands). A bundle carries its owner's piece only, so an item of
+    // another member names no strand: then (and when nothing is marked) the neighbours are tested.
+    const bool all_marked = known != kNone && bundles_ == 0;
     const auto through = [&](std::uint32_t s) {
       const std::uint32_t m = strands_[s].mark;
-      return m == mark + kEnds || m == mark + kThrough || compare_y_at_x(p, strands_[s].curve) == Comparison::Equal;
+      return m == mark + kEnds || m == mark + kThrough ||
+             (!all_marked && compare_y_at_x(p, strands_[s].curve) == Comparison::Equal);
     };
     StatusIter first, last;
     if (known != kNone) {
@@ -487,6 +495,14 @@ class Sweep {
     }
     while (first != status_.begin() && through(*std::prev(first))) --first;
     while (last != status_.end() && through(*last)) ++last;
+#ifdef ARCSWEEP_SWEEP_DEBUG
+    // The claim behind all_marked: the unmarked neighbours do not pass through p.
+    if ((first != status_.begin() && compare_y_at_x(p, strands_[*std::prev(first)].curve) == Comparison::Equal) ||
+        (last != status_.end() && compare_y_at_x(p, strands_[*last].curve) == Comparison::Equal)) {
+      std::fprintf(stderr, "an unmarked strand through the event %s\n", p.to_string().c_str());
+      std::abort();
+    }
+#endif
     return {first, last};
   }
 
@@ -546,7 +562,10 @@ class Sweep {
       const std::uint32_t rest = new_strand(std::move(r.first), std::move(r.second.first), r.second.second);
       events_[end].items.push_back({Event::Start, rest, 0});
     }
-    return new_strand(geometry, Refs(std::move(refs)), owner);
+    const std::uint32_t b = new_strand(geometry, Refs(std::move(refs)), owner);
+    strands_[b].bundle = true;
+    ++bundles_;
+    return b;
   }
 
   void close_strand(std::uint32_t s, std::uint32_t v, std::uint32_t rank) {
@@ -561,6 +580,8 @@ class Sweep {
   void retire(std::uint32_t s) {
     Strand& st = strands_[s];
     if (live_[st.piece] == s) live_[st.piece] = kNone;
+    if (st.bundle) --bundles_;
+    st.bundle = false;
     st.alive = false;
     st.in_status = false;
     st.refs = Refs();
@@ -659,6 +680,7 @@ class Sweep {
   std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
   PairSet tested_;                     // pairs of pieces already intersected
   std::uint32_t vertex_count_ = 0, edge_count_ = 0;
+  std::size_t bundles_ = 0;            // bundles alive (locate() tests unmarked neighbours then)
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
   XIntersection crossing_;                                // find_intersections' result, reused
