@@ -16,6 +16,7 @@ option(ARCSWEEP_BUILD_FUZZERS  "Build libFuzzer targets (needs clang)"          
 option(ARCSWEEP_SANITIZE       "Build everything with AddressSanitizer + UBSan"         OFF)
 option(ARCSWEEP_BUILD_BENCH    "Build the benchmarks (bench/)"                          ON)
 option(ARCSWEEP_WERROR         "Treat warnings as errors"                               OFF)
+option(ARCSWEEP_SWEEP_CHECKS   "Check the sweep's invariants at every event (slow; the ASan and fuzz builds)" OFF)
 
 # Warnings on for our own targets only (not for third-party headers, which are SYSTEM).
 add_library(arcsweep_warnings INTERFACE)

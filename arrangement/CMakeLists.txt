@@ -8,3 +8,8 @@ add_library(arcsweep_arrangement
 add_library(arcsweep::arrangement ALIAS arcsweep_arrangement)
 target_include_directories(arcsweep_arrangement PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcsweep_arrangement PUBLIC arcsweep::kernel PRIVATE arcsweep_warnings)
+if(ARCSWEEP_SWEEP_CHECKS)
+  # At every event: the status line is in order, and no unmarked neighbour of the block passes
+  # through the event (sweep.cpp, ARCSWEEP_SWEEP_DEBUG); a violation aborts with the event point.
+  target_compile_definitions(arcsweep_arrangement PRIVATE ARCSWEEP_SWEEP_DEBUG)
+endif()

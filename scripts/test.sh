@@ -4,6 +4,7 @@
 #   2. AddressSanitizer + UBSan build (gcc, Debug) in build-asan/, ctest;
 #   3. clang libFuzzer build in build-fuzz/, every fuzz target run for a few seconds over a copy of
 #      its seed corpus; a crash fails the script (the input is kept in build-fuzz/artifacts/).
+# Stages 2 and 3 also check the sweep's invariants at every event (ARCSWEEP_SWEEP_CHECKS).
 # Environment: ARCSWEEP_QUICK=1 runs stage 1 only; ARCSWEEP_JOBS=N parallel jobs (default nproc);
 # ARCSWEEP_FUZZ_SECONDS=S seconds per fuzz target (default 5); ARCSWEEP_FUZZ_SEED=N its seed (default 1,
 # 0: random).
@@ -65,7 +66,7 @@ fi
 
 begin "ASan + UBSan build + tests (build-asan/)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DARCSWEEP_SANITIZE=ON -DARCSWEEP_BUILD_TESTS=ON \
-  -DARCSWEEP_BUILD_TOOLS=ON -DARCSWEEP_BUILD_BENCH=OFF
+  -DARCSWEEP_BUILD_TOOLS=ON -DARCSWEEP_BUILD_BENCH=OFF -DARCSWEEP_SWEEP_CHECKS=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS="${ASAN_OPTIONS:-strict_string_checks=1:detect_stack_use_after_return=1}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
@@ -73,7 +74,8 @@ UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
 
 begin "libFuzzer build (build-fuzz/, clang)"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DARCSWEEP_BUILD_FUZZERS=ON -DARCSWEEP_BUILD_TESTS=OFF -DARCSWEEP_BUILD_TOOLS=OFF -DARCSWEEP_BUILD_BENCH=OFF
+  -DARCSWEEP_BUILD_FUZZERS=ON -DARCSWEEP_BUILD_TESTS=OFF -DARCSWEEP_BUILD_TOOLS=OFF -DARCSWEEP_BUILD_BENCH=OFF \
+  -DARCSWEEP_SWEEP_CHECKS=ON
 cmake --build build-fuzz -j "$jobs"
 mkdir -p build-fuzz/artifacts
 for source in fuzz/fuzz_*.cpp; do
