@@ -586,7 +586,8 @@ class Sweep {
     st.in_status = false;
     st.refs = Refs();
     st.below_of.clear();
-    st.curve = XCurve();  // drops its share of points and circle
+    // (The curve stays until new_strand reuses the slot: at most as many as the status line ever
+    // held, and its points are the DCEL's vertices or input ends, held there anyway.)
     free_.push_back(s);
   }
 
