@@ -313,7 +313,7 @@ class Sweep {
       for (; next_start_ < order_.size() && !xy_less(p, pieces_[order_[next_start_]].curve.left()); ++next_start_) {
         const std::uint32_t i = order_[next_start_];
         const Piece& pc = pieces_[i];
-        e.items.push_back({Event::Start, new_strand(pc.curve, Refs(CurveRef{pc.input, pc.curve.directed_right()}), i), 0});
+        e.items.push_back({Event::Start, new_strand(XCurve(pc.curve), Refs(CurveRef{pc.input, pc.curve.directed_right()}), i), 0});
       }
       for (; next_end_ < ends_.size() && !xy_less(p, pieces_[ends_[next_end_]].curve.right()); ++next_end_) {
         const std::uint32_t s = live_[ends_[next_end_]];
@@ -545,7 +545,7 @@ class Sweep {
     for (const std::uint32_t m : members)
       if (compare_xy(strands_[m].curve.right(), strands_[shortest].curve.right()) == Comparison::Smaller) shortest = m;
     const RootPoint end = strands_[shortest].curve.right();
-    const XCurve geometry = strands_[shortest].curve.with_ends(strands_[shortest].curve.left(), end);
+    XCurve geometry = strands_[shortest].curve.with_ends(strands_[shortest].curve.left(), end);
     const std::uint32_t owner = strands_[shortest].piece;
     std::vector<CurveRef> refs;
     std::vector<std::pair<XCurve, std::pair<Refs, std::uint32_t>>> rests;
@@ -562,7 +562,7 @@ class Sweep {
       const std::uint32_t rest = new_strand(std::move(r.first), std::move(r.second.first), r.second.second);
       events_[end].items.push_back({Event::Start, rest, 0});
     }
-    const std::uint32_t b = new_strand(geometry, Refs(std::move(refs)), owner);
+    const std::uint32_t b = new_strand(std::move(geometry), Refs(std::move(refs)), owner);
     strands_[b].bundle = true;
     ++bundles_;
     return b;
@@ -643,7 +643,7 @@ class Sweep {
   // live_[piece] is the strand that now carries the piece (the geometry owner of a bundle). Every
   // strand ends where its piece ends (splits keep the right end, a bundle ends where its owner
   // does, rests keep their member's), so the event of a strand's end is found through its piece.
-  std::uint32_t new_strand(XCurve c, Refs refs, std::uint32_t piece) {
+  std::uint32_t new_strand(XCurve&& c, Refs&& refs, std::uint32_t piece) {  // (one move of each into the slot)
     std::uint32_t id;
     if (!free_.empty()) {
       id = free_.back();
