@@ -382,11 +382,12 @@ class Sweep {
       if (strands_[s].mark != mark + kEnds) {
         // Passes through p: its part right of p goes on as a new strand. The curve moves there
         // (closing the old strand reports its edge without it).
-        XCurve rest = std::move(strands_[s].curve);
-        rest.set_left(p);
-        Refs refs = strands_[s].refs;
-        const std::uint32_t piece = strands_[s].piece;
-        right.push_back(new_strand(std::move(rest), std::move(refs), piece));
+        const std::uint32_t rest = new_slot(strands_[s].piece);  // (may move strands_)
+        Strand &from = strands_[s], &to = strands_[rest];
+        to.curve = std::move(from.curve);
+        to.curve.set_left(p);
+        to.refs = from.refs;
+        right.push_back(rest);
       }
     }
     e.items.for_each([&](const Event::Item& it) {
@@ -644,6 +645,14 @@ class Sweep {
   // strand ends where its piece ends (splits keep the right end, a bundle ends where its owner
   // does, rests keep their member's), so the event of a strand's end is found through its piece.
   std::uint32_t new_strand(XCurve&& c, Refs&& refs, std::uint32_t piece) {  // (one move of each into the slot)
+    const std::uint32_t id = new_slot(piece);
+    strands_[id].curve = std::move(c);
+    strands_[id].refs = std::move(refs);
+    return id;
+  }
+
+  // A strand slot for `piece`, reused or new, with its curve and curve list still to be set.
+  std::uint32_t new_slot(std::uint32_t piece) {
     std::uint32_t id;
     if (!free_.empty()) {
       id = free_.back();
@@ -654,8 +663,6 @@ class Sweep {
     }
     Strand& s = strands_[id];
     ++s.generation;
-    s.curve = std::move(c);
-    s.refs = std::move(refs);
     s.left_vertex = kNone;
     s.left_rank = 0;
     s.piece = piece;
