@@ -83,7 +83,7 @@ class FlatLists {
     size_ += n;
     // Zeros (empty slots) past size_, grown by a quarter at a time rather than per list (a resize
     // per vertex cost ~100 instructions); reserved capacity is touched only as it is reached.
-    if (size_ > data_.size()) data_.resize(std::max(size_, data_.size() + data_.size() / 4 + 4096));
+    if (size_ > data_.size()) data_.resize(std::max(size_, data_.size() + data_.size() / 4 + 64));
     offset_.push_back(static_cast<std::uint32_t>(size_));  // ids are 32-bit: so are their counts
   }
   List operator[](std::size_t v) { return {data_.data() + offset_[v], offset_[v + 1] - offset_[v]}; }
