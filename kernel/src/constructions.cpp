@@ -727,6 +727,13 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
       (!on_pieces || (on_piece(p, c1) && on_piece(p, c2))))
     out->points.push_back({std::move(p), 1});
 }
+
+// The same into *out, cleared first (its storage stays: no allocation).
+void intersect_segments_into(const XCurve& c1, const XCurve& c2, XIntersection* out, bool on_pieces) {
+  out->points.clear();
+  out->overlap = false;
+  intersect_segments(c1, c2, shared_end(c1, c2), out, on_pieces);
+}
 }  // namespace
 
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
@@ -745,16 +752,12 @@ void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
     *out = intersect(c1, c2);
     return;
   }
-  out->points.clear();  // its storage stays: no allocation
-  out->overlap = false;
-  intersect_segments(c1, c2, shared_end(c1, c2), out);
+  intersect_segments_into(c1, c2, out, /*on_pieces=*/true);
 }
 
 void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   assert(c1.is_segment() && c2.is_segment());
-  out->points.clear();
-  out->overlap = false;
-  intersect_segments(c1, c2, shared_end(c1, c2), out, /*on_pieces=*/false);
+  intersect_segments_into(c1, c2, out, /*on_pieces=*/false);
 }
 
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {

@@ -21,14 +21,20 @@ struct CrossBoundOf {
 };
 using CrossBound = CrossBoundOf<double>;
 
-// In precision T (double, or long double for a tighter second stage): u is T's unit roundoff.
+// u x v from the four differences as rounded in precision T (double, or long double for the
+// second filter stage), each the rounded difference of two exact values: the derivation above.
+template <class T>
+inline CrossBoundOf<T> cross_bound_of(T ux, T uy, T vx, T vy) {
+  constexpr T u = std::numeric_limits<T>::epsilon() / 2;  // certified bound, not a tolerance: T's unit roundoff
+  // 5u (|t1| + |t2|) bounds the error derived above (u: the largest relative error of one operation).
+  const T t1 = ux * vy, t2 = uy * vx;
+  return {t1, t2, t1 - t2, 5 * u * (std::fabs(t1) + std::fabs(t2))};
+}
+
+// (b1 - a1) x (b2 - a2) of double points, in precision T.
 template <class T = double>
 inline CrossBoundOf<T> cross_bound(Point a1, Point b1, Point a2, Point b2) {
-  // Certified error bound, not a tolerance: u is the unit roundoff of T (the largest relative
-  // rounding error of one operation), and 5u (|t1| + |t2|) bounds the error derived above.
-  constexpr T u = std::numeric_limits<T>::epsilon() / 2;
-  const T t1 = (T(b1.x) - T(a1.x)) * (T(b2.y) - T(a2.y)), t2 = (T(b1.y) - T(a1.y)) * (T(b2.x) - T(a2.x));
-  return {t1, t2, t1 - t2, 5 * u * (std::fabs(t1) + std::fabs(t2))};
+  return cross_bound_of<T>(T(b1.x) - T(a1.x), T(b1.y) - T(a1.y), T(b2.x) - T(a2.x), T(b2.y) - T(a2.y));
 }
 
 }  // namespace arcsweep::detail

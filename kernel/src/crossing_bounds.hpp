@@ -28,7 +28,7 @@
 
 namespace arcsweep::detail {
 
-// The same derivation holds in any binary precision T with unit roundoff u (epsilon / 2): double
+// The same derivation holds in any binary precision T with unit roundoff u (half its machine epsilon): double
 // for the first enclosure; x87 long double (u = 2^-64, about 2000 times tighter) for the second
 // stage (tighter_crossing). Bounds [x0, x1] x [y0, y1] in T.
 template <class T>
@@ -36,7 +36,8 @@ bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T*
   // Certified error bound, not a tolerance: u is T's unit roundoff (the derivation above). kMax
   // and kMin are range guards that keep every intermediate far from overflow and underflow, where
   // the derivation holds; outside them the interval code decides.
-  constexpr T u = std::numeric_limits<T>::epsilon() / 2, kMax = 0x1p200, kMin = 0x1p-200;
+  constexpr T u = std::numeric_limits<T>::epsilon() / 2;  // certified bound, not a tolerance: T's unit roundoff
+  constexpr T kMax = 0x1p200, kMin = 0x1p-200;             // range guards of the derivation, not tolerances
   const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
   if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
     return false;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "cross_bound.hpp"
 #include "crossing_bounds.hpp"
 
 namespace arcsweep::detail {
@@ -33,18 +34,16 @@ std::optional<Sign> orientation_box(Point a, Point b, const RootPoint::TightBox&
   if (!long_double_precise()) return std::nullopt;
   // (b - a) x (q - a) is linear in q, so over the box its sign is the sign shared by the corners,
   // if they share one. Each corner is exact in long double; cross_bound's bound holds for its
-  // evaluation there.
-  // Certified error bound, not a tolerance: u is long double's unit roundoff, 5u (|t1| + |t2|)
-  // cross_bound's bound; below 2^-960 (products that may have underflowed) nothing is claimed.
-  constexpr long double u = std::numeric_limits<long double>::epsilon() / 2;
+  // evaluation there. Below 2^-960 (range guard: products that may have underflowed) nothing is
+  // claimed.
+  using T = long double;
   std::optional<Sign> s;
-  for (const long double qx : {c.x0, c.x1})
-    for (const long double qy : {c.y0, c.y1}) {
-      const long double t1 = (static_cast<long double>(b.x) - a.x) * (qy - a.y);
-      const long double t2 = (static_cast<long double>(b.y) - a.y) * (qx - a.x);
-      const long double sum = std::fabs(t1) + std::fabs(t2), d = t1 - t2, err = 5 * u * sum;
+  for (const T qx : {c.x0, c.x1})
+    for (const T qy : {c.y0, c.y1}) {
+      const CrossBoundOf<T> k = cross_bound_of<T>(T(b.x) - T(a.x), T(b.y) - T(a.y), qx - T(a.x), qy - T(a.y));
+      const T sum = std::fabs(k.t1) + std::fabs(k.t2);
       if (!(sum >= 0x1p-960L) || !std::isfinite(sum)) return std::nullopt;
-      const Sign corner = d > err ? Sign::Positive : (-d > err ? Sign::Negative : Sign::Zero);
+      const Sign corner = k.d > k.err ? Sign::Positive : (-k.d > k.err ? Sign::Negative : Sign::Zero);
       if (corner == Sign::Zero || (s && *s != corner)) return std::nullopt;
       s = corner;
     }
