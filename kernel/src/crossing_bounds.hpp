@@ -62,6 +62,8 @@ bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T*
       return;
     }
     const T p = l * du, v = T(a0) + p, adu = std::fabs(du);
+    // Ex of the derivation above; the factor 1 + 2^-40 is part of the certified bound (it covers
+    // the rounding of the bound's own arithmetic), not a tolerance.
     const T e = (1 + T(0x1p-40)) * (3 * u * std::fabs(v) + 2 * u * std::fabs(p) + el * adu * (1 + 2 * u) + 2 * u * al * adu);
     *lo = v - e;
     *hi = v + e;
