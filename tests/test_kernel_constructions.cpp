@@ -49,6 +49,14 @@ XIntersection intersect_checked(const std::vector<RootIntersection>& general, co
   }
   return x;
 }
+// For each point of x strictly inside c: c split there, as (the part after it, the part before).
+std::vector<std::pair<XCurve, XCurve>> splits_at(const XIntersection& x, const XCurve& c) {
+  std::vector<std::pair<XCurve, XCurve>> out;
+  for (const RootIntersection& q : x.points)
+    if (compare_xy(q.point, c.left()) == Comparison::Larger && compare_xy(q.point, c.right()) == Comparison::Smaller)
+      out.push_back({c.with_ends(q.point, c.right()), c.with_ends(c.left(), q.point)});
+  return out;
+}
 }  // namespace
 
 TEST_CASE("segment intersections: crossing, touching, overlapping, disjoint", "[kernel][constructions]") {
@@ -385,12 +393,11 @@ TEST_CASE("crossings of arcs on different circles equal the general construction
         for (const XCurve& c2 : make_x_monotone(a2)) {
           const XIntersection x = check(c1, c2);
           found += static_cast<int>(x.points.size());
-          for (const RootIntersection& q : x.points)
-            if (compare_xy(q.point, c1.left()) == Comparison::Larger && compare_xy(q.point, c1.right()) == Comparison::Smaller) {
-              check(c1.with_ends(q.point, c1.right()), c2);
-              check(c1.with_ends(c1.left(), q.point), c2);
-              split += 2;
-            }
+          for (const auto& [after, before] : splits_at(x, c1)) {
+            check(after, c2);
+            check(before, c2);
+            split += 2;
+          }
         }
     }
   }
@@ -427,12 +434,11 @@ TEST_CASE("crossings of a segment and an arc equal the line's crossings filtered
           const XIntersection x = seg_first ? check(seg, a) : check(a, seg);
           found += static_cast<int>(x.points.size());
           vertical += seg.is_vertical();
-          for (const RootIntersection& q : x.points)
-            if (compare_xy(q.point, a.left()) == Comparison::Larger && compare_xy(q.point, a.right()) == Comparison::Smaller) {
-              check(seg, a.with_ends(q.point, a.right()));
-              check(a.with_ends(a.left(), q.point), seg);
-              split += 2;
-            }
+          for (const auto& [after, before] : splits_at(x, a)) {
+            check(seg, after);
+            check(before, seg);
+            split += 2;
+          }
         }
       }
     }
