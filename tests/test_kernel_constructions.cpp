@@ -106,7 +106,7 @@ TEST_CASE("intersect_input_segments: the input segments' crossing, which interse
   // segment, or its left end) to the input's right end.
   Rng rng(23);
   std::uniform_int_distribution<int> grid(0, 6);
-  int extra = 0, same = 0;
+  int extra = 0, same = 0, apart = 0;
   for (int i = 0; i < 20000; ++i) {
     const bool g = i % 2 == 0;
     auto P = [&] { return g ? Point{double(grid(rng)), double(grid(rng))} : Point{coord(rng), coord(rng)}; };
@@ -131,7 +131,16 @@ TEST_CASE("intersect_input_segments: the input segments' crossing, which interse
     }
     REQUIRE(got.points.size() <= 1);
     REQUIRE(want.points.size() <= got.points.size());
-    if (got.points.empty()) continue;
+    if (got.points.empty()) {
+      // No common point only where the reference separates the input segments (closed); on one
+      // line the pieces themselves decide (their overlap, compared with intersect() above).
+      const Point p1 = a.line_a(), p2 = a.line_b(), q1 = b.line_a(), q2 = b.line_b();
+      const int o1 = ref::orient(p1, p2, q1), o2 = ref::orient(p1, p2, q2);
+      const int o3 = ref::orient(q1, q2, p1), o4 = ref::orient(q1, q2, p2);
+      CHECK((o1 * o2 > 0 || o3 * o4 > 0 || (o1 == 0 && o2 == 0)));
+      ++apart;
+      continue;
+    }
     const RootPoint& q = got.points.front().point;
     // On both input segments (closed), by exact predicates.
     for (const XCurve* c : {&a, &b}) {
@@ -151,6 +160,7 @@ TEST_CASE("intersect_input_segments: the input segments' crossing, which interse
   }
   CHECK(extra > 100);
   CHECK(same > 100);
+  CHECK(apart > 100);
 }
 
 TEST_CASE("line and circle: secant, tangent, miss", "[kernel][constructions]") {
