@@ -44,7 +44,7 @@ class Interval {
   }
 
   friend Interval operator-(const Interval& a) { return Interval(-a.hi_, -a.lo_); }
-  friend Interval operator+(const Interval& a, const Interval& b) {
+  [[gnu::always_inline]] friend Interval operator+(const Interval& a, const Interval& b) {
     if (a.is_point() && b.is_point()) {
       // Knuth's TwoSum: the rounding error of s = a + b, computed exactly. When it is zero the
       // sum is exact and stays a point (this decides many degenerate cases without GMP).
@@ -56,7 +56,7 @@ class Interval {
     return widen(a.lo_ + b.lo_, a.hi_ + b.hi_);
   }
   friend Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
-  friend Interval operator*(const Interval& a, const Interval& b) {
+  [[gnu::always_inline]] friend Interval operator*(const Interval& a, const Interval& b) {
     if (a.is_point() && b.is_point()) {  // the common case: two doubles
       const double p = a.lo_ * b.lo_;
       if (std::isnan(p)) return nan();
@@ -79,7 +79,7 @@ class Interval {
     if (lo == 0 && hi == 0 && ((a.lo_ == 0 && a.hi_ == 0) || (b.lo_ == 0 && b.hi_ == 0))) return Interval(0);
     return widen(lo, hi);
   }
-  friend Interval operator/(const Interval& a, const Interval& b) {
+  [[gnu::always_inline]] friend Interval operator/(const Interval& a, const Interval& b) {
     if (!(b.lo_ > 0 || b.hi_ < 0)) return nan();  // divisor may be zero: undecided
     // x / y is monotone in each argument on a divisor of one sign: each extreme is one quotient,
     // its corner chosen by the signs (a NaN one, inf / inf, makes the result undecided).
@@ -91,7 +91,7 @@ class Interval {
   Interval& operator-=(const Interval& b) { return *this = *this - b; }
   Interval& operator*=(const Interval& b) { return *this = *this * b; }
 
-  friend Interval square(const Interval& a) {
+  [[gnu::always_inline]] friend Interval square(const Interval& a) {
     if (a.lo_ >= 0) return widen(a.lo_ * a.lo_, a.hi_ * a.hi_);
     if (a.hi_ <= 0) return widen(a.hi_ * a.hi_, a.lo_ * a.lo_);
     const double m = std::max(-a.lo_, a.hi_);
@@ -120,15 +120,15 @@ class Interval {
   // r - delta, rounded, is at most r - delta + ulp(r - delta)/2 <= r - |r| 2^-52 <= r - |r| 2^-53
   // (error bound, not an epsilon). Infinite r: an overflowed lower bound becomes DBL_MAX, the most
   // that is certain; an infinite upper bound stays infinite.
-  static double down(double v) {
+  [[gnu::always_inline]] static double down(double v) {
     if (!std::isfinite(v)) return v > 0 ? std::numeric_limits<double>::max() : v;
     return v - (std::fabs(v) * 0x1p-51 + 0x1p-1074);
   }
-  static double up(double v) {
+  [[gnu::always_inline]] static double up(double v) {
     if (!std::isfinite(v)) return v < 0 ? -std::numeric_limits<double>::max() : v;
     return v + (std::fabs(v) * 0x1p-51 + 0x1p-1074);
   }
-  static Interval widen(double lo, double hi) {
+  [[gnu::always_inline]] static Interval widen(double lo, double hi) {
     if (std::isnan(lo) || std::isnan(hi)) return nan();
     return Interval(down(lo), up(hi));
   }
