@@ -7,7 +7,10 @@
 // Prints one markdown table row per input: counts (which must agree), times, the ratio
 // CGAL / arcsweep, peak memory of each and bytes per vertex. --no-cgal runs arcsweep's side only
 // (for quick checks of a change; the ratios need both). --repeat N builds each input N times on
-// each side and keeps the shortest time and the smallest peak (this machine's speed drifts).
+// each side and keeps the shortest time and the smallest peak (this machine's speed drifts). Rows
+// whose two builds take under a second together are built more often, until about 3 s were spent
+// on the row (at most 15 times each): a 30 ms build varies by half from run to run here, and the
+// best of three of it does not settle.
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -171,14 +174,19 @@ int main(int argc, char** argv) {
   }
   for (const Case& c : cases) {
     const std::vector<arcsweep::CurveRecord> input = c.make();
-    // The best of `repeat` runs, alternating the two sides.
+    // The best of `repeat` runs (more for short rows), alternating the two sides.
     Measure a, g;
-    for (int r = 0; r < repeat; ++r) {
+    int runs = repeat;
+    for (int r = 0; r < runs; ++r) {
       const Measure ar = in_child([&] { return run_arcsweep(input); });
       a = r == 0 ? ar : best(a, ar);
       if (c.with_cgal) {
         const Measure gr = in_child([&] { return run_cgal(input); });
         g = r == 0 ? gr : best(g, gr);
+      }
+      if (r == 0) {  // short rows: more runs (see the top of this file)
+        const double row_s = ar.seconds + (c.with_cgal ? g.seconds : 0.0);
+        if (row_s > 0 && row_s < 1.0) runs = std::max(runs, std::min(15, static_cast<int>(3.0 / row_s)));
       }
     }
     const bool agree = g.ok && a.vertices == g.vertices && a.edges == g.edges && a.faces == g.faces;
