@@ -728,12 +728,12 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
     out->points.push_back({std::move(p), 1});
 }
 
-// Whether the bounding boxes of the two input segments are apart, so that the segments (and their
+// Whether the y-ranges of the two input segments are apart, so that the segments (and their
 // pieces) have no common point: exact comparisons of their double ends. Segments that share a
-// point, an end included, have touching boxes and are never apart.
-bool boxes_apart(const XCurve& c1, const XCurve& c2) {
+// point, an end included, have ranges that touch and are never apart. (Only y: the sweep's
+// neighbours both span the sweep line, so their x-ranges always meet.)
+bool y_ranges_apart(const XCurve& c1, const XCurve& c2) {
   const Point a1 = c1.line_a(), b1 = c1.line_b(), a2 = c2.line_a(), b2 = c2.line_b();
-  if (b1.x < a2.x || b2.x < a1.x) return true;  // line_a <= line_b in x (xy order)
   return std::max(a1.y, b1.y) < std::min(a2.y, b2.y) || std::max(a2.y, b2.y) < std::min(a1.y, b1.y);
 }
 
@@ -741,7 +741,7 @@ bool boxes_apart(const XCurve& c1, const XCurve& c2) {
 void intersect_segments_into(const XCurve& c1, const XCurve& c2, XIntersection* out, bool on_pieces) {
   out->points.clear();
   out->overlap = false;
-  if (boxes_apart(c1, c2)) return;
+  if (y_ranges_apart(c1, c2)) return;
   intersect_segments(c1, c2, shared_end(c1, c2), out, on_pieces);
 }
 }  // namespace
