@@ -180,3 +180,55 @@ TEST_CASE("regression: circles offset by a subnormal have finite areas", "[arran
   CHECK(nz == Approx(kPi * 0.25).epsilon(1e-12));
   for (const auto& v : a.vertices()) CHECK(std::isfinite(v.point.approx().x));
 }
+
+TEST_CASE("circular segments: short arcs (by the chord) and long ones (by the angle) against a long double reference",
+          "[arrangement]") {
+  // area_term(u, v, circle, ...) about o = u is the circular segment alone (its chord term is 0).
+  // Reference: r^2 (theta - sin theta) / 2 in long double for the angle theta of the rounded
+  // points about the centre, theta - sin theta by its Taylor series in theta below 0.5 (where the
+  // difference would cancel). The points are rounded to doubles, so the reference is the area of
+  // a slightly different arc: the bound allows that (below), and the switch between the two
+  // formulas (theta about 0.2507) is crossed many times.
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> centre(-500, 500), radius(0.5, 300), start(-3.0, 3.0), logt(std::log(1e-3), std::log(3.0));
+  int by_chord = 0, by_angle = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double cx = centre(rng), cy = centre(rng), r = radius(rng);
+    const Circle c(Point{cx, cy}, r);
+    const long double t0 = i % 4 == 0 ? 0.2 + 0.1 * (i % 7) / 7.0 : std::exp(logt(rng));  // near the switch a quarter of the time
+    const long double a0 = start(rng), a1 = a0 + t0;
+    const Point u{static_cast<double>(cx + r * std::cos(a1)), static_cast<double>(cy + r * std::sin(a1))};
+    const Point v{static_cast<double>(cx + r * std::cos(a0)), static_cast<double>(cy + r * std::sin(a0))};
+    // The counterclockwise arc from v to u, and its angle.
+    const long double ax = u.x - cx, ay = u.y - cy, bx = v.x - cx, by = v.y - cy;
+    const long double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
+    long double tms;
+    if (theta < 0.5L) {
+      const long double t2 = theta * theta;
+      long double term = theta * t2 / 6;
+      tms = 0;
+      for (int k = 0; k < 12; ++k) {
+        tms += term;
+        term *= -t2 / ((2 * k + 4) * (2 * k + 5));
+      }
+    } else {
+      tms = theta - std::sin(theta);
+    }
+    const long double ref = 0.5L * static_cast<long double>(r) * r * tms;
+    // Pieces lie on one half of their circle: skip arcs that cross the centre's horizontal.
+    if (std::sin(a0) * std::sin(a1) <= 0) continue;
+    const bool upper = std::sin(a0) > 0;
+    // The arc runs counterclockwise from v to u, so the path u -> v along it runs clockwise and
+    // its segment counts negative; left_to_right says whether u is the left end.
+    const double got = area_term(u, v, &c, upper, /*left_to_right=*/u.x < v.x, u);
+    // The comparison allows the points' rounding (relative to the chord, about 2^-52 (|c| + r) /
+    // (r theta)) twelve times (the area goes as the chord cubed; the rest is slack) plus 1e-15;
+    // a series cut too early near the switch exceeds that (checked: a switch at theta 0.505, or
+    // one coefficient 10 % off, fails hundreds of these).
+    const long double noise = 0x1p-52L * (std::fabs(cx) + std::fabs(cy) + r) / (r * theta);
+    CHECK(std::fabs(static_cast<long double>(-got) - ref) <= (12 * noise + 1e-15L) * ref);
+    (theta <= 0.2507L ? by_chord : by_angle)++;
+  }
+  CHECK(by_chord > 1000);
+  CHECK(by_angle > 1000);
+}
