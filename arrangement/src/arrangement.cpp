@@ -212,23 +212,27 @@ class ArrangementBuilder : public SweepVisitor {
   void link_halfedges() {
     a_.halfedges_.assign(2 * a_.edges_.size(), Arrangement::Halfedge{});
     for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v) {
-      const std::size_t deg = right_[v].size() + left_[v].size();
+      const FlatLists::List r = right_[v], l = left_[v];
+      const std::size_t nr = r.size(), deg = nr + l.size();
       if (deg == 0) continue;
-      // The bottom edge leaving to the right, else the bottom one arriving from the left.
-      a_.vertices_[v].out = right_[v].empty() ? HalfedgeId(2 * (left_[v].front() - 1) + 1) : rotation(v, 0);
+      // The k-th half-edge leaving v counterclockwise from straight down (the lists hold edge
+      // ids + 1).
+      const auto rotation = [&](std::size_t k) {
+        return k < nr ? HalfedgeId(2 * (r[k] - 1)) : HalfedgeId(2 * (l[l.size() - 1 - (k - nr)] - 1) + 1);
+      };
+      // The bottom edge leaving to the right, else the bottom one arriving from the left (the
+      // last in the rotation then).
+      a_.vertices_[v].out = rotation(nr == 0 ? deg - 1 : 0);
+      // The twin of the k-th continues with the (k-1)-th, cyclically.
+      HalfedgeId before = rotation(deg - 1);
       for (std::size_t k = 0; k < deg; ++k) {
-        const HalfedgeId h = Arrangement::twin(rotation(v, k));
-        const HalfedgeId n = rotation(v, (k + deg - 1) % deg);
-        a_.halfedges_[h.index].next = n;
-        a_.halfedges_[n.index].prev = h;
+        const HalfedgeId out = rotation(k);
+        const HalfedgeId h = Arrangement::twin(out);
+        a_.halfedges_[h.index].next = before;
+        a_.halfedges_[before.index].prev = h;
+        before = out;
       }
     }
-  }
-
-  HalfedgeId rotation(std::uint32_t v, std::size_t k) const {
-    const std::size_t nr = right_[v].size();
-    if (k < nr) return HalfedgeId(2 * (right_[v][k] - 1));  // the lists hold edge ids + 1
-    return HalfedgeId(2 * (left_[v][left_[v].size() - 1 - (k - nr)] - 1) + 1);
   }
 
   void make_faces() {
