@@ -159,7 +159,8 @@ class ArrangementBuilder : public SweepVisitor {
     x.right = VertexId(rv);
     x.support = piece;
     x.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
-    a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
+    if (curves.size() == 1) a_.curve_refs_.push_back(*curves.begin());  // the common case: no range insert
+    else a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
     a_.edges_.push_back(x);
     take(right_, lv, lrank, e);
     take(left_, rv, rrank, e);
