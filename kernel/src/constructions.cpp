@@ -381,7 +381,7 @@ bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
   const Interval D = square(dx) + square(dy);
   const std::optional<Sign> sD = D.sign();
   if (!sD || *sD != Sign::Positive) return false;
-  const Interval t0 = (D + c1.r2_approx() - c2.r2_approx()) / (Interval(2) * D);
+  const Interval t0 = (D + c1.r2_approx() - c2.r2_approx()) / Interval(2 * D.lo(), 2 * D.hi());  // (doubling is exact)
   const Interval h2 = c1.r2_approx() - square(t0) * D;
   const std::optional<Sign> sh = h2.sign();
   if (sh && *sh == Sign::Negative) {
@@ -391,12 +391,16 @@ bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
   if (!sh || *sh != Sign::Positive) return false;
   const Interval bx = c1.cx_approx() + t0 * dx, by = c1.cy_approx() + t0 * dy;
   const Interval root = sqrt(h2 / D);
+  // b -/+ root (dy, -dx) for sign +1 / -1 (sign[0] = 1): the products once, the rounding being
+  // symmetric under negation.
+  const Interval rdx = root * dx, rdy = root * dy;
   out->n = 2;
-  for (int i = 0; i < 2; ++i) {
-    const Interval r = out->sign[i] > 0 ? root : -root;
-    out->x[i] = bx - r * dy;
-    out->y[i] = by + r * dx;
-  }
+  out->sign[0] = 1;
+  out->sign[1] = -1;
+  out->x[0] = bx - rdy;
+  out->y[0] = by + rdx;
+  out->x[1] = bx + rdy;
+  out->y[1] = by - rdx;
   return true;
 }
 
