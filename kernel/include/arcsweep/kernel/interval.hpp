@@ -43,7 +43,7 @@ class Interval {
     return std::nullopt;
   }
 
-  friend Interval operator-(const Interval& a) { return Interval(-a.hi_, -a.lo_); }
+  [[gnu::always_inline]] friend Interval operator-(const Interval& a) { return Interval(-a.hi_, -a.lo_); }
   [[gnu::always_inline]] friend Interval operator+(const Interval& a, const Interval& b) {
     if (a.is_point() && b.is_point()) {
       // Knuth's TwoSum: the rounding error of s = a + b, computed exactly. When it is zero the
@@ -55,7 +55,7 @@ class Interval {
     }
     return widen(a.lo_ + b.lo_, a.hi_ + b.hi_);
   }
-  friend Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
+  [[gnu::always_inline]] friend Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
   [[gnu::always_inline]] friend Interval operator*(const Interval& a, const Interval& b) {
     if (a.is_point() && b.is_point()) {  // the common case: two doubles
       const double p = a.lo_ * b.lo_;
