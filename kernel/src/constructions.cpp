@@ -647,8 +647,12 @@ void keep_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const XC
 // and meets the enclosure of none of the pieces' ends, is dropped before a point is made for it
 // (no recipe, no reference counts): it could not have been taken for one of those ends
 // (filter_on_both), so the result is the same point for point.
+// Returns whether every point made is surely inside both pieces by its enclosure: strictly between
+// the x-ranges of each piece's ends and, on an arc, strictly on its half of the circle. Such a
+// point is on both pieces (it lies on both supports) and meets the enclosure of none of their ends,
+// so filter_on_both would keep every one of them unchanged.
 template <class MakeRecipe>
-void keep_candidates(const Candidates& k, const XCurve& c1, const XCurve& c2, const RootPoint* common,
+bool keep_candidates(const Candidates& k, const XCurve& c1, const XCurve& c2, const RootPoint* common,
                      XIntersection* out, MakeRecipe make_recipe) {
   const auto meets = [](const Interval& x, const Interval& y, const RootPoint& e) {
     const Interval &ex = e.x_approx(), &ey = e.y_approx();
@@ -669,14 +673,23 @@ void keep_candidates(const Candidates& k, const XCurve& c1, const XCurve& c2, co
     const Interval& cy = c.circle().cy_approx();
     return c.is_upper() ? y.hi() < cy.lo() : y.lo() > cy.hi();  // on the circle's other half
   };
+  const auto surely_inside = [](const Interval& x, const Interval& y, const XCurve& c) {
+    if (!(x.lo() > c.left().x_approx().hi() && x.hi() < c.right().x_approx().lo())) return false;
+    if (c.is_segment()) return true;
+    const Interval& cy = c.circle().cy_approx();
+    return c.is_upper() ? y.lo() > cy.hi() : y.hi() < cy.lo();
+  };
   std::vector<RootIntersection>& pts = out->points;
+  bool all_inside = true;
   for (int i = 0; i < k.n; ++i) {
     const Interval &x = k.x[i], &y = k.y[i];
     if ((surely_off(x, y, c1) || surely_off(x, y, c2)) && !(common && meets(x, y, *common)) &&
         !meets(x, y, c1.left()) && !meets(x, y, c1.right()) && !meets(x, y, c2.left()) && !meets(x, y, c2.right()))
       continue;
+    all_inside = all_inside && surely_inside(x, y, c1) && surely_inside(x, y, c2);
     pts.push_back({RootPoint::lazy(x, y, make_recipe(k.sign[i])), 1});
   }
+  return all_inside;
 }
 
 // Two arcs of different circles without a visibly shared double end, or a segment and an arc: the
@@ -685,9 +698,10 @@ void keep_candidates(const Candidates& k, const XCurve& c1, const XCurve& c2, co
 bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
   if (force_exact()) return false;
   Candidates k;
+  bool inside;  // every point surely inside both pieces: filter_on_both would change nothing
   if (c1.is_arc() && c2.is_arc()) {
     if (!circle_candidates(c1.circle(), c2.circle(), &k)) return false;
-    keep_candidates(k, c1, c2, common, out, [&](int sign) {
+    inside = keep_candidates(k, c1, c2, common, out, [&](int sign) {
       return std::make_unique<const CircleCircleRecipe>(c1.circle_ptr(), c2.circle_ptr(), sign);
     });
     sort_xy(out->points);
@@ -695,11 +709,21 @@ bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common
     const XCurve& s = c1.is_segment() ? c1 : c2;
     const XCurve& a = c1.is_segment() ? c2 : c1;
     if (!line_circle_candidates(s.line_a(), s.line_b(), a.circle(), &k)) return false;
-    keep_candidates(k, c1, c2, common, out, [&](int sign) {
+    inside = keep_candidates(k, c1, c2, common, out, [&](int sign) {
       return std::make_unique<const LineCircleRecipe>(s.line_a(), s.line_b(), a.circle_ptr(), sign);
     });
   }
-  filter_on_both(out->points, c1, c2, common);
+  if (!inside) {
+    filter_on_both(out->points, c1, c2, common);
+  } else {
+#ifndef NDEBUG
+    // The claim behind skipping it: filter_on_both keeps every point, unreplaced.
+    std::vector<RootIntersection> check = out->points;
+    filter_on_both(check, c1, c2, common);
+    assert(check.size() == out->points.size());
+    for (std::size_t i = 0; i < check.size(); ++i) assert(check[i].point.shares_exact(out->points[i].point));
+#endif
+  }
   return true;
 }
 
