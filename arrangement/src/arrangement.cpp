@@ -38,16 +38,8 @@ double theta_minus_sin(double t) {
 // The shoelace term of u -> v about o.
 double chord_term(Point u, Point v, Point o) { return 0.5 * ((u.x - o.x) * (v.y - o.y) - (u.y - o.y) * (v.x - o.x)); }
 
-// The signed area between the chord u -> v and the arc of circle's upper or lower half over it
-// (an arc on one half: its angle theta is at most pi).
-//
-// The area is r^2 (theta - sin theta) / 2. For short arcs (nearly every edge of a dense
-// arrangement) it comes from the chord instead of the angle: with s = sin(theta / 2) = |v - u| / 2r,
-// theta - sin theta = 2 asin s - 2 s sqrt(1 - s^2) = 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3)
-// (the integral of 4 t^2 / sqrt(1 - t^2)), so the area is |v - u|^2 / 2 * s * P(s^2). For
-// s <= 1/8 (theta <= 0.2507) nine terms leave a relative remainder under 2e-18; the chord of two
-// nearby points has no cancellation, and no atan2 is evaluated (it was 6 % of a build on arcs).
-// C(2k, k) / (4^k (2k + 3)), k = 0 .. 8: 1/3, 1/10, 3/56, ...
+// C(2k, k) / (4^k (2k + 3)), k = 0 .. 8: 1/3, 1/10, 3/56, ... (circular_segment's
+// series)
 constexpr std::array<double, 9> kChordSeries = [] {
   std::array<double, 9> d{};
   double c = 1;  // C(2k, k) / 4^k
@@ -58,6 +50,15 @@ constexpr std::array<double, 9> kChordSeries = [] {
   return d;
 }();
 
+// The signed area between the chord u -> v and the arc of circle's upper or lower half over it
+// (an arc on one half: its angle theta is at most pi).
+//
+// The area is r^2 (theta - sin theta) / 2. For short arcs (nearly every edge of a dense
+// arrangement) it comes from the chord instead of the angle: with s = sin(theta / 2) = |v - u| / 2r,
+// theta - sin theta = 2 asin s - 2 s sqrt(1 - s^2) = 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3)
+// (the integral of 4 t^2 / sqrt(1 - t^2)), so the area is |v - u|^2 / 2 * s * P(s^2). For
+// s <= 1/8 (theta <= 0.2507) nine terms leave a relative remainder under 2e-18; the chord of two
+// nearby points has no cancellation, and no atan2 is evaluated (it was 6 % of a build on arcs).
 double circular_segment(Point u, Point v, const Circle& circle, bool upper, bool left_to_right) {
   const double r2 = circle.r2_approx().mid();
   const double wx = v.x - u.x, wy = v.y - u.y, c2 = wx * wx + wy * wy;
