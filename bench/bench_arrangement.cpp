@@ -3,6 +3,7 @@
 // forked child so that its peak memory (ru_maxrss growth) is its own.
 //
 //   bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]
+//   bench_arrangement [--quick] [--family NAME] --write-inputs DIR
 //
 // Prints one markdown table row per input: counts (which must agree), times, the ratio
 // CGAL / arcsweep, peak memory of each and bytes per vertex. --no-cgal runs arcsweep's side only
@@ -10,7 +11,9 @@
 // each side and keeps the shortest time and the smallest peak (this machine's speed drifts). Rows
 // whose two builds take under a second together are built more often, until about 3 s were spent
 // on the row (at most 15 times each): a 30 ms build varies by half from run to run here, and the
-// best of three of it does not settle.
+// best of three of it does not settle. --write-inputs DIR writes the selected inputs as .curves
+// files (DIR/<family>-<size>.curves, bit-exact) and builds nothing: the same inputs for a profiler
+// or for `arcsweep arrange`.
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -28,6 +31,7 @@
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
 #include "arrangement_families.hpp"
@@ -123,16 +127,18 @@ struct Case {
 int main(int argc, char** argv) {
   bool quick = false, cgal = true;
   int repeat = 1;
-  std::string only, csv;
+  std::string only, csv, write_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     else if (a == "--family" && i + 1 < argc) only = argv[++i];
     else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
     else if (a == "--no-cgal") cgal = false;
+    else if (a == "--write-inputs" && i + 1 < argc) write_dir = argv[++i];
     else if (a == "--repeat" && i + 1 < argc && std::atoi(argv[i + 1]) >= 1) repeat = std::atoi(argv[++i]);
     else {
-      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]\n";
+      std::cerr << "usage: bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]\n"
+                   "       bench_arrangement [--quick] [--family NAME] --write-inputs DIR\n";
       return 2;
     }
   }
@@ -157,6 +163,27 @@ int main(int argc, char** argv) {
     add("short segments", "10k", [] { return short_segments(10000, 1, 1000, 25); });
     add("short segments", "100k", [] { return short_segments(100000, 1, 3162.3, 25); });
     add("short segments", "1M", [] { return short_segments(1000000, 1, 10000, 25); }, false);
+  }
+  if (cases.empty()) {
+    std::cerr << "bench_arrangement: no family named '" << only << "'\n";
+    return 2;
+  }
+  if (!write_dir.empty()) {
+    for (const Case& c : cases) {
+      std::string name = c.family + "-" + c.size;
+      for (char& ch : name)
+        if (ch == ' ') ch = '-';
+      const std::string path = write_dir + "/" + name + ".curves";
+      std::ofstream out(path);
+      arcsweep::write_curves(out, c.make());
+      out.close();
+      if (!out) {
+        std::cerr << "bench_arrangement: cannot write " << path << "\n";
+        return 1;
+      }
+      std::cout << path << "\n";
+    }
+    return 0;
   }
   std::ofstream csv_out;
   if (!csv.empty()) {
