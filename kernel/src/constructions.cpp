@@ -733,7 +733,7 @@ namespace {
 // Two segment pieces; common is an end they visibly share, if any; out->points is empty.
 // on_pieces: also test that a crossing lies on the pieces (not only on their input segments).
 void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out,
-                        bool on_pieces = true) {
+                        bool on_pieces) {
   // The points defining each line against the other line, exactly (the filter nearly always
   // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
   // them, and so the piece, misses the other line: no common point, and no lazy point built.
@@ -800,13 +800,13 @@ void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection*
 
 XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   XIntersection out;
+  if (c1.is_segment() && c2.is_segment()) {  // the same path as the reusing overload
+    intersect_segments_into(c1, c2, &out, /*on_pieces=*/true);
+    return out;
+  }
   // Curves that share an end meet there; report that very point (not a computed copy of it, which
   // would need exact arithmetic to be recognised).
   const RootPoint* common = shared_end(c1, c2);
-  if (c1.is_segment() && c2.is_segment()) {
-    intersect_segments(c1, c2, common, &out);
-    return out;
-  }
   if (c1.is_segment() != c2.is_segment()) {
     if (curve_crossings(c1, c2, common, &out)) return out;
     const XCurve& s = c1.is_segment() ? c1 : c2;
