@@ -27,9 +27,10 @@ const char* to_string(FillRule r) {
 
 namespace {
 
-// theta - sin(theta) without cancellation for small angles.
+// theta - sin(theta) without cancellation for small angles (circular_segment calls it for
+// theta > 0.2507 only, so the series serves only arcs whose rounded ends stray from their circle).
 double theta_minus_sin(double t) {
-  if (std::fabs(t) > 0.25) return t - std::sin(t);
+  if (std::fabs(t) > 0.25) return t - std::sin(t);  // the series' switch point, not a tolerance
   const double t2 = t * t;
   // t^3/3! - t^5/5! + t^7/7! - t^9/9! + t^11/11!
   return t * t2 * (1.0 / 6 - t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800))));
@@ -57,14 +58,16 @@ constexpr std::array<double, 9> kChordSeries = [] {
 // arrangement) it comes from the chord instead of the angle: with s = sin(theta / 2) = |v - u| / 2r,
 // theta - sin theta = 2 asin s - 2 s sqrt(1 - s^2) = 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3)
 // (the integral of 4 t^2 / sqrt(1 - t^2)), so the area is |v - u|^2 / 2 * s * P(s^2). For
-// s <= 1/8 (theta <= 0.2507) nine terms leave a relative remainder under 2e-18; the chord of two
-// nearby points has no cancellation, and no atan2 is evaluated (it was 6 % of a build on arcs).
+// s <= 1/8 (theta <= 0.2507) nine terms leave a relative remainder under 2e-18 (the series'
+// truncation bound, not a tolerance: areas are an output conversion to doubles, outside the exact
+// predicates); the chord of two nearby points has no cancellation, and no atan2 is evaluated (it
+// was 6 % of a build on arcs).
 double circular_segment(Point u, Point v, const Circle& circle, bool upper, bool left_to_right) {
   const double r2 = circle.r2_approx().mid();
   const double wx = v.x - u.x, wy = v.y - u.y, c2 = wx * wx + wy * wy;
   const double sigma = c2 / (4 * r2);  // s^2
   double segment;
-  if (sigma <= 1.0 / 64) {
+  if (sigma <= 1.0 / 64) {  // where the series switches to the angle formula, not a tolerance
     double p = kChordSeries[8];
     for (int k = 7; k >= 0; --k) p = p * sigma + kChordSeries[k];
     segment = 0.5 * c2 * std::sqrt(sigma) * p;
