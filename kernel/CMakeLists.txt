@@ -7,6 +7,7 @@ add_library(arcsweep_kernel
   src/one_root.cpp
   src/predicates.cpp
   src/rational.cpp
+  src/recipe_pool.cpp
   src/root_point.cpp
   src/stats.cpp
   src/tighter.cpp

@@ -15,6 +15,7 @@
 // nor the reference count of the shared exact part is synchronised (atomic counts cost more than
 // the filters): a RootPoint and its copies must stay on one thread; copy the coordinates (exact())
 // to hand a point to another thread.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -46,6 +47,11 @@ class RootPoint {
     Recipe(const Recipe&) = delete;
     Recipe& operator=(const Recipe&) = delete;
     virtual ~Recipe() = default;
+    /// Recipes are small and one is made per constructed point: they come from per-thread free
+    /// lists in 8-byte size classes (src/recipe_pool.cpp), not from malloc. Freed blocks are kept
+    /// for later recipes (and a thread's are handed on when it ends), not returned to the system.
+    static void* operator new(std::size_t bytes);
+    static void operator delete(void* p, std::size_t bytes) noexcept;
     /// The exact coordinates, normalised; computed on first use.
     const Exact& get() const;
     bool computed() const { return static_cast<bool>(cache_); }
