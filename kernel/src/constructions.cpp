@@ -7,10 +7,12 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "ball.hpp"
 #include "cross_bound.hpp"
 #include "crossing_bounds.hpp"
 #include "dyadic.hpp"
@@ -309,33 +311,61 @@ struct Candidates {
   int sign[2] = {1, -1};
 };
 
+// The candidates' arithmetic: Interval where the circle is exact in doubles (its exact sums and
+// zero products keep exact cases exact: circles on a grid cross at points it finds exactly), Ball
+// elsewhere (ball.hpp: the same formulas, certified, a third of the work; its enclosures are
+// tested for overflow, and where a line's coordinate is constant the point keeps it exactly).
+bool surely_positive(const Interval& i) { return i.lo() > 0; }
+bool surely_negative(const Interval& i) { return i.hi() < 0; }
+bool finite(const Interval&) { return true; }  // (bounds from overflow are still bounds)
+const Interval& to_interval(const Interval& i) { return i; }
+Interval twice(const Interval& i) { return Interval(2 * i.lo(), 2 * i.hi()); }  // (doubling is exact)
+detail::Ball twice(detail::Ball b) { return {2 * b.m, 2 * b.r}; }
+template <class T>
+T lift(double v) {
+  if constexpr (std::is_same_v<T, Interval>) return Interval(v);
+  else return detail::ball(v);
+}
+template <class T>
+T lift(const Interval& i) {
+  if constexpr (std::is_same_v<T, Interval>) return i;
+  else return detail::ball(i);
+}
+bool is_exact(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
+
 // The line through a and b against circle c: points a + t (b - a), in xy order.
-bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
-  const Interval ax(a.x), ay(a.y);
-  const Interval dx = Interval(b.x) - ax, dy = Interval(b.y) - ay;
-  const Interval ex = ax - c.cx_approx(), ey = ay - c.cy_approx();
-  const Interval A = square(dx) + square(dy);
-  const Interval B = dx * ex + dy * ey;
-  const Interval C = square(ex) + square(ey) - c.r2_approx();
-  const Interval disc = square(B) - A * C;
-  const std::optional<Sign> sd = disc.sign();
-  if (sd && *sd == Sign::Negative) {
+template <class T>
+bool line_circle_candidates_in(Point a, Point b, const Circle& c, Candidates* out) {
+  const T ax = lift<T>(a.x), ay = lift<T>(a.y);
+  const T dx = lift<T>(b.x) - ax, dy = lift<T>(b.y) - ay;
+  const T ex = ax - lift<T>(c.cx_approx()), ey = ay - lift<T>(c.cy_approx());
+  const T A = square(dx) + square(dy);
+  const T B = dx * ex + dy * ey;
+  const T C = square(ex) + square(ey) - lift<T>(c.r2_approx());
+  const T disc = square(B) - A * C;
+  if (surely_negative(disc)) {
     out->n = 0;
     return true;
   }
-  if (!sd || *sd != Sign::Positive) return false;
-  const Interval root = sqrt(disc);
+  if (!surely_positive(disc)) return false;
+  const T root = sqrt(disc);
   // Smaller t first; that is xy order when b is after a in xy order.
   const bool flip = xy_less(b, a);
   out->n = 2;
   for (int i = 0; i < 2; ++i) {
     const int sign = (i == 0) != flip ? -1 : 1;
-    const Interval t = (-B + (sign > 0 ? root : -root)) / A;
+    const T t = (-B + (sign > 0 ? root : -root)) / A;
+    const T x = ax + t * dx, y = ay + t * dy;
+    if (!finite(x) || !finite(y)) return false;
     out->sign[i] = sign;
-    out->x[i] = ax + t * dx;
-    out->y[i] = ay + t * dy;
+    out->x[i] = b.x == a.x ? Interval(a.x) : to_interval(x);  // (a vertical line: x exactly)
+    out->y[i] = b.y == a.y ? Interval(a.y) : to_interval(y);
   }
   return true;
+}
+
+bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
+  return is_exact(c) ? line_circle_candidates_in<Interval>(a, b, c, out) : line_circle_candidates_in<detail::Ball>(a, b, c, out);
 }
 
 }  // namespace
@@ -376,32 +406,40 @@ std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
 namespace {
 
 // Two circles: the candidate of sign s at b + s sqrt(h2 / D) (-dy, dx) (not sorted).
-bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
-  const Interval dx = c2.cx_approx() - c1.cx_approx(), dy = c2.cy_approx() - c1.cy_approx();
-  const Interval D = square(dx) + square(dy);
-  const std::optional<Sign> sD = D.sign();
-  if (!sD || *sD != Sign::Positive) return false;
-  const Interval t0 = (D + c1.r2_approx() - c2.r2_approx()) / Interval(2 * D.lo(), 2 * D.hi());  // (doubling is exact)
-  const Interval h2 = c1.r2_approx() - square(t0) * D;
-  const std::optional<Sign> sh = h2.sign();
-  if (sh && *sh == Sign::Negative) {
+template <class T>
+bool circle_candidates_in(const Circle& c1, const Circle& c2, Candidates* out) {
+  const T x1 = lift<T>(c1.cx_approx()), y1 = lift<T>(c1.cy_approx()), r1 = lift<T>(c1.r2_approx());
+  const T x2 = lift<T>(c2.cx_approx()), y2 = lift<T>(c2.cy_approx()), r2 = lift<T>(c2.r2_approx());
+  const T dx = x2 - x1, dy = y2 - y1;
+  const T D = square(dx) + square(dy);
+  if (!surely_positive(D)) return false;
+  const T t0 = (D + r1 - r2) / twice(D);
+  const T h2 = r1 - square(t0) * D;
+  if (surely_negative(h2)) {
     out->n = 0;
     return true;
   }
-  if (!sh || *sh != Sign::Positive) return false;
-  const Interval bx = c1.cx_approx() + t0 * dx, by = c1.cy_approx() + t0 * dy;
-  const Interval root = sqrt(h2 / D);
+  if (!surely_positive(h2)) return false;
+  const T bx = x1 + t0 * dx, by = y1 + t0 * dy;
+  const T root = sqrt(h2 / D);
   // b -/+ root (dy, -dx) for sign +1 / -1 (sign[0] = 1): the products once, the rounding being
   // symmetric under negation.
-  const Interval rdx = root * dx, rdy = root * dy;
+  const T rdx = root * dx, rdy = root * dy;
+  const T px0 = bx - rdy, py0 = by + rdx, px1 = bx + rdy, py1 = by - rdx;
+  if (!finite(px0) || !finite(py0) || !finite(px1) || !finite(py1)) return false;
   out->n = 2;
   out->sign[0] = 1;
   out->sign[1] = -1;
-  out->x[0] = bx - rdy;
-  out->y[0] = by + rdx;
-  out->x[1] = bx + rdy;
-  out->y[1] = by - rdx;
+  out->x[0] = to_interval(px0);
+  out->y[0] = to_interval(py0);
+  out->x[1] = to_interval(px1);
+  out->y[1] = to_interval(py1);
   return true;
+}
+
+bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
+  return is_exact(c1) && is_exact(c2) ? circle_candidates_in<Interval>(c1, c2, out)
+                                      : circle_candidates_in<detail::Ball>(c1, c2, out);
 }
 
 }  // namespace

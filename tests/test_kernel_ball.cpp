@@ -1,0 +1,160 @@
+// Ball (kernel/src/ball.hpp), the midpoint-radius arithmetic of the circle constructions: every
+// operation's result encloses the exact result of the same operation on exact values anywhere in
+// its operands (subnormal to huge magnitudes, cancellation, wide radii), without being loose; and
+// the constructions that use it (circles through three points, whose enclosures are not exact)
+// enclose their exact crossings.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/constructions.hpp>
+#include <arcsweep/kernel/one_root.hpp>
+#include <arcsweep/kernel/predicates.hpp>
+
+#include "../kernel/src/ball.hpp"  // white box: the arithmetic itself
+#include "kernel_test_util.hpp"
+
+using namespace arcsweep;
+using arcsweep::detail::Ball;
+using testutil::any_double;
+using testutil::Rng;
+
+namespace {
+
+Rational exact(double d) { return Rational(d); }
+
+// Whether q lies in b. A ball that is not finite claims nothing (the constructions then defer).
+bool holds(const Ball& b, const Rational& q) {
+  if (!detail::finite(b)) return true;
+  return exact(b.m) - exact(b.r) <= q && q <= exact(b.m) + exact(b.r);
+}
+
+// Exact values inside b: both ends, the middle and an inner point.
+std::vector<Rational> inside(const Ball& b) {
+  const Rational m = exact(b.m), r = exact(b.r);
+  return {m - r, m + r, m, m + r * Rational(3) / Rational(7)};
+}
+
+Ball random_ball(Rng& rng) {
+  std::uniform_int_distribution<int> kind(0, 4), shift(1, 60);
+  const double m = any_double(rng);
+  switch (kind(rng)) {
+    case 0: return detail::ball(m);                                // exact
+    case 1: return {m, std::ldexp(std::fabs(m), -shift(rng))};     // relative width 2^-1 .. 2^-60
+    case 2: return {m, std::ldexp(1.0, -1074 + shift(rng) / 4)};   // subnormal width
+    case 3: return {m, std::fabs(any_double(rng))};                // anything
+    default: return {m, std::fabs(m) * 0.999};                     // nearly reaching zero
+  }
+}
+
+}  // namespace
+
+TEST_CASE("ball operations enclose the exact results of their operands' values", "[kernel][ball]") {
+  Rng rng(20261217);
+  int checked = 0, divisions = 0, roots = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    const Ball a = random_ball(rng), b = random_ball(rng);
+    const Ball sum = a + b, diff = a - b, prod = a * b, sq = square(a), quot = a / b, root = sqrt(a);
+    const Interval as_interval = detail::to_interval(a);
+    for (const Rational& x : inside(a)) {
+      if (detail::finite(a)) {
+        CHECK(Rational(as_interval.lo()) <= x);
+        CHECK(x <= Rational(as_interval.hi()));
+      }
+      CHECK(holds(sq, x * x));
+      if (detail::finite(root)) {  // only for a surely positive a
+        REQUIRE(sgn(x) > 0);
+        const Rational lo = exact(root.m) - exact(root.r), hi = exact(root.m) + exact(root.r);
+        CHECK((sgn(lo) <= 0 || lo * lo <= x));
+        CHECK(x <= hi * hi);
+        ++roots;
+      }
+      for (const Rational& y : inside(b)) {
+        CHECK(holds(sum, x + y));
+        CHECK(holds(diff, x - y));
+        CHECK(holds(prod, x * y));
+        if (detail::finite(quot)) {  // only for a surely nonzero, finite b
+          REQUIRE(sgn(y) != 0);
+          CHECK(holds(quot, x / y));
+          ++divisions;
+        }
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked > 50000);
+  CHECK(divisions > 20000);
+  CHECK(roots > 5000);
+}
+
+TEST_CASE("ball operations on exact doubles are a few units in the last place wide", "[kernel][ball]") {
+  // Not loose: on exact inputs of moderate size each result's radius is about 2^-52 of it.
+  Rng rng(20261218);
+  std::uniform_real_distribution<double> u(-1000, 1000);
+  int checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Ball a = detail::ball(u(rng)), b = detail::ball(u(rng) + 2000);  // b far from zero
+    for (const Ball& c : {a + b, a - b, a * b, square(a), a / b, sqrt(b)}) {
+      CHECK(c.r <= std::ldexp(std::fabs(c.m), -51) + 1e-300);
+      ++checked;
+    }
+  }
+  CHECK(checked == 120000);
+}
+
+TEST_CASE("crossings of circles through three points lie in their first enclosures", "[kernel][ball][constructions]") {
+  // Such circles have enclosures, not exact doubles, so the candidates run in balls. The exact
+  // crossing (computed after the enclosures were read) must lie in them: generic circles, circles
+  // through grid points, and huge circles through nearly collinear points.
+  Rng rng(20261219);
+  std::uniform_real_distribution<double> u(-100, 100), tiny(-1e-6, 1e-6);
+  std::uniform_int_distribution<int> grid(-6, 6), kind(0, 2);
+  const auto circle = [&]() -> std::shared_ptr<const Circle> {
+    for (;;) {
+      const int k = kind(rng);
+      Point a, b, c;
+      if (k == 0) {
+        a = {u(rng), u(rng)}, b = {u(rng), u(rng)}, c = {u(rng), u(rng)};
+      } else if (k == 1) {
+        a = {double(grid(rng)), double(grid(rng))}, b = {double(grid(rng)), double(grid(rng))},
+        c = {double(grid(rng)), double(grid(rng))};
+      } else {
+        a = {u(rng), u(rng)}, b = {u(rng), u(rng)};
+        c = {(a.x + b.x) / 2 + tiny(rng), (a.y + b.y) / 2 + tiny(rng)};
+      }
+      if (orientation(a, b, c) == Sign::Zero) continue;
+      return std::make_shared<const Circle>(Circle::through(a, b, c));
+    }
+  };
+  const auto in = [](const Interval& e, const OneRoot& v) {
+    return compare(OneRoot(Rational(e.lo())), v) != Comparison::Larger && compare(v, OneRoot(Rational(e.hi()))) != Comparison::Larger;
+  };
+  int points = 0, inexact_circles = 0, line_points = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const auto c1 = circle(), c2 = circle();
+    inexact_circles += !c1->cx_approx().is_point() || !c1->r2_approx().is_point();
+    if (*c1 == *c2) continue;
+    for (const auto& r : intersect(c1, c2).points) {
+      const Interval ex = r.point.x_approx(), ey = r.point.y_approx();  // before the exact value
+      CHECK(in(ex, r.point.x()));
+      CHECK(in(ey, r.point.y()));
+      ++points;
+    }
+    const Point a{u(rng), u(rng)};
+    const Point b = trial % 4 == 0 ? Point{a.x, u(rng)} : Point{u(rng), u(rng)};  // vertical lines too
+    if (a == b) continue;
+    for (const auto& r : intersect_line(a, b, c1)) {
+      const Interval ex = r.point.x_approx(), ey = r.point.y_approx();
+      CHECK(in(ex, r.point.x()));
+      CHECK(in(ey, r.point.y()));
+      if (a.x == b.x) CHECK((ex.is_point() && ex.lo() == a.x));  // a vertical line's x stays exact
+      ++line_points;
+    }
+  }
+  CHECK(inexact_circles > 1000);
+  CHECK(points > 1000);
+  CHECK(line_points > 1000);
+}
