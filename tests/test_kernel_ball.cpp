@@ -13,6 +13,7 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/one_root.hpp>
 #include <arcsweep/kernel/predicates.hpp>
+#include <arcsweep/kernel/stats.hpp>
 
 #include "../kernel/src/ball.hpp"  // white box: the arithmetic itself
 #include "kernel_test_util.hpp"
@@ -157,4 +158,66 @@ TEST_CASE("crossings of circles through three points lie in their first enclosur
   CHECK(inexact_circles > 1000);
   CHECK(points > 1000);
   CHECK(line_points > 1000);
+}
+
+TEST_CASE("crossings and extreme points of three-point circles: a second stage from the exact circles",
+          "[kernel][ball][constructions]") {
+  // Their tight boxes (Recipe::tighter: the candidates again from the enclosures of the circles'
+  // exact values) contain the exact point; for large, nearly tangent circles they are far narrower
+  // than the first enclosures and decide comparisons those cannot, without exact arithmetic.
+  Rng rng(20261220);
+  std::uniform_real_distribution<double> u(-100, 100), tiny(-1e-5, 1e-5);
+  const auto huge_circle = [&] {  // through two points and one near their middle: a large radius
+    for (;;) {
+      const Point a{u(rng), u(rng)}, b{u(rng), u(rng)};
+      const Point c{(a.x + b.x) / 2 + tiny(rng), (a.y + b.y) / 2 + tiny(rng)};
+      if (orientation(a, b, c) != Sign::Zero) return std::make_shared<const Circle>(Circle::through(a, b, c));
+    }
+  };
+  const auto in_box = [](long double lo, long double hi, const OneRoot& v) {
+    return compare(OneRoot(Rational(double(lo))), v) != Comparison::Larger && compare(v, OneRoot(Rational(double(hi)))) != Comparison::Larger;
+  };
+  int boxes = 0, much_narrower = 0, decided = 0, extremes = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const auto c1 = huge_circle(), c2 = huge_circle();
+    std::vector<RootPoint> points;
+    for (const auto& r : intersect(c1, c2).points) points.push_back(r.point);
+    const std::size_t crossings = points.size();
+    if (trial % 10 == 0) {
+      points.push_back(c1->leftmost());
+      points.push_back(c2->rightmost());
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const RootPoint& p = points[i];
+      const Interval ex = p.x_approx();
+      RootPoint::TightBox box;
+      if (p.is_double() || !p.tight_box(&box)) continue;
+      ++boxes;
+      if ((box.x1 - box.x0) * 100 < ex.hi() - ex.lo()) ++much_narrower;
+      // A double inside the first enclosure and outside the box: compared without exact arithmetic
+      // (before anything computes the point's exact value).
+      const double q = double(box.x1) < ex.hi() ? std::nextafter(double(box.x1), HUGE_VAL) : std::nextafter(double(box.x0), -HUGE_VAL);
+      if (ex.lo() < q && q < ex.hi() && !(q > double(box.x0) && q < double(box.x1))) {
+        // Against a double point, and against a lazy point at that x whose recipe has no second
+        // stage (its own enclosure stands in for its box).
+        const RootPoint d(Point{q, 0.0});
+        const RootPoint lazy = point_on_line_at_x(Point{q - 1, -1}, Point{q + 1, 1}, d);
+        REQUIRE(!lazy.is_double());
+        reset_filter_stats();
+        const Comparison c = compare_x(p, d), cl = compare_x(lazy, p);
+        CHECK(filter_stats_total().exact == 0);
+        const Comparison want = compare(p.x(), OneRoot(Rational(q)));
+        CHECK(c == want);
+        CHECK(cl == (want == Comparison::Smaller ? Comparison::Larger : Comparison::Smaller));
+        ++decided;
+      }
+      CHECK(in_box(box.x0, box.x1, p.x()));
+      CHECK(in_box(box.y0, box.y1, p.y()));
+      extremes += i >= crossings;
+    }
+  }
+  CHECK(boxes > 2000);
+  CHECK(much_narrower > 500);
+  CHECK(decided > 500);
+  CHECK(extremes > 300);
 }

@@ -120,6 +120,15 @@ class ExtremeRecipe final : public RootPoint::Recipe {
  public:
   ExtremeRecipe(const Circle& c, int side) : c_(c), side_(side) {}
   RootPoint::Exact compute() const override { return {c_.cx(), Rational(side_), c_.cy(), Rational(0), c_.r2()}; }
+  // A second filter stage (made only for circles not yet exact): cx -+ sqrt(r2) from the enclosures
+  // of the exact values, a few ulps wide (the first ones are as wide as the circle's own).
+  bool tighter(RootPoint::TightBox* box) const override {
+    (void)c_.cx();  // the exact values, and their enclosures
+    const Interval r = sqrt(c_.r2_approx());
+    const Interval x = c_.cx_approx() + (side_ < 0 ? -r : r);
+    *box = RootPoint::TightBox{x.lo(), x.hi(), c_.cy_approx().lo(), c_.cy_approx().hi()};
+    return true;
+  }
 
  private:
   Circle c_;

@@ -80,10 +80,35 @@ SegmentIntersection intersect(const Segment& s, const Segment& t) {
 
 namespace {
 
+// The crossings of a line or circle with a circle as enclosures, before any point is made: none
+// (surely none) or two (surely two), candidate i of sign sign[i]. False when intervals cannot
+// tell (tangency...): the exact construction decides then.
+struct Candidates {
+  int n = 0;
+  Interval x[2], y[2];
+  int sign[2] = {1, -1};
+};
+
+bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out);
+bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out);
+
+// A second filter stage for the crossings of circles through three points (Recipe::tighter): the
+// candidates again, from the enclosures of the circles' exact values (computing those once per
+// circle, a few integer operations, and far less than an exact comparison of two crossings). The
+// first enclosures are as wide as the circles' own enclosures make them: a crossing of two large,
+// nearly tangent circles was thousands of times wider than a double's accuracy.
+bool tighter_candidate(const Candidates& k, bool found, int sign, RootPoint::TightBox* box) {
+  if (!found || k.n != 2) return false;
+  const int i = k.sign[0] == sign ? 0 : 1;
+  *box = RootPoint::TightBox{k.x[i].lo(), k.x[i].hi(), k.y[i].lo(), k.y[i].hi()};
+  return true;
+}
+
 // Point a + t d on the line through a and b, t = (-B + sign sqrt(disc)) / A (see exact_line_circle).
 class LineCircleRecipe final : public RootPoint::Recipe {
  public:
-  LineCircleRecipe(Point a, Point b, std::shared_ptr<const Circle> c, int sign) : a_(a), b_(b), c_(std::move(c)), sign_(sign) {}
+  LineCircleRecipe(Point a, Point b, std::shared_ptr<const Circle> c, int sign)
+      : a_(a), b_(b), c_(std::move(c)), sign_(sign), first_exact_(c_->has_exact()) {}
   // Whether this is a crossing of the line through a, b (either way round) and circle c.
   bool of(Point a, Point b, const Circle* c) const {
     return c_.get() == c && ((a_ == a && b_ == b) || (a_ == b && b_ == a));
@@ -96,11 +121,18 @@ class LineCircleRecipe final : public RootPoint::Recipe {
     const Rational t0 = -B / A;
     return {ax + t0 * dx, sign_ * dx / A, ay + t0 * dy, sign_ * dy / A, B * B - A * C};
   }
+  bool tighter(RootPoint::TightBox* box) const override {
+    if (first_exact_) return false;  // the first enclosures came from the exact values already
+    (void)c_->cx();                  // the exact circle, and its enclosures with it
+    Candidates k;
+    return tighter_candidate(k, line_circle_candidates(a_, b_, *c_, &k), sign_, box);
+  }
 
  private:
   Point a_, b_;
   std::shared_ptr<const Circle> c_;
   int sign_;
+  bool first_exact_;  // the circle was exact when the point was made
 };
 
 // The crossings of two circles with distinct centres: b -+ sqrt(k) (-dy, dx), where b is the foot
@@ -149,7 +181,7 @@ bool circle_crossings(const Circle& c1, const Circle& c2, CircleCrossings* out) 
 class CircleCircleRecipe final : public RootPoint::Recipe {
  public:
   CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
-      : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign) {}
+      : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign), first_exact_(c1_->has_exact() && c2_->has_exact()) {}
   // Whether this is a crossing of circles k1 and k2 (either order).
   bool of(const Circle* k1, const Circle* k2) const {
     return (c1_.get() == k1 && c2_.get() == k2) || (c1_.get() == k2 && c2_.get() == k1);
@@ -161,10 +193,18 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
     (void)distinct;
     return {k.bx, -sign_ * k.dy, k.by, sign_ * k.dx, k.k};
   }
+  bool tighter(RootPoint::TightBox* box) const override {
+    if (first_exact_) return false;  // (as LineCircleRecipe::tighter)
+    (void)c1_->cx();
+    (void)c2_->cx();
+    Candidates k;
+    return tighter_candidate(k, circle_candidates(*c1_, *c2_, &k), sign_, box);
+  }
 
  private:
   std::shared_ptr<const Circle> c1_, c2_;
   int sign_;
+  bool first_exact_;  // both circles were exact when the point was made
 };
 
 // The mirror image q = p - k (dy, -dx), k = 2 ((p - c1) x d) / |d|^2, d = c2 - c1, of a common point
@@ -301,15 +341,6 @@ CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
 }  // namespace
 
 namespace {
-
-// The crossings of a line or circle with a circle as enclosures, before any point is made: none
-// (surely none) or two (surely two), candidate i of sign sign[i]. False when intervals cannot
-// tell (tangency...): the exact construction decides then.
-struct Candidates {
-  int n = 0;
-  Interval x[2], y[2];
-  int sign[2] = {1, -1};
-};
 
 // The candidates' arithmetic: Interval where the circle is exact in doubles (its exact sums and
 // zero products keep exact cases exact: circles on a grid cross at points it finds exactly), Ball

@@ -56,10 +56,17 @@ Enclosure tightened(const RootPoint& p) {
 }
 
 // One coordinate of p and q by their long double bounds (RootPoint::tight_box), which decide points
-// less than one double ulp apart (no pair of double intervals can).
+// less than one double ulp apart (no pair of double intervals can), or a wide enclosure against a
+// narrow one. A point without such bounds takes its own enclosure (also bounds), if the other has them.
 std::optional<Comparison> compare_coordinate_tighter(const RootPoint& p, const RootPoint& q, bool x) {
   RootPoint::TightBox a, b;
-  if (!p.tight_box(&a) || !q.tight_box(&b)) return std::nullopt;
+  const bool pa = p.tight_box(&a), qb = q.tight_box(&b);
+  if (!pa && !qb) return std::nullopt;
+  const auto own = [](const RootPoint& r) {
+    return RootPoint::TightBox{r.x_approx().lo(), r.x_approx().hi(), r.y_approx().lo(), r.y_approx().hi()};
+  };
+  if (!pa) a = own(p);
+  if (!qb) b = own(q);
   const long double a0 = x ? a.x0 : a.y0, a1 = x ? a.x1 : a.y1, b0 = x ? b.x0 : b.y0, b1 = x ? b.x1 : b.y1;
   if (a1 < b0) return Comparison::Smaller;
   if (a0 > b1) return Comparison::Larger;
