@@ -221,3 +221,47 @@ TEST_CASE("crossings and extreme points of three-point circles: a second stage f
   CHECK(decided > 500);
   CHECK(extremes > 300);
 }
+
+TEST_CASE("the order of two curves leaving their crossing: the ball stage agrees with the exact one",
+          "[kernel][ball][predicates]") {
+  // compare_y_right_of / compare_y_left_of of two arcs (three-point circles, generic and huge) or
+  // an arc and a segment at their crossing: the first stage (the tangents' cross product in balls)
+  // against the exact stage alone (set_force_exact).
+  Rng rng(20261221);
+  std::uniform_real_distribution<double> u(-100, 100), tiny(-1e-5, 1e-5);
+  const auto circle = [&](bool huge) {
+    for (;;) {
+      const Point a{u(rng), u(rng)}, b{u(rng), u(rng)};
+      const Point c = huge ? Point{(a.x + b.x) / 2 + tiny(rng), (a.y + b.y) / 2 + tiny(rng)} : Point{u(rng), u(rng)};
+      if (orientation(a, b, c) != Sign::Zero) return std::make_shared<const Circle>(Circle::through(a, b, c));
+    }
+  };
+  const auto half_of = [](const std::shared_ptr<const Circle>& c, const RootPoint& p) {
+    const bool upper = compare(p.y(), OneRoot(c->cy())) != Comparison::Smaller;
+    return XCurve::arc(c, upper, c->leftmost(), c->rightmost(), true);
+  };
+  int checked = 0, decided_first = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const auto c1 = circle(trial % 3 == 0), c2 = circle(trial % 5 == 0);
+    std::vector<std::pair<RootPoint, XCurve>> with;  // crossings, and the other curve through them
+    for (const auto& r : intersect(c1, c2).points) with.emplace_back(r.point, half_of(c2, r.point));
+    const Point a{u(rng), -150}, b{u(rng), 150};
+    for (const auto& r : intersect_line(a, b, c1)) with.emplace_back(r.point, x_monotone_segment(Segment{a, b}));
+    for (const auto& [p, other] : with) {
+      const XCurve first = half_of(c1, p);
+      for (const bool right : {true, false}) {
+        const RootPoint q = p;  // (a copy: the exact stage below computes p's exact value)
+        reset_filter_stats();
+        const Comparison fast = right ? compare_y_right_of(first, other, q) : compare_y_left_of(first, other, q);
+        decided_first += filter_stats_total().exact == 0;
+        set_force_exact(true);
+        const Comparison exact = right ? compare_y_right_of(first, other, p) : compare_y_left_of(first, other, p);
+        set_force_exact(false);
+        CHECK(fast == exact);
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked > 5000);
+  CHECK(decided_first > 4000);
+}

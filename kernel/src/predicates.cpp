@@ -10,6 +10,7 @@
 #include <arcsweep/kernel/one_root.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
+#include "ball.hpp"
 #include "cross_bound.hpp"
 #include "dyadic.hpp"
 #include "tighter.hpp"
@@ -103,6 +104,23 @@ DirApprox direction_approx(const XCurve& c, const RootPoint& p, bool right) {
   return c.is_upper() ? DirApprox{uy, ux} : DirApprox{-uy, -ux};
 }
 
+// The same in balls (ball.hpp), for the first stage's cross product of two directions when an arc
+// is among them: the formulas once on midpoints, about a third of the interval work.
+struct DirBall {
+  detail::Ball dx, dy;
+};
+DirBall direction_ball(const XCurve& c, const RootPoint& p, bool right) {
+  using detail::ball;
+  if (c.is_segment()) {
+    const detail::Ball dx = ball(c.line_b().x) - ball(c.line_a().x), dy = ball(c.line_b().y) - ball(c.line_a().y);
+    return right ? DirBall{dx, dy} : DirBall{dx, -dy};
+  }
+  const detail::Ball ux = ball(p.x_approx()) - ball(c.circle().cx_approx());
+  const detail::Ball uy = ball(p.y_approx()) - ball(c.circle().cy_approx());
+  if (right) return c.is_upper() ? DirBall{uy, -ux} : DirBall{-uy, ux};
+  return c.is_upper() ? DirBall{uy, ux} : DirBall{-uy, -ux};
+}
+
 DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right) {
   if (c.is_segment()) {
     const Rational dx = Rational(c.line_b().x) - Rational(c.line_a().x);
@@ -149,6 +167,13 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
       if (const std::optional<Sign> s = cross_sign_filter(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b()))
         return (right ? *s : -*s) == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
     }
+    {
+      const DirBall b1 = direction_ball(c1, p, right), b2 = direction_ball(c2, p, right);
+      const detail::Ball cross = b1.dx * b2.dy - b1.dy * b2.dx;  // (NaN decides nothing)
+      if (detail::surely_positive(cross)) return Comparison::Smaller;
+      if (detail::surely_negative(cross)) return Comparison::Larger;
+    }
+    // Undecided (or not finite) in balls: intervals, and the rules below.
     const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
     cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
     if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
