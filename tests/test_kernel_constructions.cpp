@@ -240,6 +240,66 @@ TEST_CASE("circle and circle: tangent with integer data, secant, disjoint, same"
   CHECK(tangent > 20);
 }
 
+TEST_CASE("circles through a common defining point: crossings equal the general construction",
+          "[kernel][constructions][degenerate]") {
+  // Circles through three points that share one of them (consecutive arcs of a path) or two meet
+  // there and at the mirror image (or only there, tangent): the filtered intersect() takes that
+  // shortcut when its candidates cannot decide (tangent or nearly tangent circles), and must agree
+  // with the general construction (forced exact) point for point, multiplicities included.
+  // Tangent pairs: centres p + t u (t of either sign), each through p, p + 2 t u and p + t (u + u').
+  Rng rng(20261222);
+  std::uniform_int_distribution<int> small(-6, 6), tk(-4, 4);
+  std::uniform_real_distribution<double> nudge(-1e-9, 1e-9);
+  int compared = 0, tangent = 0, near = 0, two_shared = 0, same = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Point p{double(small(rng)), double(small(rng))};
+    const Point u{double(small(rng)), double(small(rng))};
+    const int t1 = tk(rng), t2 = tk(rng);
+    const int kind = trial % 4;
+    Point a1, b1, a2, b2;
+    if (kind <= 1) {  // tangent at p (kind 1: one point nudged off, nearly tangent)
+      if ((u.x == 0 && u.y == 0) || t1 == 0 || t2 == 0 || t1 == t2) continue;
+      const Point w{-u.y, u.x};
+      a1 = {p.x + 2 * t1 * u.x, p.y + 2 * t1 * u.y}, b1 = {p.x + t1 * (u.x + w.x), p.y + t1 * (u.y + w.y)};
+      a2 = {p.x + 2 * t2 * u.x, p.y + 2 * t2 * u.y}, b2 = {p.x + t2 * (u.x + w.x), p.y + t2 * (u.y + w.y)};
+      // Nudged by about 1e-9, or by one ulp (then only the rational cross product tells).
+      if (kind == 1 && trial % 8 == 1) b2 = {b2.x + nudge(rng), b2.y + nudge(rng)};
+      if (kind == 1 && trial % 8 == 5) b2 = {std::nextafter(b2.x, HUGE_VAL), b2.y};
+    } else if (kind == 2) {  // through p and one more common point
+      a1 = a2 = {double(small(rng)), double(small(rng))};
+      b1 = {double(small(rng)), double(small(rng))}, b2 = {double(small(rng)), double(small(rng))};
+    } else {  // through p only, generic
+      a1 = {coord(rng), coord(rng)}, b1 = {coord(rng), coord(rng)}, a2 = {coord(rng), coord(rng)}, b2 = {coord(rng), coord(rng)};
+    }
+    if (orientation(p, a1, b1) == Sign::Zero || orientation(p, a2, b2) == Sign::Zero) continue;
+    // The common point in any position among each circle's three.
+    const auto k1 = std::make_shared<const Circle>(trial % 3 == 0 ? Circle::through(a1, p, b1) : Circle::through(p, a1, b1));
+    const auto k2 = std::make_shared<const Circle>(trial % 5 == 0 ? Circle::through(a2, b2, p) : Circle::through(p, a2, b2));
+    const CircleIntersection fast = intersect(k1, k2);
+    set_force_exact(true);
+    const CircleIntersection general = intersect(k1, k2);
+    set_force_exact(false);
+    REQUIRE(fast.same_circle == general.same_circle);
+    REQUIRE(fast.points.size() == general.points.size());
+    for (std::size_t i = 0; i < fast.points.size(); ++i) {
+      CHECK(compare_xy(fast.points[i].point, general.points[i].point) == Comparison::Equal);
+      CHECK(fast.points[i].multiplicity == general.points[i].multiplicity);
+      CHECK(on_circle(fast.points[i].point, *k1));
+      CHECK(on_circle(fast.points[i].point, *k2));
+    }
+    ++compared;
+    same += general.same_circle;
+    tangent += kind == 0 && general.points.size() == 1;
+    near += kind == 1 && general.points.size() == 2;
+    two_shared += kind == 2 && general.points.size() == 2;
+  }
+  CHECK(compared > 2500);
+  CHECK(tangent > 300);
+  CHECK(near > 300);
+  CHECK(two_shared > 300);
+  CHECK(same > 0);
+}
+
 TEST_CASE("arcs cut into x-monotone pieces at the leftmost and rightmost points", "[kernel][constructions]") {
   Rng rng(24);
   std::uniform_int_distribution<int> small(-4, 4);

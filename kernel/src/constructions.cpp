@@ -213,6 +213,10 @@ class MirrorRecipe final : public RootPoint::Recipe {
  public:
   MirrorRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, Point p)
       : c1_(std::move(c1)), c2_(std::move(c2)), p_(p) {}
+  // Whether this is a crossing of circles k1 and k2 (either order).
+  bool of(const Circle* k1, const Circle* k2) const {
+    return (c1_.get() == k1 && c2_.get() == k2) || (c1_.get() == k2 && c2_.get() == k1);
+  }
   RootPoint::Exact compute() const override {
     const Rational dx = c2_->cx() - c1_->cx(), dy = c2_->cy() - c1_->cy();
     const Rational px(p_.x), py(p_.y);
@@ -316,6 +320,70 @@ std::vector<RootIntersection> exact_line_circle(Point a, Point b, const Circle& 
   out.push_back({RootPoint(ax + t0 * dx, fx, ay + t0 * dy, fy, disc), 1});
   sort_xy(out);
   return out;
+}
+
+// Two different circles through the double point p meet there and at its mirror image q across
+// their line of centres, which is p itself exactly when they are tangent there. One cross product
+// decides (intervals, else rationals), instead of the general construction, whose discriminant is
+// zero at every tangency and nearly zero near one, so that it needs GMP's square roots. Sets
+// *tangent, and *q when not tangent. pre: the circles differ (then their centres do).
+void mirror_crossing(const std::shared_ptr<const Circle>& k1, const std::shared_ptr<const Circle>& k2, Point p,
+                     bool* tangent, RootPoint* q) {
+  *tangent = false;
+  if (!force_exact()) {
+    const Interval dx = k2->cx_approx() - k1->cx_approx(), dy = k2->cy_approx() - k1->cy_approx();
+    const Interval D = square(dx) + square(dy);
+    const Interval cross = (Interval(p.x) - k1->cx_approx()) * dy - (Interval(p.y) - k1->cy_approx()) * dx;
+    const std::optional<Sign> sD = D.sign(), sc = cross.sign();
+    if (sD && *sD == Sign::Positive && sc && *sc != Sign::Zero) {
+      const Interval k = Interval(2) * cross / D;
+      *q = RootPoint::lazy(Interval(p.x) - k * dy, Interval(p.y) + k * dx, std::make_unique<const MirrorRecipe>(k1, k2, p));
+      return;
+    }
+  }
+  const Rational dx = k2->cx() - k1->cx(), dy = k2->cy() - k1->cy();
+  const Rational px(p.x), py(p.y);
+  const Rational cross = (px - k1->cx()) * dy - (py - k1->cy()) * dx;
+  *tangent = sgn(cross) == 0;
+  if (!*tangent) {
+    const Rational k = 2 * cross / (dx * dx + dy * dy);
+    *q = RootPoint(Rational(px - k * dy), Rational(py + k * dx));
+  }
+}
+
+// Circles through three points that share one or two of them (consecutive arcs of a path, and
+// the pieces of those arcs away from their joint, whose circles are nearly tangent there): their
+// crossings without the general construction. False when no defining point is shared.
+bool crossings_through_shared_points(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2,
+                                     CircleIntersection* out) {
+  const Point* a = c1->through_points();
+  const Point* b = c2->through_points();
+  if (!a || !b) return false;
+  Point shared[3];
+  int n = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j] && std::find(shared, shared + n, a[i]) == shared + n) shared[n++] = a[i];
+  if (n == 0) return false;
+  if (*c1 == *c2) {  // the same circle through other points
+    out->same_circle = true;
+    return true;
+  }
+  if (n >= 2) {  // two distinct common points of two different circles: both crossings, doubles
+    out->points.push_back({RootPoint(shared[0]), 1});
+    out->points.push_back({RootPoint(shared[1]), 1});
+    sort_xy(out->points);
+    return true;
+  }
+  bool tangent = false;
+  RootPoint q;
+  mirror_crossing(c1, c2, shared[0], &tangent, &q);
+  out->points.push_back({RootPoint(shared[0]), tangent ? 2 : 1});
+  if (!tangent) {
+    out->points.push_back({std::move(q), 1});
+    sort_xy(out->points);
+  }
+  return true;
 }
 
 CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
@@ -485,6 +553,10 @@ CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std:
       out.points.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const CircleCircleRecipe>(c1, c2, k.sign[i])), 1});
     sort_xy(out.points);
     return out;
+  }
+  if (!force_exact()) {  // (forced: the general construction, which tests compare this with)
+    CircleIntersection out;
+    if (crossings_through_shared_points(c1, c2, &out)) return out;
   }
   return exact_circles(*c1, *c2);
 }
@@ -658,8 +730,9 @@ bool on_piece(const RootPoint& q, const XCurve& c) {
 // circles), by the lazy constructions above.
 bool made_by(const RootPoint& p, const XCurve& c1, const XCurve& c2) {
   if (c1.is_arc() && c2.is_arc()) {
-    const auto* r = dynamic_cast<const CircleCircleRecipe*>(p.recipe());
-    return r && r->of(&c1.circle(), &c2.circle());
+    if (const auto* r = dynamic_cast<const CircleCircleRecipe*>(p.recipe())) return r->of(&c1.circle(), &c2.circle());
+    const auto* m = dynamic_cast<const MirrorRecipe*>(p.recipe());
+    return m && m->of(&c1.circle(), &c2.circle());
   }
   const XCurve& s = c1.is_segment() ? c1 : c2;
   const XCurve& a = c1.is_segment() ? c2 : c1;
@@ -889,35 +962,11 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   }
   if (common && common->is_double()) {
     // Arcs that share an end (consecutive arcs of a path): their circles meet there and at its
-    // mirror image across the line of centres, which is the same point exactly when they are
-    // tangent (a G1 joint). One cross product decides, instead of the general construction
-    // (whose discriminant is exactly zero at every tangency, so always needs GMP).
-    const std::shared_ptr<const Circle>& k1 = c1.circle_ptr();
-    const std::shared_ptr<const Circle>& k2 = c2.circle_ptr();
+    // mirror image, the same point at a G1 joint (mirror_crossing).
     const Point p = common->to_point();
     RootPoint q;
-    bool tangent = false, known = false;
-    if (!force_exact()) {
-      const Interval dx = k2->cx_approx() - k1->cx_approx(), dy = k2->cy_approx() - k1->cy_approx();
-      const Interval D = square(dx) + square(dy);
-      const Interval cross = (Interval(p.x) - k1->cx_approx()) * dy - (Interval(p.y) - k1->cy_approx()) * dx;
-      const std::optional<Sign> sD = D.sign(), sc = cross.sign();
-      if (sD && *sD == Sign::Positive && sc && *sc != Sign::Zero) {
-        const Interval k = Interval(2) * cross / D;
-        q = RootPoint::lazy(Interval(p.x) - k * dy, Interval(p.y) + k * dx, std::make_unique<const MirrorRecipe>(k1, k2, p));
-        known = true;
-      }
-    }
-    if (!known) {
-      const Rational dx = k2->cx() - k1->cx(), dy = k2->cy() - k1->cy();
-      const Rational px(p.x), py(p.y);
-      const Rational cross = (px - k1->cx()) * dy - (py - k1->cy()) * dx;
-      tangent = sgn(cross) == 0;
-      if (!tangent) {
-        const Rational k = 2 * cross / (dx * dx + dy * dy);
-        q = RootPoint(Rational(px - k * dy), Rational(py + k * dx));
-      }
-    }
+    bool tangent = false;
+    mirror_crossing(c1.circle_ptr(), c2.circle_ptr(), p, &tangent, &q);
     if (tangent) {
       out.points.push_back({*common, 2});
       return out;

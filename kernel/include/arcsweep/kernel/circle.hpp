@@ -45,6 +45,10 @@ class Circle {
   /// integers. false for circles given by centre and radius.
   bool integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& den) const;
 
+  /// For a circle through three points: those points (exact doubles on the circle); null for a
+  /// circle given by centre and radius.
+  const Point* through_points() const { return through_ ? p_ : nullptr; }
+
   /// Leftmost and rightmost points (cx -+ sqrt(r2), cy), lazy.
   RootPoint leftmost() const;
   RootPoint rightmost() const;
