@@ -142,6 +142,27 @@ TEST_CASE("recipe blocks of an ended thread are handed on; recipes may die on an
   if (kPooled) CHECK(reused == 500);  // all from the first thread's released blocks
 }
 
+TEST_CASE("recipe blocks released by a thread that made none are handed on when it ends", "[kernel][memory]") {
+  using R = Padded<60>;  // 88-byte blocks: no other thread of the tests makes any
+  static_assert(sizeof(R) == 88);
+  std::vector<std::unique_ptr<R>> made;
+  std::set<const void*> where;
+  for (int i = 0; i < 300; ++i) {
+    made.push_back(std::make_unique<R>(1));
+    where.insert(made.back().get());
+  }
+  std::thread destroyer([&] { made.clear(); });  // only releases
+  destroyer.join();
+  std::size_t reused = 0;
+  std::thread maker([&] {
+    std::vector<std::unique_ptr<R>> mine;
+    for (int i = 0; i < 300; ++i) mine.push_back(std::make_unique<R>(2));
+    for (const auto& p : mine) reused += where.count(p.get());
+  });
+  maker.join();
+  if (kPooled) CHECK(reused == 300);
+}
+
 TEST_CASE("an arrangement built on one thread is used and destroyed on another", "[kernel][memory]") {
   std::vector<CurveRecord> curves;
   for (int i = 0; i < 40; ++i) {

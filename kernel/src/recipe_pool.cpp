@@ -202,6 +202,10 @@ void RootPoint::Recipe::operator delete(void* p, std::size_t bytes) noexcept {
     push(&d.free[c], p);
     return;
   }
+  // A thread may free recipes without ever making one (an arrangement built by another): its
+  // lists must reach the depot when it ends too. (A branch per release; the registration itself
+  // happens once per thread.)
+  if (!cache.free[c]) (void)&closer;
   push(&cache.free[c], p);
 }
 
