@@ -80,6 +80,19 @@ bool all_good(const std::vector<Any>& v) {
   return true;
 }
 
+// How many of n recipes made on a new thread (which then ends) sit at one of the addresses given.
+template <class R>
+std::size_t made_on_new_thread(std::size_t n, const std::set<const void*>& among) {
+  std::size_t found = 0;
+  std::thread t([&] {
+    std::vector<std::unique_ptr<R>> mine;
+    for (std::size_t i = 0; i < n; ++i) mine.push_back(std::make_unique<R>(9));
+    for (const auto& p : mine) found += among.count(p.get());
+  });
+  t.join();
+  return found;
+}
+
 }  // namespace
 
 TEST_CASE("recipe blocks are distinct, aligned and intact across chunks and reuse", "[kernel][memory]") {
@@ -132,14 +145,7 @@ TEST_CASE("recipe blocks of an ended thread are handed on; recipes may die on an
   for (std::size_t i = 0; i < kept.size(); ++i) intact = intact && kept[i]->intact(static_cast<unsigned char>(2 * i + 1));
   CHECK(intact);
   kept.clear();  // released on this thread: onto this thread's list
-  std::size_t reused = 0;
-  std::thread t2([&] {
-    std::vector<std::unique_ptr<R>> mine;
-    for (int i = 0; i < 500; ++i) mine.push_back(std::make_unique<R>(9));
-    for (const auto& p : mine) reused += freed_there.count(p.get());
-  });
-  t2.join();
-  if (kPooled) CHECK(reused == 500);  // all from the first thread's released blocks
+  if (kPooled) CHECK(made_on_new_thread<R>(500, freed_there) == 500);  // all the first thread's released blocks
 }
 
 TEST_CASE("recipe blocks released by a thread that made none are handed on when it ends", "[kernel][memory]") {
@@ -153,14 +159,7 @@ TEST_CASE("recipe blocks released by a thread that made none are handed on when 
   }
   std::thread destroyer([&] { made.clear(); });  // only releases
   destroyer.join();
-  std::size_t reused = 0;
-  std::thread maker([&] {
-    std::vector<std::unique_ptr<R>> mine;
-    for (int i = 0; i < 300; ++i) mine.push_back(std::make_unique<R>(2));
-    for (const auto& p : mine) reused += where.count(p.get());
-  });
-  maker.join();
-  if (kPooled) CHECK(reused == 300);
+  if (kPooled) CHECK(made_on_new_thread<R>(300, where) == 300);
 }
 
 TEST_CASE("an arrangement built on one thread is used and destroyed on another", "[kernel][memory]") {
