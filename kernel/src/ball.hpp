@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <arcsweep/kernel/interval.hpp>
 
@@ -97,6 +98,26 @@ inline constexpr double kBallEta = 0x1p-1070;       // underflow, absolute (cert
 [[gnu::always_inline]] inline Interval to_interval(Ball a) {
   const double e = a.r * kBallGrow + kBallU * std::fabs(a.m) + kBallEta;
   return Interval(a.m - e, a.m + e);
+}
+
+// One formula for both arithmetics (constructions.cpp, predicates.cpp): the same names for
+// Interval, whose sign tests are its own and whose bounds stay bounds after overflow.
+[[gnu::always_inline]] inline bool surely_positive(const Interval& i) { return i.lo() > 0; }
+[[gnu::always_inline]] inline bool surely_negative(const Interval& i) { return i.hi() < 0; }
+[[gnu::always_inline]] inline bool finite(const Interval&) { return true; }
+[[gnu::always_inline]] inline const Interval& to_interval(const Interval& i) { return i; }
+[[gnu::always_inline]] inline Interval twice(const Interval& i) { return Interval(2 * i.lo(), 2 * i.hi()); }  // (exact)
+[[gnu::always_inline]] inline Ball twice(Ball b) { return {2 * b.m, 2 * b.r}; }
+/// A double or an enclosure in arithmetic T (Interval or Ball).
+template <class T>
+T lift(double v) {
+  if constexpr (std::is_same_v<T, Interval>) return Interval(v);
+  else return ball(v);
+}
+template <class T>
+T lift(const Interval& i) {
+  if constexpr (std::is_same_v<T, Interval>) return i;
+  else return ball(i);
 }
 
 }  // namespace arcsweep::detail

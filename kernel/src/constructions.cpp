@@ -7,7 +7,6 @@
 #include <cstring>
 #include <memory>
 #include <optional>
-#include <type_traits>
 
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
@@ -414,22 +413,12 @@ namespace {
 // zero products keep exact cases exact: circles on a grid cross at points it finds exactly), Ball
 // elsewhere (ball.hpp: the same formulas, certified, a third of the work; its enclosures are
 // tested for overflow, and where a line's coordinate is constant the point keeps it exactly).
-bool surely_positive(const Interval& i) { return i.lo() > 0; }
-bool surely_negative(const Interval& i) { return i.hi() < 0; }
-bool finite(const Interval&) { return true; }  // (bounds from overflow are still bounds)
-const Interval& to_interval(const Interval& i) { return i; }
-Interval twice(const Interval& i) { return Interval(2 * i.lo(), 2 * i.hi()); }  // (doubling is exact)
-detail::Ball twice(detail::Ball b) { return {2 * b.m, 2 * b.r}; }
-template <class T>
-T lift(double v) {
-  if constexpr (std::is_same_v<T, Interval>) return Interval(v);
-  else return detail::ball(v);
-}
-template <class T>
-T lift(const Interval& i) {
-  if constexpr (std::is_same_v<T, Interval>) return i;
-  else return detail::ball(i);
-}
+using detail::finite;
+using detail::lift;
+using detail::surely_negative;
+using detail::surely_positive;
+using detail::to_interval;
+using detail::twice;
 bool is_exact(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
 
 // The line through a and b against circle c: points a + t (b - a), in xy order.

@@ -80,8 +80,11 @@ Comparison cmp_of(Sign s) { return to_comparison(s); }
 // The tangent direction of an x-monotone curve leaving p to the right (or to the left, mirrored in
 // x so that both cases compare the same way): its x component is >= 0.
 
+// In Interval, or (the first stage, when an arc is among two curves) in balls (ball.hpp): the
+// formula once on midpoints, about a third of the interval work.
+template <class T>
 struct DirApprox {
-  Interval dx, dy;
+  T dx, dy;
 };
 struct DirExact {
   Q2 dx, dy;
@@ -90,35 +93,20 @@ struct DirExact {
 // Signed curvature class: +1 lower arc (bends up), -1 upper arc (bends down), 0 segment.
 int bend(const XCurve& c) { return c.is_segment() ? 0 : (c.is_upper() ? -1 : 1); }
 
-DirApprox direction_approx(const XCurve& c, const RootPoint& p, bool right) {
+template <class T>
+DirApprox<T> direction_approx(const XCurve& c, const RootPoint& p, bool right) {
+  using detail::lift;
   if (c.is_segment()) {
-    const Interval dx = Interval(c.line_b().x) - Interval(c.line_a().x);
-    const Interval dy = Interval(c.line_b().y) - Interval(c.line_a().y);
-    return right ? DirApprox{dx, dy} : DirApprox{dx, -dy};
+    const T dx = lift<T>(c.line_b().x) - lift<T>(c.line_a().x);
+    const T dy = lift<T>(c.line_b().y) - lift<T>(c.line_a().y);
+    return right ? DirApprox<T>{dx, dy} : DirApprox<T>{dx, -dy};
   }
-  const Interval ux = p.x_approx() - c.circle().cx_approx();  // p - centre
-  const Interval uy = p.y_approx() - c.circle().cy_approx();
+  const T ux = lift<T>(p.x_approx()) - lift<T>(c.circle().cx_approx());  // p - centre
+  const T uy = lift<T>(p.y_approx()) - lift<T>(c.circle().cy_approx());
   // Right-going tangent: upper (uy, -ux), lower (-uy, ux). Left-going, mirrored in x: upper
   // (uy, ux), lower (-uy, -ux).
-  if (right) return c.is_upper() ? DirApprox{uy, -ux} : DirApprox{-uy, ux};
-  return c.is_upper() ? DirApprox{uy, ux} : DirApprox{-uy, -ux};
-}
-
-// The same in balls (ball.hpp), for the first stage's cross product of two directions when an arc
-// is among them: the formulas once on midpoints, about a third of the interval work.
-struct DirBall {
-  detail::Ball dx, dy;
-};
-DirBall direction_ball(const XCurve& c, const RootPoint& p, bool right) {
-  using detail::ball;
-  if (c.is_segment()) {
-    const detail::Ball dx = ball(c.line_b().x) - ball(c.line_a().x), dy = ball(c.line_b().y) - ball(c.line_a().y);
-    return right ? DirBall{dx, dy} : DirBall{dx, -dy};
-  }
-  const detail::Ball ux = ball(p.x_approx()) - ball(c.circle().cx_approx());
-  const detail::Ball uy = ball(p.y_approx()) - ball(c.circle().cy_approx());
-  if (right) return c.is_upper() ? DirBall{uy, -ux} : DirBall{-uy, ux};
-  return c.is_upper() ? DirBall{uy, ux} : DirBall{-uy, -ux};
+  if (right) return c.is_upper() ? DirApprox<T>{uy, -ux} : DirApprox<T>{-uy, ux};
+  return c.is_upper() ? DirApprox<T>{uy, ux} : DirApprox<T>{-uy, -ux};
 }
 
 DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right) {
@@ -168,13 +156,13 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
         return (right ? *s : -*s) == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
     }
     {
-      const DirBall b1 = direction_ball(c1, p, right), b2 = direction_ball(c2, p, right);
+      const auto b1 = direction_approx<detail::Ball>(c1, p, right), b2 = direction_approx<detail::Ball>(c2, p, right);
       const detail::Ball cross = b1.dx * b2.dy - b1.dy * b2.dx;  // (NaN decides nothing)
       if (detail::surely_positive(cross)) return Comparison::Smaller;
       if (detail::surely_negative(cross)) return Comparison::Larger;
     }
     // Undecided (or not finite) in balls: intervals, and the rules below.
-    const DirApprox d1 = direction_approx(c1, p, right), d2 = direction_approx(c2, p, right);
+    const auto d1 = direction_approx<Interval>(c1, p, right), d2 = direction_approx<Interval>(c2, p, right);
     cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
     if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
     if (!cross_sign) {
