@@ -103,6 +103,25 @@ bool tighter_candidate(const Candidates& k, bool found, int sign, RootPoint::Tig
   return true;
 }
 
+// Whether {c1, c2} is the pair {k1, k2} (either order): the circles a crossing was made of.
+bool same_pair(const Circle* c1, const Circle* c2, const Circle* k1, const Circle* k2) {
+  return (c1 == k1 && c2 == k2) || (c1 == k2 && c2 == k1);
+}
+
+// The mirror image q = p - k (dy, -dx), k = 2 ((p - c1) x d) / |d|^2, d = c2 - c1, of a point p of
+// two circles across their line of centres, exactly: their other common point. False (q not set)
+// when (p - c1) x d = 0: the circles are tangent at p. pre: the centres differ.
+bool exact_mirror(const Circle& c1, const Circle& c2, Point p, Rational* qx, Rational* qy) {
+  const Rational dx = c2.cx() - c1.cx(), dy = c2.cy() - c1.cy();
+  const Rational px(p.x), py(p.y);
+  const Rational cross = (px - c1.cx()) * dy - (py - c1.cy()) * dx;
+  if (sgn(cross) == 0) return false;
+  const Rational k = 2 * cross / (dx * dx + dy * dy);
+  *qx = px - k * dy;
+  *qy = py + k * dx;
+  return true;
+}
+
 // Point a + t d on the line through a and b, t = (-B + sign sqrt(disc)) / A (see exact_line_circle).
 class LineCircleRecipe final : public RootPoint::Recipe {
  public:
@@ -182,9 +201,7 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
   CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
       : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign), first_exact_(c1_->has_exact() && c2_->has_exact()) {}
   // Whether this is a crossing of circles k1 and k2 (either order).
-  bool of(const Circle* k1, const Circle* k2) const {
-    return (c1_.get() == k1 && c2_.get() == k2) || (c1_.get() == k2 && c2_.get() == k1);
-  }
+  bool of(const Circle* k1, const Circle* k2) const { return same_pair(c1_.get(), c2_.get(), k1, k2); }
   RootPoint::Exact compute() const override {
     CircleCrossings k;
     const bool distinct = circle_crossings(*c1_, *c2_, &k);  // made only for circles that cross
@@ -206,21 +223,20 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
   bool first_exact_;  // both circles were exact when the point was made
 };
 
-// The mirror image q = p - k (dy, -dx), k = 2 ((p - c1) x d) / |d|^2, d = c2 - c1, of a common point
-// p of two circles across their line of centres: their other common point (rational).
+// The mirror image of a common point p of two circles across their line of centres (exact_mirror):
+// their other common point (rational).
 class MirrorRecipe final : public RootPoint::Recipe {
  public:
   MirrorRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, Point p)
       : c1_(std::move(c1)), c2_(std::move(c2)), p_(p) {}
   // Whether this is a crossing of circles k1 and k2 (either order).
-  bool of(const Circle* k1, const Circle* k2) const {
-    return (c1_.get() == k1 && c2_.get() == k2) || (c1_.get() == k2 && c2_.get() == k1);
-  }
+  bool of(const Circle* k1, const Circle* k2) const { return same_pair(c1_.get(), c2_.get(), k1, k2); }
   RootPoint::Exact compute() const override {
-    const Rational dx = c2_->cx() - c1_->cx(), dy = c2_->cy() - c1_->cy();
-    const Rational px(p_.x), py(p_.y);
-    const Rational k = 2 * ((px - c1_->cx()) * dy - (py - c1_->cy()) * dx) / (dx * dx + dy * dy);
-    return {px - k * dy, 0, py + k * dx, 0, 0};
+    Rational qx, qy;
+    const bool crossing = exact_mirror(*c1_, *c2_, p_, &qx, &qy);  // made only for circles not tangent at p
+    assert(crossing);
+    (void)crossing;
+    return {std::move(qx), 0, std::move(qy), 0, 0};
   }
 
  private:
@@ -340,14 +356,9 @@ void mirror_crossing(const std::shared_ptr<const Circle>& k1, const std::shared_
       return;
     }
   }
-  const Rational dx = k2->cx() - k1->cx(), dy = k2->cy() - k1->cy();
-  const Rational px(p.x), py(p.y);
-  const Rational cross = (px - k1->cx()) * dy - (py - k1->cy()) * dx;
-  *tangent = sgn(cross) == 0;
-  if (!*tangent) {
-    const Rational k = 2 * cross / (dx * dx + dy * dy);
-    *q = RootPoint(Rational(px - k * dy), Rational(py + k * dx));
-  }
+  Rational qx, qy;
+  *tangent = !exact_mirror(*k1, *k2, p, &qx, &qy);
+  if (!*tangent) *q = RootPoint(std::move(qx), std::move(qy));
 }
 
 // Circles through three points that share one or two of them (consecutive arcs of a path, and
