@@ -916,6 +916,10 @@ void intersect_segments_into(const XCurve& c1, const XCurve& c2, XIntersection* 
 }
 }  // namespace
 
+namespace {
+XIntersection intersect_curves(const XCurve& c1, const XCurve& c2, bool candidates_failed);
+}  // namespace
+
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   if (!c1.is_segment() || !c2.is_segment()) {
     // A segment and an arc, or two arcs on different circles without a shared double end (the
@@ -927,6 +931,8 @@ void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
         out->points.clear();
         out->overlap = false;
         if (curve_crossings(c1, c2, common, out)) return;
+        *out = intersect_curves(c1, c2, /*candidates_failed=*/true);  // (not tried twice)
+        return;
       }
     }
     *out = intersect(c1, c2);
@@ -940,7 +946,12 @@ void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection*
   intersect_segments_into(c1, c2, out, /*on_pieces=*/false);
 }
 
-XIntersection intersect(const XCurve& c1, const XCurve& c2) {
+XIntersection intersect(const XCurve& c1, const XCurve& c2) { return intersect_curves(c1, c2, /*candidates_failed=*/false); }
+
+namespace {
+// intersect(c1, c2); candidates_failed: curve_crossings already ran on this pair and could not
+// decide (the reusing overload), so it is not run again.
+XIntersection intersect_curves(const XCurve& c1, const XCurve& c2, bool candidates_failed) {
   XIntersection out;
   if (c1.is_segment() && c2.is_segment()) {  // the same path as the reusing overload
     intersect_segments_into(c1, c2, &out, /*on_pieces=*/true);
@@ -950,7 +961,7 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
   // would need exact arithmetic to be recognised).
   const RootPoint* common = shared_end(c1, c2);
   if (c1.is_segment() != c2.is_segment()) {
-    if (curve_crossings(c1, c2, common, &out)) return out;
+    if (!candidates_failed && curve_crossings(c1, c2, common, &out)) return out;
     const XCurve& s = c1.is_segment() ? c1 : c2;
     const XCurve& a = c1.is_segment() ? c2 : c1;
     std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
@@ -977,11 +988,12 @@ XIntersection intersect(const XCurve& c1, const XCurve& c2) {
     if (q_on_both && compare_xy(q, *common) == Comparison::Larger) out.points.push_back({std::move(q), 1});
     return out;
   }
-  if (curve_crossings(c1, c2, common, &out)) return out;
+  if (!candidates_failed && curve_crossings(c1, c2, common, &out)) return out;
   CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
   keep_on_both(ci.points, c1, c2, common, &out);
   return out;
 }
+}  // namespace
 
 // ---- x-monotone subdivision ----------------------------------------------------------------------
 
