@@ -88,7 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (a.closed()) {
     double odd = 0;
     for (std::size_t f = 1; f < a.number_of_faces(); ++f)
-      if (a.faces()[f].winding % 2 != 0) odd += std::fabs(a.faces()[f].area);
+      if (a.faces()[f].winding % 2 != 0) odd += std::fabs(a.face_area(FaceId(static_cast<std::uint32_t>(f))));
     const double eo = *a.filled_area(FillRule::EvenOdd);
     check(std::fabs(odd - eo) <= 1e-9 * std::max(1.0, std::fabs(eo)));
   }

@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(a.validate().empty());
   if (!a.closed()) return 0;  // an arc replaced by nothing can open a ring
   double scale = 0;
-  for (const auto& f : a.faces()) scale += std::fabs(f.area);
+  for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) scale += std::fabs(a.face_area(FaceId(f)));
   const double filled = *a.filled_area(rule);
   DecomposeOptions merge, no_merge;
   no_merge.merge = false;

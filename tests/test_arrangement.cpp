@@ -2,8 +2,10 @@
 // follow from elementary geometry.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
@@ -32,7 +34,7 @@ std::vector<CurveRecord> polygon(const std::vector<Point>& p) {
 double odd_face_area(const Arrangement& a) {
   double s = 0;
   for (std::size_t f = 1; f < a.number_of_faces(); ++f)
-    if (a.faces()[f].winding % 2 != 0) s += std::fabs(a.faces()[f].area);
+    if (a.faces()[f].winding % 2 != 0) s += std::fabs(a.face_area(FaceId(static_cast<std::uint32_t>(f))));
   return s;
 }
 
@@ -117,6 +119,32 @@ TEST_CASE("the bundled sample", "[arrangement]") {
   const double evenodd = a.filled_area(FillRule::EvenOdd).value();
   CHECK(nonzero > evenodd);
   CHECK(odd_face_area(a) == Approx(evenodd).epsilon(1e-14));
+}
+
+TEST_CASE("face areas: made on first use, the same from several threads and in copies", "[arrangement]") {
+  // Two overlapping squares (0..4 and 2..6, counterclockwise) and a unit square apart (clockwise,
+  // winding -1): faces of area 12, 12, 4 (the overlap, winding 2) and 1 (a face's area is that of
+  // its own boundary, whatever the direction of the input curves).
+  std::vector<CurveRecord> c = polygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  for (const CurveRecord& r : polygon({{2, 2}, {6, 2}, {6, 6}, {2, 6}})) c.push_back(r);
+  for (const CurveRecord& r : polygon({{10, 0}, {10, 1}, {11, 1}, {11, 0}})) c.push_back(r);
+  const Arrangement a = build(c);
+  REQUIRE(a.number_of_faces() == 5);
+  const Arrangement copy = a;  // before any area was asked for
+  std::vector<double> seen[4];
+  std::vector<std::thread> threads;
+  for (auto& s : seen)
+    threads.emplace_back([&a, &s] {
+      for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) s.push_back(a.face_area(FaceId(f)));
+    });
+  for (std::thread& t : threads) t.join();
+  std::vector<double> sorted = seen[0];
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(sorted == std::vector<double>{0, 1, 4, 12, 12});  // the unbounded face's is 0
+  for (const auto& s : seen) CHECK(s == seen[0]);
+  for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) CHECK(copy.face_area(FaceId(f)) == seen[0][f]);
+  CHECK(a.filled_area(FillRule::NonZero).value() == 29);
+  CHECK(a.filled_area(FillRule::EvenOdd).value() == 25);
 }
 
 TEST_CASE("open curves: no winding numbers, no areas", "[arrangement]") {

@@ -1,11 +1,12 @@
 // Builds the DCEL from what the sweep reports, then faces (cycles, holes from the sweep's "below"
-// answers), winding numbers and areas.
+// answers) and winding numbers; the faces' areas when first asked for (Arrangement::areas).
 #include <arcsweep/arrangement/arrangement.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -184,7 +185,7 @@ class ArrangementBuilder : public SweepVisitor {
     right_ = FlatLists();
     make_faces();
     compute_windings();
-    compute_areas();
+    // (face areas: on first use, Arrangement::areas)
   }
 
  private:
@@ -373,53 +374,72 @@ class ArrangementBuilder : public SweepVisitor {
     }
   }
 
-  double cycle_area(HalfedgeId s, const BigVector<Point>& at) const {
-    const Point o = at[a_.origin(s).index];
-    double sum = 0;
-    HalfedgeId h = s;
-    do {
-      const Arrangement::Edge& e = a_.edges_[Arrangement::edge_of(h).index];
-      const bool ltr = Arrangement::is_left_to_right(h);
-      const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
-      sum += chord_term(u, v, o);  // the arcs' circular segments: compute_areas
-      h = a_.halfedges_[h.index].next;
-    } while (h != s);
-    return sum;
-  }
-
-  void compute_areas() {
-    BigVector<Point> at;  // vertex positions as doubles, once
-    at.reserve(a_.vertices_.size());
-    for (const Arrangement::Vertex& v : a_.vertices_) at.push_back(v.point.approx());
-    for (std::size_t f = 1; f < a_.faces_.size(); ++f) {
-      Arrangement::Face& face = a_.faces_[f];
-      double area = cycle_area(face.outer, at);
-      for (const HalfedgeId h : a_.holes(FaceId(static_cast<std::uint32_t>(f)))) area += cycle_area(h, at);
-      face.area = area;
-    }
-    // The circular segment of an arc edge, once per edge: it adds to the face on one side what it
-    // takes from the face on the other (the chord terms above are the polygon of the vertices).
-    for (std::uint32_t i = 0; i < a_.edges_.size(); ++i) {
-      const Arrangement::Edge& e = a_.edges_[i];
-      const Arrangement::Support& sup = a_.supports_[e.support];
-      if (!sup.circle) continue;
-      const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle, sup.upper, true);
-      const std::uint32_t above = a_.halfedges_[2 * i].face.index, below = a_.halfedges_[2 * i + 1].face.index;
-      if (above != 0) a_.faces_[above].area += segment;
-      if (below != 0) a_.faces_[below].area -= segment;
-    }
-  }
-
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
 };
 
+struct Arrangement::AreaCache {
+  std::once_flag once;
+  std::vector<double> area;
+};
+
+const std::vector<double>& Arrangement::areas() const {
+  static const std::vector<double> none;
+  if (!areas_) return none;  // (a default-constructed arrangement: no faces)
+  std::call_once(areas_->once, [this] { areas_->area = compute_areas(); });
+  return areas_->area;
+}
+
+double Arrangement::face_area(FaceId f) const {
+  const std::vector<double>& a = areas();
+  return f.index < a.size() ? a[f.index] : 0.0;
+}
+
+double Arrangement::cycle_area(HalfedgeId s, const BigVector<Point>& at) const {
+  const Point o = at[origin(s).index];
+  double sum = 0;
+  HalfedgeId h = s;
+  do {
+    const Edge& e = edges_[edge_of(h).index];
+    const bool ltr = is_left_to_right(h);
+    const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
+    sum += chord_term(u, v, o);  // the arcs' circular segments: compute_areas
+    h = halfedges_[h.index].next;
+  } while (h != s);
+  return sum;
+}
+
+std::vector<double> Arrangement::compute_areas() const {
+  std::vector<double> area(faces_.size(), 0.0);
+  BigVector<Point> at;  // vertex positions as doubles, once
+  at.reserve(vertices_.size());
+  for (const Vertex& v : vertices_) at.push_back(v.point.approx());
+  for (std::size_t f = 1; f < faces_.size(); ++f) {
+    double sum = cycle_area(faces_[f].outer, at);
+    for (const HalfedgeId h : holes(FaceId(static_cast<std::uint32_t>(f)))) sum += cycle_area(h, at);
+    area[f] = sum;
+  }
+  // The circular segment of an arc edge, once per edge: it adds to the face on one side what it
+  // takes from the face on the other (the chord terms above are the polygon of the vertices).
+  for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+    const Edge& e = edges_[i];
+    const Support& sup = supports_[e.support];
+    if (!sup.circle) continue;
+    const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle, sup.upper, true);
+    const std::uint32_t above = halfedges_[2 * i].face.index, below = halfedges_[2 * i + 1].face.index;
+    if (above != 0) area[above] += segment;
+    if (below != 0) area[below] -= segment;
+  }
+  return area;
+}
+
 std::optional<double> Arrangement::filled_area(FillRule r) const {
   if (!closed_) return std::nullopt;
+  const std::vector<double>& area = areas();
   double sum = 0;
   for (std::size_t f = 1; f < faces_.size(); ++f)
-    if (is_filled(r, faces_[f].winding)) sum += faces_[f].area;
+    if (is_filled(r, faces_[f].winding)) sum += area[f];
   return sum;
 }
 
@@ -535,6 +555,7 @@ XCurve Arrangement::curve(EdgeId e) const {
 
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   Arrangement a;
+  a.areas_ = std::make_shared<Arrangement::AreaCache>();
   Pieces pieces = make_pieces(records);
   a.curves_ = pieces.curves;
   a.skipped_ = pieces.skipped;

@@ -89,7 +89,6 @@ class Arrangement {
     HalfedgeId outer;                ///< a half-edge of the outer boundary; invalid for the unbounded face
     std::uint32_t holes_begin = 0, holes_count = 0;  ///< into the flat list of holes (see holes())
     int winding = 0;                 ///< valid when closed()
-    double area = 0;                 ///< area (inner boundaries subtracted); 0 for the unbounded face
   };
 
   std::size_t number_of_vertices() const { return vertices_.size(); }
@@ -149,6 +148,12 @@ class Arrangement {
   bool closed() const { return closed_; }
   /// Filled area under a rule; nullopt when !closed().
   std::optional<double> filled_area(FillRule r) const;
+  /// Signed area of face f, counterclockwise positive, inner boundaries subtracted (0 for the
+  /// unbounded face): from the exact geometry (chords and circular segments), rounded. Defined
+  /// whether or not closed(). The areas of all faces are computed on the first call (filled_area
+  /// makes that call), once, safely from several threads: a build whose areas nobody asks for
+  /// does not pay for them.
+  double face_area(FaceId f) const;
 
   /// Input bookkeeping.
   std::uint32_t curves() const { return curves_; }    ///< input records that took part
@@ -162,6 +167,10 @@ class Arrangement {
  private:
   friend class ArrangementBuilder;
   friend Arrangement build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
+  struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
+  const std::vector<double>& areas() const;
+  std::vector<double> compute_areas() const;
+  double cycle_area(HalfedgeId s, const BigVector<Point>& at) const;
   // Arrays that reach megabytes are BigVectors (kernel/huge_pages.hpp: fewer page faults).
   BigVector<Vertex> vertices_;
   BigVector<Halfedge> halfedges_;
@@ -175,6 +184,7 @@ class Arrangement {
   std::uint32_t curves_ = 0, skipped_ = 0;
   std::vector<std::string> warnings_;
   SweepStats sweep_stats_;
+  std::shared_ptr<AreaCache> areas_;  // shared by copies (same faces)
 };
 
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options = {});
