@@ -237,28 +237,7 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 
 // ---- orientation ---------------------------------------------------------------------------------
 
-namespace {
-
-// Shewchuk's static filter for orient2d: the sign of (a - c) x (b - c) when the rounded determinant
-// is farther from zero than its error bound (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid while
-// nothing underflows or overflows (checked); nullopt otherwise.
-inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) {
-  if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
-  const double detleft = (a.x - c.x) * (b.y - c.y);
-  const double detright = (a.y - c.y) * (b.x - c.x);
-  const double det = detleft - detright;
-  const double detsum = std::fabs(detleft) + std::fabs(detright);
-  constexpr double kUnit = 0x1p-53;
-  constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
-  if (std::isfinite(detsum) && detsum >= 0x1p-960) {
-    const double errbound = kCcwErrBoundA * detsum;
-    if (det > errbound) return LeftTurn;
-    if (-det > errbound) return RightTurn;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
+using detail::orientation_filter;  // (predicates.hpp: the inline compare_y_at_x uses it too)
 
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
@@ -455,7 +434,7 @@ namespace {
 
 }  // namespace
 
-Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
+Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c) {
   constexpr Predicate kPred = Predicate::CompareYAtX;
   if (c.is_vertical()) {
     if (compare_y(p, c.left()) == Comparison::Smaller) return Comparison::Smaller;

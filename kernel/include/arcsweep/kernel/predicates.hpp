@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <optional>
 // Exact predicates. Each one first evaluates a certified floating-point filter (a static error
 // bound or interval arithmetic, kernel/interval.hpp) and runs the exact GMP stage only when the
@@ -10,6 +11,27 @@
 #include <arcsweep/kernel/xcurve.hpp>
 
 namespace arcsweep {
+
+namespace detail {
+// Shewchuk's static filter for orient2d: the sign of (a - c) x (b - c) when the rounded determinant
+// is farther from zero than its error bound (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid while
+// nothing underflows or overflows (checked); nullopt otherwise.
+inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) {
+  if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  const double detsum = std::fabs(detleft) + std::fabs(detright);
+  constexpr double kUnit = 0x1p-53;
+  constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
+  if (std::isfinite(detsum) && detsum >= 0x1p-960) {
+    const double errbound = kCcwErrBoundA * detsum;
+    if (det > errbound) return LeftTurn;
+    if (-det > errbound) return RightTurn;
+  }
+  return std::nullopt;
+}
+}  // namespace detail
 
 /// Sign of the signed area of (a, b, c): LeftTurn (positive), RightTurn, Collinear.
 Orientation orientation(Point a, Point b, Point c);
@@ -50,7 +72,19 @@ inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p,
 /// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger
 /// (p above). For a vertical segment: Equal when p is within its y-range, else below/above it.
 /// pre: left.x <= p.x <= right.x.
-Comparison compare_y_at_x(const RootPoint& p, const XCurve& c);
+Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c);
+/// The same; a double point against a non-vertical segment (most of a segment sweep's status-line
+/// searches) is decided inline by the static filter, counted as the general path counts it.
+inline Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
+  if (p.is_double() && c.is_segment() && !c.is_vertical() && !force_exact()) {
+    // p above the line through a and b (a left of b) is a left turn a -> b -> p.
+    if (const std::optional<Orientation> o = detail::orientation_filter(c.line_a(), c.line_b(), p.to_point())) {
+      ++filter_stats(Predicate::CompareYAtX).calls;
+      return to_comparison(*o);
+    }
+  }
+  return compare_y_at_x_general(p, c);
+}
 
 /// Order of c1 and c2 just to the right of p: Smaller when c1 is below c2, Equal when they overlap
 /// there. Tangent curves are ordered by curvature. A vertical segment going up from p is above every
