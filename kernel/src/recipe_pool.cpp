@@ -1,4 +1,5 @@
-// Storage of the lazy points' recipes (RootPoint::Recipe::operator new / delete).
+// Storage of the lazy points' recipes (RootPoint::Recipe::operator new / delete) and of the other
+// small objects made per constructed point (the segments' shared lines: detail::small_block_*).
 //
 // Every constructed point owns one small recipe (40 to 120 bytes), so an arrangement of a million
 // crossings makes a million of them. Taken from malloc, each cost about 190 instructions (nothing
@@ -179,7 +180,10 @@ thread_local Closer closer;
 
 }  // namespace
 
-void* RootPoint::Recipe::operator new(std::size_t bytes) {
+void* RootPoint::Recipe::operator new(std::size_t bytes) { return detail::small_block_allocate(bytes); }
+void RootPoint::Recipe::operator delete(void* p, std::size_t bytes) noexcept { detail::small_block_free(p, bytes); }
+
+void* detail::small_block_allocate(std::size_t bytes) {
   const std::size_t c = class_of(bytes);
   if (!kPooled || bytes == 0 || c >= kClasses) return ::operator new(bytes);
   if (Block* b = cache.free[c]) {
@@ -189,7 +193,7 @@ void* RootPoint::Recipe::operator new(std::size_t bytes) {
   return allocate_slow(c);
 }
 
-void RootPoint::Recipe::operator delete(void* p, std::size_t bytes) noexcept {
+void detail::small_block_free(void* p, std::size_t bytes) noexcept {
   if (!p) return;
   const std::size_t c = class_of(bytes);
   if (!kPooled || bytes == 0 || c >= kClasses) {

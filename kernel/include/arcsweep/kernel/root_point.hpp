@@ -27,6 +27,14 @@
 
 namespace arcsweep {
 
+namespace detail {
+/// Blocks for the small objects made per constructed point (recipes, shared lines): per-thread
+/// free lists in 8-byte size classes, a pointer pop or push instead of malloc's ~190 instructions
+/// (src/recipe_pool.cpp). A block may be freed on another thread than the one that took it.
+void* small_block_allocate(std::size_t bytes);
+void small_block_free(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
+
 class RootPoint {
  public:
   struct Exact {

@@ -50,6 +50,9 @@ class SharedLine {
   struct Data {
     Point a, b;
     std::uint32_t refs;
+    // One per piece that crosses something: from the small-block lists, like the points' recipes.
+    static void* operator new(std::size_t bytes) { return detail::small_block_allocate(bytes); }
+    static void operator delete(void* p, std::size_t bytes) noexcept { detail::small_block_free(p, bytes); }
   };
   Data* p_ = nullptr;
 };
