@@ -181,6 +181,7 @@ class ArrangementBuilder : public SweepVisitor {
                    std::to_string(right_.items()) + " to the right, " + std::to_string(a_.edges_.size()) +
                    " edges arrived");
     link_halfedges();
+    windings_above_edges();
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
     make_faces();
@@ -322,6 +323,37 @@ class ArrangementBuilder : public SweepVisitor {
     for (std::size_t h = 0; h < nh; ++h) halfedges[h].face = FaceId(face_of_cycle[cycle_of(static_cast<std::uint32_t>(h))]);
   }
 
+  // The winding number just above every edge, in the order of the sweep (vertices are numbered in
+  // xy order): above the k-th edge leaving a vertex to the right it is that below the vertex plus
+  // the crossing numbers of edges 0..k. Below a vertex it is what lies below the lowest edge
+  // arriving from the left (above it, minus its crossing: the same face lies below both that edge
+  // and the lowest edge leaving, as nothing separates them at the vertex), or, with nothing
+  // arriving, what lies above the edge the sweep found below the vertex (0: nothing below). Those
+  // edges left the sweep's earlier vertices, so their values are known. (As a downward ray
+  // counts crossings, this is the winding number exactly when the curves form closed paths; it is
+  // kept only then.) The same rules hold for vertical edges under the sweep's symbolic rotation:
+  // one arriving from below is the lowest of its vertex's left edges, one leaving upwards the
+  // highest of the right ones, and "above" a vertical edge is its left side.
+  void windings_above_edges() {
+    winding_above_.assign(a_.edges_.size(), 0);
+    for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v) {
+      const FlatLists::List r = right_[v];
+      if (r.empty()) continue;
+      int w = 0;
+      if (const FlatLists::List l = left_[v]; !l.empty()) {
+        const EdgeId lowest(l.front() - 1);  // (the lists hold edge ids + 1)
+        w = winding_above_[lowest.index] - a_.crossing(lowest);
+      } else if (const EdgeId b = a_.vertices_[v].below; b.valid()) {
+        w = winding_above_[b.index];
+      }
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const EdgeId e(r[k] - 1);
+        w += a_.crossing(e);
+        winding_above_[e.index] = w;
+      }
+    }
+  }
+
   void compute_windings() {
     // Closed cycles: at every vertex as many curve ends arrive as leave.
     BigVector<long> balance(a_.vertices_.size(), 0);
@@ -340,43 +372,29 @@ class ArrangementBuilder : public SweepVisitor {
       w << "the curves do not form closed paths (" << open
         << " vertices where curve ends do not pair up): winding numbers and filled areas are undefined";
       a_.warnings_.push_back(w.str());
+      BigVector<int>().swap(winding_above_);
       return;
     }
-    // Breadth-first over faces from the unbounded one (winding 0): crossing an edge upwards adds
-    // its crossing number.
-    std::vector<bool> done(a_.faces_.size(), false);
-    std::vector<std::uint32_t> queue{0};  // every face enters once: a vector, read from `next`
-    queue.reserve(a_.faces_.size());
-    done[0] = true;
-    std::vector<HalfedgeId> starts;
-    for (std::size_t next = 0; next < queue.size(); ++next) {
-      const std::uint32_t f = queue[next];
-      const Arrangement::Face& face = a_.faces_[f];
-      const Arrangement::HoleRange holes = a_.holes(FaceId(f));
-      starts.assign(holes.begin(), holes.end());
-      if (face.outer.valid()) starts.push_back(face.outer);
-      for (const HalfedgeId s : starts) {
-        HalfedgeId h = s;
-        do {
-          const std::uint32_t g = a_.halfedges_[Arrangement::twin(h).index].face.index;
-          const int crossing = a_.crossing(Arrangement::edge_of(h));
-          // h left to right: f is above, g below.
-          const int wg = Arrangement::is_left_to_right(h) ? face.winding - crossing : face.winding + crossing;
-          if (!done[g]) {
-            done[g] = true;
-            a_.faces_[g].winding = wg;
-            queue.push_back(g);
-          }
-          assert(a_.faces_[g].winding == wg);
-          h = a_.halfedges_[h.index].next;
-        } while (h != s);
-      }
+    // A bounded face lies above the edge at its lowest boundary point, the unbounded face keeps 0
+    // (0 is also what lies above the curves' topmost edges of closed paths).
+    for (std::uint32_t e = 0; e < a_.edges_.size(); ++e) {
+      const std::uint32_t above = a_.halfedges_[2 * e].face.index;
+      if (above != 0) a_.faces_[above].winding = winding_above_[e];
     }
+#ifndef NDEBUG
+    // Every edge's two faces differ by its crossing number (each face got the value of one edge).
+    for (std::uint32_t e = 0; e < a_.edges_.size(); ++e) {
+      assert(a_.faces_[a_.halfedges_[2 * e].face.index].winding == winding_above_[e]);
+      assert(a_.faces_[a_.halfedges_[2 * e + 1].face.index].winding == winding_above_[e] - a_.crossing(EdgeId(e)));
+    }
+#endif
+    BigVector<int>().swap(winding_above_);
   }
 
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
+  BigVector<int> winding_above_;  // per edge: the winding number right above it (when closed)
 };
 
 struct Arrangement::AreaCache {
@@ -512,6 +530,18 @@ std::string Arrangement::validate() const {
     }
   }
   if (listed != nh) return "some half-edges are on no face's boundary";
+  // Winding numbers (closed paths): 0 outside, and across every edge they change by its crossing.
+  if (closed_) {
+    if (faces_[0].winding != 0) return "the unbounded face has a nonzero winding number";
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      const int above = faces_[halfedges_[2 * e].face.index].winding, below = faces_[halfedges_[2 * e + 1].face.index].winding;
+      if (above - below != crossing(EdgeId(e))) {
+        err << "edge " << e << ": the winding numbers of its faces differ by " << above - below << ", its crossing number is "
+            << crossing(EdgeId(e));
+        return err.str();
+      }
+    }
+  }
   // Euler for a planar graph with C components: V - E + F = 1 + C.
   const long lhs = static_cast<long>(vertices_.size()) - static_cast<long>(edges_.size()) + static_cast<long>(faces_.size());
   if (lhs != 1 + static_cast<long>(components_)) {
