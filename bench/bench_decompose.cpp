@@ -2,7 +2,7 @@
 // tessellator (the seed study's fastest method, the peer a user knows) on the same flattened
 // input, in the same run.
 //
-//   bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [SVG...]
+//   bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [--stages] [SVG...]
 //                                                   (default: the bundled tiger and spirals)
 //
 // Per file: approx + arrangement + decomposition times for biarcs and for segments at tolerance
@@ -10,6 +10,8 @@
 // + decomposition + triangulation against gluTess* with the same winding rule, both producing
 // triangles (GLU forced to plain triangles by an edge-flag callback). Times are the median of N
 // runs (default 15). The triangle areas of the two are printed side by side as a check.
+// --stages also prints, per file, the median time of each stage of arcsweep's triangles pipeline
+// over all paths (arrangements, decompositions, triangulations), to see where it spends its time.
 #include <GL/glu.h>
 
 #ifndef CALLBACK
@@ -171,12 +173,34 @@ Glu run_glu(const std::vector<Path>& paths) {
   return {s.triangles, s.area, s.error};
 }
 
+// The triangles pipeline stage by stage, each over all paths (median of `repeat`).
+void print_stages(const std::string& name, const std::vector<Path>& paths, int repeat) {
+  std::vector<Arrangement> arrangements;
+  std::vector<Decomposition> decompositions;
+  const double arrange_ms = median_ms(repeat, [&] {
+    arrangements.clear();
+    for (const Path& p : paths) arrangements.push_back(build_arrangement(p.records));
+  });
+  const double decompose_ms = median_ms(repeat, [&] {
+    decompositions.clear();
+    for (std::size_t i = 0; i < paths.size(); ++i) decompositions.push_back(decompose(arrangements[i], paths[i].rule).value());
+  });
+  std::size_t triangles = 0;
+  const double triangulate_ms = median_ms(repeat, [&] {
+    triangles = 0;
+    for (std::size_t i = 0; i < paths.size(); ++i) triangles += triangulate(arrangements[i], decompositions[i])->triangles.size();
+  });
+  std::printf("%s stages: arrangements %.2f ms, decompositions %.2f ms, triangulations %.2f ms (%zu triangles)\n",
+              name.c_str(), arrange_ms, decompose_ms, triangulate_ms, triangles);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 15;
   std::string csv;
   bool triangles_only = false;  // for profiling: only the triangles comparison
+  bool stages = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -186,8 +210,10 @@ int main(int argc, char** argv) {
       csv = argv[++i];
     } else if (a == "--triangles-only") {
       triangles_only = true;
+    } else if (a == "--stages") {
+      stages = true;
     } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [SVG...]\n";
+      std::cout << "usage: bench_decompose [--repeat N] [--csv FILE] [--triangles-only] [--stages] [SVG...]\n";
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "bench_decompose: unknown option " << a << '\n';
@@ -250,6 +276,7 @@ int main(int argc, char** argv) {
                 lines.trapezoids, ours_ms, glu_ms, glu_ms / ours_ms, tri.triangles, glu.triangles, tri.area, glu.area,
                 glu.error ? " (GLU reported an error)" : "");
     std::fflush(stdout);
+    if (stages) print_stages(name, l_paths, repeat);
     if (out)
       out << name << ',' << scene->paths.size() << ',' << approx_b << ',' << pipe_b << ',' << biarc.trapezoids << ','
           << approx_l << ',' << pipe_l << ',' << lines.trapezoids << ',' << ours_ms << ',' << glu_ms << ','
