@@ -181,11 +181,12 @@ class ArrangementBuilder : public SweepVisitor {
                    std::to_string(right_.items()) + " to the right, " + std::to_string(a_.edges_.size()) +
                    " edges arrived");
     link_halfedges();
-    windings_above_edges();
+    check_closed();
+    if (a_.closed_) windings_above_edges();
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
     make_faces();
-    compute_windings();
+    if (a_.closed_) compute_windings();
     // (face areas: on first use, Arrangement::areas)
   }
 
@@ -354,9 +355,9 @@ class ArrangementBuilder : public SweepVisitor {
     }
   }
 
-  void compute_windings() {
+  void check_closed() {
     // Closed cycles: at every vertex as many curve ends arrive as leave.
-    BigVector<long> balance(a_.vertices_.size(), 0);
+    BigVector<int> balance(a_.vertices_.size(), 0);  // (at most 2^31 - 1 curves)
     for (std::uint32_t i = 0; i < a_.edges_.size(); ++i) {
       const Arrangement::Edge& e = a_.edges_[i];
       for (const CurveRef& r : a_.curves(EdgeId(i))) {
@@ -365,16 +366,18 @@ class ArrangementBuilder : public SweepVisitor {
       }
     }
     std::size_t open = 0;
-    for (const long b : balance) open += b != 0;
+    for (const int b : balance) open += b != 0;
     a_.closed_ = open == 0;
     if (!a_.closed_) {
       std::ostringstream w;
       w << "the curves do not form closed paths (" << open
         << " vertices where curve ends do not pair up): winding numbers and filled areas are undefined";
       a_.warnings_.push_back(w.str());
-      BigVector<int>().swap(winding_above_);
-      return;
     }
+  }
+
+  // pre: closed(), windings_above_edges() and make_faces() done.
+  void compute_windings() {
     // A bounded face lies above the edge at its lowest boundary point, the unbounded face keeps 0
     // (0 is also what lies above the curves' topmost edges of closed paths).
     for (std::uint32_t e = 0; e < a_.edges_.size(); ++e) {
