@@ -414,7 +414,8 @@ const std::vector<double>& Arrangement::areas() const {
 
 double Arrangement::face_area(FaceId f) const {
   const std::vector<double>& a = areas();
-  return f.index < a.size() ? a[f.index] : 0.0;
+  assert(f.index < a.size());  // (a face of this arrangement)
+  return a[f.index];
 }
 
 double Arrangement::cycle_area(HalfedgeId s, const BigVector<Point>& at) const {

@@ -152,7 +152,7 @@ class Arrangement {
   /// unbounded face): from the exact geometry (chords and circular segments), rounded. Defined
   /// whether or not closed(). The areas of all faces are computed on the first call (filled_area
   /// makes that call), once, safely from several threads: a build whose areas nobody asks for
-  /// does not pay for them.
+  /// does not pay for them. pre: f is a face of this arrangement.
   double face_area(FaceId f) const;
 
   /// Input bookkeeping.
