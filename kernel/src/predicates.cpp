@@ -434,7 +434,9 @@ namespace {
 
 }  // namespace
 
-Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c) {
+// What the inline compare_y_at_x (predicates.hpp) leaves: vertical segments, arcs, points that
+// are not doubles, and double points that its static filter could not place (not tried again).
+Comparison detail::compare_y_at_x_general(const RootPoint& p, const XCurve& c) {
   constexpr Predicate kPred = Predicate::CompareYAtX;
   if (c.is_vertical()) {
     if (compare_y(p, c.left()) == Comparison::Smaller) return Comparison::Smaller;
@@ -444,10 +446,6 @@ Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c) {
   if (c.is_segment()) {
     const Point a = c.line_a(), b = c.line_b();  // a.x < b.x
     if (count_call(kPred)) {
-      // p above the line through a and b (a left of b) is a left turn a -> b -> p.
-      if (p.is_double()) {
-        if (const std::optional<Orientation> o = orientation_filter(a, b, p.to_point())) return cmp_of(*o);
-      }
       if (const auto r = y_at_x_segment_filter(p.x_approx(), p.y_approx(), p.is_double(), a, b)) return *r;
       return y_at_x_segment_slow(p, a, b, /*second_stage=*/true);
     }

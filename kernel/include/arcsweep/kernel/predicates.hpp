@@ -72,9 +72,12 @@ inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p,
 /// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger
 /// (p above). For a vertical segment: Equal when p is within its y-range, else below/above it.
 /// pre: left.x <= p.x <= right.x.
+/// A double point against a non-vertical segment (most of a segment sweep's status-line searches)
+/// is decided inline by the static filter, counted as the other cases are counted; the rest out of
+/// line (detail::compare_y_at_x_general).
+namespace detail {
 Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c);
-/// The same; a double point against a non-vertical segment (most of a segment sweep's status-line
-/// searches) is decided inline by the static filter, counted as the general path counts it.
+}  // namespace detail
 inline Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
   if (p.is_double() && c.is_segment() && !c.is_vertical() && !force_exact()) {
     // p above the line through a and b (a left of b) is a left turn a -> b -> p.
@@ -83,7 +86,7 @@ inline Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
       return to_comparison(*o);
     }
   }
-  return compare_y_at_x_general(p, c);
+  return detail::compare_y_at_x_general(p, c);
 }
 
 /// Order of c1 and c2 just to the right of p: Smaller when c1 is below c2, Equal when they overlap
