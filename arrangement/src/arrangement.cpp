@@ -186,7 +186,7 @@ class ArrangementBuilder : public SweepVisitor {
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
     make_faces();
-    if (a_.closed_) compute_windings();
+    if (a_.closed_) set_face_windings();
     // (face areas: on first use, Arrangement::areas)
   }
 
@@ -377,20 +377,14 @@ class ArrangementBuilder : public SweepVisitor {
   }
 
   // pre: closed(), windings_above_edges() and make_faces() done.
-  void compute_windings() {
+  void set_face_windings() {
     // A bounded face lies above the edge at its lowest boundary point, the unbounded face keeps 0
     // (0 is also what lies above the curves' topmost edges of closed paths).
     for (std::uint32_t e = 0; e < a_.edges_.size(); ++e) {
       const std::uint32_t above = a_.halfedges_[2 * e].face.index;
       if (above != 0) a_.faces_[above].winding = winding_above_[e];
     }
-#ifndef NDEBUG
-    // Every edge's two faces differ by its crossing number (each face got the value of one edge).
-    for (std::uint32_t e = 0; e < a_.edges_.size(); ++e) {
-      assert(a_.faces_[a_.halfedges_[2 * e].face.index].winding == winding_above_[e]);
-      assert(a_.faces_[a_.halfedges_[2 * e + 1].face.index].winding == winding_above_[e] - a_.crossing(EdgeId(e)));
-    }
-#endif
+    // (That every edge's two faces then differ by its crossing number is validate()'s to check.)
     BigVector<int>().swap(winding_above_);
   }
 
