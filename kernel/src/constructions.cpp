@@ -430,7 +430,9 @@ using detail::surely_negative;
 using detail::surely_positive;
 using detail::to_interval;
 using detail::twice;
-bool is_exact(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
+// Centre and squared radius are doubles (not to be confused with Circle::has_exact, which says the
+// exact values were computed).
+bool exact_in_doubles(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
 
 // The line through a and b against circle c: points a + t (b - a), in xy order.
 template <class T>
@@ -464,7 +466,7 @@ bool line_circle_candidates_in(Point a, Point b, const Circle& c, Candidates* ou
 }
 
 bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
-  return is_exact(c) ? line_circle_candidates_in<Interval>(a, b, c, out) : line_circle_candidates_in<detail::Ball>(a, b, c, out);
+  return exact_in_doubles(c) ? line_circle_candidates_in<Interval>(a, b, c, out) : line_circle_candidates_in<detail::Ball>(a, b, c, out);
 }
 
 }  // namespace
@@ -537,7 +539,7 @@ bool circle_candidates_in(const Circle& c1, const Circle& c2, Candidates* out) {
 }
 
 bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
-  return is_exact(c1) && is_exact(c2) ? circle_candidates_in<Interval>(c1, c2, out)
+  return exact_in_doubles(c1) && exact_in_doubles(c2) ? circle_candidates_in<Interval>(c1, c2, out)
                                       : circle_candidates_in<detail::Ball>(c1, c2, out);
 }
 
