@@ -27,6 +27,22 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   return arcsweep::same_support(p.a, p.b, p.circle.get(), p.upper, q.a, q.b, q.circle.get(), q.upper);
 }
 
+// Decomposition::x_rank: the vertices are numbered in xy order, so one exact comparison of each
+// vertex's x with its predecessor's ranks them all (two double points, most vertices of flattened
+// paths, compare as doubles: exact).
+std::vector<std::uint32_t> x_ranks(const Arrangement& a) {
+  std::vector<std::uint32_t> rank(a.number_of_vertices());
+  std::uint32_t r = 0;
+  for (std::size_t v = 1; v < rank.size(); ++v) {
+    const RootPoint &p = a.vertices()[v - 1].point, &q = a.vertices()[v].point;
+    const bool same = p.is_double() && q.is_double() ? p.to_point().x == q.to_point().x
+                                                     : compare_x(p, q) == Comparison::Equal;
+    r += same ? 0 : 1;
+    rank[v] = r;
+  }
+  return rank;
+}
+
 // The sweep over the boundary edges. Status lines are doubly linked lists over edge ids with two
 // sentinels, kBot = E and kTop = E + 1: one over all edges (to place vertices that have no edge to
 // their left, through Arrangement::below), one over the boundary edges only. A gap is keyed by the
@@ -104,7 +120,7 @@ class RegionSweep {
     const Gap& g = gap_[key];
     if (key == bot_ || !filled_above_[key]) return;
     assert(top != top_ && g.open != kNone);
-    if (compare_x(a_.vertex(VertexId(g.open)).point, a_.vertex(VertexId(v)).point) == Comparison::Equal) return;
+    if (out_.x_rank[g.open] == out_.x_rank[v]) return;  // a wall of length zero in x
     Trapezoid t;
     t.left = VertexId(g.open);
     t.right = VertexId(v);
@@ -225,12 +241,15 @@ double y_on(const Arrangement& a, std::uint32_t e, double x) {
 }
 
 // Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
-// kNone; and the point as doubles.
-std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall) {
+// kNone; and the point as doubles. With x_rank (Decomposition::x_rank), x is compared by rank.
+std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall,
+                          const std::uint32_t* x_rank = nullptr) {
   const Arrangement::Edge& x = a.edges()[e];
   const VertexId end = left_wall ? x.left : x.right;
-  if (end == u || compare_x(a.vertex(end).point, a.vertex(u).point) == Comparison::Equal) return end.index;
-  return kNone;
+  if (end == u) return end.index;
+  const bool same_x = x_rank ? x_rank[end.index] == x_rank[u.index]
+                             : compare_x(a.vertex(end).point, a.vertex(u).point) == Comparison::Equal;
+  return same_x ? end.index : kNone;
 }
 
 Point wall_point(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall) {
@@ -248,6 +267,7 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
                  "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
   Decomposition d;
   d.rule = rule;
+  d.x_rank = x_ranks(a);
   RegionSweep sweep(a, rule, options, d);
   sweep.run();
   return d;
@@ -295,13 +315,13 @@ namespace {
 // there (were the edge to change at u's x, its end would be a vertex at that x).
 class Corners {
  public:
-  Corners(const Arrangement& a, Triangulation& out)
-      : a_(a), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())), slot_(3 * a.number_of_vertices(), kNone),
-        wall_edge_(2 * a.number_of_vertices(), kNone) {}
+  Corners(const Arrangement& a, const std::uint32_t* x_rank, Triangulation& out)
+      : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())),
+        slot_(3 * a.number_of_vertices(), kNone), wall_edge_(2 * a.number_of_vertices(), kNone) {}
   // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
   // V + 2u (+1) the wall points below (above) u.
   std::uint32_t key(std::uint32_t e, VertexId u, bool left_wall, bool top) {
-    const std::uint32_t w = wall_vertex(a_, e, u, left_wall);
+    const std::uint32_t w = wall_vertex(a_, e, u, left_wall, x_rank_);
     if (w != kNone) return w;
     const std::uint32_t k = 2 * u.index + (top ? 1 : 0);
     wall_edge_[k] = e;
@@ -313,19 +333,20 @@ class Corners {
     std::uint32_t& s = slot_[key];
     if (s == kNone) {
       s = static_cast<std::uint32_t>(out_.vertices.size());
+      // (Written in place: a Point pushed from registers is stored in halves and reloaded whole, a
+      // store-forwarding stall per corner.)
+      Point& q = out_.vertices.emplace_back();
       if (is_vertex(key)) {
-        out_.vertices.push_back(a_.vertex(VertexId(key)).point.approx());
+        q = a_.vertex(VertexId(key)).point.approx();
       } else {
         const VertexId u((key - nv_) / 2);
-        out_.vertices.push_back(wall_point(a_, wall_edge_[key - nv_], u, true));
+        q = wall_point(a_, wall_edge_[key - nv_], u, true);
       }
     }
     return s;
   }
   // Whether corner p lies strictly left of corner q (by the x of their vertices).
-  bool x_less(std::uint32_t p, std::uint32_t q) const {
-    return compare_x(a_.vertex(VertexId(vertex_of(p))).point, a_.vertex(VertexId(vertex_of(q))).point) == Comparison::Smaller;
-  }
+  bool x_less(std::uint32_t p, std::uint32_t q) const { return x_rank_[vertex_of(p)] < x_rank_[vertex_of(q)]; }
   // The exact point: the vertex itself, or (made on first use) the point of the edge's line at the
   // wall's x.
   const RootPoint& exact(std::uint32_t key) {
@@ -341,6 +362,7 @@ class Corners {
  private:
   std::uint32_t vertex_of(std::uint32_t key) const { return key < nv_ ? key : (key - nv_) / 2; }
   const Arrangement& a_;
+  const std::uint32_t* x_rank_;  // Decomposition::x_rank
   Triangulation& out_;
   std::uint32_t nv_;
   std::vector<std::uint32_t> slot_, wall_edge_;
@@ -351,24 +373,36 @@ struct PieceCorners {
   std::uint32_t bl, br, tr, tl;
 };
 
+// Appends a triangle, written in place (an array built on the stack and copied whole stalls on store forwarding).
+void push_triangle(std::vector<std::array<std::uint32_t, 3>>& out, std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+  std::array<std::uint32_t, 3>& t = out.emplace_back();
+  t[0] = p;
+  t[1] = q;
+  t[2] = r;
+}
+
 void trapezoid_triangles(const PieceCorners& k, Corners& corners, Triangulation& out) {
   const PieceCorners c{corners.slot(k.bl), corners.slot(k.br), corners.slot(k.tr), corners.slot(k.tl)};
   if (c.bl != c.tl && c.br != c.tr) {
-    out.triangles.push_back({c.bl, c.br, c.tr});
-    out.triangles.push_back({c.bl, c.tr, c.tl});
+    push_triangle(out.triangles, c.bl, c.br, c.tr);
+    push_triangle(out.triangles, c.bl, c.tr, c.tl);
   } else if (c.bl != c.tl) {
-    out.triangles.push_back({c.bl, c.br, c.tl});
+    push_triangle(out.triangles, c.bl, c.br, c.tl);
   } else if (c.br != c.tr) {
-    out.triangles.push_back({c.bl, c.br, c.tr});
+    push_triangle(out.triangles, c.bl, c.br, c.tr);
   }
 }
 
 // The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
 // al., ch. 3.3) with exact orientations. False (nothing emitted) when an orientation cannot be
 // decided (irrational corner).
+// A corner key and its chain, in one word (a struct of a key and a bool is built on the stack
+// field by field and copied whole: a store-forwarding stall per corner).
 struct V {
-  std::uint32_t k;
-  bool upper;
+  std::uint64_t bits;
+  static V make(std::uint32_t k, bool upper) { return V{k | (std::uint64_t{upper} << 32)}; }
+  std::uint32_t k() const { return static_cast<std::uint32_t>(bits); }
+  bool upper() const { return (bits >> 32) != 0; }
 };
 // Reused buffers of monotone_triangles.
 struct Scratch {
@@ -410,12 +444,12 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   std::size_t i = 0, j = 0;
   while (i < lower.size() || j < upper.size()) {
     if (i < lower.size() && j < upper.size() && lower[i] == upper[j]) {
-      u.push_back({lower[i++], false});
+      u.push_back(V::make(lower[i++], false));
       ++j;
     } else if (i == lower.size() || (j < upper.size() && corners.x_less(upper[j], lower[i]))) {
-      u.push_back({upper[j++], true});
+      u.push_back(V::make(upper[j++], true));
     } else {
-      u.push_back({lower[i++], false});
+      u.push_back(V::make(lower[i++], false));
     }
   }
   if (u.size() < 3) return true;
@@ -429,23 +463,23 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   };
   const auto emit = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
     const Orientation o = orient(p, q, r);
-    if (o == LeftTurn) tris.push_back({p, q, r});
-    else if (o == RightTurn) tris.push_back({p, r, q});
+    if (o == LeftTurn) push_triangle(tris, p, q, r);
+    else if (o == RightTurn) push_triangle(tris, p, r, q);
   };  // (corner keys; mapped to output slots once the whole piece succeeded)
   std::vector<V>& st = sc.st;
   st.assign({u[0], u[1]});
   for (std::size_t k = 2; k + 1 < u.size() && ok; ++k) {
-    if (u[k].upper != st.back().upper) {
-      for (std::size_t s = st.size() - 1; s > 0; --s) emit(u[k].k, st[s].k, st[s - 1].k);
+    if (u[k].upper() != st.back().upper()) {
+      for (std::size_t s = st.size() - 1; s > 0; --s) emit(u[k].k(), st[s].k(), st[s - 1].k());
       const V prev = u[k - 1];
       st.assign({prev, u[k]});
     } else {
       V v = st.back();
       st.pop_back();
       while (!st.empty()) {
-        const Orientation o = orient(st.back().k, v.k, u[k].k);
-        if (u[k].upper ? o != RightTurn : o != LeftTurn) break;
-        emit(st.back().k, v.k, u[k].k);
+        const Orientation o = orient(st.back().k(), v.k(), u[k].k());
+        if (u[k].upper() ? o != RightTurn : o != LeftTurn) break;
+        emit(st.back().k(), v.k(), u[k].k());
         v = st.back();
         st.pop_back();
       }
@@ -453,9 +487,9 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
       st.push_back(u[k]);
     }
   }
-  for (std::size_t s = st.size() - 1; s > 0 && ok; --s) emit(u.back().k, st[s].k, st[s - 1].k);
+  for (std::size_t s = st.size() - 1; s > 0 && ok; --s) emit(u.back().k(), st[s].k(), st[s - 1].k());
   if (!ok) return false;
-  for (const auto& t : tris) out.triangles.push_back({corners.slot(t[0]), corners.slot(t[1]), corners.slot(t[2])});
+  for (const auto& t : tris) push_triangle(out.triangles, corners.slot(t[0]), corners.slot(t[1]), corners.slot(t[2]));
   return true;
 }
 
@@ -465,7 +499,9 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   for (const Trapezoid& t : d.trapezoids)
     if (!is_straight(a, t)) return std::nullopt;
   Triangulation out;
-  Corners corners(a, out);
+  std::vector<std::uint32_t> own_rank;
+  if (d.x_rank.size() != a.number_of_vertices()) own_rank = x_ranks(a);
+  Corners corners(a, own_rank.empty() ? d.x_rank.data() : own_rank.data(), out);
   out.triangles.reserve(2 * d.trapezoids.size());
   out.vertices.reserve(a.number_of_vertices() + d.trapezoids.size());
   const auto corners_of = [&](const Trapezoid& t) {

@@ -52,6 +52,11 @@ struct Decomposition {
   std::size_t boundary_edges = 0;   ///< edges between a filled and an unfilled face
   std::size_t walls = 0;            ///< vertices on the boundary (each casts a wall up and down)
   std::size_t locate_steps = 0;     ///< non-boundary edges stepped over to find a wall's ends
+  /// Per vertex of the arrangement (they are numbered in xy order): how many distinct vertex
+  /// x-coordinates lie left of it. Two vertices have the same x exactly when their ranks are
+  /// equal, so the walls' comparisons after the sweep are lookups (triangulate reads them; it
+  /// computes them itself when this does not match the arrangement).
+  std::vector<std::uint32_t> x_rank;
 };
 
 /// Decomposes the filled region of a closed arrangement; an error when !a.closed() (no winding
