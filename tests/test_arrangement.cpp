@@ -6,10 +6,14 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
+#include <arcsweep/kernel/predicates.hpp>
+
+#include "arrangement_families.hpp"
 
 using namespace arcsweep;
 
@@ -259,4 +263,66 @@ TEST_CASE("circular segments: short arcs (by the chord) and long ones (by the an
   }
   CHECK(by_chord > 1000);
   CHECK(by_angle > 1000);
+}
+
+namespace {
+
+// What a sweep reports, in a form that does not depend on the pieces' indices: the vertices in
+// order, and every edge as (left vertex, right vertex, its input curves and their directions).
+struct Reported : SweepVisitor {
+  std::vector<RootPoint> vertices;
+  std::vector<std::vector<std::uint32_t>> edges;
+  void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override { vertices.push_back(p); }
+  void edge(std::uint32_t, std::uint32_t lv, std::uint32_t, std::uint32_t rv, std::uint32_t, std::uint32_t,
+            CurveRefs curves) override {
+    std::vector<std::uint32_t> e{lv, rv};
+    for (const CurveRef& r : curves) e.push_back(2 * r.curve + r.rightward);
+    std::sort(e.begin() + 2, e.end());
+    edges.push_back(e);
+  }
+  void below(std::uint32_t, std::uint32_t) override {}
+};
+
+Reported swept(const BigVector<Piece>& pieces) {
+  Reported r;
+  sweep(pieces, r);
+  std::sort(r.edges.begin(), r.edges.end());
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("sort_pieces: the sweep's order, a permutation, and the same sweep either way", "[arrangement][sweep]") {
+  const std::vector<std::vector<CurveRecord>> inputs = {
+      families::grid_segments(400, 3, 6),  // overlaps and shared ends: many ties in the order
+      families::mixed(150, 4),             // arcs: ends that are not doubles
+      families::closed_arc_paths(20, 5, 6),
+      families::short_segments(5000, 7, 1000, 20),  // as many pieces as build_arrangement reorders
+  };
+  for (const std::vector<CurveRecord>& c : inputs) {
+    const Pieces given = make_pieces(c);
+    BigVector<Piece> sorted = given.pieces;
+    sort_pieces(sorted);
+    REQUIRE(sorted.size() == given.pieces.size());
+    for (std::size_t i = 1; i < sorted.size(); ++i) CHECK_FALSE(xy_less(sorted[i].curve.left(), sorted[i - 1].curve.left()));
+    // A permutation: the same pieces (input index and ends), and ties in their given order.
+    const auto id = [](const Piece& p) {
+      const Point l = p.curve.left().approx(), r = p.curve.right().approx();
+      return std::make_tuple(p.input, l.x, l.y, r.x, r.y);
+    };
+    std::vector<decltype(id(sorted[0]))> a, b;
+    for (const Piece& p : given.pieces) a.push_back(id(p));
+    for (const Piece& p : sorted) b.push_back(id(p));
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    CHECK(a == b);
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (compare_xy(sorted[i].curve.left(), sorted[i - 1].curve.left()) == Comparison::Equal)
+        CHECK(sorted[i - 1].input <= sorted[i].input);  // make_pieces emits pieces by input index
+    // The sweep does not depend on the order it is given the pieces in.
+    const Reported x = swept(given.pieces), y = swept(sorted);
+    REQUIRE(x.vertices.size() == y.vertices.size());
+    for (std::size_t v = 0; v < x.vertices.size(); ++v) CHECK(compare_xy(x.vertices[v], y.vertices[v]) == Comparison::Equal);
+    CHECK(x.edges == y.edges);
+  }
 }

@@ -597,6 +597,11 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.edges_.reserve(guess);
   a.curve_refs_.reserve(guess);
   ArrangementBuilder builder(a, guess, guess);
+  // Pieces in the order the sweep takes them in, when there are enough of them for cache misses
+  // to matter (152 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
+  // pay the reordering for nothing. (The supports below are made in this order: edges name them
+  // by it.)
+  if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
   a.sweep_stats_ = sweep(pieces.pieces, builder);
   // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
   // that they and the sweep's structures are never in memory together; then the pieces go,

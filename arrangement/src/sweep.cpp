@@ -55,6 +55,40 @@ Pieces make_pieces(const std::vector<CurveRecord>& records) {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+
+// Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
+// (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
+template <class End>
+void sort_ids_by(const BigVector<Piece>& pieces, std::vector<std::uint32_t>& ids, End end) {
+  const bool all_double = std::all_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return end(p).is_double(); });
+  if (all_double) {
+    struct Key {
+      double x, y;
+      std::uint32_t i;
+    };
+    std::vector<Key> keys(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const Point p = end(pieces[ids[k]]).to_point();
+      keys[k] = {p.x, p.y, ids[k]};
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+    });
+    for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
+  } else {
+    std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const RootPoint &pa = end(pieces[a]), &pb = end(pieces[b]);
+      return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
+    });
+  }
+}
+// (Function objects, not functions: sort_ids_by's comparisons then inline them.)
+struct LeftEnd {
+  const RootPoint& operator()(const Piece& p) const { return p.curve.left(); }
+};
+struct RightEnd {
+  const RootPoint& operator()(const Piece& p) const { return p.curve.right(); }
+};
 // Marks of a strand at event number m: m listed as ending there (before locate), m + kEnds: ends
 // there and is in the block, m + kThrough: known to pass through. Event numbers step by 4.
 constexpr std::uint32_t kEnds = 1, kThrough = 2;
@@ -286,8 +320,11 @@ class Sweep {
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
     ends_ = order_;
-    sort_by(order_, [](const Piece& p) -> const RootPoint& { return p.curve.left(); });
-    sort_by(ends_, [](const Piece& p) -> const RootPoint& { return p.curve.right(); });
+    // (Pieces put in this order by sort_pieces() need no sort: one pass checks it.)
+    bool sorted = true;
+    for (std::size_t i = 1; i < pieces.size() && sorted; ++i) sorted = !xy_less(pieces[i].curve.left(), pieces[i - 1].curve.left());
+    if (!sorted) sort_ids_by(pieces_, order_, LeftEnd{});
+    sort_ids_by(pieces_, ends_, RightEnd{});
   }
 
   SweepStats run() {
@@ -334,33 +371,6 @@ class Sweep {
   }
 
  private:
-  // Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
-  // (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
-  template <class End>
-  void sort_by(std::vector<std::uint32_t>& ids, End end) const {
-    const bool all_double = std::all_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return end(p).is_double(); });
-    if (all_double) {
-      struct Key {
-        double x, y;
-        std::uint32_t i;
-      };
-      std::vector<Key> keys(ids.size());
-      for (std::size_t k = 0; k < ids.size(); ++k) {
-        const Point p = end(pieces_[ids[k]]).to_point();
-        keys[k] = {p.x, p.y, ids[k]};
-      }
-      std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-        return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-      });
-      for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
-    } else {
-      std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const RootPoint &pa = end(pieces_[a]), &pb = end(pieces_[b]);
-        return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
-      });
-    }
-  }
-
   // 1. find the strands through p; 2. close them (edges) and split those that go on;
   // 3. order and bundle the strands leaving p; 4. report the vertex; 5. replace the range in the
   // status line; 6. test the new neighbours for intersections right of p.
@@ -716,5 +726,26 @@ bool StatusLess::operator()(const Slot& a, const Probe& q) const {
 }  // namespace
 
 SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
+
+void sort_pieces(BigVector<Piece>& pieces) {
+  std::vector<std::uint32_t> order(pieces.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  sort_ids_by(pieces, order, LeftEnd{});
+  // Permute in place, cycle by cycle (a second array of pieces would raise the peak memory):
+  // position k takes the piece order[k]; `order` marks the positions done with kNone.
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    if (order[k] == kNone || order[k] == k) continue;
+    Piece held = std::move(pieces[k]);
+    std::uint32_t at = k;
+    while (order[at] != k) {
+      const std::uint32_t from = order[at];
+      pieces[at] = std::move(pieces[from]);
+      order[at] = kNone;
+      at = from;
+    }
+    pieces[at] = std::move(held);
+    order[at] = kNone;
+  }
+}
 
 }  // namespace arcsweep

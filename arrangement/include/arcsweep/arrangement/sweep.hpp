@@ -89,4 +89,10 @@ struct SweepStats {
 /// Runs the sweep over the pieces. Deterministic: the output depends only on the input.
 SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor);
 
+/// Reorders pieces into the xy order of their left ends (ties keep their order), the order in
+/// which the sweep takes them in: it then reads them front to back instead of one cache miss per
+/// piece on large inputs. Optional (sweep() takes pieces in any order); a visitor's piece
+/// indices are indices into the reordered array.
+void sort_pieces(BigVector<Piece>& pieces);
+
 }  // namespace arcsweep
