@@ -121,7 +121,12 @@ class NodeArena {
       return f;
     }
     const std::size_t size = c * kGrain;
-    if (left_ < size) {  // chunks of 4 KiB, doubling up to 256 KiB (not zeroed)
+    if (!first_used_) {  // the first chunk is inline: a small sweep (a path of an SVG) mallocs none
+      first_used_ = true;
+      cur_ = reinterpret_cast<char*>(first_);
+      left_ = sizeof(first_);
+    }
+    if (left_ < size) {  // then chunks of 4 KiB, doubling up to 256 KiB (not zeroed)
       const std::size_t bytes = std::min<std::size_t>(kMaxChunk, std::size_t{4096} << std::min<std::size_t>(chunks_.size(), 6));
       chunks_.emplace_back(new Block[bytes / sizeof(Block)]);
       cur_ = reinterpret_cast<char*>(chunks_.back().get());
@@ -152,6 +157,8 @@ class NodeArena {
   };
   static constexpr std::size_t kGrain = 16, kClasses = 32, kMaxChunk = 1 << 18;
   Free* free_[kClasses] = {};
+  Block first_[128];  // 2 KiB
+  bool first_used_ = false;
   std::vector<std::unique_ptr<Block[]>> chunks_;
   char* cur_ = nullptr;
   std::size_t left_ = 0;
@@ -316,6 +323,9 @@ class Sweep {
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
         tested_(&live_) {
     live_.assign(pieces.size(), kNone);
+    // Room for the strands of a small sweep (at most one per piece and its splits in flight),
+    // so that their slots do not grow by copies; a large one grows as its status line does.
+    strands_.reserve(std::min<std::size_t>(pieces.size() + 4, 256));
     for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
     order_.resize(pieces.size());
     for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
