@@ -228,6 +228,9 @@ class Sweep;
 struct Probe {
   const RootPoint* p;
 };
+// The strands also link to their neighbours (Strand::down, up), so that walking along the line
+// reads two strand records instead of stepping through the tree; the tree is kept for the
+// searches (lower_bound) and the ordered inserts.
 // A node of the status line. The strand id is mutable: when a block of strands through an event is
 // replaced by as many strands leaving it (a crossing), the nodes are reused in place, in order,
 // without a comparison or an allocation.
@@ -259,6 +262,9 @@ struct Strand {
   bool alive = false;                   // false once closed or merged into a bundle
   bool bundle = false;                  // a bundle of coinciding pieces (Sweep::bundles_ counts them)
   StatusIter at;                        // its node in the status line, when in_status
+  // Its neighbours in the status line (strand ids, kNone at the ends), when in_status: the
+  // sweep's walks follow these instead of stepping through the tree.
+  std::uint32_t down = kNone, up = kNone;
 };
 
 // Open-addressing set of 64-bit keys (pairs of pieces whose meeting points right of the sweep are
@@ -391,12 +397,16 @@ class Sweep {
     e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::End && is_current(it.id, it.generation)) strands_[it.id].mark = mark;
     });
-    const auto [first, last] = locate(p, e, mark);  // the block [first, last) of strands through p
+    const Block block = locate(p, e, mark);  // the strands through p, and those around them
 
     std::vector<std::uint32_t>& ending = ending_;  // bottom to top
     std::vector<std::uint32_t>& right = right_;    // strands leaving p
     ending.clear();
-    for (StatusIter it = first; it != last; ++it) ending.push_back(*it);  // (assign() walks twice)
+    if (block.lo != kNone)
+      for (std::uint32_t s = block.lo;; s = strands_[s].up) {
+        ending.push_back(s);
+        if (s == block.hi) break;
+      }
     right.clear();
     for (const std::uint32_t s : ending) {
       if (strands_[s].mark != mark + kEnds) {
@@ -418,40 +428,49 @@ class Sweep {
     const std::uint32_t v = vertex_count_++;
     current_vertex_ = v;
     visitor_.vertex(v, p, static_cast<std::uint32_t>(ending.size()), static_cast<std::uint32_t>(right.size()));
-    if (ending.empty() && first != status_.begin()) strands_[*std::prev(first)].below_of.push_back(v);
+    if (ending.empty() && block.below != kNone) strands_[block.below].below_of.push_back(v);
     for (std::uint32_t k = 0; k < right.size(); ++k) {
       strands_[right[k]].left_vertex = v;
       strands_[right[k]].left_rank = k;
     }
 
     // Replace the block by the strands leaving p, in order: reuse its nodes, then erase the extra
-    // ones or insert the extra strands right before `after`.
+    // ones or insert the extra strands right before the strand above the block; link them.
     for (const std::uint32_t s : ending) strands_[s].in_status = false;
-    StatusIter node = first;
     std::size_t k = 0;
-    for (; k < right.size() && node != last; ++k, ++node) {
+    for (; k < right.size() && k < ending.size(); ++k) {
+      const StatusIter node = strands_[ending[k]].at;
       node->id = right[k];
       strands_[right[k]].at = node;
       strands_[right[k]].in_status = true;
     }
-    const StatusIter after = status_.erase(node, last);
+    for (std::size_t j = k; j < ending.size(); ++j) status_.erase(strands_[ending[j]].at);
+    const StatusIter after = block.above != kNone ? strands_[block.above].at : status_.end();
     for (; k < right.size(); ++k) {
       strands_[right[k]].at = status_.insert(after, Slot{right[k]});
       strands_[right[k]].in_status = true;
     }
+    std::uint32_t below = block.below;
+    for (const std::uint32_t r : right) {
+      strands_[r].down = below;
+      if (below != kNone) strands_[below].up = r;
+      below = r;
+    }
+    if (below != kNone) strands_[below].up = block.above;
+    if (block.above != kNone) strands_[block.above].down = below;
+    else top_ = below;
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
     // Closing frees the slots, so it comes after the new strands took theirs.
     for (std::uint32_t k = 0; k < ending.size(); ++k) close_strand(ending[k], v, k);
 
     // New neighbours: the strands around the block, and consecutive strands inside it (curves that
     // leave p together can meet again: an arc and a segment, or two arcs).
-    StatusIter lo = right.empty() ? after : strands_[right.front()].at;
-    if (lo != status_.begin()) lo = std::prev(lo);
-    for (StatusIter it = lo; it != status_.end() && it != after;) {
-      const StatusIter next = std::next(it);
-      if (next == status_.end()) break;
-      find_intersections(*it, *next, p, v);
-      it = next;
+    std::uint32_t s = block.below != kNone ? block.below : right.empty() ? kNone : right.front();
+    while (s != kNone && s != block.above) {
+      const std::uint32_t next = strands_[s].up;
+      if (next == kNone) break;
+      find_intersections(s, next, p, v);
+      s = next;
     }
   }
 
@@ -459,9 +478,15 @@ class Sweep {
     return strands_[s].alive && strands_[s].generation == generation;
   }
 
+  // The strands through p, lo to hi (lo == kNone: none), and the strands right below and above
+  // them (or, with none, below and above p); kNone where there is none.
+  struct Block {
+    std::uint32_t lo = kNone, hi = kNone, below = kNone, above = kNone;
+  };
+
   // The strands through p are a contiguous block of the status line (every strand below p is
   // below every strand through p just left of p, and so on).
-  std::pair<StatusIter, StatusIter> locate(const RootPoint& p, const Event& e, std::uint32_t mark) {
+  Block locate(const RootPoint& p, const Event& e, std::uint32_t mark) {
 #ifdef ARCSWEEP_SWEEP_DEBUG
     {
       int phase = 0;  // 0: below p, 1: through p, 2: above p
@@ -504,27 +529,35 @@ class Sweep {
       return m == mark + kEnds || m == mark + kThrough ||
              (!all_marked && compare_y_at_x(p, strands_[s].curve) == Comparison::Equal);
     };
-    StatusIter first, last;
+    Block b;
     if (known != kNone) {
-      first = strands_[known].at;
-      last = std::next(first);
+      b.lo = b.hi = known;
     } else {
-      first = status_.lower_bound(Probe{&p});  // the first strand not below p
-      last = first;
-      if (first == status_.end() || compare_y_at_x(p, strands_[*first].curve) != Comparison::Equal) return {first, first};
-      ++last;
+      const StatusIter first = status_.lower_bound(Probe{&p});  // the first strand not below p
+      if (first == status_.end()) {
+        b.below = top_;
+        return b;
+      }
+      if (compare_y_at_x(p, strands_[*first].curve) != Comparison::Equal) {
+        b.above = *first;
+        b.below = strands_[*first].down;
+        return b;
+      }
+      b.lo = b.hi = *first;
     }
-    while (first != status_.begin() && through(*std::prev(first))) --first;
-    while (last != status_.end() && through(*last)) ++last;
+    while (strands_[b.lo].down != kNone && through(strands_[b.lo].down)) b.lo = strands_[b.lo].down;
+    while (strands_[b.hi].up != kNone && through(strands_[b.hi].up)) b.hi = strands_[b.hi].up;
+    b.below = strands_[b.lo].down;
+    b.above = strands_[b.hi].up;
 #ifdef ARCSWEEP_SWEEP_DEBUG
     // The claim behind all_marked: the unmarked neighbours do not pass through p.
-    if ((first != status_.begin() && compare_y_at_x(p, strands_[*std::prev(first)].curve) == Comparison::Equal) ||
-        (last != status_.end() && compare_y_at_x(p, strands_[*last].curve) == Comparison::Equal)) {
+    if ((b.below != kNone && compare_y_at_x(p, strands_[b.below].curve) == Comparison::Equal) ||
+        (b.above != kNone && compare_y_at_x(p, strands_[b.above].curve) == Comparison::Equal)) {
       std::fprintf(stderr, "an unmarked strand through the event %s\n", p.to_string().c_str());
       std::abort();
     }
 #endif
-    return {first, last};
+    return b;
   }
 
   // Sort the strands leaving p from bottom to top; strands that coincide to the right of p become
@@ -689,6 +722,7 @@ class Sweep {
     s.in_status = false;
     s.mark = 0;
     s.alive = true;
+    s.down = s.up = kNone;
     live_[piece] = id;
     return id;
   }
@@ -703,6 +737,7 @@ class Sweep {
   NodeArena arena_;                    // before the containers whose nodes it holds
   EventMap events_;
   Status status_;                      // strand ids, bottom to top
+  std::uint32_t top_ = kNone;          // the highest strand in it (Strand::up links the others)
   const RootPoint* current_ = nullptr; // the event being processed (for the status order)
   std::uint32_t current_vertex_ = kNone;
   std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
