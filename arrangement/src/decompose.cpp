@@ -393,9 +393,6 @@ void trapezoid_triangles(const PieceCorners& k, Corners& corners, Triangulation&
   }
 }
 
-// The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
-// al., ch. 3.3) with exact orientations. False (nothing emitted) when an orientation cannot be
-// decided (irrational corner).
 // A corner key and its chain, in one word (a struct of a key and a bool is built on the stack
 // field by field and copied whole: a store-forwarding stall per corner).
 struct V {
@@ -420,6 +417,9 @@ struct Scratch {
   std::vector<std::array<std::uint32_t, 3>> tris;
 };
 
+// The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
+// al., ch. 3.3) with exact orientations. False (nothing emitted) when an orientation cannot be
+// decided (irrational corner).
 bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, Scratch& sc, Triangulation& out) {
   // The chains: corners that are vertices, plus the four corners of the outer walls; the other
   // wall points lie inside chain edges.

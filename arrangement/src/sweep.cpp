@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -56,10 +57,12 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-// Sorts piece ids by the xy order of end(piece), ties by id. When all those ends are doubles
-// (segment inputs), as a compact array of keys: the comparisons then read contiguous memory.
+// The piece ids in the xy order of end(piece), ties by id. When all those ends are doubles
+// (segment inputs), sorted as a compact array of keys: the comparisons then read contiguous memory.
 template <class End>
-void sort_ids_by(const BigVector<Piece>& pieces, std::vector<std::uint32_t>& ids, End end) {
+std::vector<std::uint32_t> ids_by(const BigVector<Piece>& pieces, End end) {
+  std::vector<std::uint32_t> ids(pieces.size());
+  std::iota(ids.begin(), ids.end(), 0u);
   const bool all_double = std::all_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return end(p).is_double(); });
   if (all_double) {
     struct Key {
@@ -81,8 +84,9 @@ void sort_ids_by(const BigVector<Piece>& pieces, std::vector<std::uint32_t>& ids
       return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
     });
   }
+  return ids;
 }
-// (Function objects, not functions: sort_ids_by's comparisons then inline them.)
+// (Function objects, not functions: ids_by's comparisons then inline them.)
 struct LeftEnd {
   const RootPoint& operator()(const Piece& p) const { return p.curve.left(); }
 };
@@ -121,12 +125,7 @@ class NodeArena {
       return f;
     }
     const std::size_t size = c * kGrain;
-    if (!first_used_) {  // the first chunk is inline: a small sweep (a path of an SVG) mallocs none
-      first_used_ = true;
-      cur_ = reinterpret_cast<char*>(first_);
-      left_ = sizeof(first_);
-    }
-    if (left_ < size) {  // then chunks of 4 KiB, doubling up to 256 KiB (not zeroed)
+    if (left_ < size) {  // after the inline first chunk, chunks of 4 KiB doubling up to 256 KiB (not zeroed)
       const std::size_t bytes = std::min<std::size_t>(kMaxChunk, std::size_t{4096} << std::min<std::size_t>(chunks_.size(), 6));
       chunks_.emplace_back(new Block[bytes / sizeof(Block)]);
       cur_ = reinterpret_cast<char*>(chunks_.back().get());
@@ -157,11 +156,10 @@ class NodeArena {
   };
   static constexpr std::size_t kGrain = 16, kClasses = 32, kMaxChunk = 1 << 18;
   Free* free_[kClasses] = {};
-  Block first_[128];  // 2 KiB
-  bool first_used_ = false;
+  Block first_[128];  // the first chunk, 2 KiB, inline: a small sweep (a path of an SVG) mallocs none
   std::vector<std::unique_ptr<Block[]>> chunks_;
-  char* cur_ = nullptr;
-  std::size_t left_ = 0;
+  char* cur_ = reinterpret_cast<char*>(first_);
+  std::size_t left_ = sizeof(first_);
 };
 
 template <class T>
@@ -224,13 +222,12 @@ class Sweep;
 // The status line: strands from bottom to top in a balanced tree (std::set). Its order is decided
 // only between a strand that leaves the current event point and another strand (std::set compares
 // the value being inserted with its would-be neighbours, and lower_bound compares a Probe), so the
-// comparator never has to compare two curves at an arbitrary abscissa.
+// comparator never has to compare two curves at an arbitrary abscissa. The strands also link to
+// their neighbours (Strand::down, up), so that walking along the line reads strand records instead
+// of stepping through the tree; the tree serves the searches (lower_bound) and the ordered inserts.
 struct Probe {
   const RootPoint* p;
 };
-// The strands also link to their neighbours (Strand::down, up), so that walking along the line
-// reads two strand records instead of stepping through the tree; the tree is kept for the
-// searches (lower_bound) and the ordered inserts.
 // A node of the status line. The strand id is mutable: when a block of strands through an event is
 // replaced by as many strands leaving it (a crossing), the nodes are reused in place, in order,
 // without a comparison or an allocation.
@@ -333,14 +330,16 @@ class Sweep {
     // so that their slots do not grow by copies; a large one grows as its status line does.
     strands_.reserve(std::min<std::size_t>(pieces.size() + 4, 256));
     for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
-    order_.resize(pieces.size());
-    for (std::uint32_t i = 0; i < pieces.size(); ++i) order_[i] = i;
-    ends_ = order_;
-    // (Pieces put in this order by sort_pieces() need no sort: one pass checks it.)
+    // (Pieces that sort_pieces() put in left-end order need no sort: one pass checks it.)
     bool sorted = true;
     for (std::size_t i = 1; i < pieces.size() && sorted; ++i) sorted = !xy_less(pieces[i].curve.left(), pieces[i - 1].curve.left());
-    if (!sorted) sort_ids_by(pieces_, order_, LeftEnd{});
-    sort_ids_by(pieces_, ends_, RightEnd{});
+    if (sorted) {
+      order_.resize(pieces.size());
+      std::iota(order_.begin(), order_.end(), 0u);
+    } else {
+      order_ = ids_by(pieces_, LeftEnd{});
+    }
+    ends_ = ids_by(pieces_, RightEnd{});
   }
 
   SweepStats run() {
@@ -773,9 +772,7 @@ bool StatusLess::operator()(const Slot& a, const Probe& q) const {
 SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
 
 void sort_pieces(BigVector<Piece>& pieces) {
-  std::vector<std::uint32_t> order(pieces.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  sort_ids_by(pieces, order, LeftEnd{});
+  std::vector<std::uint32_t> order = ids_by(pieces, LeftEnd{});
   // Permute in place, cycle by cycle (a second array of pieces would raise the peak memory):
   // position k takes the piece order[k]; `order` marks the positions done with kNone.
   for (std::uint32_t k = 0; k < order.size(); ++k) {
