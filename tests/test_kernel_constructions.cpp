@@ -59,6 +59,46 @@ std::vector<std::pair<XCurve, XCurve>> splits_at(const XIntersection& x, const X
 }
 }  // namespace
 
+TEST_CASE("segment pieces keep their line: whole, split in place, re-ended, made with other ends", "[kernel][constructions]") {
+  // A whole piece keeps its line in its ends; every other one in a shared line. Either way
+  // line_a/line_b (and line_points) are the input segment's points, and predicates see one line.
+  const Point a{-3.5, 1.25}, b{7.0, -2.0};
+  const XCurve whole = x_monotone_segment(Segment{b, a});
+  const auto same_line = [&](const XCurve& c) {
+    CHECK(c.line_a() == a);
+    CHECK(c.line_b() == b);
+    CHECK(c.line_points().a == a);
+    CHECK(c.line_points().b == b);
+    CHECK_FALSE(c.directed_right());
+    CHECK(c.is_segment());
+  };
+  same_line(whole);
+  const XCurve other = x_monotone_segment(Segment{{0.1, 3.0}, {0.3, -3.0}});
+  const XIntersection x = intersect(whole, other);
+  REQUIRE(x.points.size() == 1);
+  const RootPoint& p = x.points[0].point;
+  REQUIRE_FALSE(p.is_double());
+  const XCurve after = whole.with_ends(p, whole.right());
+  const XCurve before = whole.with_ends(whole.left(), p);
+  same_line(after);
+  same_line(before);
+  XCurve split = whole;
+  split.set_left(p);
+  same_line(split);
+  CHECK(equal(split.left(), p));
+  const XCurve made = XCurve::segment(a, b, p, Point{7.0, -2.0}, false);
+  same_line(made);
+  // The same line to the predicates: the crossing is on every part, the other's ends are not.
+  // The same line to the predicates: the crossing is on every part; above b is above the parts
+  // that reach b.
+  for (const XCurve* c : {&after, &before, static_cast<const XCurve*>(&split), &made})
+    CHECK(compare_y_at_x(p, *c) == Comparison::Equal);
+  for (const XCurve* c : {&after, static_cast<const XCurve*>(&split), &made}) {
+    CHECK(compare_y_at_x(RootPoint(Point{7.0, 0.0}), *c) == Comparison::Larger);
+    CHECK(compare_y_at_x(RootPoint(Point{7.0, -2.0}), *c) == Comparison::Equal);
+  }
+}
+
 TEST_CASE("segment intersections: crossing, touching, overlapping, disjoint", "[kernel][constructions]") {
   Rng rng(21);
   std::uniform_int_distribution<int> grid(0, 6);

@@ -598,7 +598,7 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.curve_refs_.reserve(guess);
   ArrangementBuilder builder(a, guess, guess);
   // Pieces in the order the sweep takes them in, when there are enough of them for cache misses
-  // to matter (152 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
+  // to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
   // pay the reordering for nothing. (The supports below are made in this order: edges name them
   // by it.)
   if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);

@@ -881,8 +881,10 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
   // The points defining each line against the other line, exactly (the filter nearly always
   // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
   // them, and so the piece, misses the other line: no common point, and no lazy point built.
-  const Orientation o1 = orientation(c1.line_a(), c1.line_b(), c2.line_a());
-  const Orientation o2 = orientation(c1.line_a(), c1.line_b(), c2.line_b());
+  const auto [a1, b1] = c1.line_points();
+  const auto [a2, b2] = c2.line_points();
+  const Orientation o1 = orientation(a1, b1, a2);
+  const Orientation o2 = orientation(a1, b1, b2);
   if (o1 == Collinear && o2 == Collinear) {
     *out = overlap_of(c1, c2);
     return;
@@ -892,10 +894,10 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
     return;
   }
   if (o1 == o2) return;
-  if (orientation(c2.line_a(), c2.line_b(), c1.line_a()) == orientation(c2.line_a(), c2.line_b(), c1.line_b())) return;
+  if (orientation(a2, b2, a1) == orientation(a2, b2, b1)) return;
   RootPoint p;
   // The four orientations put the crossing on both input segments (line_a - line_b).
-  if (intersect_lines_of(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b(), &c1, &c2, &p) &&
+  if (intersect_lines_of(a1, b1, a2, b2, &c1, &c2, &p) &&
       (!on_pieces || (on_piece(p, c1) && on_piece(p, c2))))
     out->points.push_back({std::move(p), 1});
 }
@@ -905,7 +907,8 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
 // point, an end included, have ranges that touch and are never apart. (Only y: the sweep's
 // neighbours both span the sweep line, so their x-ranges always meet.)
 bool y_ranges_apart(const XCurve& c1, const XCurve& c2) {
-  const Point a1 = c1.line_a(), b1 = c1.line_b(), a2 = c2.line_a(), b2 = c2.line_b();
+  const auto [a1, b1] = c1.line_points();
+  const auto [a2, b2] = c2.line_points();
   return std::max(a1.y, b1.y) < std::min(a2.y, b2.y) || std::max(a2.y, b2.y) < std::min(a1.y, b1.y);
 }
 

@@ -97,8 +97,9 @@ template <class T>
 DirApprox<T> direction_approx(const XCurve& c, const RootPoint& p, bool right) {
   using detail::lift;
   if (c.is_segment()) {
-    const T dx = lift<T>(c.line_b().x) - lift<T>(c.line_a().x);
-    const T dy = lift<T>(c.line_b().y) - lift<T>(c.line_a().y);
+    const XCurve::LinePoints l = c.line_points();
+    const T dx = lift<T>(l.b.x) - lift<T>(l.a.x);
+    const T dy = lift<T>(l.b.y) - lift<T>(l.a.y);
     return right ? DirApprox<T>{dx, dy} : DirApprox<T>{dx, -dy};
   }
   const T ux = lift<T>(p.x_approx()) - lift<T>(c.circle().cx_approx());  // p - centre
@@ -111,8 +112,9 @@ DirApprox<T> direction_approx(const XCurve& c, const RootPoint& p, bool right) {
 
 DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right) {
   if (c.is_segment()) {
-    const Rational dx = Rational(c.line_b().x) - Rational(c.line_a().x);
-    const Rational dy = Rational(c.line_b().y) - Rational(c.line_a().y);
+    const XCurve::LinePoints l = c.line_points();
+    const Rational dx = Rational(l.b.x) - Rational(l.a.x);
+    const Rational dy = Rational(l.b.y) - Rational(l.a.y);
     return right ? DirExact{{dx, 0}, {dy, 0}} : DirExact{{dx, 0}, {-dy, 0}};
   }
   const Q2 ux{p.ax - c.circle().cx(), p.bx};
@@ -152,7 +154,8 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   if (count_call(kPred)) {
     // Two segments: their directions are differences of doubles (no enclosure of p needed).
     if (c1.is_segment() && c2.is_segment()) {
-      if (const std::optional<Sign> s = cross_sign_filter(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b()))
+      const XCurve::LinePoints l1 = c1.line_points(), l2 = c2.line_points();
+      if (const std::optional<Sign> s = cross_sign_filter(l1.a, l1.b, l2.a, l2.b))
         return (right ? *s : -*s) == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
     }
     {
@@ -444,7 +447,7 @@ Comparison detail::compare_y_at_x_general(const RootPoint& p, const XCurve& c) {
     return Comparison::Equal;
   }
   if (c.is_segment()) {
-    const Point a = c.line_a(), b = c.line_b();  // a.x < b.x
+    const auto [a, b] = c.line_points();  // a.x < b.x
     if (count_call(kPred)) {
       if (const auto r = y_at_x_segment_filter(p.x_approx(), p.y_approx(), p.is_double(), a, b)) return *r;
       return y_at_x_segment_slow(p, a, b, /*second_stage=*/true);

@@ -8,8 +8,9 @@ namespace arcsweep {
 
 XCurve XCurve::segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right) {
   XCurve c;
-  c.a_ = a;
-  c.b_ = b;
+  // Whole (the ends are the line's points): no line stored; see line_.
+  const bool whole = left.is_double() && right.is_double() && left.to_point() == a && right.to_point() == b;
+  if (!whole) c.line_ = SharedLine::make(a, b);
   c.vertical_ = a.x == b.x;
   c.left_ = std::move(left);
   c.right_ = std::move(right);
@@ -29,6 +30,7 @@ XCurve XCurve::arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint l
 }
 
 XCurve XCurve::with_ends(RootPoint left, RootPoint right) const {
+  shared_line();  // the new ends need not be the line's points
   XCurve c = *this;
   c.left_ = std::move(left);
   c.right_ = std::move(right);

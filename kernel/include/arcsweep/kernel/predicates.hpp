@@ -81,7 +81,8 @@ Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c);
 inline Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
   if (p.is_double() && c.is_segment() && !c.is_vertical() && !force_exact()) {
     // p above the line through a and b (a left of b) is a left turn a -> b -> p.
-    if (const std::optional<Orientation> o = detail::orientation_filter(c.line_a(), c.line_b(), p.to_point())) {
+    const XCurve::LinePoints l = c.line_points();
+    if (const std::optional<Orientation> o = detail::orientation_filter(l.a, l.b, p.to_point())) {
       ++filter_stats(Predicate::CompareYAtX).calls;
       return to_comparison(*o);
     }

@@ -81,13 +81,21 @@ class XCurve {
   bool directed_right() const { return directed_right_; }
 
   /// Supporting line (segments): two double points, line_a < line_b in xy order.
-  Point line_a() const { return a_; }
-  Point line_b() const { return b_; }
+  Point line_a() const { return line_ ? line_.a() : left_.to_point(); }
+  Point line_b() const { return line_ ? line_.b() : right_.to_point(); }
+  struct LinePoints {
+    Point a, b;
+  };
+  /// Both at once (one look at where they are kept; see line_).
+  LinePoints line_points() const {
+    if (line_) return {line_.a(), line_.b()};
+    return {left_.to_point(), right_.to_point()};
+  }
   /// The line as a shared object, for segments (empty for arcs): made on first use, then shared by
   /// the copies of this piece made afterwards (so only pieces that cross something allocate one).
   /// Like the points, not synchronised: keep a piece and its copies on one thread.
   const SharedLine& shared_line() const {
-    if (!line_ && !circle_) line_ = SharedLine::make(a_, b_);
+    if (!line_ && !circle_) line_ = SharedLine::make(left_.to_point(), right_.to_point());
     return line_;
   }
   /// Supporting circle (arcs).
@@ -99,13 +107,19 @@ class XCurve {
   /// The same piece with its ends replaced (for splitting). pre: the new ends lie on the piece.
   XCurve with_ends(RootPoint left, RootPoint right) const;
   /// Moves the left end to `left`, a point of the curve before its right end (a split in place).
-  void set_left(RootPoint left) { left_ = std::move(left); }
+  void set_left(RootPoint left) {
+    shared_line();  // a segment's ends stop being its line's points
+    left_ = std::move(left);
+  }
   /// The same piece, direction flipped.
   XCurve reversed() const;
 
  private:
   RootPoint left_, right_;
-  Point a_{}, b_{};
+  // A segment's line: its two points are the ends themselves (double points) as long as the piece
+  // is whole, as the input's pieces are; a piece with other ends (split, or made with them) holds
+  // them in line_. So a whole piece stores no point twice (pieces are most of an arrangement's
+  // memory while it is swept), and only pieces that were split or crossed allocate a line.
   mutable SharedLine line_;  // see shared_line()
   std::shared_ptr<const Circle> circle_;
   bool upper_ = false;
