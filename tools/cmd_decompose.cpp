@@ -76,13 +76,14 @@ struct PathResult {
 void export_curve(std::ostream& out, const Arrangement& a, EdgeId e, Point from, Point to) {
   const auto pt = [](Point p) { return "[" + json_number(p.x) + ", " + json_number(p.y) + "]"; };
   const Arrangement::Support& s = a.support(a.edge(e).support);
-  if (!s.circle) {
+  if (!s.is_arc()) {
     out << "{\"kind\": \"segment\", \"from\": " << pt(from) << ", \"to\": " << pt(to) << "}";
     return;
   }
-  out << "{\"kind\": \"arc\", \"centre\": " << pt({s.circle->cx_approx().mid(), s.circle->cy_approx().mid()})
-      << ", \"radius\": " << json_number(std::sqrt(s.circle->r2_approx().mid()))
-      << ", \"half\": \"" << (s.upper ? "upper" : "lower") << "\", \"from\": " << pt(from) << ", \"to\": " << pt(to) << "}";
+  const Circle& c = *s.circle();
+  out << "{\"kind\": \"arc\", \"centre\": " << pt({c.cx_approx().mid(), c.cy_approx().mid()})
+      << ", \"radius\": " << json_number(std::sqrt(c.r2_approx().mid()))
+      << ", \"half\": \"" << (s.upper() ? "upper" : "lower") << "\", \"from\": " << pt(from) << ", \"to\": " << pt(to) << "}";
 }
 
 // The pieces and triangles of every path as JSON (docs/decompose.md, "Export").

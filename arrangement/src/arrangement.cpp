@@ -441,8 +441,8 @@ std::vector<double> Arrangement::compute_areas() const {
   for (std::uint32_t i = 0; i < edges_.size(); ++i) {
     const Edge& e = edges_[i];
     const Support& sup = supports_[e.support];
-    if (!sup.circle) continue;
-    const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle, sup.upper, true);
+    if (!sup.is_arc()) continue;
+    const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle(), sup.upper(), true);
     const std::uint32_t above = halfedges_[2 * i].face.index, below = halfedges_[2 * i + 1].face.index;
     if (above != 0) area[above] += segment;
     if (below != 0) area[below] -= segment;
@@ -578,7 +578,11 @@ XCurve Arrangement::curve(EdgeId e) const {
   const Support& s = supports_[x.support];
   const RootPoint& l = vertices_[x.left.index].point;
   const RootPoint& r = vertices_[x.right.index].point;
-  return s.circle ? XCurve::arc(s.circle, s.upper, l, r, true) : XCurve::segment(s.a, s.b, l, r, true);
+  if (!s.is_arc()) return XCurve::segment(s.a(), s.b(), l, r, true);
+  // The circle's owner, for the curve's own reference (the supports hold plain pointers).
+  const auto owner = std::lower_bound(circles_.begin(), circles_.end(), s.circle(),
+                                      [](const std::shared_ptr<const Circle>& c, const Circle* k) { return c.get() < k; });
+  return XCurve::arc(*owner, s.upper(), l, r, true);
 }
 
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
@@ -608,16 +612,18 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   // before the half-edges and faces are made.
   a.supports_.reserve(pieces.pieces.size());
   for (const Piece& p : pieces.pieces) {
-    Arrangement::Support s;
     if (p.curve.is_segment()) {
-      s.a = p.curve.line_a();
-      s.b = p.curve.line_b();
+      const XCurve::LinePoints l = p.curve.line_points();
+      a.supports_.push_back(Arrangement::Support::line(l.a, l.b));
     } else {
-      s.circle = p.curve.circle_ptr();
-      s.upper = p.curve.is_upper();
+      a.supports_.push_back(Arrangement::Support::arc(&p.curve.circle(), p.curve.is_upper()));
+      a.circles_.push_back(p.curve.circle_ptr());
     }
-    a.supports_.push_back(std::move(s));
   }
+  // One owner per circle, sorted by address (curve() finds a support's there).
+  std::sort(a.circles_.begin(), a.circles_.end());
+  a.circles_.erase(std::unique(a.circles_.begin(), a.circles_.end()), a.circles_.end());
+  a.circles_.shrink_to_fit();
   BigVector<Piece>().swap(pieces.pieces);
   builder.finish();
   if (options.validate) {

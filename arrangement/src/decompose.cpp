@@ -23,8 +23,9 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   if (s1 == s2) return true;
   const Arrangement::Support& p = a.support(s1);
   const Arrangement::Support& q = a.support(s2);
-  if (!p.circle && !q.circle) return cross_sign(p.a, p.b, q.a, q.b) == Sign::Zero;
-  return arcsweep::same_support(p.a, p.b, p.circle.get(), p.upper, q.a, q.b, q.circle.get(), q.upper);
+  if (p.is_arc() != q.is_arc()) return false;
+  if (!p.is_arc()) return cross_sign(p.a(), p.b(), q.a(), q.b()) == Sign::Zero;
+  return p.upper() == q.upper() && (p.circle() == q.circle() || *p.circle() == *q.circle());
 }
 
 // Decomposition::x_rank: the vertices are numbered in xy order, so one exact comparison of each
@@ -230,14 +231,15 @@ class RegionSweep {
 // y of the support of edge e at x (doubles; output conversion).
 double y_on(const Arrangement& a, std::uint32_t e, double x) {
   const Arrangement::Support& s = a.support(a.edges()[e].support);
-  if (!s.circle) {
-    if (s.b.x == s.a.x) return s.a.y;
-    return s.a.y + (x - s.a.x) / (s.b.x - s.a.x) * (s.b.y - s.a.y);
+  if (!s.is_arc()) {
+    const Point p = s.a(), q = s.b();
+    if (q.x == p.x) return p.y;
+    return p.y + (x - p.x) / (q.x - p.x) * (q.y - p.y);
   }
-  const double cx = s.circle->cx_approx().mid(), cy = s.circle->cy_approx().mid();
-  const double r = std::sqrt(s.circle->r2_approx().mid()), dx = x - cx;
+  const double cx = s.circle()->cx_approx().mid(), cy = s.circle()->cy_approx().mid();
+  const double r = std::sqrt(s.circle()->r2_approx().mid()), dx = x - cx;
   const double h = std::sqrt(std::fmax(0.0, (r - dx) * (r + dx)));
-  return s.upper ? cy + h : cy - h;
+  return s.upper() ? cy + h : cy - h;
 }
 
 // Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
@@ -285,8 +287,8 @@ std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, 
   const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
   if (w != kNone) return a.vertex(VertexId(w)).point;
   const Arrangement::Support& s = a.support(a.edges()[e].support);
-  if (!s.circle) return point_on_line_at_x(s.a, s.b, a.vertex(u).point);
-  return point_on_circle_at_x(*s.circle, s.upper, a.vertex(u).point);
+  if (!s.is_arc()) return point_on_line_at_x(s.a(), s.b(), a.vertex(u).point);
+  return point_on_circle_at_x(*s.circle(), s.upper(), a.vertex(u).point);
 }
 
 double area(const Arrangement& a, const Trapezoid& t) {
@@ -294,8 +296,8 @@ double area(const Arrangement& a, const Trapezoid& t) {
   const Arrangement::Support& b = a.support(a.edge(t.bottom).support);
   const Arrangement::Support& u = a.support(a.edge(t.top).support);
   const Point o = c[0];
-  return area_term(c[0], c[1], b.circle.get(), b.upper, true, o) + area_term(c[1], c[2], nullptr, false, true, o) +
-         area_term(c[2], c[3], u.circle.get(), u.upper, false, o) + area_term(c[3], c[0], nullptr, false, true, o);
+  return area_term(c[0], c[1], b.circle(), b.upper(), true, o) + area_term(c[1], c[2], nullptr, false, true, o) +
+         area_term(c[2], c[3], u.circle(), u.upper(), false, o) + area_term(c[3], c[0], nullptr, false, true, o);
 }
 
 double total_area(const Arrangement& a, const Decomposition& d) {
@@ -305,7 +307,7 @@ double total_area(const Arrangement& a, const Decomposition& d) {
 }
 
 bool is_straight(const Arrangement& a, const Trapezoid& t) {
-  return !a.support(a.edge(t.bottom).support).circle && !a.support(a.edge(t.top).support).circle;
+  return !a.support(a.edge(t.bottom).support).is_arc() && !a.support(a.edge(t.top).support).is_arc();
 }
 
 namespace {
@@ -354,7 +356,7 @@ class Corners {
     auto it = exact_.find(key);
     if (it == exact_.end()) {
       const Arrangement::Support& s = a_.support(a_.edges()[wall_edge_[key - nv_]].support);
-      it = exact_.emplace(key, point_on_line_at_x(s.a, s.b, a_.vertex(VertexId(vertex_of(key))).point)).first;
+      it = exact_.emplace(key, point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point)).first;
     }
     return it->second;
   }

@@ -39,7 +39,7 @@ std::string curve_command(const XCurve& c, bool left_to_right) {
 // The same along the support of edge e, to a given point.
 std::string support_command(const Arrangement& a, std::uint32_t e, Point to, bool left_to_right) {
   const Arrangement::Support& s = a.support(a.edges()[e].support);
-  return path_command(s.circle.get(), s.upper, to, left_to_right);
+  return path_command(s.circle(), s.upper(), to, left_to_right);
 }
 
 // Distinct colours for neighbouring pieces: hues a golden angle apart.

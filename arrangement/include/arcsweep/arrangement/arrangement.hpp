@@ -62,11 +62,45 @@ class Arrangement {
     HalfedgeId next, prev;
     FaceId face;  ///< the face to its left
   };
-  /// The line or circle half an edge lies on (shared by all edges of one input piece).
-  struct Support {
-    Point a{}, b{};                        ///< segments: the line through a and b (a < b in xy order)
-    std::shared_ptr<const Circle> circle;  ///< arcs: the circle
-    bool upper = false;                    ///< arcs: the upper half
+  /// The line or circle half an edge lies on (shared by all edges of one input piece). One per
+  /// input piece, made from it once the sweep is done: 40 bytes, the line's points or the circle
+  /// (kept alive by the arrangement) in the same place.
+  class Support {
+   public:
+    /// The line through a and b. pre: a < b in xy order.
+    static Support line(Point a, Point b) {
+      Support s;
+      s.u_.line = {a, b};
+      return s;
+    }
+    /// The upper (y >= cy) or lower half of *circle, which must outlive the support.
+    static Support arc(const Circle* circle, bool upper) {
+      Support s;
+      s.u_.arc = {circle, upper};
+      s.arc_ = true;
+      return s;
+    }
+    bool is_arc() const { return arc_; }
+    /// Segments: the line's points (a < b in xy order). pre: !is_arc().
+    Point a() const { return u_.line.a; }
+    Point b() const { return u_.line.b; }
+    /// Arcs: the circle; null for a line.
+    const Circle* circle() const { return arc_ ? u_.arc.circle : nullptr; }
+    /// Arcs: the upper half; false for a line.
+    bool upper() const { return arc_ && u_.arc.upper; }
+
+   private:
+    Support() : u_{} {}
+    union {
+      struct {
+        Point a, b;
+      } line;
+      struct {
+        const Circle* circle;
+        bool upper;
+      } arc;
+    } u_;
+    bool arc_ = false;
   };
   struct Edge {
     VertexId left, right;
@@ -177,6 +211,7 @@ class Arrangement {
   BigVector<Edge> edges_;
   BigVector<Face> faces_;
   BigVector<Support> supports_;
+  std::vector<std::shared_ptr<const Circle>> circles_;  // what the arc supports point to
   BigVector<CurveRef> curve_refs_;
   BigVector<HalfedgeId> holes_;  // per face, contiguous (Face::holes_begin, holes_count)
   std::size_t components_ = 0;
