@@ -1,6 +1,6 @@
 // arcsweep's build_arrangement against CGAL's aggregated insertion (Arrangement_with_history_2,
 // Arr_circle_segment_traits_2, Epeck) on the same inputs, in the same run. Each build runs in a
-// forked child so that its peak memory (ru_maxrss growth) is its own.
+// forked child so that its peak memory (growth of its resident set) is its own.
 //
 //   bench_arrangement [--quick] [--family NAME] [--no-cgal] [--repeat N] [--csv FILE]
 //   bench_arrangement [--quick] [--family NAME] --write-inputs DIR
@@ -53,8 +53,24 @@ long maxrss_kb() {
   return u.ru_maxrss;
 }
 
-// Runs f in a child process; the child reports its measure through a pipe.
-Measure in_child(const std::function<Measure()>& f) {
+// The resident set now (KiB), from /proc/self/statm; 0 where it cannot be read.
+long rss_kb() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  long size = 0, resident = 0;
+  const bool ok = std::fscanf(f, "%ld %ld", &size, &resident) == 2;
+  std::fclose(f);
+  return ok ? resident * (sysconf(_SC_PAGESIZE) / 1024) : 0;
+}
+
+// Runs f in a child process; the child reports its measure through a pipe. The child first runs
+// warm (a small build of the same side): a forked child does not inherit the parent's mappings of
+// code and other file pages (Linux copies only the page tables of anonymous memory), so without it
+// the child would count as build memory the code it faults in again (about 1 MB for arcsweep's
+// side, a seventh of the 10k short segments' peak). Its peak is then measured from what is
+// resident after that: the current resident set as the base (ru_maxrss lags behind it after a
+// fork) and the larger of ru_maxrss and the resident set at the end as the peak.
+Measure in_child(const std::function<Measure()>& f, const std::function<void()>& warm) {
   // Free memory the parent's heap still holds is resident: a child reusing it would not count it
   // as its own, so how much it counted would depend on what the parent did before. Return it first.
   malloc_trim(0);
@@ -63,9 +79,10 @@ Measure in_child(const std::function<Measure()>& f) {
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const long before = maxrss_kb();
+    warm();
+    const long before = std::max(maxrss_kb(), rss_kb());
     Measure m = f();
-    m.peak_kb = maxrss_kb() - before;
+    m.peak_kb = std::max(maxrss_kb(), rss_kb()) - before;
     m.ok = true;
     if (write(fd[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(1);
     _exit(0);
@@ -192,24 +209,37 @@ int main(int argc, char** argv) {
   }
   std::printf("| family | size | V | E | F | arcsweep s | CGAL s | CGAL/arcsweep | arcsweep MB | CGAL MB | B/vertex (ours, CGAL) | counts | exact stage |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  // One small build of each in this process first, so that the children find the code of both
-  // libraries already mapped in (the page faults of loading code are not the build's memory).
-  {
-    const std::vector<arcsweep::CurveRecord> warm = random_segments(20, 7);
-    (void)run_arcsweep(warm);
-    if (cgal) (void)run_cgal(warm);
-  }
+  // The small build each child runs before it measures (see in_child).
+  const std::vector<arcsweep::CurveRecord> small = random_segments(20, 7);
+  const auto warm_arcsweep = [&] { (void)run_arcsweep(small); };
+  const auto warm_cgal = [&] { (void)run_cgal(small); };
   for (const Case& c : cases) {
     const std::vector<arcsweep::CurveRecord> input = c.make();
-    // The best of `repeat` runs (more for short rows), alternating the two sides.
+    // The best of `repeat` runs (more for short rows), the two sides in the order AB BA AB ...:
+    // each side gets runs right after the other side's and right after its own. (A build right
+    // after a large one is slower here: the virtual machine hands freed memory back to its host,
+    // and touching it again is a fault on the host too. In the order AB AB ... every run of the
+    // side with the smaller peak came right after the other's, and CGAL's peak is ten times
+    // ours: 10k short segments 0.028 s against 0.020 s alone.)
     Measure a, g;
     int runs = repeat;
     for (int r = 0; r < runs; ++r) {
-      const Measure ar = in_child([&] { return run_arcsweep(input); });
-      a = r == 0 ? ar : best(a, ar);
-      if (c.with_cgal) {
-        const Measure gr = in_child([&] { return run_cgal(input); });
+      const auto run_a = [&] {
+        const Measure ar = in_child([&] { return run_arcsweep(input); }, warm_arcsweep);
+        a = r == 0 ? ar : best(a, ar);
+        return ar;
+      };
+      const auto run_g = [&] {
+        const Measure gr = in_child([&] { return run_cgal(input); }, warm_cgal);
         g = r == 0 ? gr : best(g, gr);
+      };
+      Measure ar;
+      if (c.with_cgal && r % 2 == 1) {
+        run_g();
+        ar = run_a();
+      } else {
+        ar = run_a();
+        if (c.with_cgal) run_g();
       }
       if (r == 0) {  // short rows: more runs (see the top of this file)
         const double row_s = ar.seconds + (c.with_cgal ? g.seconds : 0.0);
