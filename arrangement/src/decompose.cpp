@@ -25,7 +25,8 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   const Arrangement::Support& q = a.support(s2);
   if (p.is_arc() != q.is_arc()) return false;
   if (!p.is_arc()) return cross_sign(p.a(), p.b(), q.a(), q.b()) == Sign::Zero;
-  return p.upper() == q.upper() && (p.circle() == q.circle() || *p.circle() == *q.circle());
+  // (The kernel's test of two circle halves; it reads no points for circles.)
+  return arcsweep::same_support(Point{}, Point{}, p.circle(), p.upper(), Point{}, Point{}, q.circle(), q.upper());
 }
 
 // Decomposition::x_rank: the vertices are numbered in xy order, so one exact comparison of each
