@@ -20,6 +20,8 @@
 
 namespace arcsweep {
 
+Piece::Piece(const Segment& s, std::uint32_t in) : curve(x_monotone_segment(s)), input(in) {}
+
 Pieces make_pieces(const std::vector<CurveRecord>& records) {
   if (records.size() >= (std::size_t{1} << 31))  // CurveRef keeps a record's index in 31 bits
     throw std::length_error("arrangement: " + std::to_string(records.size()) + " records; at most 2^31 - 1 are supported");
@@ -28,10 +30,10 @@ Pieces make_pieces(const std::vector<CurveRecord>& records) {
   for (std::uint32_t i = 0; i < records.size(); ++i) {
     const std::size_t before = out.pieces.size();
     const auto add = [&](std::vector<XCurve> xs) {
-      for (XCurve& x : xs) out.pieces.push_back(Piece{std::move(x), i});
+      for (XCurve& x : xs) out.pieces.emplace_back(std::move(x), i);
     };
     if (const auto* s = std::get_if<Segment>(&records[i])) {
-      if (!s->is_degenerate()) out.pieces.push_back(Piece{x_monotone_segment(*s), i});
+      if (!s->is_degenerate()) out.pieces.emplace_back(*s, i);  // (in place: a piece is 120 bytes)
     } else if (const auto* a = std::get_if<ArcRecord>(&records[i])) {
       switch (classify(*a)) {
         case ArcKind::Arc: add(make_x_monotone(make_arc(*a))); break;

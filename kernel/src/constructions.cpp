@@ -1006,7 +1006,7 @@ XCurve x_monotone_segment(const Segment& s) {
   assert(!s.is_degenerate());
   const bool forward = xy_less(s.source, s.target);
   const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
-  return XCurve::segment(a, b, a, b, forward);
+  return XCurve::whole_segment(a, b, forward);
 }
 
 std::vector<XCurve> make_x_monotone(const Segment& s) { return {x_monotone_segment(s)}; }

@@ -51,6 +51,10 @@ struct CurveRefs {
 
 /// An x-monotone piece of input curve `curve`.
 struct Piece {
+  Piece() = default;
+  Piece(XCurve c, std::uint32_t in) : curve(std::move(c)), input(in) {}
+  /// The piece of a (non-degenerate) segment record, made in place (no copy of the curve).
+  Piece(const Segment& s, std::uint32_t in);
   XCurve curve;
   std::uint32_t input = 0;
 };

@@ -65,6 +65,9 @@ class XCurve {
   /// A segment piece on the line through a and b (a < b in xy order), from left to right.
   /// pre: left and right lie on that line, left < right.
   static XCurve segment(Point a, Point b, RootPoint left, RootPoint right, bool directed_right);
+  /// The whole segment a -> b as one piece (the same as segment(a, b, a, b, directed_right), made
+  /// without the copies: one per input segment). pre: a < b in xy order.
+  static XCurve whole_segment(Point a, Point b, bool directed_right) { return XCurve(a, b, directed_right); }
   /// An arc piece on the upper (y >= cy) or lower half of circle. pre: the ends lie on that half.
   static XCurve arc(std::shared_ptr<const Circle> circle, bool upper, RootPoint left, RootPoint right,
                     bool directed_right);
@@ -115,6 +118,8 @@ class XCurve {
   XCurve reversed() const;
 
  private:
+  XCurve(Point a, Point b, bool directed_right)
+      : left_(a), right_(b), vertical_(a.x == b.x), directed_right_(directed_right) {}
   RootPoint left_, right_;
   // A segment's line: its two points are the ends themselves (double points) as long as the piece
   // is whole, as the input's pieces are; a piece with other ends (split, or made with them) holds
