@@ -269,6 +269,7 @@ class ArrangementBuilder : public SweepVisitor {
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
     std::vector<std::uint32_t> leftmost;  // one vertex per component, in xy order
+    leftmost.reserve(8);                   // (a few for a path of an SVG: no growth by copies)
     for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v)
       if (find(v) == v) leftmost.push_back(v);
     a_.components_ = leftmost.size();

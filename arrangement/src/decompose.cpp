@@ -77,6 +77,7 @@ class RegionSweep {
     // About one piece per vertex (walls from every vertex); the per-vertex lists are reused.
     out_.trapezoids.reserve(a.number_of_vertices());
     for (std::vector<std::uint32_t>* l : {&L_, &R_, &LB_, &RB_}) l->reserve(8);
+    piece_index_.reserve(16);  // (a path of an SVG has a few; grown by copies from 1 it cost 4 each)
   }
 
   void run() {
