@@ -63,24 +63,25 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 // (segment inputs), sorted as a compact array of keys: the comparisons then read contiguous memory.
 template <class End>
 std::vector<std::uint32_t> ids_by(const BigVector<Piece>& pieces, End end) {
-  std::vector<std::uint32_t> ids(pieces.size());
-  std::iota(ids.begin(), ids.end(), 0u);
+  const std::uint32_t n = static_cast<std::uint32_t>(pieces.size());
+  std::vector<std::uint32_t> ids(n);
   const bool all_double = std::all_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return end(p).is_double(); });
   if (all_double) {
     struct Key {
       double x, y;
       std::uint32_t i;
     };
-    std::vector<Key> keys(ids.size());
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      const Point p = end(pieces[ids[k]]).to_point();
-      keys[k] = {p.x, p.y, ids[k]};
+    std::vector<Key> keys(n);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const Point p = end(pieces[k]).to_point();
+      keys[k] = {p.x, p.y, k};
     }
     std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
       return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
     });
-    for (std::size_t k = 0; k < keys.size(); ++k) ids[k] = keys[k].i;
+    for (std::uint32_t k = 0; k < n; ++k) ids[k] = keys[k].i;
   } else {
+    std::iota(ids.begin(), ids.end(), 0u);
     std::sort(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
       const RootPoint &pa = end(pieces[a]), &pb = end(pieces[b]);
       return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
@@ -459,7 +460,6 @@ class Sweep {
     }
     if (below != kNone) strands_[below].up = block.above;
     if (block.above != kNone) strands_[block.above].down = below;
-    else top_ = below;
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
     // Closing frees the slots, so it comes after the new strands took theirs.
     for (std::uint32_t k = 0; k < ending.size(); ++k) close_strand(ending[k], v, k);
@@ -536,7 +536,7 @@ class Sweep {
     } else {
       const StatusIter first = status_.lower_bound(Probe{&p});  // the first strand not below p
       if (first == status_.end()) {
-        b.below = top_;
+        b.below = status_.empty() ? kNone : *status_.rbegin();  // the highest strand (the tree keeps it)
         return b;
       }
       if (compare_y_at_x(p, strands_[*first].curve) != Comparison::Equal) {
@@ -738,7 +738,6 @@ class Sweep {
   NodeArena arena_;                    // before the containers whose nodes it holds
   EventMap events_;
   Status status_;                      // strand ids, bottom to top
-  std::uint32_t top_ = kNone;          // the highest strand in it (Strand::up links the others)
   const RootPoint* current_ = nullptr; // the event being processed (for the status order)
   std::uint32_t current_vertex_ = kNone;
   std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
