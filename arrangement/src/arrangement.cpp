@@ -586,6 +586,23 @@ XCurve Arrangement::curve(EdgeId e) const {
   return XCurve::arc(*owner, s.upper(), l, r, true);
 }
 
+void Arrangement::make_supports(const BigVector<Piece>& pieces) {
+  supports_.reserve(pieces.size());
+  for (const Piece& p : pieces) {
+    if (p.curve.is_segment()) {
+      const XCurve::LinePoints l = p.curve.line_points();
+      supports_.push_back(Support::line(l.a, l.b));
+    } else {
+      supports_.push_back(Support::arc(&p.curve.circle(), p.curve.is_upper()));
+      circles_.push_back(p.curve.circle_ptr());
+    }
+  }
+  // One owner per circle, sorted by address (curve() finds a support's there).
+  std::sort(circles_.begin(), circles_.end());
+  circles_.erase(std::unique(circles_.begin(), circles_.end()), circles_.end());
+  circles_.shrink_to_fit();
+}
+
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   Arrangement a;
   a.areas_ = std::make_shared<Arrangement::AreaCache>();
@@ -611,20 +628,7 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
   // that they and the sweep's structures are never in memory together; then the pieces go,
   // before the half-edges and faces are made.
-  a.supports_.reserve(pieces.pieces.size());
-  for (const Piece& p : pieces.pieces) {
-    if (p.curve.is_segment()) {
-      const XCurve::LinePoints l = p.curve.line_points();
-      a.supports_.push_back(Arrangement::Support::line(l.a, l.b));
-    } else {
-      a.supports_.push_back(Arrangement::Support::arc(&p.curve.circle(), p.curve.is_upper()));
-      a.circles_.push_back(p.curve.circle_ptr());
-    }
-  }
-  // One owner per circle, sorted by address (curve() finds a support's there).
-  std::sort(a.circles_.begin(), a.circles_.end());
-  a.circles_.erase(std::unique(a.circles_.begin(), a.circles_.end()), a.circles_.end());
-  a.circles_.shrink_to_fit();
+  a.make_supports(pieces.pieces);
   BigVector<Piece>().swap(pieces.pieces);
   builder.finish();
   if (options.validate) {

@@ -45,141 +45,83 @@ std::vector<std::uint32_t> x_ranks(const Arrangement& a) {
   return rank;
 }
 
-// The sweep over the boundary edges. Status lines are doubly linked lists over edge ids with two
-// sentinels, kBot = E and kTop = E + 1: one over all edges (to place vertices that have no edge to
-// their left, through Arrangement::below), one over the boundary edges only. A gap is keyed by the
-// boundary edge below it (kBot for the lowest).
+// The sweep over the boundary edges. Status lines are doubly linked lists over keys: kBot and kTop
+// (sentinels) and edge e as e + 2. One list holds all edges (to place vertices that have no edge
+// to their left, from the edge right below them), one the boundary edges only. A gap is keyed by
+// the boundary edge below it (kBot for the lowest). What drives it (the DCEL's vertices in order,
+// or the arrangement's sweep itself) adds each edge before the step at its left vertex.
 class RegionSweep {
  public:
-  RegionSweep(const Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& out)
-      : a_(a), merge_(o.merge), out_(out) {
-    const std::size_t ne = a.number_of_edges();
-    bot_ = static_cast<std::uint32_t>(ne);
-    top_ = bot_ + 1;
-    std::vector<bool> face_filled(a.number_of_faces());
-    for (std::size_t f = 0; f < a.number_of_faces(); ++f) face_filled[f] = is_filled(rule, a.faces()[f].winding);
-    boundary_.resize(ne);
-    filled_above_.resize(ne + 2, false);
-    for (std::uint32_t e = 0; e < ne; ++e) {
-      const bool above = face_filled[a.halfedge(HalfedgeId(2 * e)).face.index];
-      const bool below = face_filled[a.halfedge(HalfedgeId(2 * e + 1)).face.index];
-      boundary_[e] = above != below;
-      filled_above_[e] = above;
-      out_.boundary_edges += boundary_[e];
-    }
-    up_.assign(ne + 2, kNone);
-    down_.assign(ne + 2, kNone);
-    bup_.assign(ne + 2, kNone);
-    bdown_.assign(ne + 2, kNone);
-    up_[bot_] = bup_[bot_] = top_;
-    down_[top_] = bdown_[top_] = bot_;
-    gap_.assign(ne + 1, Gap{});
-    // About one piece per vertex (walls from every vertex); the per-vertex lists are reused.
-    out_.trapezoids.reserve(a.number_of_vertices());
+  static constexpr std::uint32_t kBot = 0, kTop = 1;
+
+  RegionSweep(bool merge, Decomposition& out) : merge_(merge), out_(out) {
+    nodes_.resize(2);
+    nodes_[kBot].up = nodes_[kBot].bup = kTop;
+    nodes_[kTop].down = nodes_[kTop].bdown = kBot;
     for (std::vector<std::uint32_t>* l : {&L_, &R_, &LB_, &RB_}) l->reserve(8);
     piece_index_.reserve(16);  // (a path of an SVG has a few; grown by copies from 1 it cost 4 each)
   }
-
-  void run() {
-    std::vector<EdgeId> left, right;
-    left.reserve(8);
-    right.reserve(8);
-    for (std::uint32_t v = 0; v < a_.number_of_vertices(); ++v) {
-      a_.incident_edges(VertexId(v), left, right);
-      step(v, left, right);
-    }
+  void reserve(std::size_t edges, std::size_t vertices) {
+    nodes_.reserve(edges + 2);
+    // About one piece per vertex (walls from every vertex).
+    out_.trapezoids.reserve(vertices);
+  }
+  // Edge e: whether it is a boundary edge (filled on one side only), whether its upper side is.
+  void add_edge(std::uint32_t e, bool boundary, bool filled_above) {
+    const std::uint32_t k = e + 2;
+    if (k >= nodes_.size()) nodes_.resize(k + 1);
+    nodes_[k].boundary = boundary;
+    nodes_[k].filled_above = filled_above;
+    out_.boundary_edges += boundary;
   }
 
- private:
-  struct Gap {
-    std::uint32_t open = kNone;  // the vertex whose wall is its left side
-    std::uint32_t bottom = kNone, top = kNone;  // its curves at that wall
-    std::uint32_t piece = kNone;  // its x-monotone piece (walls only at pointy vertices)
-  };
-
-  static void link(std::vector<std::uint32_t>& up, std::vector<std::uint32_t>& down, std::uint32_t below,
-                   const std::vector<std::uint32_t>& chain, std::uint32_t above) {
-    std::uint32_t prev = below;
-    for (const std::uint32_t e : chain) {
-      down[e] = prev;
-      up[prev] = e;
-      prev = e;
-    }
-    up[prev] = above;
-    down[above] = prev;
-  }
-
-  std::uint32_t new_piece() {
-    piece_index_.push_back(kNone);
-    return static_cast<std::uint32_t>(piece_index_.size() - 1);
-  }
-
-  void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
-    gap_[key] = Gap{v, key == bot_ ? kNone : key, top, piece};
-  }
-
-  // The gap keyed `key` ends at the wall of v, under `top`.
-  void close(std::uint32_t key, std::uint32_t top, std::uint32_t v) {
-    const Gap& g = gap_[key];
-    if (key == bot_ || !filled_above_[key]) return;
-    assert(top != top_ && g.open != kNone);
-    if (out_.x_rank[g.open] == out_.x_rank[v]) return;  // a wall of length zero in x
-    Trapezoid t;
-    t.left = VertexId(g.open);
-    t.right = VertexId(v);
-    t.bottom = EdgeId(g.bottom);
-    t.top = EdgeId(g.top);
-    t.bottom_end = EdgeId(key);
-    t.top_end = EdgeId(top);
-    if (piece_index_[g.piece] == kNone) piece_index_[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
-    t.piece = piece_index_[g.piece];
-    out_.trapezoids.push_back(t);
-  }
-
-  void step(std::uint32_t v, const std::vector<EdgeId>& left, const std::vector<EdgeId>& right) {
+  // Vertex v with the edges arriving from the left and those leaving to the right (each bottom to
+  // top; edge ids, read by edge_index), and, when none arrive, the edge right below v (kNone for
+  // none). same(e1, e2): whether two edges through v lie on one line or circle half.
+  template <class Left, class Right, class Same>
+  void step(std::uint32_t v, const Left& left, const Right& right, std::uint32_t below_edge, const Same& same) {
     // The full status line.
     L_.clear();
     R_.clear();
-    for (const EdgeId e : left) L_.push_back(e.index);
-    for (const EdgeId e : right) R_.push_back(e.index);
+    for (const auto& e : left) L_.push_back(edge_index(e) + 2);
+    for (const auto& e : right) R_.push_back(edge_index(e) + 2);
     std::uint32_t below, above;
     if (!L_.empty()) {
-      below = down_[L_.front()];
-      above = up_[L_.back()];
+      below = nodes_[L_.front()].down;
+      above = nodes_[L_.back()].up;
 #ifndef NDEBUG
-      for (std::size_t i = 0; i + 1 < L_.size(); ++i) assert(up_[L_[i]] == L_[i + 1]);
+      for (std::size_t i = 0; i + 1 < L_.size(); ++i) assert(nodes_[L_[i]].up == L_[i + 1]);
 #endif
     } else {
-      const EdgeId b = a_.below(VertexId(v));
-      below = b.valid() ? b.index : bot_;
-      above = up_[below];
+      below = below_edge == kNone ? kBot : below_edge + 2;
+      above = nodes_[below].up;
     }
-    link(up_, down_, below, R_, above);
+    link<&Node::up, &Node::down>(below, R_, above);
 
     // The boundary status line.
     LB_.clear();
     RB_.clear();
     for (const std::uint32_t e : L_)
-      if (boundary_[e]) LB_.push_back(e);
+      if (nodes_[e].boundary) LB_.push_back(e);
     for (const std::uint32_t e : R_)
-      if (boundary_[e]) RB_.push_back(e);
+      if (nodes_[e].boundary) RB_.push_back(e);
     if (LB_.empty() && RB_.empty()) return;
     ++out_.walls;
     std::uint32_t bbelow;
     if (!LB_.empty()) {
-      bbelow = bdown_[LB_.front()];
+      bbelow = nodes_[LB_.front()].bdown;
     } else {
       bbelow = below;
-      while (bbelow != bot_ && !boundary_[bbelow]) {
-        bbelow = down_[bbelow];
+      while (bbelow != kBot && !nodes_[bbelow].boundary) {
+        bbelow = nodes_[bbelow].down;
         ++out_.locate_steps;
       }
     }
-    const std::uint32_t babove = LB_.empty() ? bup_[bbelow] : bup_[LB_.back()];
+    const std::uint32_t babove = LB_.empty() ? nodes_[bbelow].bup : nodes_[LB_.back()].bup;
 
     if (LB_.empty()) {  // v splits the gap it lies in
       close(bbelow, babove, v);
-      link(bup_, bdown_, bbelow, RB_, babove);
+      link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
       open(bbelow, RB_.front(), v, new_piece());
       for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
       open(RB_.back(), babove, v, new_piece());
@@ -189,43 +131,94 @@ class RegionSweep {
       close(bbelow, LB_.front(), v);
       for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
       close(LB_.back(), babove, v);
-      link(bup_, bdown_, bbelow, RB_, babove);
+      link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
       open(bbelow, babove, v, new_piece());
       return;
     }
     // Edges on both sides. The lowest and highest gaps go on through v when their curve at v goes
     // on along the same support. Either way they stay in their x-monotone pieces: the two curves
     // beside each of those walls lie on opposite sides of v, so v is not pointy towards them.
-    const bool lower_on = merge_ && same_support(a_, LB_.front(), RB_.front());
-    const bool upper_on = merge_ && same_support(a_, LB_.back(), RB_.back());
+    const bool lower_on = merge_ && same(LB_.front() - 2, RB_.front() - 2);
+    const bool upper_on = merge_ && same(LB_.back() - 2, RB_.back() - 2);
     std::uint32_t lower_piece = kNone, upper_piece = kNone;
     if (!lower_on) {
       close(bbelow, LB_.front(), v);
-      lower_piece = gap_[bbelow].piece;
+      lower_piece = nodes_[bbelow].gap.piece;
     }
     for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
-    const Gap upper_gap = gap_[LB_.back()];
+    const Gap upper_gap = nodes_[LB_.back()].gap;
     if (!upper_on) {
       close(LB_.back(), babove, v);
       upper_piece = upper_gap.piece;
     }
-    link(bup_, bdown_, bbelow, RB_, babove);
+    link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
     if (!lower_on) open(bbelow, RB_.front(), v, lower_piece);
     for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
     if (upper_on) {
-      gap_[RB_.back()] = upper_gap;
+      nodes_[RB_.back()].gap = upper_gap;
     } else {
       open(RB_.back(), babove, v, upper_piece);
     }
   }
 
-  const Arrangement& a_;
+ private:
+  struct Gap {
+    std::uint32_t open = kNone;  // the vertex whose wall is its left side
+    std::uint32_t bottom = kNone, top = kNone;  // its curves at that wall (keys)
+    std::uint32_t piece = kNone;  // its x-monotone piece (walls only at pointy vertices)
+  };
+  // Per key: its neighbours in both status lines, the gap above it, and its sides.
+  struct Node {
+    std::uint32_t up = kNone, down = kNone, bup = kNone, bdown = kNone;
+    Gap gap;
+    bool boundary = false, filled_above = false;
+  };
+
+  static std::uint32_t edge_index(EdgeId e) { return e.index; }
+  static std::uint32_t edge_index(const SweepVisitor::Opened& o) { return o.edge; }
+
+  template <std::uint32_t Node::*Up, std::uint32_t Node::*Down>
+  void link(std::uint32_t below, const std::vector<std::uint32_t>& chain, std::uint32_t above) {
+    std::uint32_t prev = below;
+    for (const std::uint32_t e : chain) {
+      nodes_[e].*Down = prev;
+      nodes_[prev].*Up = e;
+      prev = e;
+    }
+    nodes_[prev].*Up = above;
+    nodes_[above].*Down = prev;
+  }
+
+  std::uint32_t new_piece() {
+    piece_index_.push_back(kNone);
+    return static_cast<std::uint32_t>(piece_index_.size() - 1);
+  }
+
+  void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
+    nodes_[key].gap = Gap{v, key == kBot ? kNone : key, top, piece};
+  }
+
+  // The gap keyed `key` ends at the wall of v, under `top`.
+  void close(std::uint32_t key, std::uint32_t top, std::uint32_t v) {
+    if (key == kBot || !nodes_[key].filled_above) return;
+    const Gap& g = nodes_[key].gap;
+    assert(top != kTop && g.open != kNone);
+    if (out_.x_rank[g.open] == out_.x_rank[v]) return;  // a wall of length zero in x
+    Trapezoid t;
+    t.left = VertexId(g.open);
+    t.right = VertexId(v);
+    t.bottom = EdgeId(g.bottom - 2);
+    t.top = EdgeId(g.top - 2);
+    t.bottom_end = EdgeId(key - 2);
+    t.top_end = EdgeId(top - 2);
+    if (piece_index_[g.piece] == kNone) piece_index_[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
+    t.piece = piece_index_[g.piece];
+    out_.trapezoids.push_back(t);
+  }
+
   const bool merge_;
   Decomposition& out_;
-  std::uint32_t bot_ = 0, top_ = 0;
-  std::vector<bool> boundary_, filled_above_;
-  std::vector<std::uint32_t> up_, down_, bup_, bdown_;
-  std::vector<Gap> gap_;
+  std::vector<Node> nodes_;
   std::vector<std::uint32_t> piece_index_;  // piece id -> index among the emitted ones
   std::vector<std::uint32_t> L_, R_, LB_, RB_;
 };
@@ -272,8 +265,25 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
   Decomposition d;
   d.rule = rule;
   d.x_rank = x_ranks(a);
-  RegionSweep sweep(a, rule, options, d);
-  sweep.run();
+  RegionSweep sweep(options.merge, d);
+  const std::size_t ne = a.number_of_edges();
+  sweep.reserve(ne, a.number_of_vertices());
+  std::vector<bool> face_filled(a.number_of_faces());
+  for (std::size_t f = 0; f < a.number_of_faces(); ++f) face_filled[f] = is_filled(rule, a.faces()[f].winding);
+  for (std::uint32_t e = 0; e < ne; ++e) {
+    const bool above = face_filled[a.halfedge(HalfedgeId(2 * e)).face.index];
+    const bool below = face_filled[a.halfedge(HalfedgeId(2 * e + 1)).face.index];
+    sweep.add_edge(e, above != below, above);
+  }
+  std::vector<EdgeId> left, right;
+  left.reserve(8);
+  right.reserve(8);
+  const auto same = [&a](std::uint32_t e1, std::uint32_t e2) { return same_support(a, e1, e2); };
+  for (std::uint32_t v = 0; v < a.number_of_vertices(); ++v) {
+    a.incident_edges(VertexId(v), left, right);
+    const EdgeId b = left.empty() ? a.below(VertexId(v)) : EdgeId();
+    sweep.step(v, left, right, b.valid() ? b.index : kNone, same);
+  }
   return d;
 }
 

@@ -256,6 +256,7 @@ struct Strand {
   std::uint32_t left_rank = 0;
   std::vector<std::uint32_t> below_of;  // vertices right above it, waiting for its edge id
   std::uint32_t piece = 0;              // the input piece whose support it lies on
+  std::uint32_t opened = kNone;         // its edge's opening number (SweepVisitor::strands)
   bool in_status = false;               // in the status line (then `at` is its place there)
   std::uint32_t generation = 0;         // bumped when the slot is reused
   std::uint32_t mark = 0;               // event number that last listed it as ending there
@@ -327,12 +328,17 @@ class Sweep {
         pieces_(pieces),
         events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
-        tested_(&live_) {
+        tested_(&live_),
+        wants_strands_(visitor.wants_strands()) {
     live_.assign(pieces.size(), kNone);
     // Room for the strands of a small sweep (at most one per piece and its splits in flight),
     // so that their slots do not grow by copies; a large one grows as its status line does.
     strands_.reserve(std::min<std::size_t>(pieces.size() + 4, 256));
     for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
+    if (wants_strands_) {
+      opened_left_.reserve(16);
+      opened_right_.reserve(16);
+    }
     // (Pieces that sort_pieces() put in left-end order need no sort: one pass checks it.)
     bool sorted = true;
     for (std::size_t i = 1; i < pieces.size() && sorted; ++i) sorted = !xy_less(pieces[i].curve.left(), pieces[i - 1].curve.left());
@@ -431,6 +437,7 @@ class Sweep {
     current_vertex_ = v;
     visitor_.vertex(v, p, static_cast<std::uint32_t>(ending.size()), static_cast<std::uint32_t>(right.size()));
     if (ending.empty() && block.below != kNone) strands_[block.below].below_of.push_back(v);
+    if (wants_strands_) report_strands(v, block.below);
     for (std::uint32_t k = 0; k < right.size(); ++k) {
       strands_[right[k]].left_vertex = v;
       strands_[right[k]].left_rank = k;
@@ -473,6 +480,22 @@ class Sweep {
       find_intersections(s, next, p, v);
       s = next;
     }
+  }
+
+  // SweepVisitor::strands for the event just reported as vertex v (ending_ and right_ in order).
+  void report_strands(std::uint32_t v, std::uint32_t below) {
+    opened_left_.clear();
+    for (const std::uint32_t s : ending_) opened_left_.push_back(strands_[s].opened);
+    opened_right_.clear();
+    for (const std::uint32_t s : right_) {
+      Strand& st = strands_[s];
+      st.opened = opened_count_++;
+      int crossing = 0;
+      for (const CurveRef& r : st.refs.view()) crossing += r.rightward ? 1 : -1;
+      opened_right_.push_back(SweepVisitor::Opened{st.opened, crossing, st.piece});
+    }
+    const std::uint32_t b = ending_.empty() && below != kNone ? strands_[below].opened : SweepVisitor::kNoEdge;
+    visitor_.strands(v, opened_left_.data(), opened_left_.size(), opened_right_.data(), opened_right_.size(), b);
   }
 
   bool is_current(std::uint32_t s, std::uint32_t generation) const {
@@ -746,6 +769,10 @@ class Sweep {
   std::size_t bundles_ = 0;            // bundles alive (locate() tests unmarked neighbours then)
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
+  const bool wants_strands_;
+  std::uint32_t opened_count_ = 0;                       // edges opened (SweepVisitor::strands)
+  std::vector<std::uint32_t> opened_left_;               // report_strands' lists, reused
+  std::vector<SweepVisitor::Opened> opened_right_;
   XIntersection crossing_;                                // find_intersections' result, reused
 
   friend struct StatusLess;

@@ -200,11 +200,14 @@ class Arrangement {
 
  private:
   friend class ArrangementBuilder;
+  friend class SweepDecomposer;  // decompose.cpp: vertices, edges and supports only (no DCEL)
   friend Arrangement build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
   struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
   const std::vector<double>& areas() const;
   std::vector<double> compute_areas() const;
   double cycle_area(HalfedgeId s, const BigVector<Point>& at) const;
+  // One support per piece, in their order (edges name them by it), and the circles' owners.
+  void make_supports(const BigVector<Piece>& pieces);
   // Arrays that reach megabytes are BigVectors (kernel/huge_pages.hpp: fewer page faults).
   BigVector<Vertex> vertices_;
   BigVector<Halfedge> halfedges_;

@@ -82,6 +82,24 @@ class SweepVisitor {
   /// For a vertex with no edges to its left: the edge right below it (reported once that edge is
   /// known), or nothing when nothing lies below (the unbounded face).
   virtual void below(std::uint32_t v, std::uint32_t e) = 0;
+
+  /// Visitors that follow the status line itself (the decomposition done during the sweep, without
+  /// a DCEL) return true; the sweep then numbers the edges a second way, in the order it opens
+  /// them (when it leaves their left vertex), and calls strands() right after each vertex().
+  virtual bool wants_strands() const { return false; }
+  /// An edge as it leaves vertex v: its number in opening order, the sum over its input curves of
+  /// +1 (running left to right) or -1, and the input piece whose support it lies on.
+  struct Opened {
+    std::uint32_t edge;
+    int crossing;
+    std::uint32_t piece;
+  };
+  /// At vertex v: the edges arriving from the left (their opening numbers) and those leaving to the
+  /// right, each bottom to top, and the edge right below v (opening number; kNoEdge when nothing
+  /// lies below, or when edges arrive from the left).
+  static constexpr std::uint32_t kNoEdge = 0xffffffffu;
+  virtual void strands(std::uint32_t /*v*/, const std::uint32_t* /*left*/, std::size_t /*n_left*/,
+                       const Opened* /*right*/, std::size_t /*n_right*/, std::uint32_t /*below*/) {}
 };
 
 struct SweepStats {
