@@ -80,16 +80,16 @@ struct Ours {
 Ours run_ours(const std::vector<Path>& paths, bool triangles) {
   Ours o;
   for (const Path& p : paths) {
+    if (triangles) {  // decomposed during the arrangement's sweep, no DCEL (decompose.hpp)
+      const auto t = triangulate(p.records, p.rule);
+      o.triangles += t.value().triangles.size();
+      o.area += total_area(t.value());
+      continue;
+    }
     const Arrangement a = build_arrangement(p.records);
     const Decomposition d = decompose(a, p.rule).value();
     o.trapezoids += d.trapezoids.size();
-    if (triangles) {
-      const auto t = triangulate(a, d);
-      o.triangles += t->triangles.size();
-      o.area += total_area(*t);
-    } else {
-      o.area += total_area(a, d);
-    }
+    o.area += total_area(a, d);
   }
   return o;
 }

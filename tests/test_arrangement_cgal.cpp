@@ -165,10 +165,19 @@ TEST_CASE("CGAL: the bundled SVGs decomposed path by path with their own fill ru
       const double expected = evenodd ? *r.area_evenodd : *r.area_nonzero;
       INFO("pieces " << total_area(a, d) << " vs CGAL " << expected);
       CHECK(close_areas(total_area(a, d), expected));
+      // The triangles made during the sweep (no DCEL) are the DCEL pipeline's, bit for bit.
+      const auto swept = triangulate(records, evenodd ? FillRule::EvenOdd : FillRule::NonZero);
+      const auto t = triangulate(a, d);
+      REQUIRE(swept.ok() == t.has_value());
       if (m == approx::Method::Lines) {
-        const auto t = triangulate(a, d);
         REQUIRE(t);
         CHECK(close_areas(total_area(*t), expected));
+        CHECK(swept->triangles == t->triangles);
+        REQUIRE(swept->vertices.size() == t->vertices.size());
+        bool same = true;
+        for (std::size_t k = 0; k < t->vertices.size(); ++k)
+          same = same && swept->vertices[k].x == t->vertices[k].x && swept->vertices[k].y == t->vertices[k].y;
+        CHECK(same);
       }
     }
   });

@@ -45,6 +45,33 @@ Decomposition decomposed(const Arrangement& a, FillRule r, bool merge = true) {
 
 bool close_rel(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::max(std::fabs(a), std::fabs(b))); }
 
+// triangulate(records, ...), the decomposition done during the sweep, against the DCEL's pipeline
+// on the same input: the same corners (bit for bit) and the same triangles, in the same order; an
+// error exactly where the DCEL's triangulation has none.
+void check_swept(const Arrangement& a, const std::vector<CurveRecord>& c, FillRule r, bool merge) {
+  DecomposeOptions o;
+  o.merge = merge;
+  const Decomposition d = decomposed(a, r, merge);
+  for (const TriangleMethod method : {TriangleMethod::Trapezoids, TriangleMethod::Monotone}) {
+    INFO("swept, method " << (method == TriangleMethod::Monotone ? "monotone" : "trapezoids") << ", merge " << merge);
+    const auto dcel = triangulate(a, d, method);
+    const auto swept = triangulate(c, r, method, o);
+    REQUIRE(swept.ok() == dcel.has_value());
+    if (!dcel) {
+      CHECK(swept.error().message.find("arc") != std::string::npos);
+      continue;
+    }
+    CHECK(swept->fallback_pieces == dcel->fallback_pieces);
+    REQUIRE(swept->vertices.size() == dcel->vertices.size());
+    REQUIRE(swept->triangles.size() == dcel->triangles.size());
+    bool same_vertices = true;
+    for (std::size_t i = 0; i < dcel->vertices.size(); ++i)
+      same_vertices = same_vertices && swept->vertices[i].x == dcel->vertices[i].x && swept->vertices[i].y == dcel->vertices[i].y;
+    CHECK(same_vertices);
+    CHECK(swept->triangles == dcel->triangles);
+  }
+}
+
 // Everything that must hold for any closed input, under every rule, merged or not.
 void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool exact_slabs) {
   INFO(name << " (" << c.size() << " curves)");
@@ -53,6 +80,8 @@ void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool 
   for (const FillRule r : kRules) {
     INFO("rule " << to_string(r));
     const Decomposition m = decomposed(a, r, true), u = decomposed(a, r, false);
+    check_swept(a, c, r, true);
+    check_swept(a, c, r, false);
     CHECK(m.trapezoids.size() <= u.trapezoids.size());
     CHECK(m.monotone_pieces <= m.trapezoids.size());
     CHECK(m.monotone_pieces == u.monotone_pieces);
@@ -208,6 +237,20 @@ TEST_CASE("decompose: open curves have no filled region", "[decompose]") {
   const auto d = decompose(a, FillRule::NonZero);
   REQUIRE_FALSE(d.ok());
   CHECK(d.error().message.find("closed") != std::string::npos);
+}
+
+TEST_CASE("triangulate during the sweep: open curves are an error", "[decompose]") {
+  const auto t = triangulate(std::vector<CurveRecord>{Segment{{0, 0}, {1, 1}}, Segment{{1, 1}, {2, 0}}}, FillRule::NonZero);
+  REQUIRE_FALSE(t.ok());
+  CHECK(t.error().message.find("closed") != std::string::npos);
+  // Open only in the last vertex: the error still comes (no triangles of a half-made region).
+  const auto u = triangulate(std::vector<CurveRecord>{Segment{{0, 0}, {2, 0}}, Segment{{2, 0}, {1, 1}},
+                                                      Segment{{1, 1}, {0, 0}}, Segment{{3, 0}, {4, 1}}},
+                             FillRule::NonZero);
+  REQUIRE_FALSE(u.ok());
+  const auto none = triangulate(std::vector<CurveRecord>{}, FillRule::EvenOdd);
+  REQUIRE(none.ok());
+  CHECK(none->triangles.empty());
 }
 
 TEST_CASE("decompose: families, exact slab check", "[decompose]") {

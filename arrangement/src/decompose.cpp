@@ -3,7 +3,6 @@
 
 #include <cassert>
 #include <cmath>
-#include <unordered_map>
 
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/constructions.hpp>
@@ -69,7 +68,8 @@ class RegionSweep {
   // Edge e: whether it is a boundary edge (filled on one side only), whether its upper side is.
   void add_edge(std::uint32_t e, bool boundary, bool filled_above) {
     const std::uint32_t k = e + 2;
-    if (k >= nodes_.size()) nodes_.resize(k + 1);
+    if (k == nodes_.size()) nodes_.emplace_back();  // (edges arrive in order during the sweep)
+    else if (k > nodes_.size()) nodes_.resize(k + 1);
     nodes_[k].boundary = boundary;
     nodes_[k].filled_above = filled_above;
     out_.boundary_edges += boundary;
@@ -139,7 +139,9 @@ class RegionSweep {
     // on along the same support. Either way they stay in their x-monotone pieces: the two curves
     // beside each of those walls lie on opposite sides of v, so v is not pointy towards them.
     const bool lower_on = merge_ && same(LB_.front() - 2, RB_.front() - 2);
-    const bool upper_on = merge_ && same(LB_.back() - 2, RB_.back() - 2);
+    // (one boundary edge on each side, the common case: the same pair)
+    const bool upper_on = LB_.size() == 1 && RB_.size() == 1 ? lower_on
+                                                              : merge_ && same(LB_.back() - 2, RB_.back() - 2);
     std::uint32_t lower_piece = kNone, upper_piece = kNone;
     if (!lower_on) {
       close(bbelow, LB_.front(), v);
@@ -175,6 +177,7 @@ class RegionSweep {
   };
 
   static std::uint32_t edge_index(EdgeId e) { return e.index; }
+  static std::uint32_t edge_index(std::uint32_t e) { return e; }
   static std::uint32_t edge_index(const SweepVisitor::Opened& o) { return o.edge; }
 
   template <std::uint32_t Node::*Up, std::uint32_t Node::*Down>
@@ -331,7 +334,8 @@ class Corners {
  public:
   Corners(const Arrangement& a, const std::uint32_t* x_rank, Triangulation& out)
       : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())),
-        slot_(3 * a.number_of_vertices(), kNone), wall_edge_(2 * a.number_of_vertices(), kNone) {}
+        slot_(3 * a.number_of_vertices(), kNone), wall_edge_(2 * a.number_of_vertices(), kNone),
+        exact_slot_(2 * a.number_of_vertices(), kNone) {}
   // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
   // V + 2u (+1) the wall points below (above) u.
   std::uint32_t key(std::uint32_t e, VertexId u, bool left_wall, bool top) {
@@ -363,14 +367,17 @@ class Corners {
   bool x_less(std::uint32_t p, std::uint32_t q) const { return x_rank_[vertex_of(p)] < x_rank_[vertex_of(q)]; }
   // The exact point: the vertex itself, or (made on first use) the point of the edge's line at the
   // wall's x.
-  const RootPoint& exact(std::uint32_t key) {
-    if (is_vertex(key)) return a_.vertex(VertexId(key)).point;
-    auto it = exact_.find(key);
-    if (it == exact_.end()) {
-      const Arrangement::Support& s = a_.support(a_.edges()[wall_edge_[key - nv_]].support);
-      it = exact_.emplace(key, point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point)).first;
-    }
-    return it->second;
+  // (Valid until the next make_exact: all of a predicate's corners are made first.)
+  const RootPoint& exact(std::uint32_t key) const {
+    return is_vertex(key) ? a_.vertex(VertexId(key)).point : exact_[exact_slot_[key - nv_]];
+  }
+  void make_exact(std::uint32_t key) {
+    if (is_vertex(key)) return;
+    std::uint32_t& i = exact_slot_[key - nv_];
+    if (i != kNone) return;
+    const Arrangement::Support& s = a_.support(a_.edges()[wall_edge_[key - nv_]].support);
+    i = static_cast<std::uint32_t>(exact_.size());
+    exact_.push_back(point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point));
   }
 
  private:
@@ -380,7 +387,8 @@ class Corners {
   Triangulation& out_;
   std::uint32_t nv_;
   std::vector<std::uint32_t> slot_, wall_edge_;
-  std::unordered_map<std::uint32_t, RootPoint> exact_;  // wall points needed exactly (few)
+  std::vector<std::uint32_t> exact_slot_;  // per wall point: its index in exact_, or kNone
+  std::vector<RootPoint> exact_;           // wall points needed exactly (few)
 };
 
 struct PieceCorners {
@@ -471,6 +479,9 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   tris.clear();
   bool ok = true;
   const auto orient = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    corners.make_exact(p);
+    corners.make_exact(q);
+    corners.make_exact(r);
     const std::optional<Orientation> o = orientation(corners.exact(p), corners.exact(q), corners.exact(r));
     if (!o) ok = false;
     return o.value_or(Collinear);
@@ -493,7 +504,9 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
       while (!st.empty()) {
         const Orientation o = orient(st.back().k(), v.k(), u[k].k());
         if (u[k].upper() ? o != RightTurn : o != LeftTurn) break;
-        emit(st.back().k(), v.k(), u[k].k());
+        // (its orientation is o, just decided: not tested again)
+        if (o == LeftTurn) push_triangle(tris, st.back().k(), v.k(), u[k].k());
+        else push_triangle(tris, st.back().k(), u[k].k(), v.k());
         v = st.back();
         st.pop_back();
       }
@@ -547,6 +560,118 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
     }
   }
   return out;
+}
+
+// The decomposition done during the arrangement's sweep (SweepVisitor::strands): each edge's
+// winding numbers follow from the edge below it as it opens, so the region sweep needs no faces.
+// The arrangement it fills has vertices, edges (numbered in opening order) and supports only,
+// what corners and triangles are made from; it never leaves triangulate() below.
+class SweepDecomposer final : public SweepVisitor {
+ public:
+  static Result<Triangulation> run(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,
+                                   const DecomposeOptions& options) {
+    Pieces pieces = make_pieces(records);
+    if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
+    Arrangement a;
+    a.make_supports(pieces.pieces);
+    Decomposition d;
+    d.rule = rule;
+    SweepDecomposer visitor(a, rule, options, d, 4 * pieces.pieces.size() + 2);
+    sweep(pieces.pieces, visitor);
+    if (!visitor.closed_)
+      return Error{Error::Kind::Value,
+                   "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
+    a.closed_ = true;
+    std::optional<Triangulation> t = triangulate(a, d, method);
+    if (!t)
+      return Error{Error::Kind::Value,
+                   "the filled region has a side on a circular arc: triangles need straight edges (flatten the arcs)",
+                   "", 0};
+    return std::move(*t);
+  }
+
+  bool wants_strands() const override { return true; }
+
+  void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override {
+    // Decomposition::x_rank as the vertices arrive (x_ranks() does the same after a build).
+    std::uint32_t r = 0;
+    if (!a_.vertices_.empty()) {
+      const RootPoint& q = a_.vertices_.back().point;
+      const bool same = p.is_double() && q.is_double() ? p.to_point().x == q.to_point().x
+                                                       : compare_x(p, q) == Comparison::Equal;
+      r = d_.x_rank.back() + (same ? 0 : 1);
+    }
+    d_.x_rank.push_back(r);
+    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId(), EdgeId()});
+  }
+  void edge(std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t,
+            CurveRefs) override {}
+  void below(std::uint32_t, std::uint32_t) override {}
+
+  void strands(std::uint32_t v, const std::uint32_t* left, std::size_t n_left, const Opened* right,
+               std::size_t n_right, std::uint32_t below) override {
+    if (!closed_) return;
+    int in = 0;
+    for (std::size_t i = 0; i < n_left; ++i) {
+      a_.edges_[left[i]].right = VertexId(v);
+      in += crossing_[left[i]];
+    }
+    // The winding number right below the edges leaving v.
+    int w = n_left > 0 ? winding_above_[left[0]] - crossing_[left[0]] : below == kNoEdge ? 0 : winding_above_[below];
+    int out = 0;
+    for (std::size_t i = 0; i < n_right; ++i) {
+      const Opened& o = right[i];
+      assert(o.edge == a_.edges_.size());
+      Arrangement::Edge& e = a_.edges_.emplace_back();
+      e.left = VertexId(v);
+      e.support = o.piece;
+      const bool filled_below = is_filled(rule_, w);
+      w += o.crossing;
+      const bool filled_above = is_filled(rule_, w);
+      crossing_.push_back(o.crossing);
+      winding_above_.push_back(w);
+      regions_.add_edge(o.edge, filled_above != filled_below, filled_above);
+      out += o.crossing;
+    }
+    if (in != out) {  // curve ends that do not pair up at v: no winding numbers from here on
+      closed_ = false;
+      return;
+    }
+    const auto same = [this](std::uint32_t e1, std::uint32_t e2) { return same_support(a_, e1, e2); };
+    regions_.step(v, Span<std::uint32_t>{left, left + n_left}, Span<Opened>{right, right + n_right},
+                  n_left > 0 ? kNone : below, same);
+  }
+
+ private:
+  template <class T>
+  struct Span {
+    const T* first;
+    const T* last;
+    const T* begin() const { return first; }
+    const T* end() const { return last; }
+  };
+
+  SweepDecomposer(Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& d, std::size_t guess)
+      : a_(a), rule_(rule), d_(d), regions_(o.merge, d) {
+    a_.vertices_.reserve(guess);
+    a_.edges_.reserve(guess);
+    d_.x_rank.reserve(guess);
+    crossing_.reserve(guess);
+    winding_above_.reserve(guess);
+    regions_.reserve(guess, guess);
+  }
+
+  Arrangement& a_;
+  const FillRule rule_;
+  Decomposition& d_;
+  RegionSweep regions_;
+  std::vector<int> crossing_, winding_above_;  // per edge (opening order)
+  bool closed_ = true;
+};
+
+Result<Triangulation> triangulate(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,
+                                  const DecomposeOptions& options) {
+  return SweepDecomposer::run(records, rule, method, options);
 }
 
 double total_area(const Triangulation& t) {

@@ -105,4 +105,13 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
                                          TriangleMethod method = TriangleMethod::Monotone);
 double total_area(const Triangulation& t);
 
+/// Triangles of the filled region of closed curves under a fill rule, from the records directly:
+/// the decomposition is done during the arrangement's own sweep (the status line gives each edge's
+/// winding numbers as it opens), with no half-edges or faces made. The same triangles, corners and
+/// order as triangulate(build_arrangement(records), decompose(...).value(), method); an error
+/// when the curves are not closed or a piece of the filled region has an arc side.
+Result<Triangulation> triangulate(const std::vector<CurveRecord>& records, FillRule rule,
+                                  TriangleMethod method = TriangleMethod::Monotone,
+                                  const DecomposeOptions& options = {});
+
 }  // namespace arcsweep
