@@ -545,3 +545,41 @@ TEST_CASE("compare_x of a rational point against double points of every exponent
   set_force_exact(false);
   CHECK(equal == 6000);
 }
+
+TEST_CASE("orientation's exact stage for rational points agrees with rational arithmetic", "[kernel][predicates][degenerate]") {
+  // The exact stage multiplies numerators and denominators out (no rational arithmetic): check it,
+  // with the filters off, against the determinant in rationals, on rational points with unrelated
+  // denominators, mixed with double points, and on exactly collinear triples (a point a rational
+  // fraction of the way between two others, and the same with the points permuted).
+  Rng rng(91);
+  std::uniform_int_distribution<int> num(-1000000, 1000000), den(1, 999983);
+  const auto rational = [&] { return Rational(num(rng), den(rng)); };
+  const auto det = [](const Rational* p) {
+    return sgn((p[0] - p[4]) * (p[3] - p[5]) - (p[1] - p[5]) * (p[2] - p[4]));
+  };
+  int collinear = 0, checked = 0;
+  set_force_exact(true);
+  for (int i = 0; i < 3000; ++i) {
+    Rational c[6];
+    for (Rational& v : c) v = rational();
+    if (i % 5 == 1) {  // one double point
+      c[2] = Rational(std::ldexp(num(rng), -num(rng) % 40));
+      c[3] = Rational(double(num(rng)));
+    }
+    if (i % 3 == 0) {  // c on the line through a and b: c = a + t (b - a)
+      const Rational t = rational();
+      c[4] = c[0] + t * (c[2] - c[0]);
+      c[5] = c[1] + t * (c[3] - c[1]);
+    }
+    const RootPoint a(c[0], c[1]), b(c[2], c[3]), p(c[4], c[5]);
+    const int expected = det(c);
+    collinear += expected == 0;
+    CHECK(to_int(orientation(a, b, p).value()) == expected);
+    CHECK(to_int(orientation(b, p, a).value()) == expected);  // a rotation keeps the sign
+    CHECK(to_int(orientation(b, a, p).value()) == -expected);
+    ++checked;
+  }
+  set_force_exact(false);
+  CHECK(checked == 3000);
+  CHECK(collinear >= 1000);
+}

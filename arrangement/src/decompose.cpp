@@ -365,6 +365,19 @@ class Corners {
   }
   // Whether corner p lies strictly left of corner q (by the x of their vertices).
   bool x_less(std::uint32_t p, std::uint32_t q) const { return x_rank_[vertex_of(p)] < x_rank_[vertex_of(q)]; }
+  // The orientation of three corners when two of them stand on one vertical line, from the ranks
+  // and the order along the line, without geometry: with q.x == r.x == X, (q - p) x (r - p) is
+  // (X - p.x)(r.y - q.y). nullopt when no two share an x, or their order along it is not known
+  // combinatorially.
+  std::optional<Orientation> vertical_orientation(std::uint32_t p, std::uint32_t q, std::uint32_t r) const {
+    const std::uint32_t xp = x_rank_[vertex_of(p)], xq = x_rank_[vertex_of(q)], xr = x_rank_[vertex_of(r)];
+    if (xp == xq && xq == xr) return Collinear;
+    // Rotations keep the orientation: put the pair on one vertical line last.
+    if (xq == xr) return turn(xp, xq, q, r);
+    if (xr == xp) return turn(xq, xr, r, p);
+    if (xp == xq) return turn(xr, xp, p, q);
+    return std::nullopt;
+  }
   // The exact point: the vertex itself, or (made on first use) the point of the edge's line at the
   // wall's x.
   // (Valid until the next make_exact: all of a predicate's corners are made first.)
@@ -382,6 +395,22 @@ class Corners {
 
  private:
   std::uint32_t vertex_of(std::uint32_t key) const { return key < nv_ ? key : (key - nv_) / 2; }
+  // The order of two corners on one vertical line, bottom to top: vertices with equal x are
+  // numbered bottom to top (xy order), and the wall points of vertex u lie below u (2u) and above
+  // it (2u + 1). 0 when it does not follow from the keys (a wall point against another vertex).
+  int rise(std::uint32_t q, std::uint32_t r) const {
+    const auto height = [this](std::uint32_t k) { return k < nv_ ? 3 * std::uint64_t{k} + 1 : 3 * std::uint64_t{(k - nv_) / 2} + ((k - nv_) % 2 ? 2 : 0); };
+    const bool q_wall = q >= nv_, r_wall = r >= nv_;
+    if ((q_wall || r_wall) && vertex_of(q) != vertex_of(r)) return 0;
+    const std::uint64_t hq = height(q), hr = height(r);
+    return hr > hq ? 1 : hr < hq ? -1 : 0;
+  }
+  // (X - p.x)(r.y - q.y) as a sign: xo the odd corner's rank, x the pair's.
+  std::optional<Orientation> turn(std::uint32_t xo, std::uint32_t x, std::uint32_t q, std::uint32_t r) const {
+    const int up = rise(q, r);
+    if (up == 0) return q == r ? std::optional<Orientation>(Collinear) : std::nullopt;
+    return (x > xo) == (up > 0) ? LeftTurn : RightTurn;
+  }
   const Arrangement& a_;
   const std::uint32_t* x_rank_;  // Decomposition::x_rank
   Triangulation& out_;
@@ -479,6 +508,7 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   tris.clear();
   bool ok = true;
   const auto orient = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    if (const std::optional<Orientation> v = corners.vertical_orientation(p, q, r)) return *v;
     corners.make_exact(p);
     corners.make_exact(q);
     corners.make_exact(r);

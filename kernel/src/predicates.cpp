@@ -286,6 +286,38 @@ namespace {
 }
 }  // namespace
 
+// The exact stage for three rational points: the sign of (a - c) x (b - c) on integers. Every
+// coordinate is n/d with d > 0 (GMP's canonical form), so with the differences
+// (a - c).x = (n_ax d_cx - n_cx d_ax) / (d_ax d_cx) and so on, the sign is that of
+// N(ax) N(by) D(ay) D(bx) - N(ay) N(bx) D(ax) D(by): products of integers, no gcd per
+// operation (rational arithmetic canonicalises every intermediate result).
+[[gnu::noinline, gnu::cold]] Sign orientation_rational(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
+  Rational own[6];  // double points' coordinates
+  const Rational* q[6];
+  const RootPoint* pts[3] = {&a, &b, &c};
+  for (int k = 0; k < 3; ++k) {
+    if (pts[k]->is_double()) {
+      own[2 * k] = Rational(pts[k]->x_approx().lo());
+      own[2 * k + 1] = Rational(pts[k]->y_approx().lo());
+      q[2 * k] = &own[2 * k];
+      q[2 * k + 1] = &own[2 * k + 1];
+    } else {
+      const RootPoint::Exact& e = pts[k]->exact_ref();
+      q[2 * k] = &e.ax;
+      q[2 * k + 1] = &e.ay;
+    }
+  }
+  const auto n = [&](int i) -> const mpz_class& { return q[i]->get_num(); };
+  const auto d = [&](int i) -> const mpz_class& { return q[i]->get_den(); };
+  enum { AX, AY, BX, BY, CX, CY };
+  const mpz_class nxa = n(AX) * d(CX) - n(CX) * d(AX), dxa = d(AX) * d(CX);
+  const mpz_class nya = n(AY) * d(CY) - n(CY) * d(AY), dya = d(AY) * d(CY);
+  const mpz_class nxb = n(BX) * d(CX) - n(CX) * d(BX), dxb = d(BX) * d(CX);
+  const mpz_class nyb = n(BY) * d(CY) - n(CY) * d(BY), dyb = d(BY) * d(CY);
+  const mpz_class lhs = nxa * nyb * (dya * dxb), rhs = nya * nxb * (dxa * dyb);
+  return sign_of(cmp(lhs, rhs));
+}
+
 std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, const RootPoint& c) {
   constexpr Predicate kPred = Predicate::Orientation;
   if (a.is_double() && b.is_double() && c.is_double()) return orientation(a.to_point(), b.to_point(), c.to_point());
@@ -296,9 +328,7 @@ std::optional<Orientation> orientation(const RootPoint& a, const RootPoint& b, c
   }
   count_exact(kPred);
   if (!a.is_rational() || !b.is_rational() || !c.is_rational()) return std::nullopt;
-  const RootPoint::Exact ea = a.exact(), eb = b.exact(), ec = c.exact();
-  const Rational d = (ea.ax - ec.ax) * (eb.ay - ec.ay) - (ea.ay - ec.ay) * (eb.ax - ec.ax);
-  return sign(d);
+  return orientation_rational(a, b, c);
 }
 
 // ---- comparisons of points ----------------------------------------------------------------------
