@@ -80,6 +80,9 @@ class RegionSweep {
   // none). same(e1, e2): whether two edges through v lie on one line or circle half.
   template <class Left, class Right, class Same>
   void step(std::uint32_t v, const Left& left, const Right& right, std::uint32_t below_edge, const Same& same) {
+    if (left.end() - left.begin() == 1 && right.end() - right.begin() == 1 &&
+        pass_through(v, edge_index(*left.begin()) + 2, edge_index(*right.begin()) + 2, same))
+      return;
     // The full status line.
     L_.clear();
     R_.clear();
@@ -176,6 +179,39 @@ class RegionSweep {
     bool boundary = false, filled_above = false;
   };
 
+  // The common vertex of a path: one boundary edge l arriving, one boundary edge r leaving. What
+  // step() does then, without its lists: r takes l's place in both status lines, and the gaps
+  // below and above close and reopen at v's wall (or go on through v when r continues l's
+  // support). False (nothing done) when l or r is not a boundary edge.
+  template <class Same>
+  bool pass_through(std::uint32_t v, std::uint32_t l, std::uint32_t r, const Same& same) {
+    if (!nodes_[l].boundary || !nodes_[r].boundary) return false;
+    const std::uint32_t below = nodes_[l].down, above = nodes_[l].up;
+    const std::uint32_t bbelow = nodes_[l].bdown, babove = nodes_[l].bup;
+    nodes_[r].down = below;
+    nodes_[r].up = above;
+    nodes_[below].up = r;
+    nodes_[above].down = r;
+    ++out_.walls;
+    const Gap upper_gap = nodes_[l].gap;
+    const bool on = merge_ && same(l - 2, r - 2);
+    if (!on) {
+      close(bbelow, l, v);
+      close(l, babove, v);
+    }
+    nodes_[r].bdown = bbelow;
+    nodes_[r].bup = babove;
+    nodes_[bbelow].bup = r;
+    nodes_[babove].bdown = r;
+    if (on) {
+      nodes_[r].gap = upper_gap;
+    } else {
+      open(bbelow, r, v, nodes_[bbelow].gap.piece);
+      open(r, babove, v, upper_gap.piece);
+    }
+    return true;
+  }
+
   static std::uint32_t edge_index(EdgeId e) { return e.index; }
   static std::uint32_t edge_index(std::uint32_t e) { return e; }
   static std::uint32_t edge_index(const SweepVisitor::Opened& o) { return o.edge; }
@@ -242,7 +278,7 @@ double y_on(const Arrangement& a, std::uint32_t e, double x) {
 
 // Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
 // kNone; and the point as doubles. With x_rank (Decomposition::x_rank), x is compared by rank.
-std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall,
+[[gnu::always_inline]] inline std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall,
                           const std::uint32_t* x_rank = nullptr) {
   const Arrangement::Edge& x = a.edges()[e];
   const VertexId end = left_wall ? x.left : x.right;
