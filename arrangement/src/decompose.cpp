@@ -8,6 +8,8 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "thread_work.hpp"
+
 namespace arcsweep {
 namespace {
 
@@ -53,13 +55,18 @@ class RegionSweep {
  public:
   static constexpr std::uint32_t kBot = 0, kTop = 1;
 
-  RegionSweep(bool merge, Decomposition& out) : merge_(merge), out_(out) {
-    nodes_.resize(2);
+  struct Buffers;  // its lists (below), kept by the caller
+  RegionSweep(bool merge, Decomposition& out, Buffers& b) : merge_(merge), out_(out), kept_(b) {
+    swap_lists();  // (members, not references: the steps read them directly)
+    nodes_.assign(2, Node{});
     nodes_[kBot].up = nodes_[kBot].bup = kTop;
     nodes_[kTop].down = nodes_[kTop].bdown = kBot;
-    for (std::vector<std::uint32_t>* l : {&L_, &R_, &LB_, &RB_}) l->reserve(8);
-    piece_index_.reserve(16);  // (a path of an SVG has a few; grown by copies from 1 it cost 4 each)
+    for (std::vector<std::uint32_t>* l : {&piece_index_, &L_, &R_, &LB_, &RB_}) l->clear();
   }
+  ~RegionSweep() { swap_lists(); }
+  RegionSweep(const RegionSweep&) = delete;
+  RegionSweep& operator=(const RegionSweep&) = delete;
+
   void reserve(std::size_t edges, std::size_t vertices) {
     nodes_.reserve(edges + 2);
     // About one piece per vertex (walls from every vertex).
@@ -255,11 +262,35 @@ class RegionSweep {
     out_.trapezoids.push_back(t);
   }
 
+  void swap_lists() {
+    nodes_.swap(kept_.nodes);
+    piece_index_.swap(kept_.piece_index);
+    L_.swap(kept_.L);
+    R_.swap(kept_.R);
+    LB_.swap(kept_.LB);
+    RB_.swap(kept_.RB);
+  }
+
   const bool merge_;
   Decomposition& out_;
+  Buffers& kept_;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> piece_index_;  // piece id -> index among the emitted ones
   std::vector<std::uint32_t> L_, R_, LB_, RB_;
+
+ public:
+  struct Buffers {
+    Buffers() {
+      for (std::vector<std::uint32_t>* l : {&L, &R, &LB, &RB}) l->reserve(8);
+      piece_index.reserve(16);  // (a path of an SVG has a few; grown by copies from 1 it cost 4 each)
+    }
+    std::vector<Node> nodes;
+    std::vector<std::uint32_t> piece_index, L, R, LB, RB;
+    void trim() {
+      detail::release_if_large(nodes);
+      for (std::vector<std::uint32_t>* l : {&piece_index, &L, &R, &LB, &RB}) detail::release_if_large(*l);
+    }
+  };
 };
 
 // y of the support of edge e at x (doubles; output conversion).
@@ -304,7 +335,8 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
   Decomposition d;
   d.rule = rule;
   d.x_rank = x_ranks(a);
-  RegionSweep sweep(options.merge, d);
+  const detail::ThreadWork<RegionSweep::Buffers> buffers;
+  RegionSweep sweep(options.merge, d, *buffers);
   const std::size_t ne = a.number_of_edges();
   sweep.reserve(ne, a.number_of_vertices());
   std::vector<bool> face_filled(a.number_of_faces());
@@ -368,10 +400,23 @@ namespace {
 // there (were the edge to change at u's x, its end would be a vertex at that x).
 class Corners {
  public:
-  Corners(const Arrangement& a, const std::uint32_t* x_rank, Triangulation& out)
-      : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())),
-        slot_(3 * a.number_of_vertices(), kNone), wall_edge_(2 * a.number_of_vertices(), kNone),
-        exact_slot_(2 * a.number_of_vertices(), kNone) {}
+  // Its tables live in `buffers` (refilled here).
+  struct Buffers {
+    std::vector<std::uint32_t> slot, wall_edge, exact_slot;
+    std::vector<RootPoint> exact;
+    void trim() {
+      for (std::vector<std::uint32_t>* v : {&slot, &wall_edge, &exact_slot}) detail::release_if_large(*v);
+      detail::release_if_large(exact);
+    }
+  };
+  Corners(const Arrangement& a, const std::uint32_t* x_rank, Triangulation& out, Buffers& buffers)
+      : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())), kept_(buffers) {
+    swap_tables();  // (members, not references; swapped back by the destructor)
+    slot_.assign(3 * a.number_of_vertices(), kNone);
+    wall_edge_.assign(2 * a.number_of_vertices(), kNone);
+    exact_slot_.assign(2 * a.number_of_vertices(), kNone);
+    exact_.clear();
+  }
   // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
   // V + 2u (+1) the wall points below (above) u.
   std::uint32_t key(std::uint32_t e, VertexId u, bool left_wall, bool top) {
@@ -451,9 +496,21 @@ class Corners {
   const std::uint32_t* x_rank_;  // Decomposition::x_rank
   Triangulation& out_;
   std::uint32_t nv_;
+  void swap_tables() {
+    slot_.swap(kept_.slot);
+    wall_edge_.swap(kept_.wall_edge);
+    exact_slot_.swap(kept_.exact_slot);
+    exact_.swap(kept_.exact);
+  }
+  Buffers& kept_;
   std::vector<std::uint32_t> slot_, wall_edge_;
   std::vector<std::uint32_t> exact_slot_;  // per wall point: its index in exact_, or kNone
   std::vector<RootPoint> exact_;           // wall points needed exactly (few)
+
+ public:
+  ~Corners() { swap_tables(); }
+  Corners(const Corners&) = delete;
+  Corners& operator=(const Corners&) = delete;
 };
 
 struct PieceCorners {
@@ -502,6 +559,22 @@ struct Scratch {
   std::vector<std::uint32_t> lower, upper;
   std::vector<V> u, st;
   std::vector<std::array<std::uint32_t, 3>> tris;
+};
+
+// What triangulate() keeps per thread between calls (thread_work.hpp).
+struct TriangulateWork {
+  Scratch scratch;
+  Corners::Buffers corners;
+  std::vector<std::uint32_t> start, order, fill;  // the counting sort of trapezoids by piece
+  void trim() {
+    detail::release_if_large(scratch.run);
+    for (std::vector<std::uint32_t>* v : {&scratch.lower, &scratch.upper, &start, &order, &fill})
+      detail::release_if_large(*v);
+    detail::release_if_large(scratch.u);
+    detail::release_if_large(scratch.st);
+    detail::release_if_large(scratch.tris);
+    corners.trim();
+  }
 };
 
 // The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
@@ -594,7 +667,8 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   Triangulation out;
   std::vector<std::uint32_t> own_rank;
   if (d.x_rank.size() != a.number_of_vertices()) own_rank = x_ranks(a);
-  Corners corners(a, own_rank.empty() ? d.x_rank.data() : own_rank.data(), out);
+  const detail::ThreadWork<TriangulateWork> work;
+  Corners corners(a, own_rank.empty() ? d.x_rank.data() : own_rank.data(), out, work->corners);
   out.triangles.reserve(2 * d.trapezoids.size());
   out.vertices.reserve(a.number_of_vertices() + d.trapezoids.size());
   const auto corners_of = [&](const Trapezoid& t) {
@@ -608,14 +682,16 @@ std::optional<Triangulation> triangulate(const Arrangement& a, const Decompositi
   }
   // The trapezoids of each x-monotone piece, in order (the sweep emits each piece's trapezoids left
   // to right): a counting sort by piece.
-  std::vector<std::uint32_t> start(d.monotone_pieces + 1, 0), order(d.trapezoids.size());
+  std::vector<std::uint32_t>& start = work->start;
+  std::vector<std::uint32_t>& order = work->order;
+  std::vector<std::uint32_t>& fill = work->fill;
+  start.assign(d.monotone_pieces + 1, 0);
+  order.resize(d.trapezoids.size());
   for (const Trapezoid& t : d.trapezoids) ++start[t.piece + 1];
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) start[p + 1] += start[p];
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].piece]++] = k;
-  }
-  Scratch scratch;
+  fill.assign(start.begin(), start.end() - 1);
+  for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].piece]++] = k;
+  Scratch& scratch = work->scratch;
   std::vector<PieceCorners>& run = scratch.run;
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) {
     run.clear();
@@ -636,19 +712,38 @@ class SweepDecomposer final : public SweepVisitor {
  public:
   static Result<Triangulation> run(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,
                                    const DecomposeOptions& options) {
-    Pieces pieces = make_pieces(records);
+    const detail::ThreadWork<Work> work;
+    Pieces& pieces = work->pieces;
+    make_pieces(records, pieces);
     if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
+    // The arrangement's and the decomposition's arrays are the thread's kept ones, moved in and
+    // (emptied) back out.
     Arrangement a;
+    a.vertices_ = std::move(work->vertices);
+    a.edges_ = std::move(work->edges);
+    a.supports_ = std::move(work->supports);
+    a.supports_.clear();
     a.make_supports(pieces.pieces);
     Decomposition d;
     d.rule = rule;
-    SweepDecomposer visitor(a, rule, options, d, 4 * pieces.pieces.size() + 2);
-    sweep(pieces.pieces, visitor);
-    if (!visitor.closed_)
+    d.x_rank = std::move(work->x_rank);
+    d.trapezoids = std::move(work->trapezoids);
+    std::optional<Triangulation> t;
+    bool closed = false;
+    {
+      SweepDecomposer visitor(a, rule, options, d, *work, 4 * pieces.pieces.size() + 2);
+      sweep(pieces.pieces, visitor);
+      closed = visitor.closed_;
+    }
+    if (closed) t = triangulate(a, d, method);
+    work->vertices = std::move(a.vertices_);
+    work->edges = std::move(a.edges_);
+    work->supports = std::move(a.supports_);
+    work->x_rank = std::move(d.x_rank);
+    work->trapezoids = std::move(d.trapezoids);
+    if (!closed)
       return Error{Error::Kind::Value,
                    "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
-    a.closed_ = true;
-    std::optional<Triangulation> t = triangulate(a, d, method);
     if (!t)
       return Error{Error::Kind::Value,
                    "the filled region has a side on a circular arc: triangles need straight edges (flatten the arcs)",
@@ -717,8 +812,41 @@ class SweepDecomposer final : public SweepVisitor {
     const T* end() const { return last; }
   };
 
-  SweepDecomposer(Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& d, std::size_t guess)
-      : a_(a), rule_(rule), d_(d), regions_(o.merge, d) {
+  // What run() keeps per thread between calls (thread_work.hpp).
+  struct Work {
+    Pieces pieces;
+    BigVector<Arrangement::Vertex> vertices;
+    BigVector<Arrangement::Edge> edges;
+    BigVector<Arrangement::Support> supports;
+    std::vector<std::uint32_t> x_rank;
+    std::vector<Trapezoid> trapezoids;
+    std::vector<int> crossing, winding_above;
+    RegionSweep::Buffers regions;
+    void trim() {
+      detail::release_if_large(pieces.pieces);
+      detail::release_if_large(pieces.skipped_records);
+      detail::release_if_large(vertices);
+      detail::release_if_large(edges);
+      detail::release_if_large(supports);
+      detail::release_if_large(x_rank);
+      detail::release_if_large(trapezoids);
+      detail::release_if_large(crossing);
+      detail::release_if_large(winding_above);
+      regions.trim();
+    }
+  };
+
+  SweepDecomposer(Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& d, Work& work,
+                  std::size_t guess)
+      : a_(a), rule_(rule), d_(d), regions_(o.merge, d, work.regions), work_(work) {
+    crossing_.swap(work.crossing);
+    winding_above_.swap(work.winding_above);
+    a_.vertices_.clear();
+    a_.edges_.clear();
+    d_.x_rank.clear();
+    d_.trapezoids.clear();
+    crossing_.clear();
+    winding_above_.clear();
     a_.vertices_.reserve(guess);
     a_.edges_.reserve(guess);
     d_.x_rank.reserve(guess);
@@ -731,8 +859,17 @@ class SweepDecomposer final : public SweepVisitor {
   const FillRule rule_;
   Decomposition& d_;
   RegionSweep regions_;
-  std::vector<int> crossing_, winding_above_;  // per edge (opening order)
+  Work& work_;
+  std::vector<int> crossing_, winding_above_;  // per edge (opening order); the kept ones, swapped back:
   bool closed_ = true;
+
+ public:
+  ~SweepDecomposer() override {
+    crossing_.swap(work_.crossing);
+    winding_above_.swap(work_.winding_above);
+  }
+  SweepDecomposer(const SweepDecomposer&) = delete;
+  SweepDecomposer& operator=(const SweepDecomposer&) = delete;
 };
 
 Result<Triangulation> triangulate(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,

@@ -18,14 +18,24 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "thread_work.hpp"
+
 namespace arcsweep {
 
 Piece::Piece(const Segment& s, std::uint32_t in) : curve(x_monotone_segment(s)), input(in) {}
 
 Pieces make_pieces(const std::vector<CurveRecord>& records) {
+  Pieces out;
+  make_pieces(records, out);
+  return out;
+}
+
+void make_pieces(const std::vector<CurveRecord>& records, Pieces& out) {
   if (records.size() >= (std::size_t{1} << 31))  // CurveRef keeps a record's index in 31 bits
     throw std::length_error("arrangement: " + std::to_string(records.size()) + " records; at most 2^31 - 1 are supported");
-  Pieces out;
+  out.pieces.clear();
+  out.curves = out.skipped = 0;
+  out.skipped_records.clear();
   out.pieces.reserve(records.size() + records.size() / 4);
   for (std::uint32_t i = 0; i < records.size(); ++i) {
     const std::size_t before = out.pieces.size();
@@ -52,31 +62,31 @@ Pieces make_pieces(const std::vector<CurveRecord>& records) {
       ++out.curves;
     }
   }
-  return out;
 }
 
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-// The piece ids in the xy order of end(piece), ties by id. When all those ends are doubles
-// (segment inputs), sorted as a compact array of keys: the comparisons then read contiguous memory.
+// The piece ids in the xy order of end(piece), ties by id, into ids. When all those ends are
+// doubles (segment inputs), sorted as a compact array of keys (into keys): the comparisons then
+// read contiguous memory.
+struct EndKey {
+  double x, y;
+  std::uint32_t i;
+};
 template <class End>
-std::vector<std::uint32_t> ids_by(const BigVector<Piece>& pieces, End end) {
+void ids_by(const BigVector<Piece>& pieces, End end, std::vector<std::uint32_t>& ids, std::vector<EndKey>& keys) {
   const std::uint32_t n = static_cast<std::uint32_t>(pieces.size());
-  std::vector<std::uint32_t> ids(n);
+  ids.resize(n);
   const bool all_double = std::all_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return end(p).is_double(); });
   if (all_double) {
-    struct Key {
-      double x, y;
-      std::uint32_t i;
-    };
-    std::vector<Key> keys(n);
+    keys.resize(n);
     for (std::uint32_t k = 0; k < n; ++k) {
       const Point p = end(pieces[k]).to_point();
       keys[k] = {p.x, p.y, k};
     }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    std::sort(keys.begin(), keys.end(), [](const EndKey& a, const EndKey& b) {
       return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
     });
     for (std::uint32_t k = 0; k < n; ++k) ids[k] = keys[k].i;
@@ -87,7 +97,6 @@ std::vector<std::uint32_t> ids_by(const BigVector<Piece>& pieces, End end) {
       return xy_less(pa, pb) || (!xy_less(pb, pa) && a < b);
     });
   }
-  return ids;
 }
 // (Function objects, not functions: ids_by's comparisons then inline them.)
 struct LeftEnd {
@@ -277,6 +286,12 @@ struct Strand {
 class PairSet {
  public:
   explicit PairSet(const std::vector<std::uint32_t>* live) : live_(live) {}
+  // Trades its table with v, empty afterwards (a kept table's capacity is reused).
+  void swap_slots(BigVector<std::uint64_t>& v) {
+    slots_.swap(v);
+    slots_.clear();
+    size_ = 0;
+  }
   bool contains(std::uint64_t key) const {
     if (size_ == 0) return false;
     for (std::size_t i = hash(key) & (slots_.size() - 1); slots_[i] != 0; i = (i + 1) & (slots_.size() - 1))
@@ -303,6 +318,11 @@ class PairSet {
     return (*live_)[static_cast<std::uint32_t>(k >> 32)] != kNone && (*live_)[static_cast<std::uint32_t>(k) - 1u] != kNone;
   }
   void rehash() {
+    if (slots_.empty()) {  // the first insert: in the capacity the slots already have
+      slots_.assign(64, 0);
+      size_ = 0;
+      return;
+    }
     std::size_t kept = 0;
     for (const std::uint64_t k : slots_) kept += k != 0 && active(k);
     BigVector<std::uint64_t> old = std::move(slots_);
@@ -318,6 +338,25 @@ class PairSet {
   std::size_t size_ = 0;
 };
 
+// What a sweep keeps per thread between calls (thread_work.hpp): its lists and tables.
+struct SweepWork {
+  std::vector<Strand> strands;
+  std::vector<std::uint32_t> order, ends, free, live, ending, right, bundled, opened_left;
+  std::vector<SweepVisitor::Opened> opened_right;
+  std::vector<EndKey> keys;
+  BigVector<std::uint64_t> pairs;
+  XIntersection crossing;
+  void trim() {
+    detail::release_if_large(strands);
+    for (std::vector<std::uint32_t>* v : {&order, &ends, &free, &live, &ending, &right, &bundled, &opened_left})
+      detail::release_if_large(*v);
+    detail::release_if_large(opened_right);
+    detail::release_if_large(keys);
+    detail::release_if_large(pairs);
+    detail::release_if_large(crossing.points);
+  }
+};
+
 class Sweep {
  public:
   // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it, and
@@ -330,6 +369,9 @@ class Sweep {
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
         tested_(&live_),
         wants_strands_(visitor.wants_strands()) {
+    // The lists are the thread's kept ones (trim() emptied them), swapped in here and back out by
+    // the destructor: members, not references, so that the hot loops read them directly.
+    swap_lists();
     live_.assign(pieces.size(), kNone);
     // Room for the strands of a small sweep (at most one per piece and its splits in flight),
     // so that their slots do not grow by copies; a large one grows as its status line does.
@@ -346,10 +388,14 @@ class Sweep {
       order_.resize(pieces.size());
       std::iota(order_.begin(), order_.end(), 0u);
     } else {
-      order_ = ids_by(pieces_, LeftEnd{});
+      ids_by(pieces_, LeftEnd{}, order_, work_->keys);
     }
-    ends_ = ids_by(pieces_, RightEnd{});
+    ids_by(pieces_, RightEnd{}, ends_, work_->keys);
   }
+
+  ~Sweep() { swap_lists(); }
+  Sweep(const Sweep&) = delete;
+  Sweep& operator=(const Sweep&) = delete;
 
   SweepStats run() {
     for (;;) {
@@ -480,6 +526,22 @@ class Sweep {
       find_intersections(s, next, p, v);
       s = next;
     }
+  }
+
+  void swap_lists() {
+    SweepWork& w = *work_;
+    order_.swap(w.order);
+    ends_.swap(w.ends);
+    strands_.swap(w.strands);
+    free_.swap(w.free);
+    live_.swap(w.live);
+    ending_.swap(w.ending);
+    right_.swap(w.right);
+    bundled_.swap(w.bundled);
+    opened_left_.swap(w.opened_left);
+    opened_right_.swap(w.opened_right);
+    std::swap(crossing_, w.crossing);
+    tested_.swap_slots(w.pairs);
   }
 
   // SweepVisitor::strands for the event just reported as vertex v (ending_ and right_ in order).
@@ -751,6 +813,7 @@ class Sweep {
     return id;
   }
 
+  const detail::ThreadWork<SweepWork> work_;  // the lists below live there
   SweepVisitor& visitor_;
   const BigVector<Piece>& pieces_;
   std::vector<std::uint32_t> order_;   // pieces in xy order of their left ends
@@ -800,7 +863,11 @@ bool StatusLess::operator()(const Slot& a, const Probe& q) const {
 SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
 
 void sort_pieces(BigVector<Piece>& pieces) {
-  std::vector<std::uint32_t> order = ids_by(pieces, LeftEnd{});
+  std::vector<std::uint32_t> order;
+  {
+    std::vector<EndKey> keys;
+    ids_by(pieces, LeftEnd{}, order, keys);
+  }
   // Permute in place, cycle by cycle (a second array of pieces would raise the peak memory):
   // position k takes the piece order[k]; `order` marks the positions done with kNone.
   for (std::uint32_t k = 0; k < order.size(); ++k) {

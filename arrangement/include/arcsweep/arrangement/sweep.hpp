@@ -67,6 +67,8 @@ struct Pieces {
   std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
 };
 Pieces make_pieces(const std::vector<CurveRecord>& records);
+/// The same into `out` (its arrays' capacity reused: for many small calls).
+void make_pieces(const std::vector<CurveRecord>& records, Pieces& out);
 
 /// What the sweep reports. Vertices arrive in xy order; every edge is reported once, when its right
 /// end is reached, with its rank among the edges leaving its left vertex to the right and among
