@@ -618,9 +618,8 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   bool ok = true;
   const auto orient = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
     if (const std::optional<Orientation> v = corners.vertical_orientation(p, q, r)) return *v;
-    corners.make_exact(p);
-    corners.make_exact(q);
-    corners.make_exact(r);
+    for (const std::uint32_t k : {p, q, r})
+      if (!corners.is_vertex(k)) corners.make_exact(k);
     const std::optional<Orientation> o = orientation(corners.exact(p), corners.exact(q), corners.exact(r));
     if (!o) ok = false;
     return o.value_or(Collinear);

@@ -154,7 +154,7 @@ RootPoint::Exact RootPoint::exact() const {
   return rep_->get();
 }
 
-Point RootPoint::approx() const {
+Point RootPoint::approx_lazy() const {
   const bool finite = std::isfinite(x_.lo()) && std::isfinite(x_.hi()) && std::isfinite(y_.lo()) && std::isfinite(y_.hi());
   if (finite) return {x_.is_point() ? x_.lo() : x_.mid(), y_.is_point() ? y_.lo() : y_.mid()};
   // Enclosures that overflowed (extreme constructions): evaluate the normalised exact form.

@@ -120,7 +120,7 @@ class RootPoint {
   Point to_point() const { return {x_.lo(), y_.lo()}; }
   /// Doubles near the coordinates, for output (the middle of the enclosure; from the exact form if
   /// an enclosure overflowed). An output conversion, never used by a predicate.
-  Point approx() const;
+  Point approx() const { return rep_ ? approx_lazy() : to_point(); }
 
   /// Whether the enclosures of the two points overlap (false proves them different; true proves
   /// nothing). Used to pick out, among a few computed points, the copy of a point already known.
@@ -157,6 +157,7 @@ class RootPoint {
   std::string to_string() const;
 
  private:
+  Point approx_lazy() const;  // approx() of a constructed point
   class Given;  // a Recipe holding coordinates known at construction
   static void normalise(Exact& e);
   void set_from_exact(Exact e);
