@@ -319,14 +319,14 @@ class PairSet {
   }
   void rehash() {
     if (slots_.empty()) {  // the first insert: in the capacity the slots already have
-      slots_.assign(64, 0);
+      slots_.assign(16, 0);
       size_ = 0;
       return;
     }
     std::size_t kept = 0;
     for (const std::uint64_t k : slots_) kept += k != 0 && active(k);
     BigVector<std::uint64_t> old = std::move(slots_);
-    std::size_t n = old.empty() ? 64 : old.size();
+    std::size_t n = old.empty() ? 16 : old.size();
     if ((kept + 1) * 4 > n) n *= 2;
     slots_.assign(n, 0);
     size_ = 0;
@@ -345,7 +345,7 @@ struct SweepWork {
   std::vector<SweepVisitor::Opened> opened_right;
   std::vector<EndKey> keys;
   BigVector<std::uint64_t> pairs;
-  XIntersection crossing;
+  XIntersection crossing;  // (its points only: Sweep keeps its own overlap ends)
   void trim() {
     detail::release_if_large(strands);
     for (std::vector<std::uint32_t>* v : {&order, &ends, &free, &live, &ending, &right, &bundled, &opened_left})
@@ -354,6 +354,7 @@ struct SweepWork {
     detail::release_if_large(keys);
     detail::release_if_large(pairs);
     detail::release_if_large(crossing.points);
+    crossing.overlap = false;
   }
 };
 
@@ -540,7 +541,7 @@ class Sweep {
     bundled_.swap(w.bundled);
     opened_left_.swap(w.opened_left);
     opened_right_.swap(w.opened_right);
-    std::swap(crossing_, w.crossing);
+    crossing_.points.swap(w.crossing.points);  // (the rest of it is set by every use)
     tested_.swap_slots(w.pairs);
   }
 
