@@ -326,3 +326,35 @@ TEST_CASE("sort_pieces: the sweep's order, a permutation, and the same sweep eit
     CHECK(x.edges == y.edges);
   }
 }
+
+TEST_CASE("sweep: a visitor may run another sweep from its callbacks, and kept buffers do not leak between sweeps",
+          "[arrangement][sweep]") {
+  // Sweeps keep their work lists per thread between calls (src/thread_work.hpp); a sweep started
+  // while one runs on the same thread gets fresh lists. Both must report what they report alone,
+  // and a sweep after a large one what it reported before it.
+  const Pieces small = make_pieces(families::grid_segments(60, 5, 4));
+  const Pieces large = make_pieces(families::short_segments(20000, 3, 1000, 20));
+  const Reported alone = swept(small.pieces), large_alone = swept(large.pieces);
+  struct Nesting : Reported {
+    const BigVector<Piece>* inner_pieces = nullptr;
+    Reported inner;
+    bool ran = false;
+    void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t l, std::uint32_t r) override {
+      Reported::vertex(v, p, l, r);
+      if (!ran) {
+        ran = true;
+        sweep(*inner_pieces, inner);
+        std::sort(inner.edges.begin(), inner.edges.end());
+      }
+    }
+  };
+  Nesting outer;
+  outer.inner_pieces = &large.pieces;
+  sweep(small.pieces, outer);
+  std::sort(outer.edges.begin(), outer.edges.end());
+  REQUIRE(outer.ran);
+  CHECK(outer.edges == alone.edges);
+  CHECK(outer.vertices.size() == alone.vertices.size());
+  CHECK(outer.inner.edges == large_alone.edges);
+  CHECK(swept(small.pieces).edges == alone.edges);  // after the large one: trimmed, refilled
+}

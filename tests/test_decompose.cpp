@@ -253,6 +253,23 @@ TEST_CASE("triangulate during the sweep: open curves are an error", "[decompose]
   CHECK(none->triangles.empty());
 }
 
+TEST_CASE("triangulate during the sweep: the same result before and after other inputs", "[decompose]") {
+  // The pipeline keeps its work buffers per thread (src/thread_work.hpp): a call must not see what
+  // an earlier one left, whether that was smaller, larger (its buffers released) or failed.
+  const auto a = families::closed_polygons(8, 6, 11, 100, 40);
+  const auto first = triangulate(a, FillRule::EvenOdd);
+  REQUIRE(first.ok());
+  REQUIRE(triangulate(families::closed_polygons(3000, 8, 12), FillRule::NonZero).ok());
+  REQUIRE_FALSE(triangulate(std::vector<CurveRecord>{Segment{{0, 0}, {5, 5}}}, FillRule::NonZero).ok());
+  REQUIRE_FALSE(triangulate(families::closed_arc_paths(4, 5, 3, 100, 40), FillRule::NonZero).ok());
+  const auto again = triangulate(a, FillRule::EvenOdd);
+  REQUIRE(again.ok());
+  CHECK(again->triangles == first->triangles);
+  REQUIRE(again->vertices.size() == first->vertices.size());
+  for (std::size_t i = 0; i < first->vertices.size(); ++i)
+    CHECK((again->vertices[i].x == first->vertices[i].x && again->vertices[i].y == first->vertices[i].y));
+}
+
 TEST_CASE("decompose: families, exact slab check", "[decompose]") {
   using namespace families;
   for (unsigned seed : {1u, 2u, 3u}) {
