@@ -392,6 +392,9 @@ class Sweep {
       ids_by(pieces_, LeftEnd{}, order_, work_->keys);
     }
     ids_by(pieces_, RightEnd{}, ends_, work_->keys);
+    // The sort keys are done with: a large input's go now, not at the end of the sweep (they
+    // would add 24 bytes per piece to its peak).
+    detail::release_if_large(work_->keys);
   }
 
   ~Sweep() { swap_lists(); }
