@@ -3,7 +3,10 @@
 //  * the exact slab check of tests/decompose_check.hpp: every piece lies in a filled face, no two
 //    overlap, together they cover the filled region;
 //  * the pieces' area equals the arrangement's filled area; for straight pieces the triangles'
-//    area equals it too; merging never adds pieces.
+//    area equals it too; merging never adds pieces;
+//  * triangulate(curves, rule), the decomposition during the sweep (no DCEL), gives the DCEL
+//    pipeline's triangles and corners bit for bit, and fails exactly where it has none (open
+//    curves included).
 // Any failure aborts.
 #include <algorithm>
 #include <cmath>
@@ -70,7 +73,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const Arrangement a = build_arrangement(curves);
   check(a.validate().empty());
-  if (!a.closed()) return 0;  // an arc replaced by nothing can open a ring
+  const auto swept = triangulate(curves, rule);
+  if (!a.closed()) {  // an arc replaced by nothing can open a ring
+    check(!swept.ok());
+    return 0;
+  }
   double scale = 0;
   for (std::uint32_t f = 0; f < a.number_of_faces(); ++f) scale += std::fabs(a.face_area(FaceId(f)));
   const double filled = *a.filled_area(rule);
@@ -84,6 +91,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(rep.problems.empty());
     check(close(total_area(a, *d), filled, scale));
     if (const auto t = triangulate(a, *d)) check(close(total_area(*t), filled, scale));
+  }
+  const auto t = triangulate(a, m.value());
+  check(swept.ok() == t.has_value());
+  if (t) {
+    check(swept->triangles == t->triangles && swept->vertices.size() == t->vertices.size());
+    for (std::size_t i = 0; i < t->vertices.size(); ++i)
+      check(swept->vertices[i].x == t->vertices[i].x && swept->vertices[i].y == t->vertices[i].y);
   }
   return 0;
 }
