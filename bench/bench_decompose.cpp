@@ -6,12 +6,14 @@
 //                                                   (default: the bundled tiger and spirals)
 //
 // Per file: approx + arrangement + decomposition times for biarcs and for segments at tolerance
-// 0.1 (per path, each path with its own fill rule); then, on the segments, arcsweep's arrangement
-// + decomposition + triangulation against gluTess* with the same winding rule, both producing
-// triangles (GLU forced to plain triangles by an edge-flag callback). Times are the median of N
-// runs (default 15). The triangle areas of the two are printed side by side as a check.
-// --stages also prints, per file, the median time of each stage of arcsweep's triangles pipeline
-// over all paths (arrangements, decompositions, triangulations), to see where it spends its time.
+// 0.1 (per path, each path with its own fill rule); then, on the segments, arcsweep's triangles
+// (triangulate(records, rule): the decomposition during the arrangement's sweep, no DCEL) against
+// gluTess* with the same winding rule, both producing triangles (GLU forced to plain triangles by
+// an edge-flag callback), interleaved in one loop. Times are the median of N runs (default 15). The
+// triangle areas of the two are printed side by side as a check.
+// --stages also prints, per file, the median time of each stage of the DCEL pipeline over all paths
+// (arrangements, decompositions, triangulations: the same triangles in three steps), beside the
+// one-sweep pipeline's time, to see where the time goes.
 #include <GL/glu.h>
 
 #ifndef CALLBACK
@@ -190,8 +192,14 @@ void print_stages(const std::string& name, const std::vector<Path>& paths, int r
     triangles = 0;
     for (std::size_t i = 0; i < paths.size(); ++i) triangles += triangulate(arrangements[i], decompositions[i])->triangles.size();
   });
-  std::printf("%s stages: arrangements %.2f ms, decompositions %.2f ms, triangulations %.2f ms (%zu triangles)\n",
-              name.c_str(), arrange_ms, decompose_ms, triangulate_ms, triangles);
+  std::size_t swept = 0;
+  const double one_sweep_ms = median_ms(repeat, [&] {
+    swept = 0;
+    for (const Path& p : paths) swept += triangulate(p.records, p.rule).value().triangles.size();
+  });
+  std::printf("%s stages: arrangements %.2f ms, decompositions %.2f ms, triangulations %.2f ms (%zu triangles); "
+              "in one sweep %.2f ms (%zu triangles)\n",
+              name.c_str(), arrange_ms, decompose_ms, triangulate_ms, triangles, one_sweep_ms, swept);
 }
 
 }  // namespace
