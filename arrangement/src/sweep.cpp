@@ -773,12 +773,18 @@ class Sweep {
     }
     const std::uint32_t pa = sa.piece, pb = sb.piece;
     bool registered = false;
+    const bool segments = sa.curve.is_segment() && sb.curve.is_segment();
     for (const RootIntersection& r : x.points)
       if (compare_xy(r.point, p) == Comparison::Larger) {
+        registered = true;
+        // Two segments that end at the point they meet (two sides of a path meeting at their
+        // right ends): it is an event already, where both strands are listed as ending.
+        if (segments && r.point.is_double() && r.point.to_point() == sa.curve.right().to_point() &&
+            r.point.to_point() == sb.curve.right().to_point())
+          continue;
         Event& ev = events_[r.point];
         ev.items.push_back({Event::Through, pa, 0});
         ev.items.push_back({Event::Through, pb, 0});
-        registered = true;
       }
     // (Arcs are remembered either way: testing them again costs more than remembering them.)
     if (key != 0 && (registered || !sa.curve.is_segment() || !sb.curve.is_segment())) tested_.insert(key);
