@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
@@ -268,6 +269,27 @@ TEST_CASE("triangulate during the sweep: the same result before and after other 
   REQUIRE(again->vertices.size() == first->vertices.size());
   for (std::size_t i = 0; i < first->vertices.size(); ++i)
     CHECK((again->vertices[i].x == first->vertices[i].x && again->vertices[i].y == first->vertices[i].y));
+}
+
+TEST_CASE("triangulate during the sweep: threads at once get their own work buffers", "[decompose]") {
+  // Each thread keeps its own buffers (src/thread_work.hpp): four threads triangulating different
+  // inputs at the same time, many times over, give what one thread alone gives.
+  std::vector<std::vector<CurveRecord>> inputs;
+  for (unsigned seed = 1; seed <= 4; ++seed) inputs.push_back(families::closed_polygons(40 * seed, 7, seed, 300, 60));
+  std::vector<Triangulation> alone;
+  for (const auto& c : inputs) alone.push_back(triangulate(c, FillRule::NonZero).value());
+  std::vector<int> mismatches(inputs.size(), 0);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    threads.emplace_back([&, k] {
+      for (int round = 0; round < 20; ++round) {
+        const auto t = triangulate(inputs[(k + static_cast<std::size_t>(round)) % inputs.size()], FillRule::NonZero);
+        const Triangulation& want = alone[(k + static_cast<std::size_t>(round)) % inputs.size()];
+        if (!t.ok() || t->triangles != want.triangles || t->vertices.size() != want.vertices.size()) ++mismatches[k];
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (const int m : mismatches) CHECK(m == 0);
 }
 
 TEST_CASE("decompose: families, exact slab check", "[decompose]") {
