@@ -859,7 +859,7 @@ class SweepDecomposer final : public SweepVisitor {
   Decomposition& d_;
   RegionSweep regions_;
   Work& work_;
-  std::vector<int> crossing_, winding_above_;  // per edge (opening order); the kept ones, swapped back:
+  std::vector<int> crossing_, winding_above_;  // per edge (opening order); the kept ones, swapped back below
   bool closed_ = true;
 
  public:
