@@ -15,7 +15,6 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-// Whether two edges lie on the same line or the same circle half (exact).
 // Whether edges e1 and e2, which both pass through one vertex, lie on one line or circle half.
 // Two lines through a common point are one line exactly when their directions are parallel: one
 // cross product instead of two orientations.
@@ -30,17 +29,19 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   return arcsweep::same_support(Point{}, Point{}, p.circle(), p.upper(), Point{}, Point{}, q.circle(), q.upper());
 }
 
+// Whether two points have the same x, exactly (two double points, most vertices of flattened
+// paths, compare as doubles).
+bool same_x(const RootPoint& p, const RootPoint& q) {
+  return p.is_double() && q.is_double() ? p.to_point().x == q.to_point().x : compare_x(p, q) == Comparison::Equal;
+}
+
 // Decomposition::x_rank: the vertices are numbered in xy order, so one exact comparison of each
-// vertex's x with its predecessor's ranks them all (two double points, most vertices of flattened
-// paths, compare as doubles: exact).
+// vertex's x with its predecessor's ranks them all.
 std::vector<std::uint32_t> x_ranks(const Arrangement& a) {
   std::vector<std::uint32_t> rank(a.number_of_vertices());
   std::uint32_t r = 0;
   for (std::size_t v = 1; v < rank.size(); ++v) {
-    const RootPoint &p = a.vertices()[v - 1].point, &q = a.vertices()[v].point;
-    const bool same = p.is_double() && q.is_double() ? p.to_point().x == q.to_point().x
-                                                     : compare_x(p, q) == Comparison::Equal;
-    r += same ? 0 : 1;
+    r += same_x(a.vertices()[v - 1].point, a.vertices()[v].point) ? 0 : 1;
     rank[v] = r;
   }
   return rank;
@@ -754,14 +755,7 @@ class SweepDecomposer final : public SweepVisitor {
 
   void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override {
     // Decomposition::x_rank as the vertices arrive (x_ranks() does the same after a build).
-    std::uint32_t r = 0;
-    if (!a_.vertices_.empty()) {
-      const RootPoint& q = a_.vertices_.back().point;
-      const bool same = p.is_double() && q.is_double() ? p.to_point().x == q.to_point().x
-                                                       : compare_x(p, q) == Comparison::Equal;
-      r = d_.x_rank.back() + (same ? 0 : 1);
-    }
-    d_.x_rank.push_back(r);
+    d_.x_rank.push_back(a_.vertices_.empty() ? 0 : d_.x_rank.back() + (same_x(a_.vertices_.back().point, p) ? 0 : 1));
     a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId(), EdgeId()});
   }
   void edge(std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t,

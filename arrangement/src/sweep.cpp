@@ -556,9 +556,7 @@ class Sweep {
     for (const std::uint32_t s : right_) {
       Strand& st = strands_[s];
       st.opened = opened_count_++;
-      int crossing = 0;
-      for (const CurveRef& r : st.refs.view()) crossing += r.rightward ? 1 : -1;
-      opened_right_.push_back(SweepVisitor::Opened{st.opened, crossing, st.piece});
+      opened_right_.push_back(SweepVisitor::Opened{st.opened, crossing_number(st.refs.view()), st.piece});
     }
     const std::uint32_t b = ending_.empty() && below != kNone ? strands_[below].opened : SweepVisitor::kNoEdge;
     visitor_.strands(v, opened_left_.data(), opened_left_.size(), opened_right_.data(), opened_right_.size(), b);

@@ -154,11 +154,7 @@ class Arrangement {
   }
   /// Sum over the curves along e of +1 (running left to right) or -1: the winding number of the
   /// face above e minus that of the face below.
-  int crossing(EdgeId e) const {
-    int c = 0;
-    for (const CurveRef& r : curves(e)) c += r.rightward ? 1 : -1;
-    return c;
-  }
+  int crossing(EdgeId e) const { return crossing_number(curves(e)); }
   const Support& support(std::uint32_t s) const { return supports_[s]; }
   /// For a vertex with no edge arriving from the left: the edge right below it (as the sweep
   /// found it), or an invalid id when nothing lies below; invalid for the other vertices.

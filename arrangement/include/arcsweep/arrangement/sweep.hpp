@@ -49,6 +49,16 @@ struct CurveRefs {
   std::size_t size() const { return count; }
 };
 
+/// The crossing number of a list of curve references (CurveRefs, Arrangement::curves(e)): the sum
+/// of +1 for each curve running left to right and -1 for each running right to left, which is the
+/// winding number above an edge minus the one below it.
+template <class Refs>
+int crossing_number(const Refs& refs) {
+  int c = 0;
+  for (const CurveRef& r : refs) c += r.rightward ? 1 : -1;
+  return c;
+}
+
 /// An x-monotone piece of input curve `curve`.
 struct Piece {
   Piece() = default;
