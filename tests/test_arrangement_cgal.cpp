@@ -96,6 +96,32 @@ TEST_CASE("CGAL: random segments", "[arrangement][cgal]") {
     for (int n : {5, 20, 60}) compare_family("random segments", random_segments(n, seed));
 }
 
+// The sweep walks a small status line and keeps a tree only once it holds more than 32 strands
+// (sweep.cpp, kLinkedOnly): long random segments, of which about n/2 are active at once, cross
+// that size in the middle of the sweep, with events before and after it.
+TEST_CASE("CGAL: status lines that outgrow the sweep's walk", "[arrangement][cgal]") {
+  for (unsigned seed : {3u, 4u})
+    for (int n : {64, 66, 90, 150}) {
+      const std::vector<CurveRecord> c = random_segments(n, seed);
+      const std::uint64_t widest = build_arrangement(c).sweep_stats().max_status;
+      INFO("n " << n << ", widest status line " << widest);
+      CHECK(widest > 32);
+      compare_family("random segments, wide status", c);
+    }
+  // A path whose status line grows one strand at a time past the size, and shrinks again: nested
+  // wedges opening at x = i (each adds two strands) and closing at x = 200 - i.
+  std::vector<CurveRecord> wedges;
+  for (int i = 0; i < 40; ++i) {
+    const double x0 = i, x1 = 200 - i, h = 40 - i;
+    wedges.push_back(Segment{{x0, 0}, {100, h}});
+    wedges.push_back(Segment{{100, h}, {x1, 0}});
+    wedges.push_back(Segment{{x1, 0}, {100, -h}});
+    wedges.push_back(Segment{{100, -h}, {x0, 0}});
+  }
+  CHECK(build_arrangement(wedges).sweep_stats().max_status > 32);
+  compare_family("nested wedges", wedges);
+}
+
 TEST_CASE("CGAL: segments on a small integer grid", "[arrangement][cgal][degenerate]") {
   for (unsigned seed : {1u, 2u, 3u})
     for (int n : {10, 40, 120}) compare_family("grid segments", grid_segments(n, seed, 5), true);

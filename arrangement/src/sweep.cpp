@@ -438,8 +438,8 @@ class Sweep {
     }
     // Every strand ends at its piece's right end; one still in the status line means predicates
     // that contradict each other (a kernel bug, never the input): an error, not a wrong picture.
-    if (!status_.empty())
-      throw std::logic_error("internal error: the sweep ended with " + std::to_string(status_.size()) +
+    if (status_size_ != 0)
+      throw std::logic_error("internal error: the sweep ended with " + std::to_string(status_size_) +
                              " strands still in the status line");
     return stats_;
   }
@@ -496,19 +496,25 @@ class Sweep {
     // Replace the block by the strands leaving p, in order: reuse its nodes, then erase the extra
     // ones or insert the extra strands right before the strand above the block; link them.
     for (const std::uint32_t s : ending) strands_[s].in_status = false;
-    std::size_t k = 0;
-    for (; k < right.size() && k < ending.size(); ++k) {
-      const StatusIter node = strands_[ending[k]].at;
-      node->id = right[k];
-      strands_[right[k]].at = node;
-      strands_[right[k]].in_status = true;
+    if (linked_only_) {
+      for (const std::uint32_t r : right) strands_[r].in_status = true;
+    } else {
+      std::size_t k = 0;
+      for (; k < right.size() && k < ending.size(); ++k) {
+        const StatusIter node = strands_[ending[k]].at;
+        node->id = right[k];
+        strands_[right[k]].at = node;
+        strands_[right[k]].in_status = true;
+      }
+      for (std::size_t j = k; j < ending.size(); ++j) status_.erase(strands_[ending[j]].at);
+      const StatusIter after = block.above != kNone ? strands_[block.above].at : status_.end();
+      for (; k < right.size(); ++k) {
+        strands_[right[k]].at = status_.insert(after, Slot{right[k]});
+        strands_[right[k]].in_status = true;
+      }
     }
-    for (std::size_t j = k; j < ending.size(); ++j) status_.erase(strands_[ending[j]].at);
-    const StatusIter after = block.above != kNone ? strands_[block.above].at : status_.end();
-    for (; k < right.size(); ++k) {
-      strands_[right[k]].at = status_.insert(after, Slot{right[k]});
-      strands_[right[k]].in_status = true;
-    }
+    status_size_ = status_size_ + right.size() - ending.size();
+    if (block.below == kNone) bottom_ = right.empty() ? block.above : right.front();
     std::uint32_t below = block.below;
     for (const std::uint32_t r : right) {
       strands_[r].down = below;
@@ -517,7 +523,8 @@ class Sweep {
     }
     if (below != kNone) strands_[below].up = block.above;
     if (block.above != kNone) strands_[block.above].down = below;
-    stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
+    if (linked_only_ && status_size_ > kLinkedOnly) build_tree();
+    stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_size_);
     // Closing frees the slots, so it comes after the new strands took theirs.
     for (std::uint32_t k = 0; k < ending.size(); ++k) close_strand(ending[k], v, k);
 
@@ -530,6 +537,17 @@ class Sweep {
       find_intersections(s, next, p, v);
       s = next;
     }
+  }
+
+  // The status line outgrew its walks: the tree from here on, built from the links bottom to top
+  // (ordered by that position while it is built, the only time two strands are compared that way).
+  void build_tree() {
+    building_.assign(strands_.size(), 0);
+    std::uint32_t n = 0;
+    for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) building_[s] = ++n;
+    for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) strands_[s].at = status_.insert(status_.end(), Slot{s});
+    building_.clear();
+    linked_only_ = false;
   }
 
   void swap_lists() {
@@ -579,11 +597,11 @@ class Sweep {
     {
       int phase = 0;  // 0: below p, 1: through p, 2: above p
       std::size_t i = 0;
-      for (const std::uint32_t s : status_) {
+      for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) {
         const Comparison c = compare_y_at_x(p, strands_[s].curve);
         const int ph = c == Comparison::Larger ? 0 : (c == Comparison::Equal ? 1 : 2);
         if (ph < phase) {
-          std::fprintf(stderr, "status out of order at event %s, index %zu of %zu\n", p.to_string().c_str(), i, status_.size());
+          std::fprintf(stderr, "status out of order at event %s, index %zu of %zu\n", p.to_string().c_str(), i, status_size_);
           std::abort();
         }
         phase = ph;
@@ -621,17 +639,34 @@ class Sweep {
     if (known != kNone) {
       b.lo = b.hi = known;
     } else {
-      const StatusIter first = status_.lower_bound(Probe{&p});  // the first strand not below p
-      if (first == status_.end()) {
-        b.below = status_.empty() ? kNone : *status_.rbegin();  // the highest strand (the tree keeps it)
+      // The first strand not below p, and where p lies against it.
+      std::uint32_t first = kNone, last = kNone;
+      Comparison c = Comparison::Larger;
+      if (linked_only_) {  // a walk up from the lowest strand
+        for (first = bottom_; first != kNone; first = strands_[first].up) {
+          c = compare_y_at_x(p, strands_[first].curve);
+          if (c != Comparison::Larger) break;
+          last = first;
+        }
+      } else {
+        const StatusIter it = status_.lower_bound(Probe{&p});
+        if (it != status_.end()) {
+          first = *it;
+          c = compare_y_at_x(p, strands_[first].curve);
+        } else if (!status_.empty()) {
+          last = *status_.rbegin();  // the highest strand (the tree keeps it)
+        }
+      }
+      if (first == kNone) {
+        b.below = last;
         return b;
       }
-      if (compare_y_at_x(p, strands_[*first].curve) != Comparison::Equal) {
-        b.above = *first;
-        b.below = strands_[*first].down;
+      if (c != Comparison::Equal) {
+        b.above = first;
+        b.below = strands_[first].down;
         return b;
       }
-      b.lo = b.hi = *first;
+      b.lo = b.hi = first;
     }
     while (strands_[b.lo].down != kNone && through(strands_[b.lo].down)) b.lo = strands_[b.lo].down;
     while (strands_[b.hi].up != kNone && through(strands_[b.hi].up)) b.hi = strands_[b.hi].up;
@@ -831,7 +866,14 @@ class Sweep {
   std::vector<std::uint32_t> free_;
   NodeArena arena_;                    // before the containers whose nodes it holds
   EventMap events_;
-  Status status_;                      // strand ids, bottom to top
+  // The status line: strands linked bottom to top (Strand::down, up) from bottom_. While it holds at
+  // most kLinkedOnly strands (a path of an SVG, mostly), p's place is found by a walk up from
+  // bottom_, and no tree is kept: a tree insert compares the new strand with its neighbours again,
+  // and erases rebalance. Past that the tree status_ holds them too, for its searches.
+  static constexpr std::size_t kLinkedOnly = 32;
+  Status status_;                      // strand ids, bottom to top (once !linked_only_)
+  std::size_t status_size_ = 0;        // strands in the status line
+  std::uint32_t bottom_ = kNone;       // the lowest of them
   const RootPoint* current_ = nullptr; // the event being processed (for the status order)
   std::uint32_t current_vertex_ = kNone;
   std::vector<std::uint32_t> live_;    // per piece: the strand carrying it now, or kNone
@@ -841,6 +883,8 @@ class Sweep {
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
   const bool wants_strands_;
+  bool linked_only_ = true;                              // no tree yet (status_ empty)
+  std::vector<std::uint32_t> building_;                  // build_tree()'s order, while it runs
   std::uint32_t opened_count_ = 0;                       // edges opened (SweepVisitor::strands)
   std::vector<std::uint32_t> opened_left_;               // report_strands' lists, reused
   std::vector<SweepVisitor::Opened> opened_right_;
@@ -854,6 +898,7 @@ class Sweep {
 bool StatusLess::operator()(const Slot& sa, const Slot& sb) const {
   const std::uint32_t a = sa.id, b = sb.id;
   const Sweep& s = *sweep;
+  if (!s.building_.empty()) return s.building_[a] < s.building_[b];
   const RootPoint& p = *s.current_;
   const bool a_at = s.strands_[a].left_vertex == s.current_vertex_;
   const bool b_at = s.strands_[b].left_vertex == s.current_vertex_;
