@@ -98,6 +98,72 @@ void ids_by(const BigVector<Piece>& pieces, End end, std::vector<std::uint32_t>&
     });
   }
 }
+// Both orders of ids_by (left ends into left, right ends into right) from one sort, when the
+// pieces are closed runs of segments with double ends (a flattened path): every piece's target is
+// the next piece's source, or, at the end of a run, its first piece's. The sources are then all
+// the end points, and sorted once they give both orders: at each point in xy order, the pieces
+// whose source it is (piece k) and whose target it is (the piece before k in its run) take their
+// places in the left or the right order by their direction, ties by id.
+// False (nothing done) when the pieces are not such runs.
+struct ContourWork {
+  std::vector<std::uint32_t> prev, left, right;  // (left, right: one point's pieces, when several)
+  std::vector<std::uint8_t> rightward;          // per piece: directed_right()
+};
+bool contour_orders(const BigVector<Piece>& pieces, std::vector<std::uint32_t>& left, std::vector<std::uint32_t>& right,
+                    std::vector<EndKey>& keys, ContourWork& w) {
+  const std::uint32_t n = static_cast<std::uint32_t>(pieces.size());
+  w.prev.resize(n);
+  w.rightward.resize(n);
+  keys.resize(n);
+  for (std::uint32_t k = 0, first = 0; k < n; ++k) {
+    const XCurve& c = pieces[k].curve;
+    if (!c.is_segment() || !c.left().is_double() || !c.right().is_double()) return false;
+    const Point p = c.source().to_point(), t = c.target().to_point();
+    keys[k] = {p.x, p.y, k};
+    w.rightward[k] = c.directed_right();
+    if (k > first) w.prev[k] = k - 1;
+    const XCurve* after = k + 1 < n ? &pieces[k + 1].curve : nullptr;
+    if (after && after->source().is_double() && after->source().to_point() == t) continue;
+    if (!(Point{keys[first].x, keys[first].y} == t)) return false;  // an open run
+    w.prev[first] = k;  // the run first .. k is closed
+    first = k + 1;
+  }
+  std::sort(keys.begin(), keys.end(), [](const EndKey& a, const EndKey& b) {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+  });
+  left.clear();
+  right.clear();
+  for (std::uint32_t i = 0; i < n;) {
+    std::uint32_t j = i + 1;
+    while (j < n && keys[j].x == keys[i].x && keys[j].y == keys[i].y) ++j;
+    if (j == i + 1) {  // one source here: its piece k, and the piece p ending here
+      const std::uint32_t k = keys[i].i, p = w.prev[k];
+      std::vector<std::uint32_t>& k_list = w.rightward[k] ? left : right;
+      std::vector<std::uint32_t>& p_list = w.rightward[p] ? right : left;
+      if (&k_list != &p_list) {
+        k_list.push_back(k);
+        p_list.push_back(p);
+      } else {
+        k_list.push_back(std::min(k, p));
+        k_list.push_back(std::max(k, p));
+      }
+    } else {
+      w.left.clear();
+      w.right.clear();
+      for (std::uint32_t m = i; m < j; ++m) {
+        const std::uint32_t k = keys[m].i, p = w.prev[k];
+        (w.rightward[k] ? w.left : w.right).push_back(k);
+        (w.rightward[p] ? w.right : w.left).push_back(p);
+      }
+      std::sort(w.left.begin(), w.left.end());
+      std::sort(w.right.begin(), w.right.end());
+      left.insert(left.end(), w.left.begin(), w.left.end());
+      right.insert(right.end(), w.right.begin(), w.right.end());
+    }
+    i = j;
+  }
+  return true;
+}
 // (Function objects, not functions: ids_by's comparisons then inline them.)
 struct LeftEnd {
   const RootPoint& operator()(const Piece& p) const { return p.curve.left(); }
@@ -344,6 +410,7 @@ struct SweepWork {
   std::vector<std::uint32_t> order, ends, free, live, ending, right, bundled, opened_left;
   std::vector<SweepVisitor::Opened> opened_right;
   std::vector<EndKey> keys;
+  ContourWork contour;
   BigVector<std::uint64_t> pairs;
   XIntersection crossing;  // (its points only: Sweep keeps its own overlap ends)
   void trim() {
@@ -352,6 +419,8 @@ struct SweepWork {
       detail::release_if_large(*v);
     detail::release_if_large(opened_right);
     detail::release_if_large(keys);
+    for (std::vector<std::uint32_t>* v : {&contour.prev, &contour.left, &contour.right}) detail::release_if_large(*v);
+    detail::release_if_large(contour.rightward);
     detail::release_if_large(pairs);
     detail::release_if_large(crossing.points);
     crossing.overlap = false;
@@ -383,15 +452,17 @@ class Sweep {
       opened_right_.reserve(16);
     }
     // (Pieces that sort_pieces() put in left-end order need no sort: one pass checks it.)
-    bool sorted = true;
-    for (std::size_t i = 1; i < pieces.size() && sorted; ++i) sorted = !xy_less(pieces[i].curve.left(), pieces[i - 1].curve.left());
-    if (sorted) {
-      order_.resize(pieces.size());
-      std::iota(order_.begin(), order_.end(), 0u);
-    } else {
-      ids_by(pieces_, LeftEnd{}, order_, work_->keys);
+    if (!contour_orders(pieces_, order_, ends_, work_->keys, work_->contour)) {
+      bool sorted = true;
+      for (std::size_t i = 1; i < pieces.size() && sorted; ++i) sorted = !xy_less(pieces[i].curve.left(), pieces[i - 1].curve.left());
+      if (sorted) {
+        order_.resize(pieces.size());
+        std::iota(order_.begin(), order_.end(), 0u);
+      } else {
+        ids_by(pieces_, LeftEnd{}, order_, work_->keys);
+      }
+      ids_by(pieces_, RightEnd{}, ends_, work_->keys);
     }
-    ids_by(pieces_, RightEnd{}, ends_, work_->keys);
     // The sort keys are done with: a large input's go now, not at the end of the sweep (they
     // would add 24 bytes per piece to its peak).
     detail::release_if_large(work_->keys);
