@@ -358,3 +358,43 @@ TEST_CASE("sweep: a visitor may run another sweep from its callbacks, and kept b
   CHECK(outer.inner.edges == large_alone.edges);
   CHECK(swept(small.pieces).edges == alone.edges);  // after the large one: trimmed, refilled
 }
+
+TEST_CASE("sweep: a strands visitor that wants no edges gets the same strands and no edge() calls",
+          "[arrangement][sweep]") {
+  // What strands() reports, per vertex: the opening numbers arriving and leaving, the edge below.
+  struct Strands : SweepVisitor {
+    bool edges_wanted = true;
+    std::size_t edge_calls = 0, below_calls = 0, vertices = 0;
+    std::vector<std::vector<std::uint32_t>> seen;
+    void vertex(std::uint32_t, const RootPoint&, std::uint32_t, std::uint32_t) override { ++vertices; }
+    void edge(std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t,
+              CurveRefs) override { ++edge_calls; }
+    void below(std::uint32_t, std::uint32_t) override { ++below_calls; }
+    bool wants_strands() const override { return true; }
+    bool wants_edges() const override { return edges_wanted; }
+    void strands(std::uint32_t v, const std::uint32_t* left, std::size_t n_left, const Opened* right, std::size_t n_right,
+                 std::uint32_t below) override {
+      std::vector<std::uint32_t> s{v, below, static_cast<std::uint32_t>(n_left)};
+      s.insert(s.end(), left, left + n_left);
+      for (std::size_t i = 0; i < n_right; ++i) s.insert(s.end(), {right[i].edge, static_cast<std::uint32_t>(right[i].crossing), right[i].piece});
+      seen.push_back(s);
+    }
+  };
+  std::size_t below_calls = 0;
+  for (const std::vector<CurveRecord>& c : {families::grid_segments(200, 3, 6), families::mixed(60, 2),
+                                            families::closed_polygons(20, 6, 3, 200)}) {
+    const Pieces p = make_pieces(c);
+    Strands with, without;
+    without.edges_wanted = false;
+    sweep(p.pieces, with);
+    sweep(p.pieces, without);
+    const Arrangement a = build_arrangement(c);
+    CHECK(with.edge_calls == a.number_of_edges());
+    below_calls += with.below_calls;
+    CHECK(without.edge_calls == 0);
+    CHECK(without.below_calls == 0);
+    CHECK(without.vertices == with.vertices);
+    CHECK(without.seen == with.seen);
+  }
+  CHECK(below_calls > 0);  // (the inputs have vertices with nothing to their left above an edge)
+}

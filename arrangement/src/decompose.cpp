@@ -752,6 +752,7 @@ class SweepDecomposer final : public SweepVisitor {
   }
 
   bool wants_strands() const override { return true; }
+  bool wants_edges() const override { return false; }
 
   void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override {
     // Decomposition::x_rank as the vertices arrive (x_ranks() does the same after a build).

@@ -438,7 +438,8 @@ class Sweep {
         events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
         tested_(&live_),
-        wants_strands_(visitor.wants_strands()) {
+        wants_strands_(visitor.wants_strands()),
+        wants_edges_(visitor.wants_edges()) {
     // The lists are the thread's kept ones (trim() emptied them), swapped in here and back out by
     // the destructor: members, not references, so that the hot loops read them directly.
     swap_lists();
@@ -557,7 +558,7 @@ class Sweep {
     const std::uint32_t v = vertex_count_++;
     current_vertex_ = v;
     visitor_.vertex(v, p, static_cast<std::uint32_t>(ending.size()), static_cast<std::uint32_t>(right.size()));
-    if (ending.empty() && block.below != kNone) strands_[block.below].below_of.push_back(v);
+    if (wants_edges_ && ending.empty() && block.below != kNone) strands_[block.below].below_of.push_back(v);
     if (wants_strands_) report_strands(v, block.below);
     for (std::uint32_t k = 0; k < right.size(); ++k) {
       strands_[right[k]].left_vertex = v;
@@ -819,8 +820,10 @@ class Sweep {
   void close_strand(std::uint32_t s, std::uint32_t v, std::uint32_t rank) {
     Strand& st = strands_[s];
     const std::uint32_t e = edge_count_++;
-    visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.piece, st.refs.view());
-    for (const std::uint32_t q : st.below_of) visitor_.below(q, e);
+    if (wants_edges_) {
+      visitor_.edge(e, st.left_vertex, st.left_rank, v, rank, st.piece, st.refs.view());
+      for (const std::uint32_t q : st.below_of) visitor_.below(q, e);
+    }
     retire(s);
   }
 
@@ -954,6 +957,7 @@ class Sweep {
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
   const bool wants_strands_;
+  const bool wants_edges_;                               // edge() and below() are called
   bool linked_only_ = true;                              // no tree yet (status_ empty)
   std::vector<std::uint32_t> building_;                  // build_tree()'s order, while it runs
   std::uint32_t opened_count_ = 0;                       // edges opened (SweepVisitor::strands)

@@ -99,6 +99,10 @@ class SweepVisitor {
   /// a DCEL) return true; the sweep then numbers the edges a second way, in the order it opens
   /// them (when it leaves their left vertex), and calls strands() right after each vertex().
   virtual bool wants_strands() const { return false; }
+  /// A visitor that reads the edges through strands() only may return false here: edge() and
+  /// below() are then not called (and the sweep keeps no list of the vertices waiting for the edge
+  /// below them).
+  virtual bool wants_edges() const { return true; }
   /// An edge as it leaves vertex v: its number in opening order, the sum over its input curves of
   /// +1 (running left to right) or -1, and the input piece whose support it lies on.
   struct Opened {
