@@ -260,17 +260,18 @@ struct XYLess {
   bool operator()(const RootPoint& a, const RootPoint& b) const { return xy_less(a, b); }
 };
 
-// Everything known about an event point before it is processed: the strands that start there,
-// that end there, and the pieces found to pass through it (intersection points). Knowing them saves
-// the exact "is p on this curve" tests that a search of the status line would otherwise need.
+// What the queue knows about an event point before it is processed: the strands that start there
+// (the rests of bundles) and the pieces found to pass through it (intersection points). Knowing
+// them saves the exact "is p on this curve" tests that a search of the status line would otherwise
+// need. (The pieces starting and ending at p the sweep reads from its two orders: Sweep::starting_,
+// ending_at_.)
 struct Event {
-  enum Kind : std::uint32_t { Start, End, Through };
+  enum Kind : std::uint32_t { Start, Through };
   struct Item {
     Kind kind;
-    std::uint32_t id;          // strand (Start, End) or piece (Through)
-    std::uint32_t generation;  // of the strand (End)
+    std::uint32_t id;  // strand (Start) or piece (Through)
   };
-  // Most events list at most four items (a crossing: two pieces, two ends); those live inline.
+  // Most events list at most four items (a crossing: two pieces); those live inline.
   class Items {
    public:
     void push_back(const Item& it) {
@@ -404,10 +405,16 @@ class PairSet {
   std::size_t size_ = 0;
 };
 
+// A strand ending at the current event, and its generation then.
+struct EndingAt {
+  std::uint32_t strand, generation;
+};
+
 // What a sweep keeps per thread between calls (thread_work.hpp): its lists and tables.
 struct SweepWork {
   std::vector<Strand> strands;
-  std::vector<std::uint32_t> order, ends, free, live, ending, right, bundled, opened_left;
+  std::vector<std::uint32_t> order, ends, free, live, ending, right, bundled, opened_left, starting;
+  std::vector<EndingAt> ending_at;
   std::vector<SweepVisitor::Opened> opened_right;
   std::vector<EndKey> keys;
   ContourWork contour;
@@ -415,8 +422,9 @@ struct SweepWork {
   XIntersection crossing;  // (its points only: Sweep keeps its own overlap ends)
   void trim() {
     detail::release_if_large(strands);
-    for (std::vector<std::uint32_t>* v : {&order, &ends, &free, &live, &ending, &right, &bundled, &opened_left})
+    for (std::vector<std::uint32_t>* v : {&order, &ends, &free, &live, &ending, &right, &bundled, &opened_left, &starting})
       detail::release_if_large(*v);
+    detail::release_if_large(ending_at);
     detail::release_if_large(opened_right);
     detail::release_if_large(keys);
     for (std::vector<std::uint32_t>* v : {&contour.prev, &contour.left, &contour.right}) detail::release_if_large(*v);
@@ -447,7 +455,8 @@ class Sweep {
     // Room for the strands of a small sweep (at most one per piece and its splits in flight),
     // so that their slots do not grow by copies; a large one grows as its status line does.
     strands_.reserve(std::min<std::size_t>(pieces.size() + 4, 256));
-    for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_}) v->reserve(16);
+    for (std::vector<std::uint32_t>* v : {&free_, &ending_, &right_, &bundled_, &starting_}) v->reserve(16);
+    ending_at_.reserve(16);
     if (wants_strands_) {
       opened_left_.reserve(16);
       opened_right_.reserve(16);
@@ -488,6 +497,8 @@ class Sweep {
       const RootPoint p = *next;
       // Everything at p (each source's next point is >= p, so "not after p" means "at p"): the
       // queued event, then the pieces starting at p (made strands now), then the strands ending.
+      starting_.clear();
+      ending_at_.clear();
       Event e;
       if (!events_.empty() && !xy_less(p, events_.begin()->first)) {
         auto node = events_.extract(events_.begin());  // (erase() would also find the next node)
@@ -496,11 +507,11 @@ class Sweep {
       for (; next_start_ < order_.size() && !xy_less(p, pieces_[order_[next_start_]].curve.left()); ++next_start_) {
         const std::uint32_t i = order_[next_start_];
         const Piece& pc = pieces_[i];
-        e.items.push_back({Event::Start, new_strand(XCurve(pc.curve), Refs(CurveRef{pc.input, pc.curve.directed_right()}), i), 0});
+        starting_.push_back(new_strand(XCurve(pc.curve), Refs(CurveRef{pc.input, pc.curve.directed_right()}), i));
       }
       for (; next_end_ < ends_.size() && !xy_less(p, pieces_[ends_[next_end_]].curve.right()); ++next_end_) {
         const std::uint32_t s = live_[ends_[next_end_]];
-        if (s != kNone) e.items.push_back({Event::End, s, strands_[s].generation});
+        if (s != kNone) ending_at_.push_back({s, strands_[s].generation});
       }
       process_event(p, e);
       // Behind the sweep line a point is only compared again where a strand starting at it is
@@ -524,9 +535,8 @@ class Sweep {
     ++stats_.events;
     const std::uint32_t mark = static_cast<std::uint32_t>(stats_.events) * 4;
     current_ = &p;
-    e.items.for_each([&](const Event::Item& it) {
-      if (it.kind == Event::End && is_current(it.id, it.generation)) strands_[it.id].mark = mark;
-    });
+    for (const EndingAt& x : ending_at_)
+      if (is_current(x.strand, x.generation)) strands_[x.strand].mark = mark;
     const Block block = locate(p, e, mark);  // the strands through p, and those around them
 
     std::vector<std::uint32_t>& ending = ending_;  // bottom to top
@@ -553,6 +563,7 @@ class Sweep {
     e.items.for_each([&](const Event::Item& it) {
       if (it.kind == Event::Start) right.push_back(it.id);
     });
+    right.insert(right.end(), starting_.begin(), starting_.end());
     order_and_bundle(p, right);
 
     const std::uint32_t v = vertex_count_++;
@@ -632,6 +643,8 @@ class Sweep {
     ending_.swap(w.ending);
     right_.swap(w.right);
     bundled_.swap(w.bundled);
+    starting_.swap(w.starting);
+    ending_at_.swap(w.ending_at);
     opened_left_.swap(w.opened_left);
     opened_right_.swap(w.opened_right);
     crossing_.points.swap(w.crossing.points);  // (the rest of it is set by every use)
@@ -692,8 +705,9 @@ class Sweep {
       else if (st.mark != mark + kEnds) st.mark = mark + kThrough;
       known = s;
     };
+    for (const EndingAt& x : ending_at_)
+      if (is_current(x.strand, x.generation)) take(x.strand);
     e.items.for_each([&](const Event::Item& it) {
-      if (it.kind == Event::End && is_current(it.id, it.generation)) take(it.id);
       if (it.kind == Event::Through && live_[it.id] != kNone) take(live_[it.id]);
     });
     // While no bundle is in the status line every strand through p is marked when one is: the
@@ -809,7 +823,7 @@ class Sweep {
     }
     for (auto& r : rests) {
       const std::uint32_t rest = new_strand(std::move(r.first), std::move(r.second.first), r.second.second);
-      events_[end].items.push_back({Event::Start, rest, 0});
+      events_[end].items.push_back({Event::Start, rest});
     }
     const std::uint32_t b = new_strand(std::move(geometry), Refs(std::move(refs)), owner);
     strands_[b].bundle = true;
@@ -890,8 +904,8 @@ class Sweep {
             r.point.to_point() == sb.curve.right().to_point())
           continue;
         Event& ev = events_[r.point];
-        ev.items.push_back({Event::Through, pa, 0});
-        ev.items.push_back({Event::Through, pb, 0});
+        ev.items.push_back({Event::Through, pa});
+        ev.items.push_back({Event::Through, pb});
       }
     // (Arcs are remembered either way: testing them again costs more than remembering them.)
     if (key != 0 && (registered || !sa.curve.is_segment() || !sb.curve.is_segment())) tested_.insert(key);
@@ -956,6 +970,10 @@ class Sweep {
   std::size_t bundles_ = 0;            // bundles alive (locate() tests unmarked neighbours then)
   SweepStats stats_;
   std::vector<std::uint32_t> ending_, right_, bundled_;  // process_event's lists, reused
+  // At the current event: the strands of the pieces starting there (in order_'s order), and the
+  // strands of the pieces ending there with their generations (a bundle may have retired one).
+  std::vector<std::uint32_t> starting_;
+  std::vector<EndingAt> ending_at_;
   const bool wants_strands_;
   const bool wants_edges_;                               // edge() and below() are called
   bool linked_only_ = true;                              // no tree yet (status_ empty)
