@@ -877,6 +877,10 @@ class Sweep {
     ++stats_.intersection_tests;
     XIntersection& x = crossing_;
     if (sa.curve.is_segment() && sb.curve.is_segment()) {
+      // Most neighbours of a path's strands lie apart in y: those are answered here, without the
+      // call (intersect_input_segments starts with the same test).
+      const XCurve::LinePoints la = sa.curve.line_points(), lb = sb.curve.line_points();
+      if (std::max(la.a.y, la.b.y) < std::min(lb.a.y, lb.b.y) || std::max(lb.a.y, lb.b.y) < std::min(la.a.y, la.b.y)) return;
       // Both pieces run from a left end not after p to their input's right end (splits and
       // bundles keep it), so a crossing of the inputs right of p is on both: kept below.
       assert(sa.curve.right().is_double() && sa.curve.right().to_point() == sa.curve.line_b());
