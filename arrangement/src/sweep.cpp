@@ -628,10 +628,14 @@ class Sweep {
     building_.assign(strands_.size(), 0);
     std::uint32_t n = 0;
     for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) building_[s] = ++n;
+    const std::uint32_t v = current_vertex_;
+    current_vertex_ = kBuilding;  // (StatusLess then orders by building_)
     for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) strands_[s].at = status_.insert(status_.end(), Slot{s});
+    current_vertex_ = v;
     building_.clear();
     linked_only_ = false;
   }
+  static constexpr std::uint32_t kBuilding = kNone - 1;  // no vertex has this number
 
   void swap_lists() {
     SweepWork& w = *work_;
@@ -878,7 +882,9 @@ class Sweep {
     XIntersection& x = crossing_;
     if (sa.curve.is_segment() && sb.curve.is_segment()) {
       // Most neighbours of a path's strands lie apart in y: those are answered here, without the
-      // call (intersect_input_segments starts with the same test).
+      // call (intersect_input_segments starts with the same test). (Before the table lookup it
+      // would save that too on the tiger, -0.8 %, but cost random long segments, whose pairs are
+      // mostly in the table, +1.4 %.)
       const XCurve::LinePoints la = sa.curve.line_points(), lb = sb.curve.line_points();
       if (std::max(la.a.y, la.b.y) < std::min(lb.a.y, lb.b.y) || std::max(lb.a.y, lb.b.y) < std::min(la.a.y, la.b.y)) return;
       // Both pieces run from a left end not after p to their input's right end (splits and
@@ -995,14 +1001,16 @@ class Sweep {
 bool StatusLess::operator()(const Slot& sa, const Slot& sb) const {
   const std::uint32_t a = sa.id, b = sb.id;
   const Sweep& s = *sweep;
-  if (!s.building_.empty()) return s.building_[a] < s.building_[b];
   const RootPoint& p = *s.current_;
   const bool a_at = s.strands_[a].left_vertex == s.current_vertex_;
   const bool b_at = s.strands_[b].left_vertex == s.current_vertex_;
   if (a_at && b_at) return compare_y_right_of(s.strands_[a].curve, s.strands_[b].curve, p) == Comparison::Smaller;
   if (a_at) return compare_y_at_x(p, s.strands_[b].curve) == Comparison::Smaller;
-  assert(b_at && "the status line only compares strands with one leaving the event point");
-  return compare_y_at_x(p, s.strands_[a].curve) == Comparison::Larger;
+  if (b_at) return compare_y_at_x(p, s.strands_[a].curve) == Comparison::Larger;
+  // Neither leaves the event point: only while build_tree() inserts the linked strands in order
+  // (no strand leaves its vertex then), by their position.
+  assert(!s.building_.empty() && "the status line only compares strands with one leaving the event point");
+  return s.building_[a] < s.building_[b];
 }
 bool StatusLess::operator()(const Slot& a, const Probe& q) const {
   return compare_y_at_x(*q.p, sweep->strands_[a.id].curve) == Comparison::Larger;
