@@ -473,9 +473,9 @@ class Sweep {
       }
       ids_by(pieces_, RightEnd{}, ends_, work_->keys);
     }
-    // The sort keys are done with: a large input's go now, not at the end of the sweep (they
-    // would add 24 bytes per piece to its peak).
-    detail::release_if_large(work_->keys);
+    // The sort keys are done with: all but a small input's go now, not at the end of the sweep
+    // (they would add 24 bytes per piece to its peak; 64 KiB is about 2,700 pieces).
+    detail::release_if_large(work_->keys, std::size_t{64} << 10);
   }
 
   ~Sweep() { swap_lists(); }

@@ -16,11 +16,17 @@
 namespace arcsweep::detail {
 
 /// Buffers at most this many bytes are kept between calls; larger ones go back to the allocator.
-constexpr std::size_t kKeptBytes = std::size_t{64} << 10;
+/// (At 64 KiB a path of a few hundred segments lost its vertex and node arrays at the end of each
+/// call, and glibc gave the pages back: every call paid their page faults again, which callgrind
+/// does not see. The bundled high-winding spiral, 784 segments, alone: 0.91x GLU at 64 KiB, 1.12x
+/// at 256 KiB, 1.18x at 512 KiB, 1.16x at 1 MiB. What a thread keeps is then the working set of
+/// its largest recent path: 0.5 MiB after a 500-segment polygon, 2.8 MiB after a 20,000-segment
+/// one, against 0.23 and 0.30 MiB at 64 KiB.)
+constexpr std::size_t kKeptBytes = std::size_t{512} << 10;
 
 template <class Vector>
-void release_if_large(Vector& v) {
-  if (v.capacity() * sizeof(typename Vector::value_type) > kKeptBytes) Vector().swap(v);
+void release_if_large(Vector& v, std::size_t limit = kKeptBytes) {
+  if (v.capacity() * sizeof(typename Vector::value_type) > limit) Vector().swap(v);
   else v.clear();
 }
 
