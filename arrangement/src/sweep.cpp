@@ -298,12 +298,13 @@ struct Event {
 using EventMap = std::map<RootPoint, Event, XYLess, ArenaAllocator<std::pair<const RootPoint, Event>>>;
 
 class Sweep;
-// The status line: strands from bottom to top in a balanced tree (std::set). Its order is decided
-// only between a strand that leaves the current event point and another strand (std::set compares
-// the value being inserted with its would-be neighbours, and lower_bound compares a Probe), so the
-// comparator never has to compare two curves at an arbitrary abscissa. The strands also link to
-// their neighbours (Strand::down, up), so that walking along the line reads strand records instead
-// of stepping through the tree; the tree serves the searches (lower_bound) and the ordered inserts.
+// The status line: strands from bottom to top, linked to their neighbours (Strand::down, up), and,
+// once more than Sweep::kLinkedOnly are active, also in a balanced tree (std::set) for the
+// searches. The tree's order is decided only between a strand that leaves the current event point
+// and another strand (std::set compares the value being inserted with its would-be neighbours, and
+// lower_bound compares a Probe), so the comparator never has to compare two curves at an arbitrary
+// abscissa (the one exception: the tree's build from the links, by their order). Walks along the
+// line read strand records instead of stepping through the tree.
 struct Probe {
   const RootPoint* p;
 };
