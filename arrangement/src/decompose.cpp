@@ -793,19 +793,11 @@ class SweepDecomposer final : public SweepVisitor {
       return;
     }
     const auto same = [this](std::uint32_t e1, std::uint32_t e2) { return same_support(a_, e1, e2); };
-    regions_.step(v, Span<std::uint32_t>{left, left + n_left}, Span<Opened>{right, right + n_right},
-                  n_left > 0 ? kNone : below, same);
+    regions_.step(v, Arrangement::Range<std::uint32_t>{left, left + n_left},
+                  Arrangement::Range<Opened>{right, right + n_right}, n_left > 0 ? kNone : below, same);
   }
 
  private:
-  template <class T>
-  struct Span {
-    const T* first;
-    const T* last;
-    const T* begin() const { return first; }
-    const T* end() const { return last; }
-  };
-
   // What run() keeps per thread between calls (thread_work.hpp).
   struct Work {
     Pieces pieces;

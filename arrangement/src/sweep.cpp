@@ -75,6 +75,12 @@ struct EndKey {
   double x, y;
   std::uint32_t i;
 };
+// xy order, ties by id.
+struct EndKeyLess {
+  bool operator()(const EndKey& a, const EndKey& b) const {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+  }
+};
 template <class End>
 void ids_by(const BigVector<Piece>& pieces, End end, std::vector<std::uint32_t>& ids, std::vector<EndKey>& keys) {
   const std::uint32_t n = static_cast<std::uint32_t>(pieces.size());
@@ -86,9 +92,7 @@ void ids_by(const BigVector<Piece>& pieces, End end, std::vector<std::uint32_t>&
       const Point p = end(pieces[k]).to_point();
       keys[k] = {p.x, p.y, k};
     }
-    std::sort(keys.begin(), keys.end(), [](const EndKey& a, const EndKey& b) {
-      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-    });
+    std::sort(keys.begin(), keys.end(), EndKeyLess{});
     for (std::uint32_t k = 0; k < n; ++k) ids[k] = keys[k].i;
   } else {
     std::iota(ids.begin(), ids.end(), 0u);
@@ -128,9 +132,7 @@ bool contour_orders(const BigVector<Piece>& pieces, std::vector<std::uint32_t>& 
     w.prev[first] = k;  // the run first .. k is closed
     first = k + 1;
   }
-  std::sort(keys.begin(), keys.end(), [](const EndKey& a, const EndKey& b) {
-    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
-  });
+  std::sort(keys.begin(), keys.end(), EndKeyLess{});
   left.clear();
   right.clear();
   for (std::uint32_t i = 0; i < n;) {
@@ -882,12 +884,6 @@ class Sweep {
     ++stats_.intersection_tests;
     XIntersection& x = crossing_;
     if (sa.curve.is_segment() && sb.curve.is_segment()) {
-      // Most neighbours of a path's strands lie apart in y: those are answered here, without the
-      // call (intersect_input_segments starts with the same test). (Before the table lookup it
-      // would save that too on the tiger, -0.8 %, but cost random long segments, whose pairs are
-      // mostly in the table, +1.4 %.)
-      const XCurve::LinePoints la = sa.curve.line_points(), lb = sb.curve.line_points();
-      if (std::max(la.a.y, la.b.y) < std::min(lb.a.y, lb.b.y) || std::max(lb.a.y, lb.b.y) < std::min(la.a.y, la.b.y)) return;
       // Both pieces run from a left end not after p to their input's right end (splits and
       // bundles keep it), so a crossing of the inputs right of p is on both: kept below.
       assert(sa.curve.right().is_double() && sa.curve.right().to_point() == sa.curve.line_b());

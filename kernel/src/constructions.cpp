@@ -902,17 +902,8 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
     out->points.push_back({std::move(p), 1});
 }
 
-// Whether the y-ranges of the two input segments are apart, so that the segments (and their
-// pieces) have no common point: exact comparisons of their double ends. Segments that share a
-// point, an end included, have ranges that touch and are never apart. (Only y: the sweep's
-// neighbours both span the sweep line, so their x-ranges always meet.)
-bool y_ranges_apart(const XCurve& c1, const XCurve& c2) {
-  const auto [a1, b1] = c1.line_points();
-  const auto [a2, b2] = c2.line_points();
-  return std::max(a1.y, b1.y) < std::min(a2.y, b2.y) || std::max(a2.y, b2.y) < std::min(a1.y, b1.y);
-}
-
-// The same into *out, cleared first (its storage stays: no allocation).
+// The same into *out, cleared first (its storage stays: no allocation); y_ranges_apart
+// (constructions.hpp) first.
 void intersect_segments_into(const XCurve& c1, const XCurve& c2, XIntersection* out, bool on_pieces) {
   out->points.clear();
   out->overlap = false;
@@ -946,9 +937,9 @@ void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   intersect_segments_into(c1, c2, out, /*on_pieces=*/true);
 }
 
-void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+void detail::intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out) {
   assert(c1.is_segment() && c2.is_segment());
-  intersect_segments_into(c1, c2, out, /*on_pieces=*/false);
+  intersect_segments(c1, c2, shared_end(c1, c2), out, /*on_pieces=*/false);
 }
 
 XIntersection intersect(const XCurve& c1, const XCurve& c2) { return intersect_curves(c1, c2, /*candidates_failed=*/false); }

@@ -1,5 +1,6 @@
 #pragma once
 // Exact constructions: intersections and x-monotone subdivision.
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -61,7 +62,26 @@ void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out);
 /// pieces run from a left end not after the event to their input's right end (line_b()), so a
 /// crossing of the inputs after the event is on both pieces, and the sweep keeps only those.
 /// pre: both are segments.
-void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out);
+/// Inline up to its first test, y_ranges_apart (which most of a sweep's neighbour pairs fail):
+/// those cost no call.
+inline void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out);
+/// Whether the y-ranges of two segments' input segments (line_a() - line_b()) are apart, so that
+/// the segments and their pieces have no common point: exact comparisons of their double ends.
+/// Segments that share a point, an end included, have ranges that touch and are never apart.
+/// (Only y: a sweep's neighbours both span the sweep line, so their x-ranges always meet.)
+inline bool y_ranges_apart(const XCurve& c1, const XCurve& c2) {
+  const XCurve::LinePoints l1 = c1.line_points(), l2 = c2.line_points();
+  return std::max(l1.a.y, l1.b.y) < std::min(l2.a.y, l2.b.y) || std::max(l2.a.y, l2.b.y) < std::min(l1.a.y, l1.b.y);
+}
+namespace detail {
+/// intersect_input_segments past its first test. pre: segments, !y_ranges_apart(c1, c2), *out cleared.
+void intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out);
+}  // namespace detail
+inline void intersect_input_segments(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  out->points.clear();
+  out->overlap = false;
+  if (!y_ranges_apart(c1, c2)) detail::intersect_input_segments_meeting_in_y(c1, c2, out);
+}
 /// The point of the line through a and b (a.x != b.x) at the x-coordinate of p: exact and lazy
 /// (rational for rational x, one-root in p's root otherwise).
 RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p);
