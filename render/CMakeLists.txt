@@ -1,5 +1,15 @@
-# arcsweep::render — see ../docs and DESIGN.md; its sources arrive with the issue that builds this layer.
-add_library(arcsweep_render INTERFACE)
+# arcsweep::render: the headless GL context (OSMesa / EGL), the five drawing methods, PNG output
+# and the reference rasterizer (render.hpp). The only library that includes GL headers.
+pkg_check_modules(ARCSWEEP_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ARCSWEEP_EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(ARCSWEEP_GLU REQUIRED IMPORTED_TARGET glu)
+find_package(PNG REQUIRED)
+
+add_library(arcsweep_render
+  src/context.cpp src/context_osmesa.cpp src/context_egl.cpp
+  src/image.cpp src/view.cpp src/prepare.cpp src/glu_tess.cpp src/renderer.cpp src/reference.cpp)
 add_library(arcsweep::render ALIAS arcsweep_render)
-target_include_directories(arcsweep_render INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_render INTERFACE arcsweep::kernel)
+target_include_directories(arcsweep_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arcsweep_render
+  PUBLIC arcsweep::kernel arcsweep::arrangement arcsweep::approx
+  PRIVATE PkgConfig::ARCSWEEP_OSMESA PkgConfig::ARCSWEEP_EGL PkgConfig::ARCSWEEP_GLU PNG::PNG arcsweep_warnings)

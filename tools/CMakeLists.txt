@@ -1,6 +1,9 @@
 # The arcsweep command-line tool (DESIGN.md, "Command-line tool").
 find_package(CLI11 REQUIRED CONFIG)
 
-add_executable(arcsweep arcsweep.cpp common.cpp cmd_approx.cpp cmd_arrange.cpp cmd_check.cpp cmd_decompose.cpp)
-target_compile_definitions(arcsweep PRIVATE ARCSWEEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(arcsweep PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx CLI11::CLI11 arcsweep_warnings)
+add_executable(arcsweep arcsweep.cpp common.cpp cmd_approx.cpp cmd_arrange.cpp cmd_check.cpp cmd_decompose.cpp
+               cmd_render.cpp cmd_demo.cpp)
+target_compile_definitions(arcsweep PRIVATE ARCSWEEP_VERSION="${PROJECT_VERSION}"
+                           ARCSWEEP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(arcsweep PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep::render CLI11::CLI11
+                      arcsweep_warnings)

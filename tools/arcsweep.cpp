@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
       add_arrange(app),
       add_approx(app),
       add_decompose(app),
+      add_render(app),
+      add_demo(app),
   };
 
   try {

@@ -46,5 +46,7 @@ Command add_check(CLI::App& app);
 Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp
 Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp
 Command add_decompose(CLI::App& app);  // issue 5: tools/cmd_decompose.cpp
+Command add_render(CLI::App& app);     // issue 22: tools/cmd_render.cpp
+Command add_demo(CLI::App& app);       // issue 22: tools/cmd_demo.cpp
 
 }  // namespace arcsweep::cli
