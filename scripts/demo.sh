@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample: installs what is missing, builds the arcsweep tool (Release,
-# in build/), checks data/sample.curves, builds its exact arrangement and draws it to
-# out/sample-arrangement.svg, then approximates the seed's spiral by certified biarcs, arranges that
-# and cuts its filled region into pseudo-trapezoids (out/spiral-trapezoids.svg). No arguments.
+# in build/), draws the bundled tiger five ways with headless OpenGL (out/tiger-<method>.png) and
+# compares each picture with rsvg-convert's (`arcsweep demo`); then checks data/sample.curves,
+# builds its exact arrangement and draws it to out/sample-arrangement.svg, approximates the seed's
+# spiral by certified biarcs, arranges that and cuts its filled region into pseudo-trapezoids
+# (out/spiral-trapezoids.svg). No arguments.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/deps.sh
@@ -20,6 +22,10 @@ run() {
   echo "$ $*"
   "$@"
 }
+# The tiger by stencil-arcs, stencil-lines, trapezoids, triangles and triangles-glu, each against
+# the reference rasterizer.
+run build/tools/arcsweep demo --out out
+run build/tools/arcsweep render data/tiger.svg --method trapezoids --piece-colours --size 512 -o out/tiger-trapezoid-pieces.png
 run build/tools/arcsweep check data/sample.curves --json
 run build/tools/arcsweep arrange data/sample.curves --json --validate --svg out/sample-arrangement.svg
 run build/tools/arcsweep arrange data/venn.curves --svg out/venn-arrangement.svg
@@ -32,5 +38,6 @@ run build/tools/arcsweep decompose data/spiral-high-winding.svg --biarc --tolera
 run build/tools/arcsweep decompose data/spiral-high-winding.svg --lines --tolerance 0.1 --json
 run build/tools/arcsweep decompose data/venn.curves --fill-rule evenodd --svg out/venn-trapezoids.svg
 echo
-echo "pictures: out/sample-arrangement.svg, out/venn-arrangement.svg, out/spiral-arrangement.svg,"
+echo "pictures: out/tiger-<method>.png (five methods), out/tiger-reference.png, out/tiger-trapezoid-pieces.png,"
+echo "          out/sample-arrangement.svg, out/venn-arrangement.svg, out/spiral-arrangement.svg,"
 echo "          out/spiral-trapezoids.svg, out/venn-trapezoids.svg"

@@ -11,8 +11,10 @@ ARCSWEEP_PACKAGES_DEMO=(
   libpugixml-dev    # SVG XML (approx/)
   libglm-dev        # render math
   libpng-dev        # PNG output
-  libosmesa6-dev    # headless OpenGL
+  libosmesa6-dev    # headless OpenGL (llvmpipe)
+  libegl-dev        # the EGL backend, for machines with a GPU
   libglu1-mesa-dev  # GLU tessellator, the triangulation peer
+  librsvg2-bin      # rsvg-convert, the reference rasterizer the demo and the tests compare with
 )
 # What scripts/test.sh needs on top: the CGAL oracle and clang with libFuzzer.
 ARCSWEEP_PACKAGES_TEST=(

@@ -9,6 +9,7 @@ add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
 target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
 # Tests read fixtures from the source tree (never from outside the repository).
 target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(render)  # the render layer: its own executable (GL context, rsvg-convert)
 # The CGAL differential tests (label "cgal") and the heaviest property tests (tag [slow], label
 # "slow") are their own ctest entries so that the sanitizer stage (Debug, ~20x slower) can leave
 # them out; scripts/test.sh runs every entry in the Release stage.
@@ -114,4 +115,33 @@ if(TARGET arcsweep)
   arcsweep_cli_test(decompose_svg_needs_tolerance ARGS "decompose|${svg}/spiral-low-winding.svg" RC 2 STDERR "tolerance")
   arcsweep_cli_test(decompose_bad_rule ARGS "decompose|${squares}|--fill-rule|odd" RC 2 STDERR "fill-rule")
   arcsweep_cli_test(decompose_help ARGS "decompose|--help" RC 0 STDOUT "--fill-rule")
+endif()
+
+# ---- arcsweep render and demo (issue 22) -----------------------------------------------------
+if(TARGET arcsweep)
+  set(shapes ${CMAKE_CURRENT_SOURCE_DIR}/render/data)
+  arcsweep_cli_test(render_trapezoids ARGS "render|${shapes}/hole.svg|--size|100|-o|${out}/hole.png" RC 0
+                    STDOUT "method +trapezoids [^\n]*\nprimitives +0 triangles, [1-9][0-9]* quads\nGL +[^\n]+\npicture +[^\n]*hole.png  100x100, [1-9]x MSAA\n"
+                    STDERR "^$")
+  arcsweep_cli_test(render_json ARGS "render|${shapes}/star.svg|--method|stencil-arcs|--size|64x32|--msaa|1|--fill-rule|nonzero|--json|-o|${out}/star.png" RC 0
+                    STDOUT "^{\"file\": [^\n]*\"method\": \"stencil-arcs\", \"fill_rule\": \"nonzero\", \"width\": 64, \"height\": 32, \"msaa\": 1, [^\n]*\"renderer\": \"[^\"]+\", \"version\": \"[^\"]+\", \"timing\": \"(wall|timer-query)\", [^\n]*\"draw_ms\": [0-9.e-]+, [^\n]*}\n$")
+  arcsweep_cli_test(render_missing_file ARGS "render|${shapes}/no_such.svg|-o|${out}/x.png" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*no_such.svg: cannot open file\n$")
+  arcsweep_cli_test(render_malformed_svg ARGS "render|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_path.svg|-o|${out}/x.png" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_path.svg:4: path data, column 9: expected a number, found 'x'\n$")
+  arcsweep_cli_test(render_unknown_method ARGS "render|${shapes}/hole.svg|--method|raytrace|-o|${out}/x.png" RC 2 STDERR "method")
+  arcsweep_cli_test(render_size_zero ARGS "render|${shapes}/hole.svg|--size|0|-o|${out}/x.png" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: --size 0: a picture needs at least one pixel a side\n$")
+  arcsweep_cli_test(render_size_malformed ARGS "render|${shapes}/hole.svg|--size|12y4|-o|${out}/x.png" RC 2 STDERR "expected W or WxH")
+  arcsweep_cli_test(render_size_too_big ARGS "render|${shapes}/hole.svg|--size|100000|-o|${out}/x.png" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*hole.svg: picture size 100000x100000 exceeds this GL's largest framebuffer, [0-9]+ pixels a side\n$")
+  arcsweep_cli_test(render_msaa_64 ARGS "render|${shapes}/hole.svg|--msaa|64|-o|${out}/x.png" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*hole.svg: --msaa 64: this GL allows 1 to [0-9]+ samples\n$")
+  arcsweep_cli_test(render_unwritable ARGS "render|${shapes}/hole.svg|--size|16|-o|/no/such/dir/x.png" RC 1 STDERR "x.png: cannot write file")
+  arcsweep_cli_test(render_positive_stencil ARGS "render|${shapes}/hole.svg|--method|stencil-lines|--fill-rule|positive|-o|${out}/x.png" RC 2
+                    STDERR "fill-rule")
+  arcsweep_cli_test(render_help ARGS "render|--help" RC 0 STDOUT "--method")
+  arcsweep_cli_test(demo ARGS "demo|--out|${out}/demo|--size|256" RC 0
+                    STDOUT "GL: +[^\n]+\nreference: rsvg-convert[^\n]*\n\nmethod +primitives +ms/frame +differ +picture\nstencil-arcs +[^\n]+ %  [^\n]*tiger-stencil-arcs.png\nstencil-lines [^\n]+\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+ %  [^\n]*tiger-triangles-glu.png\n")
+  arcsweep_cli_test(demo_help ARGS "demo|--help" RC 0 STDOUT "--out")
 endif()

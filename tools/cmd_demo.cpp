@@ -1,4 +1,4 @@
-// arcsweep demo [--out DIR] [--input IN.svg] [--size W] [--msaa N] [--backend B] [--diff]
+// arcsweep demo [--out DIR] [--input IN.svg] [--size W] [--msaa N] [--backend B] [--tolerance T] [--diff]
 //
 // The main job: the bundled tiger drawn by all five methods into DIR/tiger-<method>.png, the
 // reference picture from rsvg-convert beside them, and a table of method, primitives, ms per frame
@@ -31,6 +31,7 @@ struct DemoOptions {
   int msaa = -1;
   std::string backend = "osmesa";
   bool diff = false;
+  double tolerance = 0;
 };
 
 std::string fixed(double v, int digits) {
@@ -74,7 +75,8 @@ int run_demo(const DemoOptions& opt) {
   for (render::Method m : render::kAllMethods) {
     render::PrepareOptions po;
     po.method = m;
-    auto run = render_scene(*context.value(), scene.value(), view.value(), po, samples, 5, true);
+    po.tolerance = opt.tolerance;
+    auto run = render_scene(*context.value(), scene.value(), view.value(), po, samples, 5, render::Timing::Auto);
     if (!run) return report(Error{run.error().kind, std::string(render::method_name(m)) + ": " + run.error().message, opt.input, 0});
     timer_query = run->timer_query;
     const std::string path = opt.out + "/" + stem + "-" + render::method_name(m) + ".png";
@@ -119,6 +121,8 @@ Command add_demo(CLI::App& app) {
   sub->add_option("--size", opt->size, "picture width in pixels (default 512; the height follows the SVG)")->check(CLI::Range(1, 16384));
   sub->add_option("--msaa", opt->msaa, "samples per pixel (default 4, or the most the GL has)")->check(CLI::Range(1, 1 << 20));
   sub->add_option("--backend", opt->backend, "osmesa (the default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
+  sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel)")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--diff", opt->diff, "also write DIR/<name>-<method>-diff.png: the differing pixels in red over the reference");
   return {sub, [opt] { return run_demo(*opt); }};
 }

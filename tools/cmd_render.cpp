@@ -1,5 +1,5 @@
 // arcsweep render IN.svg [--method M] [--size W[xH]] [--msaa N] [--fill-rule R] [--backend B]
-//                 [--tolerance T] [--repeat K] [--timing query|wall] [--no-batch] [--piece-colours]
+//                 [--tolerance T] [--repeat K] [--timing auto|query|wall] [--no-batch] [--piece-colours]
 //                 -o OUT.png [--json]
 //
 // One SVG drawn by one of the five methods (render.hpp) into an off-screen framebuffer, written
@@ -42,7 +42,7 @@ Result<std::unique_ptr<render::Context>> open_context(const std::string& backend
 }
 
 Result<RenderRun> render_scene(const render::Context& context, const approx::Scene& scene, const render::View& view,
-                               const render::PrepareOptions& options, int samples, int repeat, bool timer_query) {
+                               const render::PrepareOptions& options, int samples, int repeat, render::Timing timing) {
   RenderRun run;
   run.samples = samples;
   auto renderer = render::Renderer::create(context, view.width, view.height, samples);
@@ -56,7 +56,7 @@ Result<RenderRun> render_scene(const render::Context& context, const approx::Sce
   if (!up) return up.error();
   run.upload_ms = up.value();
   for (int i = 0; i <= repeat; ++i) {
-    auto f = renderer.value()->draw(timer_query);
+    auto f = renderer.value()->draw(timing);
     if (!f) return f.error();
     run.timer_query = f->timer_query;
     if (i > 0) run.frame_ms.push_back(f->ms);  // frame 0 warms up (shader compilation, first use)
@@ -81,7 +81,7 @@ struct RenderCliOptions {
   std::string backend = "osmesa";
   double tolerance = 0;
   int repeat = 5;
-  std::string timing = "query";
+  std::string timing = "auto";
   bool no_batch = false, piece_colours = false, json = false;
 };
 
@@ -110,7 +110,8 @@ int run_render(const RenderCliOptions& opt) {
   po.tolerance = opt.tolerance;
   po.batch = !opt.no_batch;
   po.piece_colours = opt.piece_colours;
-  auto run = render_scene(*context.value(), scene.value(), view.value(), po, samples, opt.repeat, opt.timing == "query");
+  auto run = render_scene(*context.value(), scene.value(), view.value(), po, samples, opt.repeat,
+                         opt.timing == "query" ? render::Timing::Query : opt.timing == "wall" ? render::Timing::Wall : render::Timing::Auto);
   if (!run) return report(Error{run.error().kind, run.error().message, opt.input, 0});
   if (auto e = render::write_png(opt.output, run->image)) return report(*e);
 
@@ -167,12 +168,12 @@ Command add_render(CLI::App& app) {
       ->check(CLI::IsMember({"evenodd", "nonzero"}));
   sub->add_option("--backend", opt->backend, "osmesa (headless, the default) or egl (a GPU's driver)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
-  sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a quarter pixel)")
+  sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--repeat", opt->repeat, "timed frames after one warm-up frame (default 5); the median is reported")
       ->check(CLI::Range(1, 100000));
-  sub->add_option("--timing", opt->timing, "query (GL_TIME_ELAPSED, the default) or wall (wall clock between glFinish calls)")
-      ->check(CLI::IsMember({"query", "wall"}));
+  sub->add_option("--timing", opt->timing, "query (GL_TIME_ELAPSED), wall (wall clock between glFinish calls) or auto (the default: wall on a software rasterizer such as llvmpipe, whose queries miss most of the work; query elsewhere)")
+      ->check(CLI::IsMember({"auto", "query", "wall"}));
   sub->add_flag("--no-batch", opt->no_batch, "stencil methods: one stencil pass per path instead of batches of disjoint paths");
   sub->add_flag("--piece-colours", opt->piece_colours,
                 "each trapezoid or triangle (each path, for the stencil methods) in a colour of its own");

@@ -22,7 +22,7 @@ struct RenderRun {
 
 /// Prepares, uploads, draws one warm-up frame and `repeat` timed ones, and reads the picture.
 Result<RenderRun> render_scene(const render::Context& context, const approx::Scene& scene, const render::View& view,
-                               const render::PrepareOptions& options, int samples, int repeat, bool timer_query);
+                               const render::PrepareOptions& options, int samples, int repeat, render::Timing timing);
 
 /// "W" or "WxH" with W, H decimal integers; false when malformed (values are checked later).
 bool parse_size(const std::string& s, long& width, long& height);

@@ -57,6 +57,8 @@ std::optional<Error> Context::finish_setup(void* (*lookup)(const char*)) {
   if (info_.max_samples < 1) info_.max_samples = 1;
   info_.timer_query = true;  // core in 3.3
   info_.sample_shading = info_.major >= 4;
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "SwiftShader"})
+    if (info_.renderer.find(name) != std::string::npos) info_.software = true;
   while (gl.GetError() != GL_NO_ERROR) {
   }
   return std::nullopt;

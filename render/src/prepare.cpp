@@ -46,7 +46,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kFlatSagitta = 1.0 / 256;
 // Cover geometry reaches this far past what it covers (pixels), so that no sample on the
 // boundary is missed; the shaders discard what lies outside.
-constexpr double kPad = 1.0;
+constexpr double kPad = 0.5;
 
 struct P2 {
   double x, y;
@@ -259,7 +259,7 @@ struct Builder {
     out.stats.triangles += sp.fans.size() / 3;
     out.stats.quads += sp.segments.size() / 6 + 1;
     Box& b = sp.box;
-    b.x0 -= 2 * kPad, b.y0 -= 2 * kPad, b.x1 += 2 * kPad, b.y1 += 2 * kPad;
+    b.x0 -= kPad, b.y0 -= kPad, b.x1 += kPad, b.y1 += kPad;
     const Colour cover = options.piece_colours ? piece_colour(index, col.a) : col;
     triangle(sp.cover, {b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, cover);
     triangle(sp.cover, {b.x0, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}, cover);
@@ -380,7 +380,7 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
   out.view = view;
   approx::ApproxOptions ao;
   ao.method = uses_arcs(options.method) ? approx::Method::Biarc : approx::Method::Lines;
-  ao.tolerance = options.tolerance > 0 ? options.tolerance : 0.25 / view.scale;
+  ao.tolerance = options.tolerance > 0 ? options.tolerance : kDefaultTolerancePx / view.scale;
   out.stats.tolerance = ao.tolerance;
   auto t0 = clock_type::now();
   auto approximated = approx::approximate_scene(scene, ao, false);

@@ -287,11 +287,16 @@ Result<double> Renderer::upload(const Prepared& prepared) {
   return ms_since(t0);
 }
 
-Result<FrameTime> Renderer::draw(bool timer_query) {
+const char* timing_name(Timing t) {
+  return t == Timing::Auto ? "auto" : t == Timing::Query ? "timer-query" : "wall";
+}
+
+Result<FrameTime> Renderer::draw(Timing timing) {
   Gpu& g = *gpu_;
   const detail::Gl& gl = g.gl;
   FrameTime t;
-  t.timer_query = timer_query && g.query != 0;
+  if (timing == Timing::Auto) timing = context_.info().software ? Timing::Wall : Timing::Query;
+  t.timer_query = timing == Timing::Query && g.query != 0;
   std::chrono::steady_clock::time_point t0;
   if (t.timer_query) {
     gl.BeginQuery(GL_TIME_ELAPSED, g.query);

@@ -53,12 +53,17 @@ struct View {
 /// with no size at all.
 Result<View> fit_view(const approx::Scene& scene, int width, int height = 0);
 
+/// The default approximation tolerance, in pixels: a tenth. A quarter pixel moves an antialiased
+/// edge by up to a quarter of its coverage (one-sidedly for chords of convex curves), which is
+/// the comparison's threshold (docs/render.md has the measurements).
+constexpr double kDefaultTolerancePx = 0.1;
+
 struct PrepareOptions {
   Method method = Method::Trapezoids;
   /// Every path under this rule instead of its own (an SVG path's own is even-odd or nonzero).
   /// Positive and negative are drawn by trapezoids, triangles and triangles-glu only.
   std::optional<FillRule> rule;
-  /// Approximation tolerance in document units; 0 picks a quarter of a pixel of the view.
+  /// Approximation tolerance in document units; 0 picks kDefaultTolerancePx pixels of the view.
   double tolerance = 0;
   /// Stencil methods: paths whose boxes do not overlap share one stencil pass (and one cover
   /// draw); false draws path by path.
@@ -114,6 +119,11 @@ struct Prepared {
 /// tessellation that fails, named by path index.
 Result<Prepared> prepare(const approx::Scene& scene, const View& view, const PrepareOptions& options);
 
+/// How frames are timed: Auto is Query on hardware and Wall on a software rasterizer
+/// (ContextInfo::software).
+enum class Timing { Auto, Query, Wall };
+const char* timing_name(Timing t);  ///< "auto", "timer-query", "wall"
+
 struct FrameTime {
   double ms = 0;
   bool timer_query = false;  ///< GL_TIME_ELAPSED; else wall clock between two glFinish calls
@@ -133,9 +143,10 @@ class Renderer {
 
   /// Uploads the vertex data (once); returns the milliseconds it took (to glFinish).
   Result<double> upload(const Prepared& prepared);
-  /// Draws one frame: clear to white, the draw items, the multisample resolve. With `timer_query`
-  /// (and a driver that has it) timed by GL_TIME_ELAPSED, else by the wall clock to glFinish.
-  Result<FrameTime> draw(bool timer_query = true);
+  /// Draws one frame: clear to white, the draw items, the multisample resolve; timed by
+  /// GL_TIME_ELAPSED (Query, where the driver has it) or by the wall clock between two glFinish
+  /// calls (Wall).
+  Result<FrameTime> draw(Timing timing = Timing::Auto);
   /// The last frame's pixels.
   Result<Image> read();
   int samples() const { return samples_; }
