@@ -144,4 +144,6 @@ if(TARGET arcsweep)
   arcsweep_cli_test(demo ARGS "demo|--out|${out}/demo|--size|256" RC 0
                     STDOUT "GL: +[^\n]+\nreference: rsvg-convert[^\n]*\n\nmethod +primitives +ms/frame +differ +picture\nstencil-arcs +[^\n]+ %  [^\n]*tiger-stencil-arcs.png\nstencil-lines [^\n]+\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+ %  [^\n]*tiger-triangles-glu.png\n")
   arcsweep_cli_test(demo_help ARGS "demo|--help" RC 0 STDOUT "--out")
+  set_tests_properties(cli_render_trapezoids cli_render_json cli_render_size_too_big cli_render_msaa_64 cli_render_unwritable
+                       cli_demo PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
 endif()
