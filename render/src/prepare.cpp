@@ -420,6 +420,15 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
     item.count = std::uint32_t(out.vertices.size());
     out.items.push_back(item);
   }
+  // Vertices are floats: geometry so far outside the picture that a float cannot hold it is an
+  // error, not a silently wrong picture.
+  for (const Vertex& v : out.vertices) {
+    bool finite = std::isfinite(v.x) && std::isfinite(v.y);
+    for (const auto& c : v.curve)
+      for (float f : c) finite = finite && std::isfinite(f);
+    if (!finite)
+      return Error{Error::Kind::Value, "the geometry lies too far outside the picture for float vertices", "", 0};
+  }
   return out;
 }
 
