@@ -30,8 +30,7 @@ struct ContextInfo {
   int max_renderbuffer_size = 0;  ///< GL_MAX_RENDERBUFFER_SIZE
   bool timer_query = false;       ///< GL_TIME_ELAPSED queries (core since 3.3)
   /// A software rasterizer (llvmpipe, softpipe, swrast). llvmpipe's GL_TIME_ELAPSED covers only
-  /// part of a frame (measured here: 23 ms by the query against 135 ms to glFinish for the tiger
-  /// at 2048x2048), so frames on it are timed by the wall clock.
+  /// part of a frame (docs/render.md), so frames on it are timed by the wall clock.
   bool software = false;
   bool sample_shading = false;    ///< per-sample fragment shading (GLSL 4.00 `sample` inputs)
   std::string device;             ///< EGL: how the display was found (device, surfaceless, default)
