@@ -24,9 +24,12 @@ set_tests_properties(slow_properties PROPERTIES LABELS slow)
 # matches stdout / stderr against regular expressions. Arguments are separated by '|'.
 if(TARGET arcsweep)
   function(arcsweep_cli_test name)
-    cmake_parse_arguments(T "" "ARGS;RC;STDOUT;STDERR" "" ${ARGN})
+    cmake_parse_arguments(T "" "ARGS;RC;STDOUT;STDERR;EXE" "" ${ARGN})
+    if(NOT T_EXE)
+      set(T_EXE $<TARGET_FILE:arcsweep>)
+    endif()
     add_test(NAME cli_${name}
-             COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:arcsweep>" "-DARGS=${T_ARGS}" "-DEXPECT_RC=${T_RC}"
+             COMMAND ${CMAKE_COMMAND} "-DEXE=${T_EXE}" "-DARGS=${T_ARGS}" "-DEXPECT_RC=${T_RC}"
                      "-DEXPECT_STDOUT=${T_STDOUT}" "-DEXPECT_STDERR=${T_STDERR}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
   endfunction()
@@ -146,4 +149,21 @@ if(TARGET arcsweep)
   arcsweep_cli_test(demo_help ARGS "demo|--help" RC 0 STDOUT "--out")
   set_tests_properties(cli_render_trapezoids cli_render_json cli_render_size_too_big cli_render_msaa_64 cli_render_unwritable
                        cli_demo PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
+endif()
+
+
+# ---- arcsweep bench (issue 26) ---------------------------------------------------------------
+if(TARGET arcsweep)
+  arcsweep_cli_test(bench_json ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,128|--repeat|1|--squares|50|--batching|both|--json|${out}/bench.json" RC 0
+                    STDOUT "GL: [^\n]*4x MSAA[^\n]*\n\n[^\n]*spiral-low-winding.svg\nmethod +64\\^2 +128\\^2\nstencil-arcs +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+ \\( *[0-9.]+x\\)\nstencil-arcs \\(no batch\\) [^\n]+\n[^\n]*\n[^\n]*\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+\n\nsquares-50\n"
+                    STDERR "bench: 128x128 squares-50 triangles-glu\n")
+  arcsweep_cli_test(bench_json_contents EXE ${CMAKE_COMMAND} ARGS "-E|cat|${out}/bench.json" RC 0
+                    STDOUT "^{\"renderer\": \"[^\"]+\", \"version\": \"[^\"]+\", \"backend\": \"osmesa\", \"timing\": \"(wall|timer-query)\", \"msaa\": 4,\n \"results\": \\[\n  {\"file\": \"[^\"]*spiral-low-winding.svg\", \"method\": \"stencil-arcs\", \"batch\": true, \"size\": 64, \"msaa\": 4, \"ms\": [0-9.e-]+, \"floor_ms\": [0-9.e-]+, \"primitives\": [0-9]+,[^\n]*\n[^]]*\\],\n \"preprocessing\": \\[\n  {\"file\": [^\n]*\"approx_ms\": [0-9.e-]+, \"arrange_decompose_ms\": [0-9.e-]+, \"tessellate_ms\": [0-9.e-]+,")
+  set_tests_properties(cli_bench_json_contents PROPERTIES DEPENDS cli_bench_json)
+  arcsweep_cli_test(bench_unknown_method ARGS "bench|${svg}/spiral-low-winding.svg|--methods|trapezoids,raytrace" RC 2 STDERR "unknown method raytrace")
+  arcsweep_cli_test(bench_bad_size ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,0" RC 2 STDERR "--sizes: 0 is not a positive width")
+  arcsweep_cli_test(bench_no_input ARGS "bench" RC 2 STDERR "no input")
+  arcsweep_cli_test(bench_missing_file ARGS "bench|${svg}/no_such.svg" RC 1 STDERR "no_such.svg: cannot open file")
+  arcsweep_cli_test(bench_help ARGS "bench|--help" RC 0 STDOUT "--sizes")
+  set_tests_properties(cli_bench_json PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
 endif()

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
       add_decompose(app),
       add_render(app),
       add_demo(app),
+      add_bench(app),
   };
 
   try {

@@ -48,5 +48,6 @@ Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp
 Command add_decompose(CLI::App& app);  // issue 5: tools/cmd_decompose.cpp
 Command add_render(CLI::App& app);     // issue 22: tools/cmd_render.cpp
 Command add_demo(CLI::App& app);       // issue 22: tools/cmd_demo.cpp
+Command add_bench(CLI::App& app);      // issue 26: tools/cmd_bench.cpp
 
 }  // namespace arcsweep::cli

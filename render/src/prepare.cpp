@@ -110,7 +110,7 @@ struct CurveParams {
   P2 anchor{0, 0};
   P2 e{0, 0};
   double k = 0;
-  int type = 0;  // 0 line, 1 upper arc, 2 lower arc
+  int type = 0;  // 0 line, 1 upper arc, 2 lower arc, 3 not tested (the geometry is exact)
 };
 
 void set_curve(Vertex& v, int slot, const CurveParams& c) {
@@ -307,12 +307,28 @@ struct Builder {
     t0 = clock_type::now();
     for (const Trapezoid& t : d->trapezoids) {
       const std::array<Point, 4> c = corners(a, t);  // bottom-left, bottom-right, top-right, top-left
-      const CurveParams bottom = curve_params(a, t.bottom, c[0]), top = curve_params(a, t.top, c[3]);
-      const double xl = map(c[0]).x, xr = map(c[1]).x;
+      CurveParams bottom = curve_params(a, t.bottom, c[0]), top = curve_params(a, t.top, c[3]);
+      const P2 bl = map(c[0]), br = map(c[1]), tr = map(c[2]), tl = map(c[3]);
+      const double xl = bl.x, xr = br.x;
+      // The quad: between the walls, from the bottom curve's chord to the top curve's. A straight
+      // side is its own chord: drawn exactly, the rasterizer antialiases it and the shader does
+      // not test it. An arc side's chord is moved outward by the arc's largest vertical distance
+      // from it (where the arc's tangent is parallel to the chord) when the arc bulges outward,
+      // and by a margin either way; the shader keeps the samples on the arc's inner side.
+      const auto bulge = [&](const CurveParams& cp, P2 from, P2 to) {
+        const P2 centre = cp.anchor + cp.e;
+        const double r = std::sqrt(std::max(0.0, dot(cp.e, cp.e) - cp.k));
+        const P2 chord = to - from;
+        const double len = std::hypot(chord.x, chord.y);
+        if (!(chord.x > 0) || !(len > 0)) return double(INFINITY);
+        const double distance = std::abs(cross(chord, centre - from)) / len;  // centre to the chord's line
+        return std::max(0.0, r - distance) * len / chord.x;
+      };
+      double yb[2] = {bl.y, br.y}, yt[2] = {tl.y, tr.y};
       Box box;
-      for (const Point& p : c) box.add(map(p));
-      // An arc's extreme between the walls: the lowest point of a lower bottom arc, the highest of an
-      // upper top arc.
+      for (const P2& p : {bl, br, tr, tl}) box.add(p);
+      // An arc's extreme between the walls bounds the quad too: the lowest point of a lower bottom
+      // arc, the highest of an upper top arc.
       const auto extreme = [&](const CurveParams& cp, int type, double sign) {
         if (cp.type != type) return;
         const P2 centre = cp.anchor + cp.e;
@@ -320,12 +336,34 @@ struct Builder {
       };
       extreme(bottom, 2, -1);
       extreme(top, 1, +1);
-      const double y0 = box.y0 - kPad, y1 = box.y1 + kPad;
+      if (bottom.type == 0) {
+        bottom.type = 3;  // exact: no test
+      } else {
+        // The moved chord, or the box's bottom edge where that leaves less outside the piece
+        // (a steep chord's arc reaches far below it); each lies below the whole arc.
+        const double down = (bottom.type == 2 ? bulge(bottom, bl, br) : 0) + kPad;
+        if ((yb[0] + yb[1]) / 2 - down >= box.y0 - kPad) {
+          for (double& y : yb) y -= down;
+        } else {
+          yb[0] = yb[1] = box.y0 - kPad;
+        }
+      }
+      if (top.type == 0) {
+        top.type = 3;
+      } else {
+        const double up = (top.type == 1 ? bulge(top, tl, tr) : 0) + kPad;
+        if ((yt[0] + yt[1]) / 2 + up <= box.y1 + kPad) {
+          for (double& y : yt) y += up;
+        } else {
+          yt[0] = yt[1] = box.y1 + kPad;
+        }
+      }
       const Colour pc = options.piece_colours ? piece_colour(out.stats.quads, col.a) : col;
-      const P2 quad[6] = {{xl, y0}, {xr, y0}, {xr, y1}, {xl, y0}, {xr, y1}, {xl, y1}};
+      const P2 quad[6] = {{xl, yb[0]}, {xr, yb[1]}, {xr, yt[1]}, {xl, yb[0]}, {xr, yt[1]}, {xl, yt[0]}};
+      const bool straight = bottom.type == 3 && top.type == 3;
       for (const P2& p : quad) {
         Vertex v = plain(p, pc);
-        v.kind = 2;
+        v.kind = straight ? 0 : 2;
         set_curve(v, 0, bottom);
         set_curve(v, 1, top);
         out.vertices.push_back(v);

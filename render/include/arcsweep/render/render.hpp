@@ -8,8 +8,9 @@
 //                  stencil says "filled" and resets it.
 //   stencil-lines  the flattened path's fan into the stencil, then cover.
 //   trapezoids     biarcs, arranged exactly and cut into pseudo-trapezoids; each drawn as one quad
-//                  over its box carrying its bottom and top curve (segment or arc), the fragment
-//                  shader keeping the samples between them. No stencil.
+//                  between its walls carrying its bottom and top curve: a straight side is the
+//                  quad's own edge, an arc side's chord is moved outward over the arc and the
+//                  fragment shader keeps the samples on the arc's inner side. No stencil.
 //   triangles      segments, arcsweep's own triangles of the filled region. No stencil.
 //   triangles-glu  the same segments triangulated by the GLU tessellator. No stencil.
 //
@@ -79,7 +80,7 @@ struct Vertex {
   std::uint8_t rgba[4] = {0, 0, 0, 255};
   float kind = 0;                  ///< 0 plain, 1 circular segment (curve 0 its circle), 2 between two curves
   float curve[2][5] = {};          ///< per curve: anchor x, y (a point on it), then e x, y and k (see renderer.cpp)
-  float type[2] = {0, 0};          ///< per curve: 0 line, 1 upper arc, 2 lower arc
+  float type[2] = {0, 0};          ///< per curve: 0 line, 1 upper arc, 2 lower arc, 3 not tested
 };
 
 /// One draw call of a prepared scene.
