@@ -130,7 +130,7 @@ void write_json(std::ostream& out, const render::ContextInfo& info, bool timer_q
         << ", \"batch\": " << (r.batch ? "true" : "false") << ", \"size\": " << r.size << ", \"msaa\": " << samples
         << ", \"ms\": " << json_number(r.ms) << ", \"floor_ms\": " << json_number(r.floor_ms)
         << ", \"primitives\": " << r.triangles + r.quads << ", \"triangles\": " << r.triangles << ", \"quads\": " << r.quads
-        << ", \"stencil_batches\": " << r.batches << "}";
+        << ", \"stencil_batches\": " << r.batches << ", \"coverage\": " << json_number(r.stats.coverage) << "}";
   }
   out << "],\n \"preprocessing\": [";
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -244,12 +244,13 @@ int run_bench(const BenchOptions& opt) {
   // The table: per file, one row per method, ms per frame and its ratio to the floor per size.
   std::cout << "GL: " << context.value()->describe() << "; " << samples << "x MSAA; ms per frame, median of " << opt.repeat
             << " frames after a warm-up, " << (timer_query ? "GL timer queries" : "wall clock to glFinish")
-            << "; (x floor) = that time over one full-screen quad's\n";
+            << "; (x floor) = that time over one full-screen quad's; coverage: the area drawn per frame over the\n"
+               "picture's (at the largest size), how often a frame touches each pixel on average\n";
   for (const Input& in : inputs) {
     std::cout << '\n' << in.name << '\n';
     std::printf("%-26s", "method");
     for (int size : sizes) std::printf(" %18s", (std::to_string(size) + "^2").c_str());
-    std::printf("\n");
+    std::printf("  %8s\n", "coverage");
     std::vector<std::string> labels;
     for (const Row& r : rows)
       if (r.file == in.name) {
@@ -262,6 +263,11 @@ int run_bench(const BenchOptions& opt) {
         for (const Row& r : rows)
           if (r.file == in.name && r.size == size && r.method + (r.batch ? "" : " (no batch)") == label)
             std::printf(" %9s (%5sx)", fixed(r.ms, 2).c_str(), fixed(r.ms / r.floor_ms, 2).c_str());
+      for (auto it = rows.rbegin(); it != rows.rend(); ++it)
+        if (it->file == in.name && it->method + (it->batch ? "" : " (no batch)") == label) {
+          std::printf("  %7sx", fixed(it->stats.coverage, 2).c_str());
+          break;
+        }
       std::printf("\n");
     }
   }

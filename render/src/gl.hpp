@@ -52,10 +52,6 @@ namespace arcsweep::render::detail {
   X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                         \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                               \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                                                 \
-  X(PFNGLUNIFORM1IPROC, Uniform1i)                                                 \
-  X(PFNGLUNIFORM1FPROC, Uniform1f)                                                 \
-  X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                               \
-  X(PFNGLGETMULTISAMPLEFVPROC, GetMultisamplefv)                                   \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                     \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                     \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                               \

@@ -458,6 +458,12 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
     item.count = std::uint32_t(out.vertices.size());
     out.items.push_back(item);
   }
+  double drawn = 0;
+  for (std::size_t k = 0; k + 2 < out.vertices.size(); k += 3) {
+    const Vertex* v = &out.vertices[k];
+    drawn += std::abs(double(v[1].x - v[0].x) * double(v[2].y - v[0].y) - double(v[1].y - v[0].y) * double(v[2].x - v[0].x)) / 2;
+  }
+  out.stats.coverage = drawn / (double(view.width) * double(view.height));
   // Vertices are floats: geometry so far outside the picture that a float cannot hold it is an
   // error, not a silently wrong picture.
   for (const Vertex& v : out.vertices) {

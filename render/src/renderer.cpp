@@ -32,12 +32,11 @@ void main() { o_color = v_color; }
 
 // Curved: a sample is kept when it lies inside curve 0's circle (kind 1, a circular segment's
 // cover quad) or between curve 0 (below it) and curve 1 (above it) (kind 2, a pseudo-trapezoid);
-// kind 0 keeps everything. Positions are taken relative to an anchor on each curve
-// (w = p - anchor), so that the circle test |w|^2 - 2 w.e + k (e = centre - anchor,
-// k = |e|^2 - r^2) stays small near the curve even for large radii. With multisampling (and GLSL
-// 4.00) the shader runs once per pixel, tests every sample position of the framebuffer and writes
-// the coverage as gl_SampleMask, so curved edges are antialiased like straight ones without
-// per-sample shading.
+// kind 0 keeps everything.
+// Positions are relative to an anchor on each curve (w = p - anchor), so that the circle test
+// |w|^2 - 2 w.e + k (e = centre - anchor, k = |e|^2 - r^2) stays small near the curve even for
+// large radii. With per-sample shading (GLSL 4.00) the test runs at every sample, so curved
+// edges are antialiased by the multisampling like straight ones.
 const char* kCurvedVertex = R"(
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec4 a_color;
@@ -49,16 +48,16 @@ layout(location = 6) in float a_k1;
 layout(location = 7) in vec2 a_type;
 uniform vec4 u_map;
 out vec4 v_color;
-flat out vec2 v_a0;
-flat out vec2 v_a1;
+SAMPLE out vec2 v_w0;
+SAMPLE out vec2 v_w1;
 flat out vec3 v_e0;
 flat out vec3 v_e1;
 flat out vec3 v_kind;
 void main() {
   gl_Position = vec4(a_pos * u_map.xy + u_map.zw, 0.0, 1.0);
   v_color = a_color;
-  v_a0 = a_c0.xy;
-  v_a1 = a_c1.xy;
+  v_w0 = a_pos - a_c0.xy;
+  v_w1 = a_pos - a_c1.xy;
   v_e0 = vec3(a_c0.zw, a_k0);
   v_e1 = vec3(a_c1.zw, a_k1);
   v_kind = vec3(a_kind, a_type);
@@ -66,14 +65,11 @@ void main() {
 )";
 const char* kCurvedFragment = R"(
 in vec4 v_color;
-flat in vec2 v_a0;
-flat in vec2 v_a1;
+SAMPLE in vec2 v_w0;
+SAMPLE in vec2 v_w1;
 flat in vec3 v_e0;
 flat in vec3 v_e1;
 flat in vec3 v_kind;
-uniform float u_height;
-uniform int u_samples;
-uniform vec2 u_offsets[16];
 out vec4 o_color;
 float circle(vec2 w, vec3 e) { return dot(w, w) - 2.0 * dot(w, e.xy) + e.z; }
 // On or above the curve (y >= curve(x)); type 0 a line (e: its direction, left to right), 1 the
@@ -92,23 +88,13 @@ bool below(vec2 w, vec3 e, float type) {
   if (type < 1.5) return w.y <= e.y || inside;
   return w.y <= e.y && !inside;
 }
-bool keep(vec2 p) {
-  if (v_kind.x < 0.5) return true;
-  if (v_kind.x < 1.5) return circle(p - v_a0, v_e0) <= 0.0;
-  return above(p - v_a0, v_e0, v_kind.y) && below(p - v_a1, v_e1, v_kind.z);
-}
 void main() {
-  // The pixel's centre in the vertices' coordinates (pixels, y down).
-  vec2 p = vec2(gl_FragCoord.x, u_height - gl_FragCoord.y);
-#ifdef SAMPLE_MASK
-  int mask = 0;
-  for (int i = 0; i < u_samples; ++i)
-    if (keep(p + u_offsets[i])) mask |= 1 << i;
-  if (mask == 0) discard;
-  gl_SampleMask[0] = mask;
-#else
-  if (!keep(p)) discard;
-#endif
+  if (v_kind.x < 0.5) {
+  } else if (v_kind.x < 1.5) {
+    if (circle(v_w0, v_e0) > 0.0) discard;
+  } else if (!above(v_w0, v_e0, v_kind.y) || !below(v_w1, v_e1, v_kind.z)) {
+    discard;
+  }
   o_color = v_color;
 }
 )";
@@ -252,10 +238,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& context, int w
       return Error{Error::Kind::Unsupported, "the GL driver refuses the resolve framebuffer", "", 0};
   }
 
-  // GLSL 4.00 for gl_SampleMask (the curved shader's coverage); 3.30 tests pixel centres only.
+  // GLSL 4.00 for per-sample interpolation of the curved shader's positions; 3.30 without it.
   const std::string plain_header = "#version 330 core\n";
   const std::string curved_header =
-      info.sample_shading && samples > 1 ? "#version 400 core\n#define SAMPLE_MASK\n" : "#version 330 core\n";
+      info.sample_shading ? "#version 400 core\n#define SAMPLE sample\n" : "#version 330 core\n#define SAMPLE\n";
   auto plain = g.program(plain_header, kPlainVertex, kPlainFragment);
   if (!plain) return plain.error();
   g.plain = plain.value();
@@ -270,19 +256,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& context, int w
   gl.Uniform4f(g.plain_map, sx, sy, -1.0f, 1.0f);
   gl.UseProgram(g.curved);
   gl.Uniform4f(g.curved_map, sx, sy, -1.0f, 1.0f);
-  gl.Uniform1f(gl.GetUniformLocation(g.curved, "u_height"), float(height));
-  // The framebuffer's sample positions, as offsets from a pixel's centre in pixels, y down.
-  float offsets[32] = {};
-  const int n = samples > 1 ? std::min(samples, 16) : 1;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, g.fbo);
-  for (int i = 0; samples > 1 && i < n; ++i) {
-    GLfloat pos[2] = {0.5f, 0.5f};
-    gl.GetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), pos);
-    offsets[2 * i] = pos[0] - 0.5f;
-    offsets[2 * i + 1] = 0.5f - pos[1];
-  }
-  gl.Uniform1i(gl.GetUniformLocation(g.curved, "u_samples"), n);
-  gl.Uniform2fv(gl.GetUniformLocation(g.curved, "u_offsets"), 16, offsets);
 
   gl.GenVertexArrays(1, &g.vao);
   gl.BindVertexArray(g.vao);

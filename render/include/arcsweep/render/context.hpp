@@ -32,7 +32,7 @@ struct ContextInfo {
   /// A software rasterizer (llvmpipe, softpipe, swrast). llvmpipe's GL_TIME_ELAPSED covers only
   /// part of a frame (docs/render.md), so frames on it are timed by the wall clock.
   bool software = false;
-  bool sample_shading = false;    ///< GLSL 4.00: gl_SampleMask, per-sample coverage from a shader
+  bool sample_shading = false;    ///< per-sample fragment shading (GLSL 4.00 `sample` inputs)
   std::string device;             ///< EGL: how the display was found (device, surfaceless, default)
 };
 
