@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -125,7 +126,8 @@ int run_render(const RenderCliOptions& opt) {
               << ", \"renderer\": " << json_string(info.renderer) << ", \"version\": " << json_string(info.version)
               << ", \"timing\": \"" << timing << "\", \"paths\": " << s.paths << ", \"curves\": " << s.curves
               << ", \"tolerance\": " << json_number(s.tolerance) << ", \"triangles\": " << s.triangles
-              << ", \"quads\": " << s.quads << ", \"stencil_batches\": " << s.batches
+              << ", \"quads\": " << s.quads << ", \"stencil_batches\": " << s.batches << ", \"coverage\": " << json_number(s.coverage)
+              << ", \"curved_coverage\": " << json_number(s.curved_coverage)
               << ", \"approx_ms\": " << json_number(s.approx_ms) << ", \"decompose_ms\": " << json_number(s.decompose_ms)
               << ", \"tessellate_ms\": " << json_number(s.tessellate_ms) << ", \"vertices_ms\": " << json_number(s.vertices_ms)
               << ", \"prepare_ms\": " << json_number(run->prepare_ms) << ", \"upload_ms\": " << json_number(run->upload_ms)
@@ -138,6 +140,7 @@ int run_render(const RenderCliOptions& opt) {
               << " at tolerance " << json_number(s.tolerance) << " document units)\n"
               << "primitives      " << s.triangles << " triangles, " << s.quads << " quads";
     if (s.batches) std::cout << ", " << s.batches << " stencil passes";
+    std::cout << " (" << s.gl_triangles << " GL triangles); coverage " << json_number(std::round(s.coverage * 100) / 100) << " (curved " << json_number(std::round(s.curved_coverage * 100) / 100) << ")";
     std::cout << "\nGL              " << context.value()->describe() << '\n'
               << "picture         " << opt.output << "  " << view->width << "x" << view->height << ", " << samples << "x MSAA\n"
               << "prepare         " << run->prepare_ms << " ms (approx " << s.approx_ms << ", decompose " << s.decompose_ms

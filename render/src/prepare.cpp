@@ -458,12 +458,18 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
     item.count = std::uint32_t(out.vertices.size());
     out.items.push_back(item);
   }
-  double drawn = 0;
-  for (std::size_t k = 0; k + 2 < out.vertices.size(); k += 3) {
-    const Vertex* v = &out.vertices[k];
-    drawn += std::abs(double(v[1].x - v[0].x) * double(v[2].y - v[0].y) - double(v[1].y - v[0].y) * double(v[2].x - v[0].x)) / 2;
-  }
+  double drawn = 0, curved = 0;
+  for (const DrawItem& item : out.items)
+    for (std::uint32_t k = item.first; k + 2 < item.first + item.count; k += 3) {
+      const Vertex* v = &out.vertices[k];
+      const double area =
+          std::abs(double(v[1].x - v[0].x) * double(v[2].y - v[0].y) - double(v[1].y - v[0].y) * double(v[2].x - v[0].x)) / 2;
+      drawn += area;
+      if (item.pass == DrawItem::Pass::Curved || item.pass == DrawItem::Pass::StencilCurved) curved += area;
+    }
   out.stats.coverage = drawn / (double(view.width) * double(view.height));
+  out.stats.curved_coverage = curved / (double(view.width) * double(view.height));
+  out.stats.gl_triangles = out.vertices.size() / 3;
   // Vertices are floats: geometry so far outside the picture that a float cannot hold it is an
   // error, not a silently wrong picture.
   for (const Vertex& v : out.vertices) {

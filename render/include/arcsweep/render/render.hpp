@@ -103,9 +103,12 @@ struct PrepareStats {
   std::size_t quads = 0;       ///< quads drawn (arc cover quads, trapezoids, path covers)
   std::size_t curves = 0;      ///< arcs and segments after the approximation
   std::size_t batches = 0;     ///< stencil passes
+  std::size_t gl_triangles = 0;  ///< triangles sent to GL (a quad is two)
   /// The area of everything drawn (every triangle of every pass, in square pixels) over the
   /// picture's area: how many times a frame touches each pixel on average, the fill cost.
   double coverage = 0;
+  /// The part of it drawn by the curved shader (arc tests, per-sample shading).
+  double curved_coverage = 0;
   double tolerance = 0;        ///< the approximation's tolerance, document units
   double approx_ms = 0, decompose_ms = 0, tessellate_ms = 0, vertices_ms = 0;
 };
