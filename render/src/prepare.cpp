@@ -103,6 +103,12 @@ void triangle(std::vector<Vertex>& out, P2 a, P2 b, P2 c, Colour col) {
   out.push_back(plain(c, col));
 }
 
+// A fan triangle; none where it has no area (an edge through the pivot counts nothing, and
+// llvmpipe pays for every triangle it sets up).
+void fan(std::vector<Vertex>& out, P2 pivot, P2 b, P2 c, Colour col) {
+  if (orient(pivot, b, c) != 0) triangle(out, pivot, b, c, col);
+}
+
 // One curve of a curved vertex: a point on it (anchor) and, for a line, its direction left to
 // right (unit); for an arc, e = centre - anchor and k = |e|^2 - r^2 (about 0). The fragment shader
 // evaluates |w|^2 - 2 w.e + k = |p - centre|^2 - r^2 with w = p - anchor, small near the curve.
@@ -139,6 +145,35 @@ struct Builder {
   };
   std::vector<StencilPath> batch;
   std::vector<Box> batch_boxes;
+  // The batch's boxes by the cells of a coarse grid over the picture that they touch (boxes
+  // outside it fall in its border cells), so that a new box is tested against its neighbours only.
+  static constexpr int kGrid = 64;
+  std::vector<std::vector<std::uint32_t>> cells = std::vector<std::vector<std::uint32_t>>(kGrid * kGrid);
+  std::vector<int> used_cells;
+  void cell_range(const Box& b, int& i0, int& i1, int& j0, int& j1) const {
+    const auto cell = [](double v, int size) { return std::clamp(int(std::floor(v / size * kGrid)), 0, kGrid - 1); };
+    i0 = cell(b.x0, view.width), i1 = cell(b.x1, view.width), j0 = cell(b.y0, view.height), j1 = cell(b.y1, view.height);
+  }
+  bool overlaps_batch(const Box& b) const {
+    int i0, i1, j0, j1;
+    cell_range(b, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        for (std::uint32_t k : cells[std::size_t(j * kGrid + i)])
+          if (batch_boxes[k].overlaps(b)) return true;
+    return false;
+  }
+  void add_box(const Box& b) {
+    int i0, i1, j0, j1;
+    cell_range(b, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        auto& c = cells[std::size_t(j * kGrid + i)];
+        if (c.empty()) used_cells.push_back(j * kGrid + i);
+        c.push_back(std::uint32_t(batch_boxes.size()));
+      }
+    batch_boxes.push_back(b);
+  }
 
   // The circular piece of the circle (c, r) from angle t0 over `sweep` (signed, |sweep| <= 2 pi),
   // starting at a and ending at b (given, so that consecutive curves meet exactly): fan triangles
@@ -149,7 +184,7 @@ struct Builder {
     for (int k = 1; k <= n; ++k) {
       const double t = t0 + sweep * k / n;
       const P2 next = k == n ? b : P2{c.x + r * std::cos(t), c.y + r * std::sin(t)};
-      triangle(sp.fans, pivot, prev, next, col);
+      fan(sp.fans, pivot, prev, next, col);
       sp.box.add(prev);
       const double half = std::abs(sweep) / n / 2;
       const double sagitta = r * (1 - std::cos(half));
@@ -184,7 +219,7 @@ struct Builder {
 
   void stencil_record(StencilPath& sp, P2 pivot, const CurveRecord& rec, Colour col) {
     if (const auto* s = std::get_if<Segment>(&rec)) {
-      triangle(sp.fans, pivot, map(s->source), map(s->target), col);
+      fan(sp.fans, pivot, map(s->source), map(s->target), col);
       sp.box.add(map(s->source));
       sp.box.add(map(s->target));
       return;
@@ -202,7 +237,7 @@ struct Builder {
     const P2 ab = b - a, am = m - a;
     const double d = 2 * cross(am, ab);
     if (d == 0 || !std::isfinite(d)) {
-      triangle(sp.fans, pivot, a, b, col);
+      fan(sp.fans, pivot, a, b, col);
       sp.box.add(a), sp.box.add(b);
       return;
     }
@@ -218,7 +253,7 @@ struct Builder {
     }
     if (arc.source == arc.target) sweep = ccw ? 2 * kPi : -2 * kPi;
     if (!std::isfinite(r) || !std::isfinite(sweep)) {
-      triangle(sp.fans, pivot, a, b, col);
+      fan(sp.fans, pivot, a, b, col);
       return;
     }
     stencil_arc(sp, pivot, c, r, ta, sweep, a, b, col);
@@ -243,11 +278,13 @@ struct Builder {
     append(DrawItem::Pass::Cover, &StencilPath::cover);
     batch.clear();
     batch_boxes.clear();
+    for (int c : used_cells) cells[std::size_t(c)].clear();
+    used_cells.clear();
   }
 
   // Batches keep paint order: a path joins the current batch only if its box overlaps no box in it
   // (so nothing drawn in the batch is under or over it) and it has the batch's rule.
-  static constexpr std::size_t kMaxBatch = 4096;
+  static constexpr std::size_t kMaxBatch = 1 << 20;
 
   void stencil_path(std::size_t index, const std::vector<CurveRecord>& records, FillRule rule, Colour col) {
     if (records.empty()) return;
@@ -263,10 +300,9 @@ struct Builder {
     const Colour cover = options.piece_colours ? piece_colour(index, col.a) : col;
     triangle(sp.cover, {b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, cover);
     triangle(sp.cover, {b.x0, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}, cover);
-    bool joins = options.batch && !batch.empty() && batch.front().rule == rule && batch.size() < kMaxBatch;
-    for (std::size_t i = 0; joins && i < batch_boxes.size(); ++i) joins = !batch_boxes[i].overlaps(b);
+    const bool joins = options.batch && !batch.empty() && batch.front().rule == rule && batch.size() < kMaxBatch && !overlaps_batch(b);
     if (!joins) flush_batch();
-    batch_boxes.push_back(b);
+    add_box(b);
     batch.push_back(std::move(sp));
     if (!options.batch) flush_batch();
   }
