@@ -15,6 +15,7 @@ ARCSWEEP_PACKAGES_DEMO=(
   libegl-dev        # the EGL backend, for machines with a GPU
   libglu1-mesa-dev  # GLU tessellator, the triangulation peer
   librsvg2-bin      # rsvg-convert, the reference rasterizer the demo and the tests compare with
+  python3-matplotlib  # arcsweep bench --plot (scripts/plot_bench_render.py, Debian's python3)
 )
 # What scripts/test.sh needs on top: the CGAL oracle and clang with libFuzzer.
 ARCSWEEP_PACKAGES_TEST=(

@@ -155,7 +155,7 @@ endif()
 # ---- arcsweep bench (issue 26) ---------------------------------------------------------------
 if(TARGET arcsweep)
   arcsweep_cli_test(bench_json ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,128|--repeat|1|--squares|50|--batching|both|--json|${out}/bench.json" RC 0
-                    STDOUT "GL: [^\n]*4x MSAA[^\n]*\n\n[^\n]*spiral-low-winding.svg\nmethod +64\\^2 +128\\^2\nstencil-arcs +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+ \\( *[0-9.]+x\\)\nstencil-arcs \\(no batch\\) [^\n]+\n[^\n]*\n[^\n]*\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+\n\nsquares-50\n"
+                    STDOUT "GL: [^\n]*4x MSAA[^\n]*\n[^\n]*\n\n[^\n]*spiral-low-winding.svg\nmethod +64\\^2 +128\\^2 +coverage\nstencil-arcs +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+x\nstencil-arcs \\(no batch\\) [^\n]+\n[^\n]*\n[^\n]*\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+\n\nsquares-50\n"
                     STDERR "bench: 128x128 squares-50 triangles-glu\n")
   arcsweep_cli_test(bench_json_contents EXE ${CMAKE_COMMAND} ARGS "-E|cat|${out}/bench.json" RC 0
                     STDOUT "^{\"renderer\": \"[^\"]+\", \"version\": \"[^\"]+\", \"backend\": \"osmesa\", \"timing\": \"(wall|timer-query)\", \"msaa\": 4,\n \"results\": \\[\n  {\"file\": \"[^\"]*spiral-low-winding.svg\", \"method\": \"stencil-arcs\", \"batch\": true, \"size\": 64, \"msaa\": 4, \"ms\": [0-9.e-]+, \"floor_ms\": [0-9.e-]+, \"primitives\": [0-9]+,[^\n]*\n[^]]*\\],\n \"preprocessing\": \\[\n  {\"file\": [^\n]*\"approx_ms\": [0-9.e-]+, \"arrange_decompose_ms\": [0-9.e-]+, \"tessellate_ms\": [0-9.e-]+,")
@@ -165,5 +165,9 @@ if(TARGET arcsweep)
   arcsweep_cli_test(bench_no_input ARGS "bench" RC 2 STDERR "no input")
   arcsweep_cli_test(bench_missing_file ARGS "bench|${svg}/no_such.svg" RC 1 STDERR "no_such.svg: cannot open file")
   arcsweep_cli_test(bench_help ARGS "bench|--help" RC 0 STDOUT "--sizes")
-  set_tests_properties(cli_bench_json PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
+  arcsweep_cli_test(bench_plot ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|32,64|--repeat|1|--methods|trapezoids,triangles|--plot|${out}/bench.png" RC 0
+                    STDOUT "trapezoids +[0-9.]+ ")
+  arcsweep_cli_test(bench_plot_written EXE ${CMAKE_COMMAND} ARGS "-E|cat|${out}/bench.png" RC 0 STDOUT "^.PNG")
+  set_tests_properties(cli_bench_plot_written PROPERTIES DEPENDS cli_bench_plot)
+  set_tests_properties(cli_bench_json cli_bench_plot PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
 endif()
