@@ -16,5 +16,7 @@ add_library(arcsweep_approx
   src/svg.cpp
 )
 add_library(arcsweep::approx ALIAS arcsweep_approx)
-target_include_directories(arcsweep_approx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_approx PUBLIC arcsweep::kernel PRIVATE ${ARCSWEEP_PUGIXML} arcsweep_warnings)
+target_include_directories(arcsweep_approx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(arcsweep_approx PUBLIC arcsweep::kernel PRIVATE ${ARCSWEEP_PUGIXML} $<BUILD_INTERFACE:arcsweep_warnings>)
+set_target_properties(arcsweep_approx PROPERTIES EXPORT_NAME approx)

@@ -6,8 +6,10 @@ add_library(arcsweep_arrangement
   src/sweep.cpp
 )
 add_library(arcsweep::arrangement ALIAS arcsweep_arrangement)
-target_include_directories(arcsweep_arrangement PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_arrangement PUBLIC arcsweep::kernel PRIVATE arcsweep_warnings)
+target_include_directories(arcsweep_arrangement PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(arcsweep_arrangement PUBLIC arcsweep::kernel PRIVATE $<BUILD_INTERFACE:arcsweep_warnings>)
+set_target_properties(arcsweep_arrangement PROPERTIES EXPORT_NAME arrangement)
 if(ARCSWEEP_SWEEP_CHECKS)
   # At every event: the status line is in order, and no unmarked neighbour of the block passes
   # through the event (sweep.cpp, ARCSWEEP_SWEEP_DEBUG); a violation aborts with the event point.

@@ -14,5 +14,7 @@ add_library(arcsweep_kernel
   src/xcurve.cpp
 )
 add_library(arcsweep::kernel ALIAS arcsweep_kernel)
-target_include_directories(arcsweep_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcsweep_kernel PUBLIC PkgConfig::ARCSWEEP_GMP PRIVATE arcsweep_warnings)
+target_include_directories(arcsweep_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(arcsweep_kernel PUBLIC PkgConfig::ARCSWEEP_GMP PRIVATE $<BUILD_INTERFACE:arcsweep_warnings>)
+set_target_properties(arcsweep_kernel PROPERTIES EXPORT_NAME kernel)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and tests everything, in three stages:
-#   1. Release build in build/, ctest (unit tests, CLI tests, fuzz corpus replay);
+#   1. Release build in build/, ctest (unit tests, CLI tests, fuzz corpus replay), then the
+#      installed package: the README's example built against it (scripts/package/check.sh);
 #   2. AddressSanitizer + UBSan build (gcc, Debug) in build-asan/, ctest;
 #   3. clang libFuzzer build in build-fuzz/, every fuzz target run for a few seconds over a copy of
 #      its seed corpus; a crash fails the script (the input is kept in build-fuzz/artifacts/).
@@ -58,6 +59,10 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DARCSWEEP_BUILD_TESTS=ON -DARCSW
   -DARCSWEEP_BUILD_BENCH=ON
 cmake --build build -j "$jobs"
 run_ctest build
+
+begin "installed package: the README's example through find_package and pkg-config"
+scripts/package/check.sh build build/package-check
+summary+=("${stage}: built and ran")
 
 if [ "${ARCSWEEP_QUICK:-0}" = 1 ]; then
   summary+=("sanitizer and fuzz stages skipped (ARCSWEEP_QUICK=1)")

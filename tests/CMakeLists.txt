@@ -124,7 +124,7 @@ endif()
 if(TARGET arcsweep)
   set(shapes ${CMAKE_CURRENT_SOURCE_DIR}/render/data)
   arcsweep_cli_test(render_trapezoids ARGS "render|${shapes}/hole.svg|--size|100|-o|${out}/hole.png" RC 0
-                    STDOUT "method +trapezoids [^\n]*\nprimitives +0 triangles, [1-9][0-9]* quads\nGL +[^\n]+\npicture +[^\n]*hole.png  100x100, [1-9]x MSAA\n"
+                    STDOUT "method +trapezoids [^\n]*\nprimitives +0 triangles, [1-9][0-9]* quads \\([0-9]+ GL triangles\\); coverage [0-9.]+ \\(curved [0-9.]+\\)\nGL +[^\n]+\npicture +[^\n]*hole.png  100x100, [1-9]x MSAA\n"
                     STDERR "^$")
   arcsweep_cli_test(render_json ARGS "render|${shapes}/star.svg|--method|stencil-arcs|--size|64x32|--msaa|1|--fill-rule|nonzero|--json|-o|${out}/star.png" RC 0
                     STDOUT "^{\"file\": [^\n]*\"method\": \"stencil-arcs\", \"fill_rule\": \"nonzero\", \"width\": 64, \"height\": 32, \"msaa\": 1, [^\n]*\"renderer\": \"[^\"]+\", \"version\": \"[^\"]+\", \"timing\": \"(wall|timer-query)\", [^\n]*\"draw_ms\": [0-9.e-]+, [^\n]*}\n$")
