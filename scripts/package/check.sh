@@ -9,6 +9,7 @@ build="$1"
 work="${2:-$build/package-check}"
 rm -rf "$work"
 mkdir -p "$work"
+work="$(cd "$work" && pwd)"  # absolute: the consumer's configure runs elsewhere
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 # The first ```cpp block of the README, verbatim.
 awk '/^```cpp$/ {inside = 1; next} /^```$/ && inside {exit} inside {print}' "$root/README.md" >"$work/example.cpp"
