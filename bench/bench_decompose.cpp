@@ -70,7 +70,7 @@ std::vector<Path> flatten(const approx::Scene& scene, approx::Method m, double t
   std::vector<Path> out;
   for (std::size_t i = 0; i < r->paths.size(); ++i)
     out.push_back({r->paths[i].records,
-                   scene.paths[i].rule == approx::FillRule::EvenOdd ? FillRule::EvenOdd : FillRule::NonZero});
+                   scene.paths[i].rule});
   return out;
 }
 

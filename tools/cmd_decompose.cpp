@@ -152,8 +152,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
     for (std::size_t i = 0; i < result->paths.size(); ++i) {
       fills.push_back({approx::to_hex(scene->paths[i].fill), scene->paths[i].opacity});
       paths.push_back(std::move(result->paths[i].records));
-      const bool evenodd = scene->paths[i].rule == approx::FillRule::EvenOdd;
-      rules.push_back(forced ? *forced : evenodd ? FillRule::EvenOdd : FillRule::NonZero);
+      rules.push_back(forced ? *forced : scene->paths[i].rule);
     }
   } else {
     if (opt.biarc || opt.lines || opt.angle_deg > 0 || opt.tolerance > 0)

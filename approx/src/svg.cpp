@@ -26,7 +26,6 @@ std::string to_hex(Rgb c) {
   return buf;
 }
 
-const char* fill_rule_name(FillRule r) { return r == FillRule::EvenOdd ? "evenodd" : "nonzero"; }
 
 namespace {
 

@@ -16,16 +16,6 @@
 
 namespace arcsweep {
 
-const char* to_string(FillRule r) {
-  switch (r) {
-    case FillRule::EvenOdd: return "evenodd";
-    case FillRule::NonZero: return "nonzero";
-    case FillRule::Positive: return "positive";
-    case FillRule::Negative: return "negative";
-  }
-  return "?";
-}
-
 namespace {
 
 // theta - sin(theta) without cancellation for small angles (circular_segment calls it for

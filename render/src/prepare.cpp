@@ -468,7 +468,7 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
     const std::vector<CurveRecord>& records = approximated->paths[i].records;
     if (records.empty()) continue;
     ++out.stats.paths;
-    const FillRule rule = options.rule ? *options.rule : p.rule == approx::FillRule::EvenOdd ? FillRule::EvenOdd : FillRule::NonZero;
+    const FillRule rule = options.rule ? *options.rule : p.rule;
     const auto alpha = std::uint8_t(std::lround(std::clamp(p.opacity, 0.0, 1.0) * 255));
     const Colour col{p.fill.r, p.fill.g, p.fill.b, alpha};
     std::optional<Error> e;

@@ -14,10 +14,12 @@
 
 #include <arcsweep/approx/path.hpp>
 #include <arcsweep/kernel/error.hpp>
+#include <arcsweep/kernel/fill_rule.hpp>
 
 namespace arcsweep::approx {
 
-enum class FillRule { NonZero, EvenOdd };
+/// The library's one fill rule (kernel/fill_rule.hpp); an SVG path's is EvenOdd or NonZero.
+using arcsweep::FillRule;
 
 struct Rgb {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -54,6 +56,7 @@ Result<Scene> read_svg_file(const std::string& path);
 
 /// "#rrggbb".
 std::string to_hex(Rgb c);
-const char* fill_rule_name(FillRule r);
+/// to_string(r) (kept for the SVG reader's callers).
+inline const char* fill_rule_name(FillRule r) { return to_string(r); }
 
 }  // namespace arcsweep::approx

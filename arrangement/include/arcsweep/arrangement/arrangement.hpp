@@ -17,6 +17,7 @@
 #include <arcsweep/arrangement/ids.hpp>
 #include <arcsweep/arrangement/sweep.hpp>
 #include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/fill_rule.hpp>
 #include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
@@ -24,18 +25,6 @@
 
 namespace arcsweep {
 
-enum class FillRule { EvenOdd, NonZero, Positive, Negative };
-/// Whether a face of winding number w is filled under the rule.
-constexpr bool is_filled(FillRule r, int w) {
-  switch (r) {
-    case FillRule::EvenOdd: return (w % 2) != 0;
-    case FillRule::NonZero: return w != 0;
-    case FillRule::Positive: return w > 0;
-    case FillRule::Negative: return w < 0;
-  }
-  return false;
-}
-const char* to_string(FillRule r);
 
 struct ArrangementOptions {
   /// Check the DCEL (twin/next/prev/face consistency, Euler) after building; throws on failure.

@@ -26,7 +26,8 @@ struct Error {
   }
 };
 
-/// Either a value or an Error. Minimal on purpose (C++17 has no std::expected).
+/// Either a value or an Error. Minimal on purpose (C++17 has no std::expected). value(), ->
+/// and * on an error throw std::bad_variant_access.
 template <class T>
 class Result {
  public:
@@ -40,6 +41,14 @@ class Result {
   const Error& error() const { return std::get<1>(v_); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+  T&& operator*() && { return std::move(*this).value(); }
+  /// The value, or `fallback` when this holds an error.
+  template <class U>
+  T value_or(U&& fallback) const& {
+    return ok() ? value() : static_cast<T>(std::forward<U>(fallback));
+  }
 
  private:
   std::variant<T, Error> v_;
