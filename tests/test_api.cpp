@@ -3,7 +3,11 @@
 
 #include <string>
 #include <type_traits>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <variant>
+#include <vector>
 
 #include <arcsweep/arcsweep.hpp>
 
@@ -45,4 +49,75 @@ TEST_CASE("one FillRule: the SVG reader's rule is the arrangement's and the deco
   const Arrangement a = build_arrangement(approximated->paths[0].records);
   CHECK(a.filled_area(scene->paths[0].rule).value_or(-1) == Approx(100 - 36));
   CHECK(a.filled_area(FillRule::NonZero).value_or(-1) == Approx(100));
+}
+
+TEST_CASE("records built in memory are checked at the boundary: NaN, infinities, negative radii", "[api]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const std::vector<CurveRecord> square = {Segment{{0, 0}, {1, 0}}, Segment{{1, 0}, {1, 1}}, Segment{{1, 1}, {0, 1}},
+                                           Segment{{0, 1}, {0, 0}}};
+  CHECK_FALSE(check_records(square).has_value());
+  struct Case {
+    CurveRecord bad;
+    const char* message;
+  };
+  const Case cases[] = {
+      {Segment{{nan, 0}, {1, 0}}, "record 4: segment x0 is NaN; coordinates must be finite"},
+      {Segment{{0, 0}, {1, -inf}}, "record 4: segment y1 is -infinity; coordinates must be finite"},
+      {ArcRecord{{0, 0}, {0.5, inf}, {1, 0}}, "record 4: arc ym is infinity; coordinates must be finite"},
+      {ArcRecord{{0, 0}, {0, 0}, {1, 0}}, "record 4: arc mid point equals exactly one of its ends, so no circle is determined"},
+      {CircleRecord{{0, 0}, -1}, "record 4: negative circle radius -1.000000"},
+      {CircleRecord{{0, 0}, nan}, "record 4: circle r is NaN; coordinates must be finite"},
+      {CircleRecord{{inf, 0}, 1}, "record 4: circle cx is infinity; coordinates must be finite"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.message);
+    std::vector<CurveRecord> records = square;
+    records.push_back(c.bad);
+    const auto e = check_records(records);
+    REQUIRE(e.has_value());
+    CHECK(e->message == c.message);
+    try {
+      (void)build_arrangement(records);
+      FAIL("build_arrangement accepted it");
+    } catch (const std::invalid_argument& x) {
+      CHECK(std::string(x.what()) == c.message);
+    }
+    const auto t = triangulate(records, FillRule::NonZero);
+    REQUIRE_FALSE(t.ok());
+    CHECK(t.error().message == c.message);
+  }
+}
+
+TEST_CASE("random records with NaN, infinities, huge and subnormal values never crash the boundary", "[api]") {
+  const double specials[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(), 1e300, -1e300, 4.9e-324, -4.9e-324, 0.0, 1.0, -2.5};
+  std::uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return state >> 33;
+  };
+  int rejected = 0, accepted = 0;
+  for (int round = 0; round < 400; ++round) {
+    std::vector<CurveRecord> records;
+    const int n = 1 + int(next() % 4);
+    for (int k = 0; k < n; ++k) {
+      const auto v = [&] { return specials[next() % 10]; };
+      switch (next() % 3) {
+        case 0: records.push_back(Segment{{v(), v()}, {v(), v()}}); break;
+        case 1: records.push_back(ArcRecord{{v(), v()}, {v(), v()}, {v(), v()}}); break;
+        default: records.push_back(CircleRecord{{v(), v()}, v()}); break;
+      }
+    }
+    const bool finite_ok = !check_records(records).has_value();
+    try {
+      const Arrangement a = build_arrangement(records);
+      CHECK(finite_ok);
+      ++accepted;
+    } catch (const std::invalid_argument&) {
+      CHECK_FALSE(finite_ok);
+      ++rejected;
+    }
+  }
+  CHECK(rejected > 100);
+  CHECK(accepted > 10);
 }

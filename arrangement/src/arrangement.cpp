@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
 namespace arcsweep {
@@ -594,6 +595,7 @@ void Arrangement::make_supports(const BigVector<Piece>& pieces) {
 }
 
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
+  if (auto e = check_records(records)) throw std::invalid_argument(e->message);
   Arrangement a;
   a.areas_ = std::make_shared<Arrangement::AreaCache>();
   Pieces pieces = make_pieces(records);

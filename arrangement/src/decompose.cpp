@@ -1,5 +1,6 @@
 // Pseudo-trapezoids of the filled region (decompose.hpp explains the sweep) and their triangles.
 #include <arcsweep/arrangement/decompose.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
 
 #include <cassert>
 #include <cmath>
@@ -860,6 +861,7 @@ class SweepDecomposer final : public SweepVisitor {
 
 Result<Triangulation> triangulate(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,
                                   const DecomposeOptions& options) {
+  if (auto e = check_records(records)) return *e;
   return SweepDecomposer::run(records, rule, method, options);
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <string_view>
 #include <system_error>
 #include <type_traits>
+#include <variant>
 
 #include <arcsweep/kernel/circle.hpp>
 
@@ -370,6 +372,39 @@ CurveCounts count_curves(const std::vector<CurveRecord>& records) {
     }
   }
   return n;
+}
+
+std::optional<Error> check_records(const std::vector<CurveRecord>& records) {
+  const auto bad = [](std::size_t i, const char* what, const char* field, double v) {
+    return Error{Error::Kind::Value, "record " + std::to_string(i) + ": " + what + " " + field + " is " +
+                                         (std::isnan(v) ? "NaN" : v > 0 ? "infinity" : "-infinity") + "; coordinates must be finite",
+                 "", 0};
+  };
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const CurveRecord& r = records[i];
+    if (const auto* s = std::get_if<Segment>(&r)) {
+      const double v[4] = {s->source.x, s->source.y, s->target.x, s->target.y};
+      const char* names[4] = {"x0", "y0", "x1", "y1"};
+      for (int k = 0; k < 4; ++k)
+        if (!std::isfinite(v[k])) return bad(i, "segment", names[k], v[k]);
+    } else if (const auto* a = std::get_if<ArcRecord>(&r)) {
+      const double v[6] = {a->source.x, a->source.y, a->mid.x, a->mid.y, a->target.x, a->target.y};
+      const char* names[6] = {"x0", "y0", "xm", "ym", "x1", "y1"};
+      for (int k = 0; k < 6; ++k)
+        if (!std::isfinite(v[k])) return bad(i, "arc", names[k], v[k]);
+      if (classify(*a) == ArcKind::MidOnEnd)
+        return Error{Error::Kind::Degenerate,
+                     "record " + std::to_string(i) + ": arc mid point equals exactly one of its ends, so no circle is determined", "", 0};
+    } else {
+      const auto& c = std::get<CircleRecord>(r);
+      if (!std::isfinite(c.centre.x)) return bad(i, "circle", "cx", c.centre.x);
+      if (!std::isfinite(c.centre.y)) return bad(i, "circle", "cy", c.centre.y);
+      if (!std::isfinite(c.radius)) return bad(i, "circle", "r", c.radius);
+      if (c.radius < 0)
+        return Error{Error::Kind::Value, "record " + std::to_string(i) + ": negative circle radius " + std::to_string(c.radius), "", 0};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace arcsweep

@@ -210,6 +210,10 @@ class Arrangement {
   std::shared_ptr<AreaCache> areas_;  // shared by copies (same faces)
 };
 
+/// Throws std::invalid_argument (the message names the record: "record 3: ...") for input the
+/// .curves reader would refuse (check_records: a coordinate or radius that is not finite, a
+/// negative radius, an arc whose mid point is exactly one of its ends), and std::logic_error on an
+/// internal error.
 Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options = {});
 
 /// Signed area enclosed between an x-monotone curve traversed from `from` to `to` (its ends) and

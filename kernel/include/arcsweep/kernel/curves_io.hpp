@@ -12,6 +12,7 @@
 // are valid input: they are kept in the file as written and counted by count_curves().
 #include <cstddef>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,13 @@ Result<CurveFile> read_curves_file(const std::string& path);
 /// (std::to_chars), so read_curves(write_curves(x)) gives bit-identical records, -0.0 included.
 /// pre: every coordinate is finite (true of anything read_curves returned).
 void write_curves(std::ostream& out, const std::vector<CurveRecord>& records);
+
+/// The reader's checks for records that did not come through it (built in memory): every
+/// coordinate finite, every circle radius finite and >= 0, no arc with its mid point on exactly
+/// one end. The first problem as an Error (Value or Degenerate) whose message names the record by
+/// its index ("record 3: ..."), or nullopt. build_arrangement and triangulate(records, ...) run it
+/// on their input.
+std::optional<Error> check_records(const std::vector<CurveRecord>& records);
 
 /// How the records of a file classify (DESIGN.md, `.curves` v1):
 /// a segment with equal ends, an arc whose ends coincide (collinear), and a circle of radius 0 are
