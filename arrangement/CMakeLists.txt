@@ -2,6 +2,7 @@
 add_library(arcsweep_arrangement
   src/arrangement.cpp
   src/decompose.cpp
+  src/region.cpp
   src/svg.cpp
   src/sweep.cpp
 )

@@ -61,6 +61,17 @@ if(TARGET arcsweep)
   arcsweep_cli_test(arrange_bad_input ARGS "arrange|${bad}/bad_number.curves" RC 1 STDOUT "^$"
                     STDERR "^arcsweep: [^\n]*bad_number.curves:3: ")
   arcsweep_cli_test(arrange_help ARGS "arrange|--help" RC 0 STDOUT "--svg")
+  # The region of two overlapping squares (area 7 nonzero, 6 even-odd: the hand figures of
+  # two_squares.curves), written as cycles and arranged again.
+  arcsweep_cli_test(arrange_region ARGS "arrange|${CMAKE_CURRENT_SOURCE_DIR}/data/two_squares.curves|--region|${CMAKE_CURRENT_BINARY_DIR}/squares-region.curves|--fill-rule|evenodd|--json" RC 0
+                    STDOUT "\"area_evenodd\": 6, [^\n]*\"region\": {\"file\": \"[^\"]*squares-region.curves\", \"fill_rule\": \"evenodd\", \"cycles\": 2, \"holes\": 0}}\n$")
+  arcsweep_cli_test(arrange_region_again ARGS "arrange|${CMAKE_CURRENT_BINARY_DIR}/squares-region.curves|--json" RC 0
+                    STDOUT "\"closed\": true, \"area_evenodd\": 6, \"area_nonzero\": 6, \"area_positive\": 6, \"area_negative\": 0,")
+  set_tests_properties(cli_arrange_region_again PROPERTIES DEPENDS cli_arrange_region)
+  arcsweep_cli_test(arrange_region_svg ARGS "arrange|${CMAKE_CURRENT_SOURCE_DIR}/data/two_squares.curves|--region|${CMAKE_CURRENT_BINARY_DIR}/squares-region.svg" RC 0
+                    STDOUT "region +[^\n]*squares-region.svg  \\(nonzero: 1 cycles, 0 holes\\)")
+  arcsweep_cli_test(arrange_region_open ARGS "arrange|${CMAKE_CURRENT_SOURCE_DIR}/data/open.curves|--region|${CMAKE_CURRENT_BINARY_DIR}/x.curves" RC 1
+                    STDERR "open.curves: the curves do not form closed paths, so no region is filled")
   arcsweep_cli_test(version ARGS "--version" RC 0 STDOUT "^arcsweep ${PROJECT_VERSION}\n$")
   arcsweep_cli_test(help ARGS "--help" RC 0 STDOUT "check")
   arcsweep_cli_test(check_help ARGS "check|--help" RC 0 STDOUT "--json")

@@ -1,5 +1,7 @@
 // arcsweep arrange FILE.curves: build the exact arrangement, print its figures, optionally draw it.
 #include <chrono>
+#include <cmath>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,6 +10,7 @@
 #include <string>
 
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/region.hpp>
 #include <arcsweep/arrangement/svg.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/stats.hpp>
@@ -22,6 +25,8 @@ struct ArrangeOptions {
   bool json = false;
   bool validate = false;
   std::string svg;
+  std::string region;           // the filled region's boundary to this .curves or .svg file
+  std::string rule = "nonzero";  // ... under this rule
 };
 
 std::string area_json(const std::optional<double>& a) { return a ? json_number(*a) : "null"; }
@@ -48,6 +53,39 @@ int run_arrange(const ArrangeOptions& opt) {
     write_svg(out, a);
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
   }
+  std::size_t region_cycles = 0, region_holes = 0;
+  if (!opt.region.empty()) {
+    const FillRule rule = opt.rule == "evenodd" ? FillRule::EvenOdd : opt.rule == "positive" ? FillRule::Positive
+                          : opt.rule == "negative" ? FillRule::Negative : FillRule::NonZero;
+    auto cycles = region_boundary(a, rule);
+    if (!cycles) return report(Error{cycles.error().kind, cycles.error().message, opt.file, 0});
+    region_cycles = cycles->size();
+    for (const RegionCycle& c : *cycles) region_holes += c.hole();
+    std::ofstream out(opt.region);
+    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.region, 0});
+    const std::string& r = opt.region;
+    if (r.size() >= 4 && r.compare(r.size() - 4, 4, ".svg") == 0) {
+      // The region in its own box, y up as in .curves (the path is flipped into SVG's y down).
+      double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+      for (const RegionCycle& c : *cycles)
+        for (const RegionCurve& k : c.curves) {
+          const double r2 = k.circle ? std::sqrt(k.circle->r2_approx().mid()) : 0;
+          for (const Point& p : {k.source_approx, k.mid_approx, k.target_approx}) {
+            x0 = std::min(x0, p.x - r2), y0 = std::min(y0, p.y - r2), x1 = std::max(x1, p.x + r2), y1 = std::max(y1, p.y + r2);
+          }
+        }
+      if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
+      out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(-y1) << " "
+          << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path transform=\"scale(1,-1)\" fill=\"#3a6ea5\" "
+          << "fill-rule=\"nonzero\" d=\"" << region_svg_path(a, *cycles) << "\"/>\n</svg>\n";
+    } else {
+      out << "# the " << opt.rule << " region of " << opt.file << ": " << region_cycles << " cycles (" << region_holes
+          << " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles\n";
+      write_curves(out, region_records(*cycles));
+    }
+    out.flush();
+    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.region, 0});
+  }
   const auto eo = a.filled_area(FillRule::EvenOdd), nz = a.filled_area(FillRule::NonZero);
   const auto pos = a.filled_area(FillRule::Positive), neg = a.filled_area(FillRule::Negative);
   if (opt.json) {
@@ -57,7 +95,11 @@ int run_arrange(const ArrangeOptions& opt) {
               << ", \"area_evenodd\": " << area_json(eo) << ", \"area_nonzero\": " << area_json(nz)
               << ", \"area_positive\": " << area_json(pos) << ", \"area_negative\": " << area_json(neg)
               << ", \"build_ms\": " << json_number(build_ms) << ", \"predicates\": " << fs.calls
-              << ", \"exact_fallbacks\": " << fs.exact << "}\n";
+              << ", \"exact_fallbacks\": " << fs.exact;
+    if (!opt.region.empty())
+      std::cout << ", \"region\": {\"file\": " << json_string(opt.region) << ", \"fill_rule\": " << json_string(opt.rule)
+                << ", \"cycles\": " << region_cycles << ", \"holes\": " << region_holes << "}";
+    std::cout << "}\n";
   } else {
     std::cout << "file          " << opt.file << '\n'
               << "curves        " << a.curves() << "  (skipped " << a.skipped() << ")\n"
@@ -68,6 +110,9 @@ int run_arrange(const ArrangeOptions& opt) {
               << "area nonzero  " << area_json(nz) << '\n'
               << "build         " << build_ms << " ms\n"
               << "predicates    " << fs.calls << " evaluated, " << fs.exact << " needed the exact stage\n";
+    if (!opt.region.empty())
+      std::cout << "region        " << opt.region << "  (" << opt.rule << ": " << region_cycles << " cycles, " << region_holes
+                << " holes)\n";
     const char* names[] = {"orientation", "compare_x", "compare_y", "compare_y_at_x", "compare_y_near"};
     for (int k = 0; k < static_cast<int>(Predicate::Count); ++k) {
       const FilterStats& s = filter_stats(static_cast<Predicate>(k));
@@ -86,6 +131,10 @@ Command add_arrange(CLI::App& app) {
   sub->add_flag("--json", opt->json, "print one JSON object");
   sub->add_flag("--validate", opt->validate, "check the DCEL (twin/next/prev/faces, Euler) after building");
   sub->add_option("--svg", opt->svg, "draw the arrangement (edges, vertices, faces shaded by winding) to this SVG file");
+  sub->add_option("--region", opt->region,
+                  "write the filled region's boundary (closed cycles: outer counterclockwise, holes clockwise) to this .curves or .svg file");
+  sub->add_option("--fill-rule", opt->rule, "the rule of --region: evenodd, nonzero (the default), positive or negative")
+      ->check(CLI::IsMember({"evenodd", "nonzero", "positive", "negative"}));
   return {sub, [opt] { return run_arrange(*opt); }};
 }
 

@@ -1,0 +1,130 @@
+// The boundary of a region as oriented cycles (region.hpp).
+#include <arcsweep/arrangement/region.hpp>
+
+#include <charconv>
+#include <cmath>
+
+namespace arcsweep {
+namespace {
+
+// Whether half-edge h bounds the region: its left face is in it and its right face is not.
+struct Boundary {
+  const Arrangement& a;
+  std::vector<char> in;  // per face
+  bool operator()(HalfedgeId h) const {
+    return in[a.halfedge(h).face.index] && !in[a.halfedge(Arrangement::twin(h)).face.index];
+  }
+};
+
+RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
+  RegionCurve c;
+  c.halfedge = h;
+  c.source = a.origin(h);
+  c.target = a.target(h);
+  c.source_approx = a.vertex(c.source).point.approx();
+  c.target_approx = a.vertex(c.target).point.approx();
+  const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(h)).support);
+  if (!s.is_arc()) {
+    c.mid_approx = {(c.source_approx.x + c.target_approx.x) / 2, (c.source_approx.y + c.target_approx.y) / 2};
+    return c;
+  }
+  c.circle = s.circle();
+  const bool left_to_right = Arrangement::is_left_to_right(h);
+  // Left to right along the upper half runs clockwise, along the lower half counterclockwise.
+  c.counterclockwise = s.upper() != left_to_right;
+  const double cx = c.circle->cx_approx().mid(), cy = c.circle->cy_approx().mid();
+  const double r = std::sqrt(c.circle->r2_approx().mid());
+  // An x-monotone piece: its middle is at the mean of its ends' angles within its half.
+  double t0 = std::atan2(c.source_approx.y - cy, c.source_approx.x - cx);
+  double t1 = std::atan2(c.target_approx.y - cy, c.target_approx.x - cx);
+  // Angles within the piece's half: [0, pi] for the upper one, [-pi, 0] for the lower one (its
+  // ends' rounded positions can fall just across).
+  const auto into_half = [&](double t) {
+    if (s.upper()) return t >= 0 ? t : t < -M_PI / 2 ? M_PI : 0.0;
+    return t <= 0 ? t : t > M_PI / 2 ? -M_PI : 0.0;
+  };
+  t0 = into_half(t0);
+  t1 = into_half(t1);
+  const double tm = (t0 + t1) / 2;
+  c.mid_approx = {cx + r * std::cos(tm), cy + r * std::sin(tm)};
+  return c;
+}
+
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::function<bool(FaceId)>& selected) {
+  Boundary boundary{a, std::vector<char>(a.number_of_faces(), 0)};
+  for (std::uint32_t f = 1; f < a.number_of_faces(); ++f) boundary.in[f] = selected(FaceId(f)) ? 1 : 0;
+  std::vector<char> used(a.number_of_halfedges(), 0);
+  std::vector<RegionCycle> cycles;
+  for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
+    const HalfedgeId start(i);
+    if (used[i] || !boundary(start)) continue;
+    RegionCycle cycle;
+    HalfedgeId h = start;
+    do {
+      used[h.index] = 1;
+      cycle.curves.push_back(make_curve(a, h));
+      // The next boundary half-edge leaving h's target with the region on its left: follow the
+      // face cycle, and where it enters the region's inside (an edge between two selected faces),
+      // turn around the vertex through the selected faces until the boundary comes back.
+      HalfedgeId n = a.halfedge(h).next;
+      while (!boundary(n)) n = a.halfedge(Arrangement::twin(n)).next;
+      h = n;
+    } while (h != start);
+    // Signed area from the exact supports (rounded ends), about the cycle's first point.
+    const Point o = cycle.curves.front().source_approx;
+    for (const RegionCurve& c : cycle.curves) {
+      const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(c.halfedge)).support);
+      cycle.area += area_term(c.source_approx, c.target_approx, s.circle(), s.upper(), Arrangement::is_left_to_right(c.halfedge), o);
+    }
+    cycles.push_back(std::move(cycle));
+  }
+  return cycles;
+}
+
+Result<std::vector<RegionCycle>> region_boundary(const Arrangement& a, FillRule rule) {
+  if (!a.closed())
+    return Error{Error::Kind::Value, "the curves do not form closed paths, so no region is filled", "", 0};
+  return region_boundary(a, [&](FaceId f) { return is_filled(rule, a.face(f).winding); });
+}
+
+std::vector<CurveRecord> region_records(const std::vector<RegionCycle>& cycles) {
+  std::vector<CurveRecord> out;
+  for (const RegionCycle& cycle : cycles)
+    for (const RegionCurve& c : cycle.curves) {
+      if (c.circle) out.push_back(ArcRecord{c.source_approx, c.mid_approx, c.target_approx});
+      else out.push_back(Segment{c.source_approx, c.target_approx});
+    }
+  return out;
+}
+
+std::string region_svg_path(const Arrangement& a, const std::vector<RegionCycle>& cycles) {
+  (void)a;
+  std::string d;
+  for (const RegionCycle& cycle : cycles) {
+    const Point p = cycle.curves.front().source_approx;
+    d += (d.empty() ? "M " : " M ") + number(p.x) + " " + number(p.y);
+    for (const RegionCurve& c : cycle.curves) {
+      const Point q = c.target_approx;
+      if (!c.circle) {
+        d += " L " + number(q.x) + " " + number(q.y);
+        continue;
+      }
+      const std::string r = number(std::sqrt(c.circle->r2_approx().mid()));
+      // x-monotone pieces are at most half a circle: the small arc. SVG's sweep flag 1 is the
+      // positive-angle direction, counterclockwise in these (y-up) coordinates.
+      d += " A " + r + " " + r + " 0 0 " + (c.counterclockwise ? "1 " : "0 ") + number(q.x) + " " + number(q.y);
+    }
+    d += " Z";
+  }
+  return d;
+}
+
+}  // namespace arcsweep

@@ -1,0 +1,105 @@
+// Geometry out: a region's boundary as oriented cycles (region.hpp), checked by arranging the
+// written cycles again.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <arcsweep/arcsweep.hpp>
+#include <arcsweep/arrangement/region.hpp>
+
+using namespace arcsweep;
+
+namespace {
+
+// Every bounded face of the cycles' own arrangement has winding 0 or 1, and the filled area is
+// the region's.
+void check_clean(const std::vector<RegionCycle>& cycles, double area) {
+  const Arrangement again = build_arrangement(region_records(cycles));
+  REQUIRE(again.closed());
+  for (std::uint32_t f = 1; f < again.number_of_faces(); ++f) {
+    const int w = again.face(FaceId(f)).winding;
+    CHECK((w == 0 || w == 1));
+  }
+  CHECK(again.filled_area(FillRule::NonZero).value() == Approx(area).epsilon(1e-9));
+  CHECK(again.filled_area(FillRule::EvenOdd).value() == Approx(area).epsilon(1e-9));
+  double sum = 0;
+  for (const RegionCycle& c : cycles) sum += c.area;
+  CHECK(sum == Approx(area).epsilon(1e-9));
+}
+
+std::vector<CurveRecord> square(double x0, double y0, double s, bool ccw = true) {
+  const Point p[4] = {{x0, y0}, {x0 + s, y0}, {x0 + s, y0 + s}, {x0, y0 + s}};
+  std::vector<CurveRecord> r;
+  for (int k = 0; k < 4; ++k) {
+    const int a = ccw ? k : 3 - k, b = ccw ? (k + 1) % 4 : (6 - k) % 4;
+    r.push_back(Segment{p[a], p[b]});
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("region: a square and an overlapping circle give one counterclockwise cycle", "[region]") {
+  std::vector<CurveRecord> curves = square(0, 0, 2);
+  curves.push_back(CircleRecord{{2, 2}, 1});
+  const Arrangement a = build_arrangement(curves);
+  const auto cycles = region_boundary(a, FillRule::NonZero);
+  REQUIRE(cycles.ok());
+  REQUIRE(cycles->size() == 1);
+  const double area = 4 + M_PI - M_PI / 4;
+  CHECK((*cycles)[0].area == Approx(area));
+  CHECK_FALSE((*cycles)[0].hole());
+  // Each curve ends where the next begins (exactly: the same vertex).
+  const auto& cs = (*cycles)[0].curves;
+  for (std::size_t i = 0; i < cs.size(); ++i) CHECK(cs[i].target == cs[(i + 1) % cs.size()].source);
+  check_clean(*cycles, area);
+  // Even-odd leaves out the quarter disk they share; the two parts left touch at two vertices.
+  const auto even = region_boundary(a, FillRule::EvenOdd);
+  REQUIRE(even.ok());
+  check_clean(*even, 4 + M_PI - 2 * (M_PI / 4));
+}
+
+TEST_CASE("region: holes run clockwise, and nested islands counterclockwise again", "[region]") {
+  // Three nested squares, all counterclockwise: windings 1, 2, 3 from outside in.
+  std::vector<CurveRecord> curves = square(0, 0, 10);
+  for (const auto& r : square(2, 2, 6)) curves.push_back(r);
+  for (const auto& r : square(4, 4, 2)) curves.push_back(r);
+  const Arrangement a = build_arrangement(curves);
+  const auto even = region_boundary(a, FillRule::EvenOdd).value();  // winding 1 and 3 filled
+  REQUIRE(even.size() == 3);
+  int holes = 0;
+  for (const RegionCycle& c : even) holes += c.hole();
+  CHECK(holes == 1);
+  check_clean(even, 100 - 36 + 4);
+  const auto nonzero = region_boundary(a, FillRule::NonZero).value();
+  REQUIRE(nonzero.size() == 1);  // inner boundaries lie between filled faces
+  check_clean(nonzero, 100);
+  const auto positive_2 = region_boundary(a, [&](FaceId f) { return a.face(f).winding >= 2; });
+  REQUIRE(positive_2.size() == 1);
+  CHECK(positive_2[0].area == Approx(36));
+}
+
+TEST_CASE("region: two squares touching at a corner give two cycles meeting at that vertex", "[region]") {
+  std::vector<CurveRecord> curves = square(0, 0, 1);
+  for (const auto& r : square(1, 1, 1)) curves.push_back(r);
+  const Arrangement a = build_arrangement(curves);
+  const auto cycles = region_boundary(a, FillRule::NonZero).value();
+  REQUIRE(cycles.size() == 2);
+  for (const RegionCycle& c : cycles) CHECK(c.area == Approx(1));
+  check_clean(cycles, 2);
+}
+
+TEST_CASE("region: open curves have no region; SVG path data closes every cycle", "[region]") {
+  const Arrangement open = build_arrangement({Segment{{0, 0}, {1, 0}}});
+  CHECK_FALSE(region_boundary(open, FillRule::NonZero).ok());
+  const Arrangement disk = build_arrangement({CircleRecord{{0, 0}, 2}});
+  const auto cycles = region_boundary(disk, FillRule::NonZero).value();
+  REQUIRE(cycles.size() == 1);
+  CHECK(cycles[0].area == Approx(4 * M_PI));
+  const std::string d = region_svg_path(disk, cycles);
+  CHECK(d.rfind("M ", 0) == 0);
+  CHECK(d.find(" A 2 2 0 0 1 ") != std::string::npos);
+  CHECK(d.substr(d.size() - 1) == "Z");
+  check_clean(cycles, 4 * M_PI);
+}
