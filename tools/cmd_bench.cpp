@@ -82,12 +82,6 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 // One full-screen quad: the fill-rate floor.
 render::Prepared floor_scene(const render::View& view) {
   render::Prepared p;

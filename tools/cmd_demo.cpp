@@ -34,12 +34,6 @@ struct DemoOptions {
   double tolerance = 0;
 };
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 int run_demo(const DemoOptions& opt) {
   auto scene = approx::read_svg_file(opt.input);
   if (!scene) return report(scene.error());

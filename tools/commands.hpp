@@ -31,6 +31,8 @@ int report(const Error& e);
 std::string json_string(const std::string& s);
 /// A double as JSON: shortest round-trip form; non-finite values become null.
 std::string json_number(double v);
+/// A double with `digits` digits after the point, for tables.
+std::string fixed(double v, int digits);
 
 /// The approximation a subcommand's method flags select: --lines, --angle-deg A, --seed-biarc, or
 /// biarcs when none is given; `name` gets the method's name for the output. The angle rule needs

@@ -44,6 +44,12 @@ std::string json_number(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
 approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, double tolerance, const char** name) {
   approx::ApproxOptions o;
   const char* method = "biarc";
