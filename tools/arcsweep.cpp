@@ -22,7 +22,7 @@ using namespace arcsweep::cli;
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
   // glibc's heap trimming makes many small free()s return memory to the OS and fetch it again;
-  // in GL-heavy subcommands that made every per-path state change cost 0.1-0.3 ms (DESIGN.md).
+  // in GL-heavy subcommands that made every per-path state change slow (docs/render.md, "Use").
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
 

@@ -1,4 +1,4 @@
-// The view transform, as rsvg-convert -w W chooses it (DESIGN.md, "picture size").
+// The view transform, as rsvg-convert -w W chooses it (docs/render.md, "Use").
 #include <algorithm>
 #include <cmath>
 #include <string>

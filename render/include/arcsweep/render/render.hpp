@@ -47,7 +47,7 @@ struct View {
   int width = 0, height = 0;
   double scale = 1, tx = 0, ty = 0;
 };
-/// The view rsvg-convert uses (DESIGN.md, "picture size"): with height 0, the SVG's intrinsic size
+/// The view rsvg-convert uses (docs/render.md, "Use"): with height 0, the SVG's intrinsic size
 /// (width/height, else its viewBox) scaled to `width` pixels, the height ceil(height x scale), the
 /// viewBox fitted into that by xMidYMid meet; with a height, the viewBox fitted into width x height
 /// by xMidYMid meet (the file's preserveAspectRatio is not read). Errors: a size below 1, an SVG
