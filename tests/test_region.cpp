@@ -97,7 +97,7 @@ TEST_CASE("region: open curves have no region; SVG path data closes every cycle"
   const auto cycles = region_boundary(disk, FillRule::NonZero).value();
   REQUIRE(cycles.size() == 1);
   CHECK(cycles[0].area == Approx(4 * M_PI));
-  const std::string d = region_svg_path(disk, cycles);
+  const std::string d = region_svg_path(cycles);
   CHECK(d.rfind("M ", 0) == 0);
   CHECK(d.find(" A 2 2 0 0 1 ") != std::string::npos);
   CHECK(d.substr(d.size() - 1) == "Z");

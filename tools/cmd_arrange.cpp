@@ -55,16 +55,14 @@ int run_arrange(const ArrangeOptions& opt) {
   }
   std::size_t region_cycles = 0, region_holes = 0;
   if (!opt.region.empty()) {
-    const FillRule rule = opt.rule == "evenodd" ? FillRule::EvenOdd : opt.rule == "positive" ? FillRule::Positive
-                          : opt.rule == "negative" ? FillRule::Negative : FillRule::NonZero;
+    const FillRule rule = parse_fill_rule(opt.rule).value_or(FillRule::NonZero);  // validated by CLI11
     auto cycles = region_boundary(a, rule);
     if (!cycles) return report(Error{cycles.error().kind, cycles.error().message, opt.file, 0});
     region_cycles = cycles->size();
     for (const RegionCycle& c : *cycles) region_holes += c.hole();
     std::ofstream out(opt.region);
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.region, 0});
-    const std::string& r = opt.region;
-    if (r.size() >= 4 && r.compare(r.size() - 4, 4, ".svg") == 0) {
+    if (has_svg_extension(opt.region)) {
       // The region in its own box, y up as in .curves (the path is flipped into SVG's y down).
       double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
       for (const RegionCycle& c : *cycles)
@@ -77,7 +75,7 @@ int run_arrange(const ArrangeOptions& opt) {
       if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
       out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(-y1) << " "
           << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path transform=\"scale(1,-1)\" fill=\"#3a6ea5\" "
-          << "fill-rule=\"nonzero\" d=\"" << region_svg_path(a, *cycles) << "\"/>\n</svg>\n";
+          << "fill-rule=\"nonzero\" d=\"" << region_svg_path(*cycles) << "\"/>\n</svg>\n";
     } else {
       out << "# the " << opt.rule << " region of " << opt.file << ": " << region_cycles << " cycles (" << region_holes
           << " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles\n";

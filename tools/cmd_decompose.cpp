@@ -43,21 +43,6 @@ struct DecomposeCliOptions {
   std::string export_file;
 };
 
-std::optional<FillRule> parse_rule(const std::string& s) {
-  if (s == "evenodd") return FillRule::EvenOdd;
-  if (s == "nonzero") return FillRule::NonZero;
-  if (s == "positive") return FillRule::Positive;
-  if (s == "negative") return FillRule::Negative;
-  return std::nullopt;
-}
-
-bool has_svg_extension(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".svg";
-}
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -126,7 +111,7 @@ void write_export(std::ostream& out, const std::vector<PathResult>& results, con
 int run_decompose(const DecomposeCliOptions& opt) {
   using clock = std::chrono::steady_clock;
   std::optional<FillRule> forced;
-  if (!opt.rule.empty()) forced = parse_rule(opt.rule);  // validated by CLI11
+  if (!opt.rule.empty()) forced = parse_fill_rule(opt.rule);  // validated by CLI11
 
   // The paths: their records and fill rules.
   std::vector<std::vector<CurveRecord>> paths;

@@ -31,6 +31,8 @@ int report(const Error& e);
 std::string json_string(const std::string& s);
 /// A double as JSON: shortest round-trip form; non-finite values become null.
 std::string json_number(double v);
+/// Whether a path ends in ".svg" (any case).
+bool has_svg_extension(const std::string& path);
 /// A double with `digits` digits after the point, for tables.
 std::string fixed(double v, int digits);
 

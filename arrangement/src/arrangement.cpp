@@ -50,10 +50,10 @@ constexpr std::array<double, 9> kChordSeries = [] {
 // arrangement) it comes from the chord instead of the angle: with s = sin(theta / 2) = |v - u| / 2r,
 // theta - sin theta = 2 asin s - 2 s sqrt(1 - s^2) = 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3)
 // (the integral of 4 t^2 / sqrt(1 - t^2)), so the area is |v - u|^2 / 2 * s * P(s^2). For
-// s <= 1/8 (theta <= 0.2507) nine terms leave a relative remainder under 2e-18 (the series'
-// truncation bound, not a tolerance: areas are an output conversion to doubles, outside the exact
-// predicates); the chord of two nearby points has no cancellation, and no atan2 is evaluated (it
-// was 6 % of a build on arcs).
+// s <= 1/8 (theta <= 0.2507) nine terms suffice for double precision:
+//   remainder / sum < 2e-18  -- a proven truncation bound of the series, not a tolerance
+// (areas are an output conversion to doubles, outside the exact predicates). The chord of two
+// nearby points has no cancellation, and no atan2 is evaluated (it is costly on arc-heavy builds).
 double circular_segment(Point u, Point v, const Circle& circle, bool upper, bool left_to_right) {
   const double r2 = circle.r2_approx().mid();
   const double wx = v.x - u.x, wy = v.y - u.y, c2 = wx * wx + wy * wy;

@@ -105,8 +105,7 @@ std::vector<CurveRecord> region_records(const std::vector<RegionCycle>& cycles) 
   return out;
 }
 
-std::string region_svg_path(const Arrangement& a, const std::vector<RegionCycle>& cycles) {
-  (void)a;
+std::string region_svg_path(const std::vector<RegionCycle>& cycles) {
   std::string d;
   for (const RegionCycle& cycle : cycles) {
     const Point p = cycle.curves.front().source_approx;

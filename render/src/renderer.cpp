@@ -382,16 +382,16 @@ Result<Image> Renderer::read() {
   const detail::Gl& gl = g.gl;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? g.resolve_fbo : g.fbo);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image flipped;
-  flipped.width = width_, flipped.height = height_;
-  flipped.rgba.resize(std::size_t(width_) * std::size_t(height_) * 4);
-  gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, flipped.rgba.data());
+  Image image;
+  image.width = width_, image.height = height_;
+  image.rgba.resize(std::size_t(width_) * std::size_t(height_) * 4);
+  gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   if (auto e = g.check("reading the picture")) return *e;
   // GL's rows run bottom to top.
-  Image image = flipped;
   const std::size_t row = std::size_t(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::copy_n(flipped.rgba.data() + std::size_t(height_ - 1 - y) * row, row, image.rgba.data() + std::size_t(y) * row);
+  for (int y = 0; y < height_ / 2; ++y)
+    std::swap_ranges(image.rgba.begin() + std::ptrdiff_t(std::size_t(y) * row), image.rgba.begin() + std::ptrdiff_t(std::size_t(y + 1) * row),
+                     image.rgba.begin() + std::ptrdiff_t(std::size_t(height_ - 1 - y) * row));
   return image;
 }
 

@@ -41,6 +41,6 @@ Result<std::vector<RegionCycle>> region_boundary(const Arrangement& a, FillRule 
 /// The cycles as records (segments and three-point arcs, ends rounded to doubles), in cycle order.
 std::vector<CurveRecord> region_records(const std::vector<RegionCycle>& cycles);
 /// The cycles as SVG path data in the arrangement's coordinates ("M x y L ... A r r 0 large sweep x y ... Z").
-std::string region_svg_path(const Arrangement& a, const std::vector<RegionCycle>& cycles);
+std::string region_svg_path(const std::vector<RegionCycle>& cycles);
 
 }  // namespace arcsweep

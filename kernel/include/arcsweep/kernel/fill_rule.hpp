@@ -1,6 +1,9 @@
 #pragma once
 // The one fill rule type of the library: which winding numbers are inside a region. The SVG
 // reader (approx), the arrangement, the decomposition and the render layer all use it.
+#include <optional>
+#include <string_view>
+
 namespace arcsweep {
 
 enum class FillRule { EvenOdd, NonZero, Positive, Negative };
@@ -25,6 +28,13 @@ constexpr const char* to_string(FillRule r) {
     case FillRule::Negative: return "negative";
   }
   return "?";
+}
+
+/// The rule named by to_string's names; nullopt for any other text.
+inline std::optional<FillRule> parse_fill_rule(std::string_view s) {
+  for (FillRule r : {FillRule::EvenOdd, FillRule::NonZero, FillRule::Positive, FillRule::Negative})
+    if (s == to_string(r)) return r;
+  return std::nullopt;
 }
 
 }  // namespace arcsweep
