@@ -2,7 +2,8 @@
 # Builds and tests everything, in three stages:
 #   1. Release build in build/, ctest (unit tests, CLI tests, fuzz corpus replay), then the
 #      installed package: the README's example built against it (scripts/package/check.sh);
-#   2. AddressSanitizer + UBSan build (gcc, Debug) in build-asan/, ctest;
+#   2. AddressSanitizer + UBSan build (gcc, Debug) in build-asan/, ctest; then a ThreadSanitizer
+#      build in build-tsan/ of the libraries and the concurrent-readers tests (tests/threads/);
 #   3. clang libFuzzer build in build-fuzz/, every fuzz target run for a few seconds over a copy of
 #      its seed corpus; a crash fails the script (the input is kept in build-fuzz/artifacts/).
 # Stages 2 and 3 also check the sweep's invariants at every event (ARCSWEEP_SWEEP_CHECKS).
@@ -76,6 +77,12 @@ cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS="${ASAN_OPTIONS:-strict_string_checks=1:detect_stack_use_after_return=1}" \
 UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
   run_ctest build-asan -LE 'cgal|slow'  # the CGAL oracle and the heaviest property tests ran in Release above
+
+begin "ThreadSanitizer build + the concurrent-readers tests (build-tsan/)"
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARCSWEEP_TSAN=ON -DARCSWEEP_BUILD_TESTS=ON \
+  -DARCSWEEP_BUILD_TOOLS=OFF -DARCSWEEP_BUILD_BENCH=OFF
+cmake --build build-tsan -j "$jobs" --target arcsweep_thread_tests
+TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}" run_ctest build-tsan -L threads
 
 begin "libFuzzer build (build-fuzz/, clang)"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -9,6 +9,7 @@ add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
 target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
 # Tests read fixtures from the source tree (never from outside the repository).
 target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(threads)  # readers on many threads (also built alone under ThreadSanitizer)
 add_subdirectory(render)  # the render layer: its own executable (GL context, rsvg-convert)
 # The CGAL differential tests (label "cgal") and the heaviest property tests (tag [slow], label
 # "slow") are their own ctest entries so that the sanitizer stage (Debug, ~20x slower) can leave

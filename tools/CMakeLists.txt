@@ -1,4 +1,4 @@
-# The arcsweep command-line tool (DESIGN.md, "Command-line tool").
+# The arcsweep command-line tool (docs/design.md, "Command-line tool").
 find_package(CLI11 REQUIRED CONFIG)
 
 add_executable(arcsweep arcsweep.cpp common.cpp cmd_approx.cpp cmd_arrange.cpp cmd_check.cpp cmd_decompose.cpp

@@ -565,6 +565,19 @@ void Arrangement::incident_edges(VertexId v, std::vector<EdgeId>& left, std::vec
   }
 }
 
+void Arrangement::share_points() const {
+  // One pass over the vertices, touching every constructed point's recipe once: ahead of it, the
+  // recipes a few vertices on are fetched, so that their cache misses overlap.
+  constexpr std::size_t kAhead = 16;
+  const std::size_t n = vertices_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      if (const RootPoint::Recipe* r = vertices_[i + kAhead].point.recipe()) __builtin_prefetch(r, 1);
+    }
+    vertices_[i].point.share();
+  }
+}
+
 XCurve Arrangement::curve(EdgeId e) const {
   const Edge& x = edges_[e.index];
   const Support& s = supports_[x.support];
@@ -623,6 +636,7 @@ Arrangement build_arrangement(const std::vector<CurveRecord>& records, const Arr
   a.make_supports(pieces.pieces);
   BigVector<Piece>().swap(pieces.pieces);
   builder.finish();
+  a.share_points();
   if (options.validate) {
     const std::string problem = a.validate();
     if (!problem.empty()) throw std::logic_error("arrangement failed validation: " + problem);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <thread>
 
 #include <arcsweep/kernel/predicates.hpp>
 
@@ -10,41 +11,62 @@
 
 namespace arcsweep {
 
-Circle::Circle(Rational cx, Rational cy, Rational r2) : exact_(std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)})) {
-  assert(sgn(exact_->r2) > 0);
-  set_enclosures();
+Circle::Circle(Rational cx, Rational cy, Rational r2) {
+  assert(sgn(r2) > 0);
+  set_exact(std::move(cx), std::move(cy), std::move(r2));
+  first_ = tight_;
 }
 
 Circle::Circle(Point centre, double radius)
     : Circle(Rational(centre.x), Rational(centre.y), Rational(radius) * Rational(radius)) {}
 
-Circle::Circle(const Circle& o)
-    : exact_(o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr), icx_(o.icx_), icy_(o.icy_), ir2_(o.ir2_) {
+Circle::Circle(const Circle& o) : first_(o.first_), through_(o.through_) {
   for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
-  through_ = o.through_;
+  if (const Exact* e = o.known()) {
+    exact_ = std::make_unique<Exact>(*e);
+    tight_ = o.tight_;
+    state_.store(kExact, std::memory_order_relaxed);
+  }
+}
+
+// Moving from a circle other threads read is a race anyway: no synchronisation here.
+Circle::Circle(Circle&& o) noexcept
+    : first_(o.first_), through_(o.through_), exact_(std::move(o.exact_)), tight_(o.tight_) {
+  for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
+  state_.store(o.state_.load(std::memory_order_relaxed), std::memory_order_relaxed);
+  o.state_.store(kLazy, std::memory_order_relaxed);
 }
 
 Circle& Circle::operator=(const Circle& o) {
+  if (this != &o) *this = Circle(o);
+  return *this;
+}
+
+Circle& Circle::operator=(Circle&& o) noexcept {
   if (this != &o) {
     for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
     through_ = o.through_;
-    exact_ = o.exact_ ? std::make_unique<Exact>(*o.exact_) : nullptr;
-    icx_ = o.icx_;
-    icy_ = o.icy_;
-    ir2_ = o.ir2_;
+    exact_ = std::move(o.exact_);
+    tight_ = o.tight_;
+    first_ = o.first_;
+    state_.store(o.state_.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    o.state_.store(kLazy, std::memory_order_relaxed);
   }
   return *this;
 }
 
-void Circle::set_enclosures() const {
-  icx_ = enclose(exact_->cx);
-  icy_ = enclose(exact_->cy);
-  ir2_ = enclose(exact_->r2);
+Circle::~Circle() = default;
+
+void Circle::set_exact(Rational cx, Rational cy, Rational r2) const {
+  tight_ = Enclosures{enclose(cx), enclose(cy), enclose(r2)};
+  exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
+  state_.store(kExact, std::memory_order_release);
 }
 
 bool operator==(const Circle& a, const Circle& b) {
   if (&a == &b) return true;
-  for (const auto& [u, v] : {std::pair{&a.icx_, &b.icx_}, std::pair{&a.icy_, &b.icy_}, std::pair{&a.ir2_, &b.ir2_}}) {
+  const Circle::Enclosures &ea = a.enclosures(), &eb = b.enclosures();
+  for (const auto& [u, v] : {std::pair{&ea.cx, &eb.cx}, std::pair{&ea.cy, &eb.cy}, std::pair{&ea.r2, &eb.r2}}) {
     const std::optional<Comparison> c = compare(*u, *v);
     if (c && *c != Comparison::Equal) return false;  // disjoint enclosures: different
   }
@@ -63,11 +85,12 @@ Circle Circle::through(Point a, Point b, Point c) {
   const Interval d = Interval(2) * (vx * wy - vy * wx);
   const Interval v2 = square(vx) + square(vy), w2 = square(wx) + square(wy);
   const Interval ux = (wy * v2 - vy * w2) / d, uy = (vx * w2 - wx * v2) / d;
-  k.icx_ = ax + ux;
-  k.icy_ = ay + uy;
-  k.ir2_ = square(ux) + square(uy);
+  k.first_ = Enclosures{ax + ux, ay + uy, square(ux) + square(uy)};
   const auto usable = [](const Interval& i) { return std::isfinite(i.lo()) && std::isfinite(i.hi()); };
-  if (!usable(k.icx_) || !usable(k.icy_) || !usable(k.ir2_) || !(k.ir2_.hi() > 0)) k.compute();
+  if (!usable(k.first_.cx) || !usable(k.first_.cy) || !usable(k.first_.r2) || !(k.first_.r2.hi() > 0)) {
+    k.compute();  // the formula overflowed: start from the exact values
+    k.first_ = k.tight_;
+  }
   return k;
 }
 
@@ -98,19 +121,29 @@ bool Circle::integer_form(mpz_class& X, mpz_class& Y, mpz_class& R, mpz_class& d
   return true;
 }
 
-void Circle::compute() const {
-  // Only circles through three points are lazy (the others are made with their exact values), so
-  // the integer form is there; one gcd per value.
-  mpz_class X, Y, R, den;
-  const bool through = integer_form(X, Y, R, den);
-  assert(through);
-  (void)through;
-  Rational cx, cy, r2;
-  dyadic::set_quotient(cx, X, den);
-  dyadic::set_quotient(cy, Y, den);
-  dyadic::set_quotient(r2, R, den * den);
-  exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
-  set_enclosures();  // the exact values' enclosures are tighter
+const Circle::Exact& Circle::compute() const {
+  std::uint8_t lazy = kLazy;
+  if (!state_.compare_exchange_strong(lazy, kComputing, std::memory_order_acquire)) {
+    while (!exact_ready()) std::this_thread::yield();  // another thread is computing them
+    return *exact_;
+  }
+  try {
+    // Only circles through three points are lazy (the others are made with their exact values),
+    // so the integer form is there; one gcd per value.
+    mpz_class X, Y, R, den;
+    const bool through = integer_form(X, Y, R, den);
+    assert(through);
+    (void)through;
+    Rational cx, cy, r2;
+    dyadic::set_quotient(cx, X, den);
+    dyadic::set_quotient(cy, Y, den);
+    dyadic::set_quotient(r2, R, den * den);
+    set_exact(std::move(cx), std::move(cy), std::move(r2));
+  } catch (...) {
+    state_.store(kLazy, std::memory_order_release);  // (out of memory) let the next caller try
+    throw;
+  }
+  return *exact_;
 }
 
 namespace {
@@ -138,12 +171,12 @@ class ExtremeRecipe final : public RootPoint::Recipe {
 }  // namespace
 
 RootPoint Circle::leftmost() const {
-  if (exact_) return RootPoint(exact_->cx, Rational(-1), exact_->cy, Rational(0), exact_->r2);
-  return RootPoint::lazy(icx_ - sqrt(ir2_), icy_, std::make_unique<const ExtremeRecipe>(*this, -1));
+  if (const Exact* e = known()) return RootPoint(e->cx, Rational(-1), e->cy, Rational(0), e->r2);
+  return RootPoint::lazy(first_.cx - sqrt(first_.r2), first_.cy, std::make_unique<const ExtremeRecipe>(*this, -1));
 }
 RootPoint Circle::rightmost() const {
-  if (exact_) return RootPoint(exact_->cx, Rational(1), exact_->cy, Rational(0), exact_->r2);
-  return RootPoint::lazy(icx_ + sqrt(ir2_), icy_, std::make_unique<const ExtremeRecipe>(*this, 1));
+  if (const Exact* e = known()) return RootPoint(e->cx, Rational(1), e->cy, Rational(0), e->r2);
+  return RootPoint::lazy(first_.cx + sqrt(first_.r2), first_.cy, std::make_unique<const ExtremeRecipe>(*this, 1));
 }
 
 ArcKind classify(const ArcRecord& a) {

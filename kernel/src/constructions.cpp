@@ -248,7 +248,7 @@ class MirrorRecipe final : public RootPoint::Recipe {
 // x = ax + bx sqrt(c), y = (a.y + (ax - a.x) m) + bx m sqrt(c).
 class LineAtXRecipe final : public RootPoint::Recipe {
  public:
-  LineAtXRecipe(Point a, Point b, RootPoint p) : a_(a), b_(b), p_(std::move(p)) {}
+  LineAtXRecipe(Point a, Point b, RootPoint p) : a_(a), b_(b), p_(std::move(p)) { holds_parts_ = true; }
   RootPoint::Exact compute() const override {
     const RootPoint::Exact e = p_.exact();
     const Rational m = (Rational(b_.y) - Rational(a_.y)) / (Rational(b_.x) - Rational(a_.x));
@@ -305,7 +305,7 @@ class LineLineRecipe final : public RootPoint::Recipe {
 // The same for two shared lines (the sweep's pieces): two pointers instead of four points.
 class SharedLinesRecipe final : public RootPoint::Recipe {
  public:
-  SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) {}
+  SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) { holds_parts_ = true; }
   RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
   bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <mutex>
 
 namespace arcsweep {
 namespace {
@@ -87,23 +88,40 @@ bool RootPoint::tightened(Interval* x, Interval* y) const {
 }
 
 const RootPoint::Exact& RootPoint::Recipe::get() const {
-  if (!cache_) {
-    Exact e = compute();
-    normalise(e);
-    cache_ = std::make_unique<Exact>(std::move(e));
+  if (const Exact* c = cache_.load(std::memory_order_acquire)) return *c;
+  // Two threads may both get here: each computes, one publishes, the other drops its copy (the
+  // values are equal). Cheaper than a lock on the path every exact predicate takes.
+  auto e = std::make_unique<Exact>(compute());
+  normalise(*e);
+  const Exact* expected = nullptr;
+  if (cache_.compare_exchange_strong(expected, e.get(), std::memory_order_acq_rel, std::memory_order_acquire))
+    return *e.release();
+  return *expected;
+}
+
+// What a shared recipe holds (the sweep's lines, an inner point) may be held by other recipes too
+// and is counted without atomics. After a build, every recipe still holding such a part is one of
+// an arrangement's vertices, so shared, and is deleted only here, one at a time.
+void RootPoint::release_shared(const Recipe* r) noexcept {
+  if (r->refs_.fetch_sub(1, std::memory_order_acq_rel) != 1) return;
+  if (!r->holds_parts_) {
+    delete r;
+    return;
   }
-  return *cache_;
+  static std::recursive_mutex lock;  // recursive: deleting a recipe may release an inner shared one
+  const std::lock_guard<std::recursive_mutex> hold(lock);
+  delete r;
 }
 
 class RootPoint::Given final : public RootPoint::Recipe {
  public:
   explicit Given(Exact e) {
-    cache_ = std::make_unique<Exact>(std::move(e));
+    cache_.store(new Exact(std::move(e)), std::memory_order_relaxed);
     given_ = true;
   }
 
  protected:
-  Exact compute() const override { return *cache_; }
+  Exact compute() const override { return *cache_.load(std::memory_order_acquire); }
 };
 
 RootPoint RootPoint::lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe) {

@@ -1,7 +1,7 @@
 #pragma once
 // Floating-point plane geometry for the approximation layer: vectors, affine maps, cubic Béziers.
 //
-// This is the one layer allowed to round (DESIGN.md, "Exactness contract"): everything here is
+// This is the one layer allowed to round (docs/design.md, "Exactness contract"): everything here is
 // double arithmetic. What leaves the layer are kernel records (Segment, ArcRecord, CircleRecord)
 // whose double coordinates are then taken as exact.
 #include <algorithm>

@@ -68,7 +68,7 @@ struct Subpath {
   std::vector<Piece> pieces;
 };
 
-/// What build_subpaths left out (nothing is dropped silently, DESIGN.md).
+/// What build_subpaths left out (docs/design.md, "Nothing dropped silently").
 struct BuildCounts {
   long zero_length = 0;     ///< pieces whose points all coincide (skipped)
   long closing_lines = 0;   ///< segments added to close open subpaths

@@ -4,7 +4,7 @@
 //
 //   build_arrangement(records) -> Arrangement
 //
-// Counting follows CGAL's Arrangement_2 with Arr_circle_segment_traits_2 (DESIGN.md): every curve
+// Counting follows CGAL's Arrangement_2 with Arr_circle_segment_traits_2 (docs/design.md, "Counting convention"): every curve
 // end, intersection or tangency point, and every point where an arc is cut into x-monotone pieces
 // is a vertex; coinciding pieces of several curves are one edge that remembers all of them; the
 // unbounded face is a face.
@@ -192,6 +192,7 @@ class Arrangement {
   std::vector<double> compute_areas() const;
   double cycle_area(HalfedgeId s, const BigVector<Point>& at) const;
   // One support per piece, in their order (edges name them by it), and the circles' owners.
+  void share_points() const;  // RootPoint::share() for every vertex: readers on many threads may copy them
   void make_supports(const BigVector<Piece>& pieces);
   // Arrays that reach megabytes are BigVectors (kernel/huge_pages.hpp: fewer page faults).
   BigVector<Vertex> vertices_;

@@ -1,5 +1,7 @@
 #pragma once
 // Exact circles and oriented circular arcs.
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -15,8 +17,9 @@ namespace arcsweep {
 /// A circle through three points is lazy: its centre and squared radius start as certified
 /// enclosures (interval arithmetic on the circumcentre formula), and the exact rationals are
 /// computed on first use of cx(), cy() or r2() (the filters of the predicates use the enclosures;
-/// only an undecided case asks for the exact values). Like RootPoint, a Circle and its copies
-/// belong to one thread.
+/// only an undecided case asks for the exact values). The exact values, with their tighter
+/// enclosures, are published once, as RootPoint's are: a const Circle may be read from many
+/// threads at once.
 class Circle {
  public:
   /// From a double centre and radius: squared radius exactly radius*radius. pre: radius != 0.
@@ -27,18 +30,19 @@ class Circle {
   Circle(Rational cx, Rational cy, Rational r2);
   Circle(const Circle& o);
   Circle& operator=(const Circle& o);
-  Circle(Circle&&) noexcept = default;
-  Circle& operator=(Circle&&) noexcept = default;
-  ~Circle() = default;
+  Circle(Circle&& o) noexcept;
+  Circle& operator=(Circle&& o) noexcept;
+  ~Circle();
 
   const Rational& cx() const { return exact().cx; }
   const Rational& cy() const { return exact().cy; }
   const Rational& r2() const { return exact().r2; }
-  const Interval& cx_approx() const { return icx_; }
-  const Interval& cy_approx() const { return icy_; }
-  const Interval& r2_approx() const { return ir2_; }
+  /// Certified enclosures: the first ones, or the exact values' (tighter) once those are computed.
+  const Interval& cx_approx() const { return enclosures().cx; }
+  const Interval& cy_approx() const { return enclosures().cy; }
+  const Interval& r2_approx() const { return enclosures().r2; }
   /// Whether the exact values are at hand without computation.
-  bool has_exact() const { return static_cast<bool>(exact_); }
+  bool has_exact() const { return known() != nullptr; }
   /// For a circle through three points: its centre and squared radius over one integer
   /// denominator, cx = X / den, cy = Y / den, r2 = R / den^2 (not reduced: what the circumcentre
   /// formula gives on the points' integers), so that constructions on two circles can run on
@@ -58,20 +62,31 @@ class Circle {
   friend bool operator!=(const Circle& a, const Circle& b) { return !(a == b); }
 
  private:
+  struct Enclosures {
+    Interval cx, cy, r2;
+  };
   struct Exact {
     Rational cx, cy, r2;
   };
+  enum : std::uint8_t { kLazy, kComputing, kExact };
   Circle() = default;
-  const Exact& exact() const {
-    if (!exact_) compute();
-    return *exact_;
-  }
-  void compute() const;   // the exact values from the three points; tightens the enclosures
-  void set_enclosures() const;
-  Point p_[3] = {};       // through(): the points (the exact values follow from them)
+  bool exact_ready() const { return state_.load(std::memory_order_acquire) == kExact; }
+  const Exact* known() const { return exact_ready() ? exact_.get() : nullptr; }
+  const Exact& exact() const { return exact_ready() ? *exact_ : compute(); }
+  const Enclosures& enclosures() const { return exact_ready() ? tight_ : first_; }
+  /// The exact values from the three points. One thread computes them; one arriving meanwhile
+  /// waits for its result (call_once, without its per-call overhead on the fast path above).
+  const Exact& compute() const;
+  void set_exact(Rational cx, Rational cy, Rational r2) const;  // pre: this thread may write them
+  // What the filters read first, together: the first enclosures and the state.
+  Enclosures first_;  // written only while the circle is made
+  // exact_ and tight_ are written once, before state_ becomes kExact (release); read after it is
+  // seen (acquire). Inline rather than behind the pointer: the filters read the enclosures often.
+  mutable std::atomic<std::uint8_t> state_{kLazy};
   bool through_ = false;  // p_ defines the circle
   mutable std::unique_ptr<Exact> exact_;
-  mutable Interval icx_, icy_, ir2_;
+  Point p_[3] = {};           // through(): the points (the exact values follow from them)
+  mutable Enclosures tight_;  // of the exact values (tighter than first_)
 };
 
 /// An oriented arc of a circle from source to target (both on the circle, distinct), counterclockwise
@@ -82,7 +97,7 @@ struct CircularArc {
   bool counterclockwise = true;
 };
 
-/// A three-point arc record classified exactly (DESIGN.md, `.curves` v1).
+/// A three-point arc record classified exactly (docs/design.md, "The `.curves` format").
 enum class ArcKind { Arc, Segment, Degenerate, MidOnEnd };
 /// Arc: a proper arc; Segment: collinear with distinct ends (stands for source->target);
 /// Degenerate: ends coincide and the points are collinear (skipped and counted);

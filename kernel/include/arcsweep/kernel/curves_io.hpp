@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing the `.curves` interchange format, v1 (docs/format.md, DESIGN.md).
+// Reading and writing the `.curves` interchange format, v1 (docs/format.md; docs/design.md).
 //
 //     S x0 y0 x1 y1            line segment
 //     A x0 y0 xm ym x1 y1      circular arc through three points
@@ -56,7 +56,7 @@ void write_curves(std::ostream& out, const std::vector<CurveRecord>& records);
 /// on their input.
 std::optional<Error> check_records(const std::vector<CurveRecord>& records);
 
-/// How the records of a file classify (DESIGN.md, `.curves` v1):
+/// How the records of a file classify (docs/design.md, "The `.curves` format"):
 /// a segment with equal ends, an arc whose ends coincide (collinear), and a circle of radius 0 are
 /// skipped; an arc whose three points are collinear with distinct ends counts as a segment.
 struct CurveCounts {

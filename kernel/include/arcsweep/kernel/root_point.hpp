@@ -11,10 +11,16 @@
 //
 // Constructed points (intersections) are lazy: the construction computes the enclosures in interval
 // arithmetic and leaves a Recipe that computes the exact coordinates the first time a predicate's
-// filter fails and asks for them. Most points of an arrangement never need GMP. Neither the cache
-// nor the reference count of the shared exact part is synchronised (atomic counts cost more than
-// the filters): a RootPoint and its copies must stay on one thread; copy the coordinates (exact())
-// to hand a point to another thread.
+// filter fails and asks for them. Most points of an arrangement never need GMP.
+//
+// Threads: the exact part's cache is published once (the first thread to finish computing it
+// wins; a loser's equal result is dropped), so any point may be read from many threads. Its
+// reference count is counted without atomics (the sweep copies points millions of times) until
+// share() marks it, and atomically from then on: copies of a shared point may be made, used and
+// destroyed on different threads at once. Every point an Arrangement holds is shared; call share()
+// on a point of your own before handing it or its copies to another thread. Not synchronised:
+// assignment to one RootPoint object, and forget_exact() (see there).
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -54,7 +60,7 @@ class RootPoint {
     Recipe() = default;
     Recipe(const Recipe&) = delete;
     Recipe& operator=(const Recipe&) = delete;
-    virtual ~Recipe() = default;
+    virtual ~Recipe() { delete cache_.load(std::memory_order_relaxed); }
     /// Recipes are small and one is made per constructed point: they come from per-thread free
     /// lists in 8-byte size classes (src/recipe_pool.cpp), not from malloc. Freed blocks are kept
     /// for later recipes (and a thread's are handed on when it ends), not returned to the system.
@@ -62,7 +68,7 @@ class RootPoint {
     static void operator delete(void* p, std::size_t bytes) noexcept;
     /// The exact coordinates, normalised; computed on first use.
     const Exact& get() const;
-    bool computed() const { return static_cast<bool>(cache_); }
+    bool computed() const { return cache_.load(std::memory_order_acquire) != nullptr; }
     /// A second filter stage: bounds of the point tighter than the first enclosures (computed in
     /// more precision), when the recipe can make them; false otherwise. Certified like the first.
     virtual bool tighter(TightBox* box) const {
@@ -75,9 +81,17 @@ class RootPoint {
 
    private:
     friend class RootPoint;
-    mutable std::unique_ptr<Exact> cache_;
-    mutable std::uint32_t refs_ = 0;  // RootPoints sharing it (not atomic: see above)
-    bool given_ = false;              // the cache is the value itself (nothing to recompute from)
+    // Owned; null until computed. Written once by compare-and-swap (see get()).
+    mutable std::atomic<const Exact*> cache_{nullptr};
+    // RootPoints sharing it: plain loads and stores until shared_, atomic read-modify-writes after.
+    mutable std::atomic<std::uint32_t> refs_{0};
+    mutable bool shared_ = false;  // set once, by share(), before other threads see the point
+    bool given_ = false;           // the cache is the value itself (nothing to recompute from)
+
+   protected:
+    /// Set by recipes that hold parts counted without atomics (lines, other points): a shared
+    /// one is then deleted under a lock (RootPoint::release_shared).
+    bool holds_parts_ = false;
   };
   /// A lazy point. pre: x and y enclose the coordinates recipe->get() will give.
   static RootPoint lazy(Interval x, Interval y, std::unique_ptr<const Recipe> recipe);
@@ -151,8 +165,14 @@ class RootPoint {
   /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as
   /// the arrangement does for its vertices once its sweep is done. Invalidates references from
   /// exact_ref(); values and predicates are unchanged.
+  /// Makes copies of this point safe to make and destroy on several threads at once (see the top
+  /// of this file). Idempotent; nothing to do for double points.
+  void share() const {
+    if (rep_ && !rep_->shared_) rep_->shared_ = true;
+  }
+  /// Not thread-safe: only while no other thread uses a copy of this point.
   void forget_exact() const {
-    if (rep_ && rep_->cache_ && !rep_->given_) rep_->cache_.reset();
+    if (rep_ && !rep_->given_) delete rep_->cache_.exchange(nullptr, std::memory_order_acq_rel);
   }
   std::string to_string() const;
 
@@ -161,13 +181,27 @@ class RootPoint {
   class Given;  // a Recipe holding coordinates known at construction
   static void normalise(Exact& e);
   void set_from_exact(Exact e);
+  // Shared: taking a reference is relaxed (nothing is published through the count; get()
+  // publishes the cache itself); the last release must see every other copy's use of the recipe
+  // before deleting it (acq_rel), as std::shared_ptr does. Not shared: one thread, plain counts.
   void retain() const {
-    if (rep_) ++rep_->refs_;
+    if (!rep_) return;
+    if (rep_->shared_) rep_->refs_.fetch_add(1, std::memory_order_relaxed);
+    else rep_->refs_.store(rep_->refs_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
   }
   void release() {
-    if (rep_ && --rep_->refs_ == 0) delete rep_;
+    if (rep_) {
+      if (rep_->shared_) {
+        release_shared(rep_);
+      } else {
+        const std::uint32_t n = rep_->refs_.load(std::memory_order_relaxed) - 1;
+        rep_->refs_.store(n, std::memory_order_relaxed);
+        if (n == 0) delete rep_;
+      }
+    }
     rep_ = nullptr;
   }
+  static void release_shared(const Recipe* r) noexcept;  // out of line: see root_point.cpp
 
   Interval x_, y_;
   const Recipe* rep_ = nullptr;  // shared, reference-counted; null iff both coordinates are doubles
