@@ -101,7 +101,7 @@ Measure run_arcsweep(const std::vector<arcsweep::CurveRecord>& c) {
   arcsweep::ArrangementOptions o;
   o.validate = false;
   const auto t0 = std::chrono::steady_clock::now();
-  const arcsweep::Arrangement a = arcsweep::build_arrangement(c, o);
+  const arcsweep::Arrangement a = arcsweep::build_arrangement(c, o).value();
   Measure m;
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   m.vertices = a.number_of_vertices();

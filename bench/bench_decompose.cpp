@@ -88,7 +88,7 @@ Ours run_ours(const std::vector<Path>& paths, bool triangles) {
       o.area += total_area(t.value());
       continue;
     }
-    const Arrangement a = build_arrangement(p.records);
+    const Arrangement a = build_arrangement(p.records).value();
     const Decomposition d = decompose(a, p.rule).value();
     o.trapezoids += d.trapezoids.size();
     o.area += total_area(a, d);
@@ -181,7 +181,7 @@ void print_stages(const std::string& name, const std::vector<Path>& paths, int r
   std::vector<Decomposition> decompositions;
   const double arrange_ms = median_ms(repeat, [&] {
     arrangements.clear();
-    for (const Path& p : paths) arrangements.push_back(build_arrangement(p.records));
+    for (const Path& p : paths) arrangements.push_back(build_arrangement(p.records).value());
   });
   const double decompose_ms = median_ms(repeat, [&] {
     decompositions.clear();

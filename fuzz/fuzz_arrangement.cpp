@@ -62,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   ArrangementOptions o;
   o.validate = false;
-  const Arrangement a = build_arrangement(curves, o);
+  const Arrangement a = build_arrangement(curves, o).value();
   check(a.validate().empty());
 
   // Brute force: distinct piece ends and pairwise intersection points.

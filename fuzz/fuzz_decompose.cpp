@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       curves.push_back(Segment{a, b});  // a zero-length one is skipped by the arrangement
     }
   }
-  const Arrangement a = build_arrangement(curves);
+  const Arrangement a = build_arrangement(curves).value();
   check(a.validate().empty());
   const auto swept = triangulate(curves, rule);
   if (!a.closed()) {  // an arc replaced by nothing can open a ring
@@ -93,7 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (const auto t = triangulate(a, *d)) check(close(total_area(*t), filled, scale));
   }
   const auto t = triangulate(a, m.value());
-  check(swept.ok() == t.has_value());
+  check(swept.ok() == t.ok());
   if (t) {
     check(swept->triangles == t->triangles && swept->vertices.size() == t->vertices.size());
     for (std::size_t i = 0; i < t->vertices.size(); ++i)

@@ -1,9 +1,10 @@
 // The public surface's shared pieces: Result and the one FillRule.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <type_traits>
-#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <variant>
@@ -23,7 +24,13 @@ TEST_CASE("Result: value, *, ->, value_or and the error", "[api]") {
   CHECK_FALSE(bad.ok());
   CHECK(bad.value_or("zzz") == "zzz");
   CHECK(bad.error().to_string() == "f.txt:3: no");
-  CHECK_THROWS_AS(*bad, std::bad_variant_access);
+  CHECK_THROWS_AS(*bad, BadResultAccess);
+  try {
+    (void)bad.value();
+  } catch (const BadResultAccess& x) {
+    CHECK(std::string(x.what()) == "f.txt:3: no");  // the error travels with the exception
+    CHECK(x.error().kind == Error::Kind::Value);
+  }
   const Result<int> number(7);
   CHECK(*number + number.value_or(0) == 14);
 }
@@ -46,7 +53,7 @@ TEST_CASE("one FillRule: the SVG reader's rule is the arrangement's and the deco
   o.tolerance = 0.01;
   const auto approximated = approx::approximate_scene(*scene, o, false);
   REQUIRE(approximated.ok());
-  const Arrangement a = build_arrangement(approximated->paths[0].records);
+  const Arrangement a = build_arrangement(approximated->paths[0].records).value();
   CHECK(a.filled_area(scene->paths[0].rule).value_or(-1) == Approx(100 - 36));
   CHECK(a.filled_area(FillRule::NonZero).value_or(-1) == Approx(100));
 }
@@ -76,12 +83,10 @@ TEST_CASE("records built in memory are checked at the boundary: NaN, infinities,
     const auto e = check_records(records);
     REQUIRE(e.has_value());
     CHECK(e->message == c.message);
-    try {
-      (void)build_arrangement(records);
-      FAIL("build_arrangement accepted it");
-    } catch (const std::invalid_argument& x) {
-      CHECK(std::string(x.what()) == c.message);
-    }
+    const auto a = build_arrangement(records);
+    REQUIRE_FALSE(a.ok());
+    CHECK(a.error().kind != Error::Kind::Internal);  // the input's fault, said as such
+    CHECK(a.error().message == c.message);
     const auto t = triangulate(records, FillRule::NonZero);
     REQUIRE_FALSE(t.ok());
     CHECK(t.error().message == c.message);
@@ -109,14 +114,18 @@ TEST_CASE("random records with NaN, infinities, huge and subnormal values never 
       }
     }
     const bool finite_ok = !check_records(records).has_value();
-    try {
-      const Arrangement a = build_arrangement(records);
-      CHECK(finite_ok);
-      ++accepted;
-    } catch (const std::invalid_argument&) {
-      CHECK_FALSE(finite_ok);
+    const auto a = build_arrangement(records);
+    CHECK(a.ok() == finite_ok);
+    if (!a.ok()) {
+      CHECK(a.error().kind != Error::Kind::Internal);
       ++rejected;
+      continue;
     }
+    ++accepted;
+    // Areas of accepted input are numbers: finite, or an overflow (never NaN).
+    for (std::uint32_t f = 0; f < a->number_of_faces(); ++f) CHECK_FALSE(std::isnan(a->face_area(FaceId(f))));
+    for (const FillRule r : {FillRule::EvenOdd, FillRule::NonZero})
+      if (const auto area = a->filled_area(r)) CHECK_FALSE(std::isnan(*area));
   }
   CHECK(rejected > 100);
   CHECK(accepted > 10);

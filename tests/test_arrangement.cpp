@@ -24,7 +24,7 @@ constexpr double kPi = 3.14159265358979323846;
 Arrangement build(const std::vector<CurveRecord>& c) {
   ArrangementOptions o;
   o.validate = true;
-  Arrangement a = build_arrangement(c, o);
+  Arrangement a = build_arrangement(c, o).value();
   REQUIRE(a.validate().empty());
   return a;
 }
@@ -388,7 +388,7 @@ TEST_CASE("sweep: a strands visitor that wants no edges gets the same strands an
     without.edges_wanted = false;
     sweep(p.pieces, with);
     sweep(p.pieces, without);
-    const Arrangement a = build_arrangement(c);
+    const Arrangement a = build_arrangement(c).value();
     CHECK(with.edge_calls == a.number_of_edges());
     below_calls += with.below_calls;
     CHECK(without.edge_calls == 0);

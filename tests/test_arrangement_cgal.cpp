@@ -42,7 +42,7 @@ void compare_with_cgal(const std::string& name, const std::vector<CurveRecord>& 
   dump(name + " n" + std::to_string(c.size()), c);
   ArrangementOptions o;
   o.validate = true;
-  const Arrangement a = build_arrangement(c, o);
+  const Arrangement a = build_arrangement(c, o).value();
   const cgal_oracle::Result r = cgal_oracle::arrange(c);
   CHECK(a.number_of_vertices() == r.vertices);
   CHECK(a.number_of_edges() == r.edges);
@@ -103,7 +103,7 @@ TEST_CASE("CGAL: status lines that outgrow the sweep's walk", "[arrangement][cga
   for (unsigned seed : {3u, 4u})
     for (int n : {64, 66, 90, 150}) {
       const std::vector<CurveRecord> c = random_segments(n, seed);
-      const std::uint64_t widest = build_arrangement(c).sweep_stats().max_status;
+      const std::uint64_t widest = build_arrangement(c).value().sweep_stats().max_status;
       INFO("n " << n << ", widest status line " << widest);
       CHECK(widest > 32);
       compare_family("random segments, wide status", c);
@@ -118,7 +118,7 @@ TEST_CASE("CGAL: status lines that outgrow the sweep's walk", "[arrangement][cga
     wedges.push_back(Segment{{x1, 0}, {100, -h}});
     wedges.push_back(Segment{{100, -h}, {x0, 0}});
   }
-  CHECK(build_arrangement(wedges).sweep_stats().max_status > 32);
+  CHECK(build_arrangement(wedges).value().sweep_stats().max_status > 32);
   compare_family("nested wedges", wedges);
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("CGAL: the bundled SVGs decomposed path by path with their own fill ru
       INFO(label << ", path " << i);
       const auto& records = result.paths[i].records;
       const bool evenodd = scene.paths[i].rule == approx::FillRule::EvenOdd;
-      const Arrangement a = build_arrangement(records);
+      const Arrangement a = build_arrangement(records).value();
       REQUIRE(a.closed());
       const Decomposition d = decompose(a, evenodd ? FillRule::EvenOdd : FillRule::NonZero).value();
       const cgal_oracle::Result r = cgal_oracle::arrange(records);
@@ -194,7 +194,7 @@ TEST_CASE("CGAL: the bundled SVGs decomposed path by path with their own fill ru
       // The triangles made during the sweep (no DCEL) are the DCEL pipeline's, bit for bit.
       const auto swept = triangulate(records, evenodd ? FillRule::EvenOdd : FillRule::NonZero);
       const auto t = triangulate(a, d);
-      REQUIRE(swept.ok() == t.has_value());
+      REQUIRE(swept.ok() == t.ok());
       if (m == approx::Method::Lines) {
         REQUIRE(t);
         CHECK(close_areas(total_area(*t), expected));

@@ -33,7 +33,7 @@ std::vector<CurveRecord> polygon(const std::vector<Point>& p) {
 Arrangement build(const std::vector<CurveRecord>& c) {
   ArrangementOptions o;
   o.validate = true;
-  return build_arrangement(c, o);
+  return build_arrangement(c, o).value();
 }
 
 Decomposition decomposed(const Arrangement& a, FillRule r, bool merge = true) {
@@ -57,7 +57,7 @@ void check_swept(const Arrangement& a, const std::vector<CurveRecord>& c, FillRu
     INFO("swept, method " << (method == TriangleMethod::Monotone ? "monotone" : "trapezoids") << ", merge " << merge);
     const auto dcel = triangulate(a, d, method);
     const auto swept = triangulate(c, r, method, o);
-    REQUIRE(swept.ok() == dcel.has_value());
+    REQUIRE(swept.ok() == dcel.ok());
     if (!dcel) {
       CHECK(swept.error().message.find("arc") != std::string::npos);
       continue;
@@ -120,7 +120,7 @@ void check_all(const std::string& name, const std::vector<CurveRecord>& c, bool 
     for (const Trapezoid& t : m.trapezoids) straight = straight && is_straight(a, t);
     for (const TriangleMethod method : {TriangleMethod::Trapezoids, TriangleMethod::Monotone}) {
       const auto tri = triangulate(a, m, method);
-      CHECK(tri.has_value() == straight);
+      CHECK(tri.ok() == straight);
       if (!tri) continue;
       INFO("method " << (method == TriangleMethod::Monotone ? "monotone" : "trapezoids"));
       CHECK(close_rel(total_area(*tri), total_area(a, m)));
@@ -225,7 +225,7 @@ TEST_CASE("decompose: a disk and an annulus", "[decompose]") {
   const Decomposition d = decomposed(disk, FillRule::NonZero);
   REQUIRE(d.trapezoids.size() == 1);
   CHECK(std::fabs(area(disk, d.trapezoids[0]) - 4 * kPi) < 1e-12);
-  CHECK_FALSE(triangulate(disk, d).has_value());
+  CHECK_FALSE(triangulate(disk, d).ok());
   // Annulus: outer ccw, inner ccw too (nonzero fills both, evenodd only the ring).
   const Arrangement ring = build({CircleRecord{{0, 0}, 2}, CircleRecord{{0.5, 0}, 1}});
   CHECK(std::fabs(total_area(ring, decomposed(ring, FillRule::EvenOdd)) - 3 * kPi) < 1e-12);

@@ -170,11 +170,11 @@ TEST_CASE("an arrangement built on one thread is used and destroyed on another",
     curves.emplace_back(Segment{{0.5 * i, -3.0}, {0.25 * i + 1, 20.0}});
   }
   Arrangement a;
-  std::thread t([&] { a = build_arrangement(curves); });
+  std::thread t([&] { a = build_arrangement(curves).value(); });
   t.join();
   CHECK(a.validate().empty());
   CHECK(a.number_of_vertices() > 1000);  // its points are mostly crossings, each with a recipe
-  Arrangement b = build_arrangement(curves);  // here, reusing nothing of the ended thread's lists
+  Arrangement b = build_arrangement(curves).value();  // here, reusing nothing of the ended thread's lists
   CHECK(a.number_of_vertices() == b.number_of_vertices());
   CHECK(a.number_of_faces() == b.number_of_faces());
   a = Arrangement();

@@ -15,7 +15,7 @@ namespace {
 // Every bounded face of the cycles' own arrangement has winding 0 or 1, and the filled area is
 // the region's.
 void check_clean(const std::vector<RegionCycle>& cycles, double area) {
-  const Arrangement again = build_arrangement(region_records(cycles));
+  const Arrangement again = build_arrangement(region_records(cycles)).value();
   REQUIRE(again.closed());
   for (std::uint32_t f = 1; f < again.number_of_faces(); ++f) {
     const int w = again.face(FaceId(f)).winding;
@@ -43,7 +43,7 @@ std::vector<CurveRecord> square(double x0, double y0, double s, bool ccw = true)
 TEST_CASE("region: a square and an overlapping circle give one counterclockwise cycle", "[region]") {
   std::vector<CurveRecord> curves = square(0, 0, 2);
   curves.push_back(CircleRecord{{2, 2}, 1});
-  const Arrangement a = build_arrangement(curves);
+  const Arrangement a = build_arrangement(curves).value();
   const auto cycles = region_boundary(a, FillRule::NonZero);
   REQUIRE(cycles.ok());
   REQUIRE(cycles->size() == 1);
@@ -65,7 +65,7 @@ TEST_CASE("region: holes run clockwise, and nested islands counterclockwise agai
   std::vector<CurveRecord> curves = square(0, 0, 10);
   for (const auto& r : square(2, 2, 6)) curves.push_back(r);
   for (const auto& r : square(4, 4, 2)) curves.push_back(r);
-  const Arrangement a = build_arrangement(curves);
+  const Arrangement a = build_arrangement(curves).value();
   const auto even = region_boundary(a, FillRule::EvenOdd).value();  // winding 1 and 3 filled
   REQUIRE(even.size() == 3);
   int holes = 0;
@@ -83,7 +83,7 @@ TEST_CASE("region: holes run clockwise, and nested islands counterclockwise agai
 TEST_CASE("region: two squares touching at a corner give two cycles meeting at that vertex", "[region]") {
   std::vector<CurveRecord> curves = square(0, 0, 1);
   for (const auto& r : square(1, 1, 1)) curves.push_back(r);
-  const Arrangement a = build_arrangement(curves);
+  const Arrangement a = build_arrangement(curves).value();
   const auto cycles = region_boundary(a, FillRule::NonZero).value();
   REQUIRE(cycles.size() == 2);
   for (const RegionCycle& c : cycles) CHECK(c.area == Approx(1));
@@ -91,9 +91,9 @@ TEST_CASE("region: two squares touching at a corner give two cycles meeting at t
 }
 
 TEST_CASE("region: open curves have no region; SVG path data closes every cycle", "[region]") {
-  const Arrangement open = build_arrangement({Segment{{0, 0}, {1, 0}}});
+  const Arrangement open = build_arrangement({Segment{{0, 0}, {1, 0}}}).value();
   CHECK_FALSE(region_boundary(open, FillRule::NonZero).ok());
-  const Arrangement disk = build_arrangement({CircleRecord{{0, 0}, 2}});
+  const Arrangement disk = build_arrangement({CircleRecord{{0, 0}, 2}}).value();
   const auto cycles = region_boundary(disk, FillRule::NonZero).value();
   REQUIRE(cycles.size() == 1);
   CHECK(cycles[0].area == Approx(4 * M_PI));

@@ -38,12 +38,9 @@ int run_arrange(const ArrangeOptions& opt) {
   ArrangementOptions ao;
   ao.validate = opt.validate;
   const auto t0 = std::chrono::steady_clock::now();
-  Arrangement a;
-  try {
-    a = build_arrangement(input->records, ao);
-  } catch (const std::exception& e) {
-    return report(Error{Error::Kind::Internal, e.what(), opt.file, 0});
-  }
+  auto built = build_arrangement(input->records, ao);
+  if (!built) return report(Error{built.error().kind, built.error().message, opt.file, 0});
+  const Arrangement a = std::move(*built);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const FilterStats fs = filter_stats_total();
   for (const std::string& w : a.warnings()) std::cerr << "arcsweep: warning: " << opt.file << ": " << w << '\n';

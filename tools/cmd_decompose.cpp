@@ -158,11 +158,9 @@ int run_decompose(const DecomposeCliOptions& opt) {
     PathResult& r = results[i];
     if (i < fills.size()) r.fill = fills[i].first, r.opacity = fills[i].second;
     auto t0 = clock::now();
-    try {
-      r.arrangement = build_arrangement(paths[i]);
-    } catch (const std::exception& e) {
-      return report(Error{Error::Kind::Internal, e.what(), opt.input, 0});
-    }
+    auto built = build_arrangement(paths[i]);
+    if (!built) return report(Error{built.error().kind, built.error().message, opt.input, 0});
+    r.arrangement = std::move(*built);
     arrange_ms += ms_since(t0);
     skipped += r.arrangement.skipped();
     const std::string where = svg_input ? opt.input + ": path " + std::to_string(i) : opt.input;
@@ -179,8 +177,9 @@ int run_decompose(const DecomposeCliOptions& opt) {
     r.unmerged = opt.no_merge ? r.decomposition.trapezoids.size()
                               : decompose(r.arrangement, rules[i], unmerged)->trapezoids.size();
     t0 = clock::now();
-    r.triangles = triangulate(r.arrangement, r.decomposition,
-                              opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
+    auto tri = triangulate(r.arrangement, r.decomposition,
+                           opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
+    if (tri) r.triangles = std::move(*tri);  // none when a side is an arc (the output says so)
     triangulate_ms += ms_since(t0);
     r.area = total_area(r.arrangement, r.decomposition);
     r.area_faces = r.arrangement.filled_area(rules[i]).value_or(0);

@@ -607,41 +607,45 @@ void Arrangement::make_supports(const BigVector<Piece>& pieces) {
   circles_.shrink_to_fit();
 }
 
-Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
-  if (auto e = check_records(records)) throw std::invalid_argument(e->message);
-  Arrangement a;
-  a.areas_ = std::make_shared<Arrangement::AreaCache>();
-  Pieces pieces = make_pieces(records);
-  a.curves_ = pieces.curves;
-  a.skipped_ = pieces.skipped;
-  if (pieces.skipped > 0)
-    a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
-  // Capacity never written costs no memory (it is not resident), and growing copies the array:
-  // room for 4 vertices and edges per piece covers inputs with few crossings per curve (short
-  // segments have about 3) without a copy.
-  const std::size_t guess = 4 * pieces.pieces.size() + 2;
-  a.vertices_.reserve(guess);
-  a.edges_.reserve(guess);
-  a.curve_refs_.reserve(guess);
-  ArrangementBuilder builder(a, guess, guess);
-  // Pieces in the order the sweep takes them in, when there are enough of them for cache misses
-  // to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
-  // pay the reordering for nothing. (The supports below are made in this order: edges name them
-  // by it.)
-  if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
-  a.sweep_stats_ = sweep(pieces.pieces, builder);
-  // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
-  // that they and the sweep's structures are never in memory together; then the pieces go,
-  // before the half-edges and faces are made.
-  a.make_supports(pieces.pieces);
-  BigVector<Piece>().swap(pieces.pieces);
-  builder.finish();
-  a.share_points();
-  if (options.validate) {
-    const std::string problem = a.validate();
-    if (!problem.empty()) throw std::logic_error("arrangement failed validation: " + problem);
+Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
+  if (auto e = check_records(records)) return *e;
+  try {
+    Arrangement a;
+    a.areas_ = std::make_shared<Arrangement::AreaCache>();
+    Pieces pieces = make_pieces(records);
+    a.curves_ = pieces.curves;
+    a.skipped_ = pieces.skipped;
+    if (pieces.skipped > 0)
+      a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
+    // Capacity never written costs no memory (it is not resident), and growing copies the array:
+    // room for 4 vertices and edges per piece covers inputs with few crossings per curve (short
+    // segments have about 3) without a copy.
+    const std::size_t guess = 4 * pieces.pieces.size() + 2;
+    a.vertices_.reserve(guess);
+    a.edges_.reserve(guess);
+    a.curve_refs_.reserve(guess);
+    ArrangementBuilder builder(a, guess, guess);
+    // Pieces in the order the sweep takes them in, when there are enough of them for cache misses
+    // to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
+    // pay the reordering for nothing. (The supports below are made in this order: edges name them
+    // by it.)
+    if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
+    a.sweep_stats_ = sweep(pieces.pieces, builder);
+    // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
+    // that they and the sweep's structures are never in memory together; then the pieces go,
+    // before the half-edges and faces are made.
+    a.make_supports(pieces.pieces);
+    BigVector<Piece>().swap(pieces.pieces);
+    builder.finish();
+    a.share_points();
+    if (options.validate) {
+      const std::string problem = a.validate();
+      if (!problem.empty()) throw std::logic_error("arrangement failed validation: " + problem);
+    }
+    return a;  // (moved into the Result: a local returned by value)
+  } catch (const std::logic_error& e) {  // the sweep's and validate()'s consistency checks
+    return Error{Error::Kind::Internal, e.what(), "", 0};
   }
-  return a;
 }
 
 }  // namespace arcsweep

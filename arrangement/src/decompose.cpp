@@ -662,9 +662,13 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
 
 }  // namespace
 
-std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, TriangleMethod method) {
-  for (const Trapezoid& t : d.trapezoids)
-    if (!is_straight(a, t)) return std::nullopt;
+Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, TriangleMethod method) {
+  for (std::size_t k = 0; k < d.trapezoids.size(); ++k)
+    if (!is_straight(a, d.trapezoids[k]))
+      return Error{Error::Kind::Unsupported,
+                   "the filled region has a side on a circular arc (trapezoid " + std::to_string(k) +
+                       "): triangles need straight edges (flatten the arcs)",
+                   "", 0};
   Triangulation out;
   std::vector<std::uint32_t> own_rank;
   if (d.x_rank.size() != a.number_of_vertices()) own_rank = x_ranks(a);
@@ -729,7 +733,7 @@ class SweepDecomposer final : public SweepVisitor {
     d.rule = rule;
     d.x_rank = std::move(work->x_rank);
     d.trapezoids = std::move(work->trapezoids);
-    std::optional<Triangulation> t;
+    std::optional<Result<Triangulation>> t;
     bool closed = false;
     {
       SweepDecomposer visitor(a, rule, options, d, *work, 4 * pieces.pieces.size() + 2);
@@ -745,10 +749,6 @@ class SweepDecomposer final : public SweepVisitor {
     if (!closed)
       return Error{Error::Kind::Value,
                    "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
-    if (!t)
-      return Error{Error::Kind::Value,
-                   "the filled region has a side on a circular arc: triangles need straight edges (flatten the arcs)",
-                   "", 0};
     return std::move(*t);
   }
 

@@ -331,12 +331,9 @@ struct Builder {
 
   std::optional<Error> trapezoid_path(std::size_t index, const std::vector<CurveRecord>& records, FillRule rule, Colour col) {
     auto t0 = clock_type::now();
-    Arrangement a;
-    try {
-      a = build_arrangement(records);
-    } catch (const std::exception& e) {
-      return Error{Error::Kind::Internal, std::string("path ") + std::to_string(index) + ": " + e.what(), "", 0};
-    }
+    auto built = build_arrangement(records);
+    if (!built) return Error{built.error().kind, "path " + std::to_string(index) + ": " + built.error().message, "", 0};
+    const Arrangement a = std::move(*built);
     auto d = decompose(a, rule);
     out.stats.decompose_ms += ms_since(t0);
     if (!d) return Error{d.error().kind, "path " + std::to_string(index) + ": " + d.error().message, "", 0};

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the libraries from a configured build folder into a fresh prefix and builds the
 # README's ```cpp example against that prefix as a separate project, once through
-# find_package(arcsweep) and once through pkg-config, then runs both.
+# find_package(arcsweep) and once through pkg-config, then runs both; then builds it once more in a
+# parent project that vendors the source tree (add_subdirectory), which must add no tests and keep
+# the parent's build type.
 #   scripts/package/check.sh BUILD_DIR [WORK_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -30,3 +32,16 @@ for exe in example_cmake example_pkgconfig; do
   echo "--- $exe"
   "$work/consumer/$exe"
 done
+
+# As a subproject: its own build of the libraries, in the parent's build type (RelWithDebInfo here,
+# which arcsweep's own default, Release, must not override).
+cmake -S "$root/scripts/package/subproject" -B "$work/subproject" -DARCSWEEP_SOURCE="$root" \
+  -DEXAMPLE_SOURCE="$work/example.cpp" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$work/subproject" -j "${ARCSWEEP_JOBS:-2}" >/dev/null
+tests="$(ctest --test-dir "$work/subproject" -N | sed -n 's/^Total Tests: //p')"
+if [ "$tests" != 0 ]; then
+  echo "package check: arcsweep as a subproject added $tests tests to the parent's ctest" >&2
+  exit 1
+fi
+echo "--- example_subproject"
+"$work/subproject/example_subproject"

@@ -67,10 +67,10 @@ void start_together(std::atomic<int>& waiting) {
 
 TEST_CASE("threads: many readers of one const Arrangement see what one reader sees", "[threads]") {
   const std::vector<CurveRecord> c = input();
-  const std::string alone = read_all(build_arrangement(c));  // its own arrangement, read by one thread
+  const std::string alone = read_all(build_arrangement(c).value());  // its own arrangement, read by one thread
   REQUIRE(alone.size() > 1000);
   for (int round = 0; round < 3; ++round) {
-    const Arrangement shared = build_arrangement(c);  // fresh: nothing lazy computed yet
+    const Arrangement shared = build_arrangement(c).value();  // fresh: nothing lazy computed yet
     std::vector<std::string> seen(kThreads);
     std::atomic<int> waiting{kThreads};
     std::vector<std::thread> threads;
@@ -86,7 +86,7 @@ TEST_CASE("threads: many readers of one const Arrangement see what one reader se
 
 TEST_CASE("threads: copies of an arrangement's points and curves outlive it and die on other threads", "[threads]") {
   const std::vector<CurveRecord> c = input();
-  auto a = std::make_unique<Arrangement>(build_arrangement(c));
+  auto a = std::make_unique<Arrangement>(build_arrangement(c).value());
   std::vector<std::vector<RootPoint>> points(kThreads);
   std::vector<std::vector<XCurve>> curves(kThreads);
   std::vector<std::string> before(kThreads), after(kThreads);

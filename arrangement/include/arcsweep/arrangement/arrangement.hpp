@@ -17,6 +17,7 @@
 #include <arcsweep/arrangement/ids.hpp>
 #include <arcsweep/arrangement/sweep.hpp>
 #include <arcsweep/kernel/circle.hpp>
+#include <arcsweep/kernel/error.hpp>
 #include <arcsweep/kernel/fill_rule.hpp>
 #include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
@@ -186,7 +187,7 @@ class Arrangement {
  private:
   friend class ArrangementBuilder;
   friend class SweepDecomposer;  // decompose.cpp: vertices, edges and supports only (no DCEL)
-  friend Arrangement build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
+  friend Result<Arrangement> build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
   struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
   const std::vector<double>& areas() const;
   std::vector<double> compute_areas() const;
@@ -211,11 +212,11 @@ class Arrangement {
   std::shared_ptr<AreaCache> areas_;  // shared by copies (same faces)
 };
 
-/// Throws std::invalid_argument (the message names the record: "record 3: ...") for input the
-/// .curves reader would refuse (check_records: a coordinate or radius that is not finite, a
-/// negative radius, an arc whose mid point is exactly one of its ends), and std::logic_error on an
-/// internal error.
-Arrangement build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options = {});
+/// The arrangement of the records, or an Error: Kind::Value for input the .curves reader would
+/// refuse (check_records; the message names the record, "record 3: ..."), Kind::Internal when the
+/// sweep's or validate()'s own checks fail (a bug, never the input's fault: please report it).
+/// Only std::bad_alloc is thrown.
+Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options = {});
 
 /// Signed area enclosed between an x-monotone curve traversed from `from` to `to` (its ends) and
 /// the origin o: the shoelace term of the chord plus the circular segment for arcs. Summed over a

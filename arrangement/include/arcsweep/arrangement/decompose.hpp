@@ -100,9 +100,9 @@ struct Triangulation {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::size_t fallback_pieces = 0;  ///< monotone pieces triangulated by the trapezoid rule instead
 };
-/// nullopt when some piece has an arc side.
-std::optional<Triangulation> triangulate(const Arrangement& a, const Decomposition& d,
-                                         TriangleMethod method = TriangleMethod::Monotone);
+/// An Error (Kind::Unsupported, naming the first such trapezoid) when a piece has an arc side.
+Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d,
+                                  TriangleMethod method = TriangleMethod::Monotone);
 double total_area(const Triangulation& t);
 
 /// Triangles of the filled region of closed curves under a fill rule, from the records directly:

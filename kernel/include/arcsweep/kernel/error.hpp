@@ -1,6 +1,7 @@
 #pragma once
 // The one error channel of the public boundary: a typed error with where it happened.
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
@@ -26,8 +27,20 @@ struct Error {
   }
 };
 
-/// Either a value or an Error. Minimal on purpose (C++17 has no std::expected). value(), ->
-/// and * on an error throw std::bad_variant_access.
+/// What value(), * and -> of a Result holding an error throw: a programming error (check ok()
+/// first), carrying the error (what() is its to_string()).
+class BadResultAccess : public std::logic_error {
+ public:
+  explicit BadResultAccess(Error e) : std::logic_error(e.to_string()), error_(std::move(e)) {}
+  const Error& error() const noexcept { return error_; }
+
+ private:
+  Error error_;
+};
+
+/// Either a value or an Error: what every fallible entry point of the library returns (functions
+/// with nothing to return on success return std::optional<Error>, empty on success). Minimal on
+/// purpose (C++17 has no std::expected). value(), -> and * on an error throw BadResultAccess.
 template <class T>
 class Result {
  public:
@@ -35,9 +48,9 @@ class Result {
   Result(Error error) : v_(std::move(error)) {}      // NOLINT: implicit by design
   bool ok() const { return v_.index() == 0; }
   explicit operator bool() const { return ok(); }
-  T& value() & { return std::get<0>(v_); }
-  const T& value() const& { return std::get<0>(v_); }
-  T&& value() && { return std::get<0>(std::move(v_)); }
+  T& value() & { return std::get<0>(checked()); }
+  const T& value() const& { return std::get<0>(checked()); }
+  T&& value() && { return std::get<0>(std::move(checked())); }
   const Error& error() const { return std::get<1>(v_); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
@@ -51,6 +64,14 @@ class Result {
   }
 
  private:
+  std::variant<T, Error>& checked() {
+    if (!ok()) throw BadResultAccess(error());
+    return v_;
+  }
+  const std::variant<T, Error>& checked() const {
+    if (!ok()) throw BadResultAccess(error());
+    return v_;
+  }
   std::variant<T, Error> v_;
 };
 
