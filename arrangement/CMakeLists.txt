@@ -16,3 +16,8 @@ if(ARCSWEEP_SWEEP_CHECKS)
   # through the event (sweep.cpp, ARCSWEEP_SWEEP_DEBUG); a violation aborts with the event point.
   target_compile_definitions(arcsweep_arrangement PRIVATE ARCSWEEP_SWEEP_DEBUG)
 endif()
+# The sweep's own interface (src/sweep.hpp: pieces, the visitor), not installed: for the tests and
+# fuzz targets that drive the sweep directly.
+add_library(arcsweep_arrangement_internal INTERFACE)
+target_include_directories(arcsweep_arrangement_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(arcsweep_arrangement_internal INTERFACE arcsweep_arrangement)

@@ -15,6 +15,8 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "sweep.hpp"  // (internal: arrangement/src)
+
 #include "byte_reader.hpp"
 
 using namespace arcsweep;

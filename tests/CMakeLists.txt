@@ -6,7 +6,7 @@ pkg_check_modules(ARCSWEEP_MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 file(GLOB ARCSWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
-target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
+target_link_libraries(arcsweep_tests PRIVATE arcsweep::kernel arcsweep::arrangement arcsweep_arrangement_internal arcsweep::approx arcsweep_cgal_oracle Catch2::Catch2 PkgConfig::ARCSWEEP_MPFR arcsweep_warnings)
 # Tests read fixtures from the source tree (never from outside the repository).
 target_compile_definitions(arcsweep_tests PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(threads)  # readers on many threads (also built alone under ThreadSanitizer)

@@ -13,6 +13,8 @@
 #include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "sweep.hpp"  // (internal: arrangement/src)
+
 #include "arrangement_families.hpp"
 
 using namespace arcsweep;

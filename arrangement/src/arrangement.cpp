@@ -15,6 +15,8 @@
 #include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "sweep.hpp"
+
 namespace arcsweep {
 
 namespace {

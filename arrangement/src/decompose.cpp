@@ -9,6 +9,7 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "sweep.hpp"
 #include "thread_work.hpp"
 
 namespace arcsweep {

@@ -1,6 +1,6 @@
 // The sweep: see sweep.hpp for the cases it handles. process_event() is the algorithm; everything
 // else is bookkeeping.
-#include <arcsweep/arrangement/sweep.hpp>
+#include "sweep.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include <arcsweep/arrangement/ids.hpp>
-#include <arcsweep/arrangement/sweep.hpp>
 #include <arcsweep/kernel/circle.hpp>
 #include <arcsweep/kernel/error.hpp>
 #include <arcsweep/kernel/fill_rule.hpp>
@@ -26,18 +25,44 @@
 
 namespace arcsweep {
 
+/// An input curve running along an edge: its index and whether it runs left to right there.
+/// Four bytes (one per edge is the common case), so an input holds fewer than 2^31 records.
+struct CurveRef {
+  std::uint32_t curve : 31;
+  std::uint32_t rightward : 1;
+  CurveRef() : curve(0), rightward(1) {}
+  CurveRef(std::uint32_t c, bool r) : curve(c), rightward(r ? 1u : 0u) {}
+  friend bool operator==(const CurveRef& a, const CurveRef& b) { return a.curve == b.curve && a.rightward == b.rightward; }
+};
+
+/// The crossing number of a list of curve references (CurveRefs, Arrangement::curves(e)): the sum
+/// of +1 for each curve running left to right and -1 for each running right to left, which is the
+/// winding number above an edge minus the one below it.
+template <class Refs>
+int crossing_number(const Refs& refs) {
+  int c = 0;
+  for (const CurveRef& r : refs) c += r.rightward ? 1 : -1;
+  return c;
+}
+
+/// What the sweep did (for benchmarks and tests).
+struct SweepStats {
+  std::uint64_t events = 0;
+  std::uint64_t intersection_tests = 0;
+  std::uint64_t max_status = 0;
+};
+
+struct Piece;  // the sweep's (internal)
 
 struct ArrangementOptions {
-  /// Check the DCEL (twin/next/prev/face consistency, Euler) after building; throws on failure.
-  /// On by default in debug builds.
+  /// Check the DCEL (twin/next/prev/face consistency, Euler) after building; a failure is an
+  /// Error of kind Internal. On by default in debug builds.
 #ifdef NDEBUG
   bool validate = false;
 #else
   bool validate = true;
 #endif
 };
-
-struct ArrangementOptions;
 
 class Arrangement {
  public:

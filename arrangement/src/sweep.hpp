@@ -1,4 +1,6 @@
 #pragma once
+// Internal (not installed): the engine behind build_arrangement, decompose and triangulate.
+//
 // The Bentley-Ottmann sweep over x-monotone segments and circular arcs (de Berg et al., ch. 2),
 // purely combinatorial: every geometric question goes to the exact kernel predicates.
 //
@@ -23,22 +25,13 @@
 #include <cstdint>
 #include <vector>
 
+#include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
 
 namespace arcsweep {
-
-/// An input curve running along an edge: its index and whether it runs left to right there.
-/// Four bytes (one per edge is the common case), so an input holds fewer than 2^31 records.
-struct CurveRef {
-  std::uint32_t curve : 31;
-  std::uint32_t rightward : 1;
-  CurveRef() : curve(0), rightward(1) {}
-  CurveRef(std::uint32_t c, bool r) : curve(c), rightward(r ? 1u : 0u) {}
-  friend bool operator==(const CurveRef& a, const CurveRef& b) { return a.curve == b.curve && a.rightward == b.rightward; }
-};
 
 /// A view of the input curves along an edge (valid during the visitor call).
 struct CurveRefs {
@@ -48,16 +41,6 @@ struct CurveRefs {
   const CurveRef* end() const { return first + count; }
   std::size_t size() const { return count; }
 };
-
-/// The crossing number of a list of curve references (CurveRefs, Arrangement::curves(e)): the sum
-/// of +1 for each curve running left to right and -1 for each running right to left, which is the
-/// winding number above an edge minus the one below it.
-template <class Refs>
-int crossing_number(const Refs& refs) {
-  int c = 0;
-  for (const CurveRef& r : refs) c += r.rightward ? 1 : -1;
-  return c;
-}
 
 /// An x-monotone piece of input curve `curve`.
 struct Piece {
@@ -118,11 +101,6 @@ class SweepVisitor {
                        const Opened* /*right*/, std::size_t /*n_right*/, std::uint32_t /*below*/) {}
 };
 
-struct SweepStats {
-  std::uint64_t events = 0;
-  std::uint64_t intersection_tests = 0;
-  std::uint64_t max_status = 0;
-};
 
 /// Runs the sweep over the pieces. Deterministic: the output depends only on the input.
 SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor);
