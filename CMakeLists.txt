@@ -63,6 +63,8 @@ include(GNUInstallDirs)
 # Every dependency is a Debian package (scripts/test.sh installs them); nothing is fetched.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ARCSWEEP_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)  # prefix: CGAL's own FindGMP reads GMP_*
+# MPFR: areas rounded from their exact values (arrangement/src/certified_area.cpp).
+pkg_check_modules(ARCSWEEP_MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 # <arcsweep/version.hpp>
 configure_file(${PROJECT_SOURCE_DIR}/kernel/version.hpp.in ${PROJECT_BINARY_DIR}/include/arcsweep/version.hpp @ONLY)

@@ -1,6 +1,7 @@
 # arcsweep::arrangement — the exact sweep, the DCEL, faces, winding numbers, fill regions.
 add_library(arcsweep_arrangement
   src/arrangement.cpp
+  src/certified_area.cpp
   src/decompose.cpp
   src/region.cpp
   src/svg.cpp
@@ -9,7 +10,7 @@ add_library(arcsweep_arrangement
 add_library(arcsweep::arrangement ALIAS arcsweep_arrangement)
 target_include_directories(arcsweep_arrangement PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(arcsweep_arrangement PUBLIC arcsweep::kernel PRIVATE $<BUILD_INTERFACE:arcsweep_warnings>)
+target_link_libraries(arcsweep_arrangement PUBLIC arcsweep::kernel PRIVATE PkgConfig::ARCSWEEP_MPFR $<BUILD_INTERFACE:arcsweep_warnings>)
 set_target_properties(arcsweep_arrangement PROPERTIES EXPORT_NAME arrangement)
 if(ARCSWEEP_SWEEP_CHECKS)
   # At every event: the status line is in order, and no unmarked neighbour of the block passes

@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 1: {
         const Point a = r.point(), m = r.point(), b = r.point();
         const ArcRecord rec{a, m, b};
-        if (classify(rec) != ArcKind::MidOnEnd) curves.push_back(rec);
+        curves.push_back(rec);
         break;
       }
       default: {

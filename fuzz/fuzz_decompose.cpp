@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (r.byte() % 2) {
         const Point mid = r.point();
         const ArcRecord arc{a, mid, b};
-        if (classify(arc) != ArcKind::MidOnEnd && classify(arc) != ArcKind::Degenerate) {
+        if (classify(arc) != ArcKind::Degenerate) {
           curves.push_back(arc);
           continue;
         }

@@ -7,6 +7,7 @@
 ARCSWEEP_PACKAGES_DEMO=(
   build-essential cmake pkg-config
   libgmp-dev        # exact arithmetic
+  libmpfr-dev       # areas rounded from their exact values
   libcli11-dev      # command line
   libpugixml-dev    # SVG XML (approx/)
   libglm-dev        # render math
@@ -21,7 +22,7 @@ ARCSWEEP_PACKAGES_DEMO=(
 ARCSWEEP_PACKAGES_TEST=(
   "${ARCSWEEP_PACKAGES_DEMO[@]}"
   catch2            # the tests
-  libcgal-dev libmpfr-dev  # CGAL: the differential-test oracle and benchmark peer; MPFR: the kernel tests' reference
+  libcgal-dev       # CGAL: the differential-test oracle and benchmark peer
   clang libclang-rt-14-dev
 )
 

@@ -1,8 +1,8 @@
 # Catch2 v2 tests: one executable from every tests/*.cpp (tests/main.cpp provides Catch's main),
 # plus end-to-end tests of the arcsweep tool.
 find_package(Catch2 REQUIRED)
-# MPFR: the independent reference of the kernel tests (tests/reference.cpp) refines signs with it.
-pkg_check_modules(ARCSWEEP_MPFR REQUIRED IMPORTED_TARGET mpfr)
+# MPFR (found at the top level): the independent reference of the kernel tests (tests/reference.cpp)
+# refines signs with it.
 
 file(GLOB ARCSWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(arcsweep_tests ${ARCSWEEP_TEST_SOURCES})
@@ -46,8 +46,9 @@ if(TARGET arcsweep)
                     STDERR "^arcsweep: [^\n]*bad_field_count.curves:4: wrong number of fields for S [^\n]*expected 4 numbers, got 3\n$")
   arcsweep_cli_test(check_bad_number ARGS "check|${bad}/bad_number.curves|--json" RC 1 STDOUT "^$"
                     STDERR "^arcsweep: [^\n]*bad_number.curves:3: field y1 of A: \"2,5\" is not a decimal number\n$")
-  arcsweep_cli_test(check_mid_on_end ARGS "check|${bad}/mid_on_end.curves" RC 1 STDOUT "^$"
-                    STDERR "^arcsweep: [^\n]*mid_on_end.curves:2: arc mid point equals its end point[^\n]*no circle is determined\n$")
+  # A mid point on an end: collinear with distinct ends, so a segment (docs/format.md).
+  arcsweep_cli_test(check_mid_on_end ARGS "check|${bad}/mid_on_end.curves|--json" RC 0
+                    STDOUT "\"segments\": 1, \"arcs\": 0, \"circles\": 0, \"skipped\": 0}")
   arcsweep_cli_test(check_missing_file ARGS "check|${bad}/no_such_file.curves" RC 1 STDOUT "^$"
                     STDERR "^arcsweep: [^\n]*no_such_file.curves: cannot open file")
   # Counts confirmed against CGAL by test_arrangement_cgal.cpp ("the bundled samples").

@@ -154,9 +154,6 @@ TEST_CASE("curves: every error names file, line and what is wrong", "[curves_io]
       {"C 0 0 1e99999999999999999999999\n", 1, K::Value, "overflow"},
       {"C 0 0 -1\n", 1, K::Value, "negative circle radius \"-1\""},
       {"C 0 0 -5e-324\n", 1, K::Value, "negative circle radius"},
-      {"A 0 0 0 0 1 1\n", 1, K::Degenerate, "arc mid point equals its start point but not its end point, so no circle is determined"},
-      {"A 0 0 1 1 1 1\n", 1, K::Degenerate, "arc mid point equals its end point but not its start point"},
-      {"A 0 0 -0 0 1 1\n", 1, K::Degenerate, "start point"},  // -0 == 0: the same point
       {"S 0 0 1 1\nS 0\0 0 1 1\n"s, 2, K::Syntax, "NUL byte"},
       {"# comment with a NUL \0 byte\n"s, 1, K::Syntax, "NUL byte"},
       {"S 0 0 1 1\r\n\r\n# c\r\nS 0 0 1\r\n", 4, K::Syntax, "expected 4 numbers, got 3"},
@@ -297,7 +294,7 @@ TEST_CASE("curves: write then read is bit-exact", "[curves_io]") {
         break;
       case 1: {
         const ArcRecord a{{any_double(), any_double()}, {any_double(), any_double()}, {any_double(), any_double()}};
-        if (classify(a) != ArcKind::MidOnEnd) records.emplace_back(a);
+        records.emplace_back(a);
         break;
       }
       default:
@@ -344,6 +341,9 @@ TEST_CASE("curves: counts by kind", "[curves_io]") {
       "A -1 0 0 1 1 0\n"     // clockwise arc
       "A 0 0 1 1 2 2\n"      // collinear, distinct ends: a segment
       "A 0 0 2 2 1 1\n"      // collinear, mid beyond the target: still the segment from first to last
+      "A 0 0 0 0 1 1\n"      // mid on the start, distinct ends: collinear, so the segment
+      "A 0 0 1 1 1 1\n"      // mid on the end: the segment too
+      "A 0 0 -0 0 1 1\n"     // (-0 == 0: the mid point is the start)
       "A 0 0 1 1 0 0\n"      // ends coincide: degenerate, skipped
       "A 3 3 3 3 3 3\n"      // all three equal: degenerate, skipped
       "C 0 0 1\n"            // circle
@@ -353,7 +353,7 @@ TEST_CASE("curves: counts by kind", "[curves_io]") {
   INFO((r ? "" : r.error().to_string()));
   REQUIRE(r.ok());
   const CurveCounts n = count_curves(r->records);
-  CHECK(n.segments == 3);
+  CHECK(n.segments == 6);
   CHECK(n.arcs == 2);
   CHECK(n.circles == 2);
   CHECK(n.skipped == 6);

@@ -29,7 +29,7 @@ struct ArrangeOptions {
   std::string rule = "nonzero";  // ... under this rule
 };
 
-std::string area_json(const std::optional<double>& a) { return a ? json_number(*a) : "null"; }
+std::string area_json(const std::optional<double>& a) { return a ? json_area(*a) : "null"; }
 
 int run_arrange(const ArrangeOptions& opt) {
   const auto input = read_curves_file(opt.file);

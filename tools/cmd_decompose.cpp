@@ -232,7 +232,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
               << ", \"trapezoids_unmerged\": " << unmerged_total << ", \"monotone_pieces\": " << monotone
               << ", \"walls\": " << walls << ", \"triangle_method\": " << json_string(opt.triangles)
               << ", \"triangles\": " << (all_straight ? std::to_string(triangles) : "null")
-              << ", \"area\": " << json_number(area) << ", \"area_faces\": " << json_number(area_faces)
+              << ", \"area\": " << json_area(area) << ", \"area_faces\": " << json_area(area_faces)
               << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(arrange_ms)
               << ", \"decompose_ms\": " << json_number(decompose_ms)
               << ", \"triangulate_ms\": " << json_number(triangulate_ms) << ", \"build_ms\": " << json_number(build_ms)
@@ -244,7 +244,7 @@ int run_decompose(const DecomposeCliOptions& opt) {
               << "trapezoids      " << trapezoids << "  (" << unmerged_total << " without merging, " << monotone
               << " x-monotone pieces)\n"
               << "triangles       " << (all_straight ? std::to_string(triangles) + "  (" + opt.triangles + ")" : "n/a (arcs)") << '\n'
-              << "area            " << json_number(area) << "  (faces: " << json_number(area_faces) << ")\n"
+              << "area            " << json_area(area) << "  (faces: " << json_area(area_faces) << ")\n"
               << "time            " << build_ms << " ms (approx " << approx_ms << ", arrange " << arrange_ms
               << ", decompose " << decompose_ms << ", triangulate " << triangulate_ms << ")\n";
     if (!opt.svg.empty()) std::cout << "picture         " << opt.svg << '\n';

@@ -31,6 +31,9 @@ int report(const Error& e);
 std::string json_string(const std::string& s);
 /// A double as JSON: shortest round-trip form; non-finite values become null.
 std::string json_number(double v);
+/// An area as JSON: a number, or the string "overflow" ("-overflow") beyond the largest double
+/// (the library's +-infinity), so that null keeps meaning "no area" (curves not closed).
+std::string json_area(double v);
 /// Whether a path ends in ".svg" (any case).
 bool has_svg_extension(const std::string& path);
 /// A double with `digits` digits after the point, for tables.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include "commands.hpp"
@@ -44,6 +45,12 @@ std::string json_number(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string json_area(double v) {
+  if (v == std::numeric_limits<double>::infinity()) return "\"overflow\"";
+  if (v == -std::numeric_limits<double>::infinity()) return "\"-overflow\"";
+  return json_number(v);
 }
 
 bool has_svg_extension(const std::string& path) {

@@ -15,6 +15,7 @@
 #include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "certified_area.hpp"
 #include "sweep.hpp"
 
 namespace arcsweep {
@@ -406,51 +407,39 @@ double Arrangement::face_area(FaceId f) const {
   return a[f.index];
 }
 
-double Arrangement::cycle_area(HalfedgeId s, const BigVector<Point>& at) const {
-  const Point o = at[origin(s).index];
-  double sum = 0;
-  HalfedgeId h = s;
-  do {
-    const Edge& e = edges_[edge_of(h).index];
-    const bool ltr = is_left_to_right(h);
-    const Point u = at[(ltr ? e.left : e.right).index], v = at[(ltr ? e.right : e.left).index];
-    sum += chord_term(u, v, o);  // the arcs' circular segments: compute_areas
-    h = halfedges_[h.index].next;
-  } while (h != s);
-  return sum;
-}
-
 std::vector<double> Arrangement::compute_areas() const {
   std::vector<double> area(faces_.size(), 0.0);
-  BigVector<Point> at;  // vertex positions as doubles, once
-  at.reserve(vertices_.size());
-  for (const Vertex& v : vertices_) at.push_back(v.point.approx());
-  for (std::size_t f = 1; f < faces_.size(); ++f) {
-    double sum = cycle_area(faces_[f].outer, at);
-    for (const HalfedgeId h : holes(FaceId(static_cast<std::uint32_t>(f)))) sum += cycle_area(h, at);
-    area[f] = sum;
-  }
-  // The circular segment of an arc edge, once per edge: it adds to the face on one side what it
-  // takes from the face on the other (the chord terms above are the polygon of the vertices).
-  for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-    const Edge& e = edges_[i];
-    const Support& sup = supports_[e.support];
-    if (!sup.is_arc()) continue;
-    const double segment = circular_segment(at[e.left.index], at[e.right.index], *sup.circle(), sup.upper(), true);
-    const std::uint32_t above = halfedges_[2 * i].face.index, below = halfedges_[2 * i + 1].face.index;
-    if (above != 0) area[above] += segment;
-    if (below != 0) area[below] -= segment;
+  for (std::uint32_t f = 1; f < faces_.size(); ++f) {
+    area[f] = detail::certified_area([&](const detail::AreaSideSink& sink) {
+      detail::cycle_sides(*this, faces_[f].outer, sink);
+      for (const HalfedgeId h : holes(FaceId(f))) detail::cycle_sides(*this, h, sink);
+    });
   }
   return area;
 }
 
 std::optional<double> Arrangement::filled_area(FillRule r) const {
   if (!closed_) return std::nullopt;
-  const std::vector<double>& area = areas();
-  double sum = 0;
-  for (std::size_t f = 1; f < faces_.size(); ++f)
-    if (is_filled(r, faces_[f].winding)) sum += area[f];
-  return sum;
+  // The filled faces' boundary, each side once with the filled face on its left: one exact sum
+  // (a sum of the faces' rounded areas would add their roundings).
+  const auto filled = [&](FaceId f) { return f.index != 0 && is_filled(r, faces_[f.index].winding); };
+  return detail::certified_area([&](const detail::AreaSideSink& sink) {
+    for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+      const bool above = filled(halfedges_[2 * i].face), below = filled(halfedges_[2 * i + 1].face);
+      if (above == below) continue;
+      const HalfedgeId h(above ? 2 * i : 2 * i + 1);
+      const Edge& e = edges_[i];
+      const Support& s = supports_[e.support];
+      detail::AreaSide side;
+      side.u.point = &vertices_[(above ? e.left : e.right).index].point;
+      side.v.point = &vertices_[(above ? e.right : e.left).index].point;
+      if (s.is_arc()) {
+        side.circle = s.circle();
+        side.ccw = s.upper() != is_left_to_right(h);
+      }
+      sink(side);
+    }
+  });
 }
 
 std::string Arrangement::validate() const {

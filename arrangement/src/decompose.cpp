@@ -9,6 +9,7 @@
 #include <arcsweep/kernel/constructions.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
+#include "certified_area.hpp"
 #include "sweep.hpp"
 #include "thread_work.hpp"
 
@@ -377,19 +378,40 @@ std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, 
   return point_on_circle_at_x(*s.circle(), s.upper(), a.vertex(u).point);
 }
 
-double area(const Arrangement& a, const Trapezoid& t) {
-  const std::array<Point, 4> c = corners(a, t);
+namespace {
+
+// Corner k of a piece as an exact end: its vertex, or its wall's x on the edge.
+detail::AreaEnd corner_end(const Arrangement& a, const Trapezoid& t, int k) {
+  const std::uint32_t e = corner_edge(t, k).index;
+  const VertexId u = corner_wall(t, k);
+  const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
+  if (w != kNone) return detail::AreaEnd{&a.vertex(VertexId(w)).point, nullptr};
+  return detail::AreaEnd{&a.vertex(u).point, &a.support(a.edges()[e].support)};
+}
+
+// The four sides of a piece, counterclockwise: bottom left to right, right wall up, top right to
+// left, left wall down.
+void trapezoid_sides(const Arrangement& a, const Trapezoid& t, const detail::AreaSideSink& sink) {
+  const detail::AreaEnd c[4] = {corner_end(a, t, 0), corner_end(a, t, 1), corner_end(a, t, 2), corner_end(a, t, 3)};
   const Arrangement::Support& b = a.support(a.edge(t.bottom).support);
   const Arrangement::Support& u = a.support(a.edge(t.top).support);
-  const Point o = c[0];
-  return area_term(c[0], c[1], b.circle(), b.upper(), true, o) + area_term(c[1], c[2], nullptr, false, true, o) +
-         area_term(c[2], c[3], u.circle(), u.upper(), false, o) + area_term(c[3], c[0], nullptr, false, true, o);
+  sink(detail::AreaSide{c[0], c[1], b.circle(), b.is_arc() && !b.upper()});  // lower halves: ccw left to right
+  sink(detail::AreaSide{c[1], c[2], nullptr, false});
+  sink(detail::AreaSide{c[2], c[3], u.circle(), u.is_arc() && u.upper()});  // upper halves: ccw right to left
+  sink(detail::AreaSide{c[3], c[0], nullptr, false});
+}
+
+}  // namespace
+
+double area(const Arrangement& a, const Trapezoid& t) {
+  return detail::certified_area([&](const detail::AreaSideSink& sink) { trapezoid_sides(a, t, sink); });
 }
 
 double total_area(const Arrangement& a, const Decomposition& d) {
-  double sum = 0;
-  for (const Trapezoid& t : d.trapezoids) sum += area(a, t);
-  return sum;
+  // One exact sum over every piece's sides (from their exact corners), rounded once.
+  return detail::certified_area([&](const detail::AreaSideSink& sink) {
+    for (const Trapezoid& t : d.trapezoids) trapezoid_sides(a, t, sink);
+  });
 }
 
 bool is_straight(const Arrangement& a, const Trapezoid& t) {

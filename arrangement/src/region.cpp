@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "certified_area.hpp"
+
 namespace arcsweep {
 namespace {
 
@@ -78,12 +80,15 @@ std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::functi
       while (!boundary(n)) n = a.halfedge(Arrangement::twin(n)).next;
       h = n;
     } while (h != start);
-    // Signed area from the exact supports (rounded ends), about the cycle's first point.
-    const Point o = cycle.curves.front().source_approx;
-    for (const RegionCurve& c : cycle.curves) {
-      const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(c.halfedge)).support);
-      cycle.area += area_term(c.source_approx, c.target_approx, s.circle(), s.upper(), Arrangement::is_left_to_right(c.halfedge), o);
-    }
+    // Signed area: the exact value of the cycle, rounded.
+    cycle.area = detail::certified_area([&](const detail::AreaSideSink& sink) {
+      for (const RegionCurve& c : cycle.curves) {
+        const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(c.halfedge)).support);
+        detail::AreaSide side{{&a.vertex(c.source).point, nullptr}, {&a.vertex(c.target).point, nullptr}, s.circle(), false};
+        side.ccw = s.is_arc() && s.upper() != Arrangement::is_left_to_right(c.halfedge);
+        sink(side);
+      }
+    });
     cycles.push_back(std::move(cycle));
   }
   return cycles;

@@ -48,8 +48,7 @@ void make_pieces(const std::vector<CurveRecord>& records, Pieces& out) {
       switch (classify(*a)) {
         case ArcKind::Arc: add(make_x_monotone(make_arc(*a))); break;
         case ArcKind::Segment: add(make_x_monotone(Segment{a->source, a->target})); break;
-        case ArcKind::Degenerate:
-        case ArcKind::MidOnEnd: break;  // the reader rejects MidOnEnd; counted as skipped here
+        case ArcKind::Degenerate: break;  // counted as skipped below
       }
     } else {
       const auto& c = std::get<CircleRecord>(records[i]);

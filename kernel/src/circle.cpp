@@ -181,7 +181,8 @@ RootPoint Circle::rightmost() const {
 
 ArcKind classify(const ArcRecord& a) {
   if (a.source == a.target) return ArcKind::Degenerate;
-  if (a.mid == a.source || a.mid == a.target) return ArcKind::MidOnEnd;
+  // A mid point on an end: three collinear points with distinct ends, so the segment.
+  if (a.mid == a.source || a.mid == a.target) return ArcKind::Segment;
   if (orientation(a.source, a.mid, a.target) == Collinear) return ArcKind::Segment;
   return ArcKind::Arc;
 }

@@ -244,14 +244,6 @@ bool Parser::line(std::string_view text, long lineno) {
       break;
     case 'A': {
       const ArcRecord a{{v[0], v[1]}, {v[2], v[3]}, {v[4], v[5]}};
-      if (classify(a) == ArcKind::MidOnEnd) {
-        const char* end = a.mid == a.source ? "start point" : "end point";
-        const char* other = a.mid == a.source ? "end point" : "start point";
-        return fail(Error::Kind::Degenerate,
-                    std::string("arc mid point equals its ") + end + " but not its " + other +
-                        ", so no circle is determined",
-                    lineno);
-      }
       file_.records.emplace_back(a);
       break;
     }
@@ -362,7 +354,6 @@ CurveCounts count_curves(const std::vector<CurveRecord>& records) {
           ++n.segments;
           break;
         case ArcKind::Degenerate:
-        case ArcKind::MidOnEnd:
           ++n.skipped;
           break;
       }
@@ -392,9 +383,6 @@ std::optional<Error> check_records(const std::vector<CurveRecord>& records) {
       const char* names[6] = {"x0", "y0", "xm", "ym", "x1", "y1"};
       for (int k = 0; k < 6; ++k)
         if (!std::isfinite(v[k])) return bad(i, "arc", names[k], v[k]);
-      if (classify(*a) == ArcKind::MidOnEnd)
-        return Error{Error::Kind::Degenerate,
-                     "record " + std::to_string(i) + ": arc mid point equals exactly one of its ends, so no circle is determined", "", 0};
     } else {
       const auto& c = std::get<CircleRecord>(r);
       if (!std::isfinite(c.centre.x)) return bad(i, "circle", "cx", c.centre.x);

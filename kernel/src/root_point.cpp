@@ -172,6 +172,14 @@ RootPoint::Exact RootPoint::exact() const {
   return rep_->get();
 }
 
+RootPoint::Exact RootPoint::exact_uncached() const {
+  if (!rep_) return Exact{Rational(x_.lo()), 0, Rational(y_.lo()), 0, 0};
+  if (const Exact* c = rep_->cache_.load(std::memory_order_acquire)) return *c;
+  Exact e = rep_->compute();
+  normalise(e);
+  return e;
+}
+
 Point RootPoint::approx_lazy() const {
   const bool finite = std::isfinite(x_.lo()) && std::isfinite(x_.hi()) && std::isfinite(y_.lo()) && std::isfinite(y_.hi());
   if (finite) return {x_.is_point() ? x_.lo() : x_.mid(), y_.is_point() ? y_.lo() : y_.mid()};

@@ -216,7 +216,6 @@ class Arrangement {
   struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
   const std::vector<double>& areas() const;
   std::vector<double> compute_areas() const;
-  double cycle_area(HalfedgeId s, const BigVector<Point>& at) const;
   // One support per piece, in their order (edges name them by it), and the circles' owners.
   void share_points() const;  // RootPoint::share() for every vertex: readers on many threads may copy them
   void make_supports(const BigVector<Piece>& pieces);

@@ -98,10 +98,9 @@ struct CircularArc {
 };
 
 /// A three-point arc record classified exactly (docs/design.md, "The `.curves` format").
-enum class ArcKind { Arc, Segment, Degenerate, MidOnEnd };
-/// Arc: a proper arc; Segment: collinear with distinct ends (stands for source->target);
-/// Degenerate: ends coincide and the points are collinear (skipped and counted);
-/// MidOnEnd: the mid point coincides with one end but not the other (an input error).
+enum class ArcKind { Arc, Segment, Degenerate };
+/// Arc: a proper arc; Segment: collinear with distinct ends (stands for source->target), which
+/// includes a mid point equal to one of the ends; Degenerate: ends coincide (skipped and counted).
 ArcKind classify(const ArcRecord& a);
 
 /// pre: classify(a) == ArcKind::Arc.

@@ -50,9 +50,8 @@ Result<CurveFile> read_curves_file(const std::string& path);
 void write_curves(std::ostream& out, const std::vector<CurveRecord>& records);
 
 /// The reader's checks for records that did not come through it (built in memory): every
-/// coordinate finite, every circle radius finite and >= 0, no arc with its mid point on exactly
-/// one end. The first problem as an Error (Value or Degenerate) whose message names the record by
-/// its index ("record 3: ..."), or nullopt. build_arrangement and triangulate(records, ...) run it
+/// coordinate finite, every circle radius finite and >= 0. The first problem as an Error (Value)
+/// whose message names the record by its index ("record 3: ..."), or nullopt. build_arrangement and triangulate(records, ...) run it
 /// on their input.
 std::optional<Error> check_records(const std::vector<CurveRecord>& records);
 
@@ -65,7 +64,6 @@ struct CurveCounts {
   long circles = 0;
   long skipped = 0;
 };
-/// pre: no arc record is ArcKind::MidOnEnd (read_curves rejects those); any that is counts as skipped.
 CurveCounts count_curves(const std::vector<CurveRecord>& records);
 
 }  // namespace arcsweep

@@ -160,6 +160,9 @@ class RootPoint {
   /// The exact coordinates in the shared-root form (made for double points, computed and cached for
   /// lazy ones).
   Exact exact() const;
+  /// The same, without keeping the result when it was not cached (for one-off reads of many
+  /// points, such as areas, that should not leave five rationals behind per point).
+  Exact exact_uncached() const;
   /// The same, without a copy. pre: !is_double().
   const Exact& exact_ref() const { return rep_->get(); }
   /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as

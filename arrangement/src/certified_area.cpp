@@ -1,0 +1,370 @@
+#include "certified_area.hpp"
+
+#include <mpfr.h>
+
+#include <cassert>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace arcsweep::detail {
+namespace {
+
+// A closed interval [lo, hi] of MPFR numbers. Every operation below rounds lo down and hi up, so
+// the exact value of what it computes lies inside (interval arithmetic: certified, no tolerance).
+struct Big {
+  mpfr_t lo, hi;
+  explicit Big(mpfr_prec_t p) {
+    mpfr_init2(lo, p);
+    mpfr_init2(hi, p);
+  }
+  ~Big() {
+    mpfr_clear(lo);
+    mpfr_clear(hi);
+  }
+  Big(const Big&) = delete;
+  Big& operator=(const Big&) = delete;
+};
+
+void set(Big& r, double lo, double hi) {
+  mpfr_set_d(r.lo, lo, MPFR_RNDD);
+  mpfr_set_d(r.hi, hi, MPFR_RNDU);
+}
+void set(Big& r, const Rational& q) {
+  mpfr_set_q(r.lo, q.get_mpq_t(), MPFR_RNDD);
+  mpfr_set_q(r.hi, q.get_mpq_t(), MPFR_RNDU);
+}
+void copy(Big& r, const Big& a) {
+  mpfr_set(r.lo, a.lo, MPFR_RNDD);
+  mpfr_set(r.hi, a.hi, MPFR_RNDU);
+}
+// r = a + b (r may be a or b).
+void add(Big& r, const Big& a, const Big& b) {
+  mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD);
+  mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU);
+}
+// r = a - b (r may be a, not b).
+void sub(Big& r, const Big& a, const Big& b) {
+  assert(&r != &b);
+  mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD);
+  mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU);
+}
+// r = a * b (r distinct from both); t: scratch of the same precision.
+void mul(Big& r, const Big& a, const Big& b, mpfr_t t) {
+  assert(&r != &a && &r != &b);
+  mpfr_mul(r.lo, a.lo, b.lo, MPFR_RNDD);
+  mpfr_mul(r.hi, a.lo, b.lo, MPFR_RNDU);
+  const auto widen = [&](mpfr_srcptr x, mpfr_srcptr y) {
+    mpfr_mul(t, x, y, MPFR_RNDD);
+    if (mpfr_less_p(t, r.lo)) mpfr_set(r.lo, t, MPFR_RNDD);
+    mpfr_mul(t, x, y, MPFR_RNDU);
+    if (mpfr_greater_p(t, r.hi)) mpfr_set(r.hi, t, MPFR_RNDU);
+  };
+  widen(a.lo, b.hi);
+  widen(a.hi, b.lo);
+  widen(a.hi, b.hi);
+}
+// r = a^2 (r distinct from a).
+void square(Big& r, const Big& a) {
+  assert(&r != &a);
+  if (mpfr_sgn(a.lo) >= 0) {
+    mpfr_sqr(r.lo, a.lo, MPFR_RNDD);
+    mpfr_sqr(r.hi, a.hi, MPFR_RNDU);
+  } else if (mpfr_sgn(a.hi) <= 0) {
+    mpfr_sqr(r.lo, a.hi, MPFR_RNDD);
+    mpfr_sqr(r.hi, a.lo, MPFR_RNDU);
+  } else {
+    mpfr_set_zero(r.lo, 1);
+    mpfr_sqr(r.hi, mpfr_cmpabs(a.lo, a.hi) > 0 ? a.lo : a.hi, MPFR_RNDU);
+  }
+}
+// r = sqrt(max(a, 0)) (r may be a).
+void sqrt_nonneg(Big& r, const Big& a) {
+  if (mpfr_sgn(a.lo) <= 0) mpfr_set_zero(r.lo, 1);
+  else mpfr_sqrt(r.lo, a.lo, MPFR_RNDD);
+  if (mpfr_sgn(a.hi) <= 0) mpfr_set_zero(r.hi, 1);
+  else mpfr_sqrt(r.hi, a.hi, MPFR_RNDU);
+}
+// r = a / b for b > 0 (r distinct from both).
+void div_positive(Big& r, const Big& a, const Big& b) {
+  assert(&r != &a && &r != &b && mpfr_sgn(b.lo) > 0);
+  mpfr_div(r.lo, a.lo, mpfr_sgn(a.lo) >= 0 ? b.hi : b.lo, MPFR_RNDD);
+  mpfr_div(r.hi, a.hi, mpfr_sgn(a.hi) >= 0 ? b.lo : b.hi, MPFR_RNDU);
+}
+
+enum class Mode { Enclosures, Exact };
+
+// The registers of one evaluation at one precision, kept per thread (MPFR numbers allocate).
+struct Registers {
+  explicit Registers(mpfr_prec_t prec) : p(prec) {
+    mpfr_init2(t, p);
+    mpfr_init2(u, p);
+  }
+  ~Registers() {
+    mpfr_clear(t);
+    mpfr_clear(u);
+  }
+  Registers(const Registers&) = delete;
+  Registers& operator=(const Registers&) = delete;
+  mpfr_prec_t p;
+  mpfr_t t, u;
+  Big ox{p}, oy{p};
+  Big ux{p}, uy{p}, vx{p}, vy{p};
+  Big a{p}, b{p}, c{p}, d{p}, e{p};
+  Big s{p}, f{p};  // a circular segment's sin(theta / 2) and theta - sin theta
+  Big chords{p}, segments{p}, result{p};
+  std::vector<std::unique_ptr<Big>> series;  // the circular segment's coefficients (see below)
+};
+
+constexpr int kLevels = 8;  // precisions 128, 256, ..., 16384 bits
+constexpr mpfr_prec_t kFirstPrecision = 128;
+
+Registers& registers(int level) {
+  thread_local std::unique_ptr<Registers> kept[kLevels];
+  if (!kept[level]) kept[level] = std::make_unique<Registers>(kFirstPrecision << level);
+  return *kept[level];
+}
+
+// x = ax + bx sqrt(c), exactly enclosed.
+void one_root(Registers& g, Big& x, const Rational& a, const Rational& b, const Big& root) {
+  set(x, a);
+  if (sgn(b) == 0) return;
+  set(g.e, b);
+  mul(g.d, g.e, root, g.t);
+  add(x, x, g.d);
+}
+
+// The coordinates of an exact point.
+void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
+  if (p.is_double()) {
+    const Point q = p.to_point();
+    set(x, q.x, q.x);
+    set(y, q.y, q.y);
+    return;
+  }
+  if (m == Mode::Enclosures) {
+    set(x, p.x_approx().lo(), p.x_approx().hi());
+    set(y, p.y_approx().lo(), p.y_approx().hi());
+    return;
+  }
+  const RootPoint::Exact e = p.exact_uncached();
+  set(g.c, e.c);
+  sqrt_nonneg(g.c, g.c);
+  one_root(g, x, e.ax, e.bx, g.c);
+  one_root(g, y, e.ay, e.by, g.c);
+}
+
+void circle_values(Registers& g, const Circle& k, Mode m, Big& cx, Big& cy, Big& r2) {
+  if (m == Mode::Enclosures) {
+    set(cx, k.cx_approx().lo(), k.cx_approx().hi());
+    set(cy, k.cy_approx().lo(), k.cy_approx().hi());
+    set(r2, k.r2_approx().lo(), k.r2_approx().hi());
+  } else {
+    set(cx, k.cx());
+    set(cy, k.cy());
+    set(r2, k.r2());
+  }
+  (void)g;
+}
+
+// A side's end: the point, or the curve at the point's x.
+void end(Registers& g, const AreaEnd& e, Mode m, Big& x, Big& y) {
+  point(g, *e.point, m, x, y);
+  if (!e.on) return;
+  if (!e.on->is_arc()) {  // y = a.y + (x - a.x) (b.y - a.y) / (b.x - a.x), a.x < b.x
+    const Point a = e.on->a(), b = e.on->b();
+    set(g.a, a.x, a.x);
+    sub(g.b, x, g.a);  // x - a.x
+    set(g.c, b.y, b.y);
+    set(g.d, a.y, a.y);
+    sub(g.c, g.c, g.d);  // b.y - a.y
+    mul(g.e, g.b, g.c, g.t);
+    set(g.b, b.x, b.x);
+    sub(g.b, g.b, g.a);  // b.x - a.x > 0
+    div_positive(y, g.e, g.b);
+    add(y, y, g.d);
+    return;
+  }
+  // y = cy +- sqrt(r2 - (x - cx)^2) on the upper (+) or lower half.
+  circle_values(g, *e.on->circle(), m, g.a, g.b, g.c);
+  sub(g.d, x, g.a);
+  square(g.e, g.d);
+  sub(g.c, g.c, g.e);
+  sqrt_nonneg(g.c, g.c);
+  if (e.on->upper()) {
+    add(y, g.b, g.c);
+  } else {
+    sub(y, g.b, g.c);
+  }
+}
+
+// theta - sin theta for theta = 2 asin s, s in [0, 1]: 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3),
+// every term positive. For s <= 1/16 the series, with its tail bounded: the terms after the K-th
+// shrink by s^2 <= 2^-8 each, so their sum is below term_K / (1 - 2^-8) (a proven bound, not a
+// tolerance); above, theta and sin theta themselves (theta - sin theta is increasing on [0, pi]).
+void theta_minus_sin(Registers& g, const Big& s, Big& f) {
+  if (mpfr_cmp_d(s.hi, 1.0 / 16) <= 0) {
+    const int K = static_cast<int>(g.p / 8) + 2;
+    while (static_cast<int>(g.series.size()) < K + 1) {
+      const int k = static_cast<int>(g.series.size());
+      // c_k = C(2k, k) / (4^k (2k + 3)), exactly enclosed.
+      mpz_class binom;
+      mpz_bin_uiui(binom.get_mpz_t(), static_cast<unsigned long>(2 * k), static_cast<unsigned long>(k));
+      mpz_class den = 2 * k + 3;
+      mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
+      auto c = std::make_unique<Big>(g.p);
+      Rational q(binom, den);
+      q.canonicalize();
+      set(*c, q);
+      g.series.push_back(std::move(c));
+    }
+    square(g.a, s);  // sigma = s^2
+    // Horner on [0, K): p = c_{K-1}; p = p sigma + c_k.
+    copy(f, *g.series[static_cast<std::size_t>(K - 1)]);
+    for (int k = K - 2; k >= 0; --k) {
+      mul(g.b, f, g.a, g.t);
+      add(f, g.b, *g.series[static_cast<std::size_t>(k)]);
+    }
+    // Tail: sum_{k >= K} c_k s^(2k) <= c_K sigma^K / (1 - 2^-8), added to the upper end.
+    mpfr_pow_ui(g.u, g.a.hi, static_cast<unsigned long>(K), MPFR_RNDU);
+    mpfr_mul(g.u, g.u, g.series[static_cast<std::size_t>(K)]->hi, MPFR_RNDU);
+    mpfr_mul_d(g.u, g.u, 256.0 / 255.0, MPFR_RNDU);
+    mpfr_add(f.hi, f.hi, g.u, MPFR_RNDU);
+    // times 4 s^3
+    square(g.b, s);
+    mul(g.c, g.b, s, g.t);
+    mul(g.b, f, g.c, g.t);
+    mpfr_mul_2ui(f.lo, g.b.lo, 2, MPFR_RNDD);
+    mpfr_mul_2ui(f.hi, g.b.hi, 2, MPFR_RNDU);
+    return;
+  }
+  // theta = 2 asin(s), increasing in s; f = theta - sin theta, increasing in theta.
+  mpfr_asin(g.t, s.lo, MPFR_RNDD);
+  mpfr_mul_2ui(g.t, g.t, 1, MPFR_RNDD);
+  mpfr_sin(g.u, g.t, MPFR_RNDU);
+  mpfr_sub(f.lo, g.t, g.u, MPFR_RNDD);
+  if (mpfr_sgn(f.lo) < 0) mpfr_set_zero(f.lo, 1);
+  mpfr_asin(g.t, s.hi, MPFR_RNDU);
+  mpfr_mul_2ui(g.t, g.t, 1, MPFR_RNDU);
+  mpfr_sin(g.u, g.t, MPFR_RNDD);
+  mpfr_sub(f.hi, g.t, g.u, MPFR_RNDU);
+}
+
+// The area between the chord u -> v and the arc over it (r^2 (theta - sin theta) / 2 >= 0), into
+// g.segments with the side's sign. Reads g.ux..g.vy.
+void add_segment(Registers& g, const Circle& k, bool ccw, Mode m) {
+  Big& d2 = g.a;  // |v - u|^2
+  sub(g.b, g.vx, g.ux);
+  square(d2, g.b);
+  sub(g.b, g.vy, g.uy);
+  square(g.c, g.b);
+  add(d2, d2, g.c);
+  Big& r2 = g.e;
+  if (m == Mode::Enclosures) set(r2, k.r2_approx().lo(), k.r2_approx().hi());
+  else set(r2, k.r2());
+  // s = sqrt(d2 / (4 r2)), at most 1 (a chord is no longer than the diameter).
+  mpfr_mul_2ui(r2.lo, r2.lo, 2, MPFR_RNDD);
+  mpfr_mul_2ui(r2.hi, r2.hi, 2, MPFR_RNDU);
+  div_positive(g.d, d2, r2);
+  sqrt_nonneg(g.d, g.d);
+  if (mpfr_cmp_ui(g.d.lo, 1) > 0) mpfr_set_ui(g.d.lo, 1, MPFR_RNDD);
+  if (mpfr_cmp_ui(g.d.hi, 1) > 0) mpfr_set_ui(g.d.hi, 1, MPFR_RNDU);
+  copy(g.s, g.d);
+  theta_minus_sin(g, g.s, g.f);  // (uses a, b, c: r2 in e stays)
+  // r^2 f / 2 = (4 r2) f / 8
+  mul(g.b, r2, g.f, g.t);
+  mpfr_div_2ui(g.b.lo, g.b.lo, 3, MPFR_RNDD);
+  mpfr_div_2ui(g.b.hi, g.b.hi, 3, MPFR_RNDU);
+  if (ccw) {
+    add(g.segments, g.segments, g.b);
+  } else {
+    sub(g.segments, g.segments, g.b);
+  }
+}
+
+// The area interval of the sides at g's precision, about the origin o (a double point, any: it
+// only moves the terms).
+void evaluate(Registers& g, const AreaSides& sides, Point o, Mode m, Big& out) {
+  set(g.ox, o.x, o.x);
+  set(g.oy, o.y, o.y);
+  mpfr_set_zero(g.chords.lo, 1);
+  mpfr_set_zero(g.chords.hi, 1);
+  mpfr_set_zero(g.segments.lo, 1);
+  mpfr_set_zero(g.segments.hi, 1);
+  sides([&](const AreaSide& s) {
+    end(g, s.u, m, g.ux, g.uy);
+    end(g, s.v, m, g.vx, g.vy);
+    if (s.circle) add_segment(g, *s.circle, s.ccw, m);
+    // (u - o) x (v - o)
+    sub(g.ux, g.ux, g.ox);
+    sub(g.uy, g.uy, g.oy);
+    sub(g.vx, g.vx, g.ox);
+    sub(g.vy, g.vy, g.oy);
+    mul(g.a, g.ux, g.vy, g.t);
+    mul(g.b, g.vx, g.uy, g.t);
+    sub(g.a, g.a, g.b);
+    add(g.chords, g.chords, g.a);
+  });
+  mpfr_div_2ui(out.lo, g.chords.lo, 1, MPFR_RNDD);
+  mpfr_div_2ui(out.hi, g.chords.hi, 1, MPFR_RNDU);
+  add(out, out, g.segments);
+}
+
+thread_local AreaStats g_stats;
+
+}  // namespace
+
+AreaStats& area_stats() { return g_stats; }
+
+double certified_area(const AreaSides& sides) {
+  ++g_stats.areas;
+  Point o{0, 0};
+  bool any = false;
+  sides([&](const AreaSide& s) {
+    if (!any) o = s.u.point->approx();
+    any = true;
+  });
+  if (!any) return 0;
+  for (int level = 0; level < kLevels; ++level) {
+    Registers& g = registers(level);
+    for (const Mode m : {Mode::Enclosures, Mode::Exact}) {
+      if (m == Mode::Enclosures && level > 0) continue;  // more bits do not narrow an enclosure
+      if (m == Mode::Exact) {
+        if (level == 0) ++g_stats.exact;
+        if (level == 1) ++g_stats.raised;
+      }
+      Big& r = g.result;
+      evaluate(g, sides, o, m, r);
+      const double lo = mpfr_get_d(r.lo, MPFR_RNDN), hi = mpfr_get_d(r.hi, MPFR_RNDN);
+      if (lo == hi) return lo;  // both ends round to it: the exact value does too
+      if (level == kLevels - 1 && m == Mode::Exact) {
+        // The cap: the interval is far narrower than an ulp, so its middle's rounding is a double
+        // next to the exact value (faithful).
+        mpfr_add(g.t, r.lo, r.hi, MPFR_RNDN);
+        mpfr_div_2ui(g.t, g.t, 1, MPFR_RNDN);
+        return mpfr_get_d(g.t, MPFR_RNDN);
+      }
+    }
+  }
+  return 0;  // (not reached)
+}
+
+void cycle_sides(const Arrangement& a, HalfedgeId start, const AreaSideSink& sink) {
+  HalfedgeId h = start;
+  do {
+    const Arrangement::Edge& e = a.edge(Arrangement::edge_of(h));
+    const bool ltr = Arrangement::is_left_to_right(h);
+    const Arrangement::Support& s = a.support(e.support);
+    AreaSide side;
+    side.u.point = &a.vertex(ltr ? e.left : e.right).point;
+    side.v.point = &a.vertex(ltr ? e.right : e.left).point;
+    if (s.is_arc()) {
+      side.circle = s.circle();
+      side.ccw = s.upper() != ltr;  // lower halves run counterclockwise left to right
+    }
+    sink(side);
+    h = a.halfedge(h).next;
+  } while (h != start);
+}
+
+}  // namespace arcsweep::detail
