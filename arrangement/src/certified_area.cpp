@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace arcsweep::detail {
@@ -52,17 +53,31 @@ void sub(Big& r, const Big& a, const Big& b) {
 // r = a * b (r distinct from both); t: scratch of the same precision.
 void mul(Big& r, const Big& a, const Big& b, mpfr_t t) {
   assert(&r != &a && &r != &b);
-  mpfr_mul(r.lo, a.lo, b.lo, MPFR_RNDD);
-  mpfr_mul(r.hi, a.lo, b.lo, MPFR_RNDU);
-  const auto widen = [&](mpfr_srcptr x, mpfr_srcptr y) {
-    mpfr_mul(t, x, y, MPFR_RNDD);
-    if (mpfr_less_p(t, r.lo)) mpfr_set(r.lo, t, MPFR_RNDD);
-    mpfr_mul(t, x, y, MPFR_RNDU);
-    if (mpfr_greater_p(t, r.hi)) mpfr_set(r.hi, t, MPFR_RNDU);
+  // By the signs of the ends (Moore's table): two products unless both intervals hold 0.
+  const int al = mpfr_sgn(a.lo), ah = mpfr_sgn(a.hi), bl = mpfr_sgn(b.lo), bh = mpfr_sgn(b.hi);
+  const auto ends = [&](mpfr_srcptr x0, mpfr_srcptr y0, mpfr_srcptr x1, mpfr_srcptr y1) {
+    mpfr_mul(r.lo, x0, y0, MPFR_RNDD);
+    mpfr_mul(r.hi, x1, y1, MPFR_RNDU);
   };
-  widen(a.lo, b.hi);
-  widen(a.hi, b.lo);
-  widen(a.hi, b.hi);
+  if (al >= 0) {
+    if (bl >= 0) return ends(a.lo, b.lo, a.hi, b.hi);
+    if (bh <= 0) return ends(a.hi, b.lo, a.lo, b.hi);
+    return ends(a.hi, b.lo, a.hi, b.hi);
+  }
+  if (ah <= 0) {
+    if (bl >= 0) return ends(a.lo, b.hi, a.hi, b.lo);
+    if (bh <= 0) return ends(a.hi, b.hi, a.lo, b.lo);
+    return ends(a.lo, b.hi, a.lo, b.lo);
+  }
+  if (bl >= 0) return ends(a.lo, b.hi, a.hi, b.hi);
+  if (bh <= 0) return ends(a.hi, b.lo, a.lo, b.lo);
+  // Both hold 0: the smaller of the two negative products, the larger of the two positive ones.
+  mpfr_mul(r.lo, a.lo, b.hi, MPFR_RNDD);
+  mpfr_mul(t, a.hi, b.lo, MPFR_RNDD);
+  if (mpfr_less_p(t, r.lo)) mpfr_set(r.lo, t, MPFR_RNDD);
+  mpfr_mul(r.hi, a.lo, b.lo, MPFR_RNDU);
+  mpfr_mul(t, a.hi, b.hi, MPFR_RNDU);
+  if (mpfr_greater_p(t, r.hi)) mpfr_set(r.hi, t, MPFR_RNDU);
 }
 // r = a^2 (r distinct from a).
 void square(Big& r, const Big& a) {
@@ -112,6 +127,7 @@ struct Registers {
   Big ux{p}, uy{p}, vx{p}, vy{p};
   Big a{p}, b{p}, c{p}, d{p}, e{p};
   Big s{p}, f{p};  // a circular segment's sin(theta / 2) and theta - sin theta
+  mpz_class X, Y, D;  // a crossing's unreduced fraction
   Big chords{p}, segments{p}, result{p};
   std::vector<std::unique_ptr<Big>> series;  // the circular segment's coefficients (see below)
 };
@@ -145,6 +161,22 @@ void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
   if (m == Mode::Enclosures) {
     set(x, p.x_approx().lo(), p.x_approx().hi());
     set(y, p.y_approx().lo(), p.y_approx().hi());
+    return;
+  }
+  long E = 0;
+  if (p.exact_fraction(g.X, g.Y, g.D, E)) {  // x = X 2^E / D: no gcd, no rationals
+    if (sgn(g.D) < 0) {
+      g.X = -g.X, g.Y = -g.Y, g.D = -g.D;
+    }
+    mpfr_set_z(g.e.lo, g.D.get_mpz_t(), MPFR_RNDD);
+    mpfr_set_z(g.e.hi, g.D.get_mpz_t(), MPFR_RNDU);
+    for (auto [n, out] : {std::pair{&g.X, &x}, std::pair{&g.Y, &y}}) {
+      mpfr_set_z(g.d.lo, n->get_mpz_t(), MPFR_RNDD);
+      mpfr_set_z(g.d.hi, n->get_mpz_t(), MPFR_RNDU);
+      div_positive(*out, g.d, g.e);
+      mpfr_mul_2si(out->lo, out->lo, E, MPFR_RNDD);
+      mpfr_mul_2si(out->hi, out->hi, E, MPFR_RNDU);
+    }
     return;
   }
   const RootPoint::Exact e = p.exact_uncached();
@@ -320,15 +352,26 @@ double certified_area(const AreaSides& sides) {
   ++g_stats.areas;
   Point o{0, 0};
   bool any = false;
+  // Whether the enclosures can decide at all: in doubles (this only picks the stage to start
+  // from), the area's size against how far the enclosures of the constructed ends let it move.
+  double area = 0, spread = 0;
+  const auto width = [](const RootPoint& p) {
+    return p.is_double() ? 0.0 : (p.x_approx().hi() - p.x_approx().lo()) + (p.y_approx().hi() - p.y_approx().lo());
+  };
   sides([&](const AreaSide& s) {
-    if (!any) o = s.u.point->approx();
+    const Point u = s.u.point->approx(), v = s.v.point->approx();
+    if (!any) o = u;
     any = true;
+    const double ux = u.x - o.x, uy = u.y - o.y, vx = v.x - o.x, vy = v.y - o.y;
+    area += ux * vy - vx * uy;
+    spread += width(*s.u.point) * (std::fabs(vx) + std::fabs(vy)) + width(*s.v.point) * (std::fabs(ux) + std::fabs(uy));
   });
   if (!any) return 0;
+  const bool try_enclosures = !(spread > 0x1p-50 * std::fabs(area));
   for (int level = 0; level < kLevels; ++level) {
     Registers& g = registers(level);
     for (const Mode m : {Mode::Enclosures, Mode::Exact}) {
-      if (m == Mode::Enclosures && level > 0) continue;  // more bits do not narrow an enclosure
+      if (m == Mode::Enclosures && (level > 0 || !try_enclosures)) continue;  // more bits do not narrow an enclosure
       if (m == Mode::Exact) {
         if (level == 0) ++g_stats.exact;
         if (level == 1) ++g_stats.raised;

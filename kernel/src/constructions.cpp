@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
@@ -282,6 +283,28 @@ bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y
   });
 }
 
+// The same as unreduced integers: x = X 2^E / D, y = Y 2^E / D (no gcd). false when parallel.
+bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_class& Y, mpz_class& D, long& E) {
+  const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  return dyadic::with_integers(in, 8, [&](const auto* m, long e, auto zero) {
+    using Z = decltype(zero);
+    const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
+    const Z den = ux * vy - uy * vx;
+    if (den == 0) return false;
+    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;
+    const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
+    if constexpr (std::is_same_v<Z, mpz_class>) {
+      X = xn, Y = yn, D = den;
+    } else {
+      dyadic::set_int128(X.get_mpz_t(), xn);
+      dyadic::set_int128(Y.get_mpz_t(), yn);
+      dyadic::set_int128(D.get_mpz_t(), den);
+    }
+    E = e;
+    return true;
+  });
+}
+
 // The exact value of a lazy crossing (made only for lines whose determinant's enclosure excludes
 // zero, so they cross).
 RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
@@ -297,6 +320,9 @@ class LineLineRecipe final : public RootPoint::Recipe {
   LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
   RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
   bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(a_, b_, c_, d_, box); }
+  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
+    return crossing_fraction(a_, b_, c_, d_, X, Y, D, E);
+  }
 
  private:
   Point a_, b_, c_, d_;
@@ -308,6 +334,9 @@ class SharedLinesRecipe final : public RootPoint::Recipe {
   SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) { holds_parts_ = true; }
   RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
   bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
+  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
+    return crossing_fraction(l1_.a(), l1_.b(), l2_.a(), l2_.b(), X, Y, D, E);
+  }
 
  private:
   SharedLine l1_, l2_;

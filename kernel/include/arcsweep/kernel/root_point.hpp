@@ -75,6 +75,13 @@ class RootPoint {
       (void)box;
       return false;
     }
+    /// The exact coordinates as unreduced integers, x = X 2^E / D and y = Y 2^E / D, for recipes
+    /// that have them without a gcd (crossings of two lines); false otherwise. For consumers that
+    /// need many exact points once (areas), not a canonical form.
+    virtual bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const {
+      (void)X, (void)Y, (void)D, (void)E;
+      return false;
+    }
 
    protected:
     virtual Exact compute() const = 0;
@@ -163,6 +170,10 @@ class RootPoint {
   /// The same, without keeping the result when it was not cached (for one-off reads of many
   /// points, such as areas, that should not leave five rationals behind per point).
   Exact exact_uncached() const;
+  /// Recipe::fraction of a constructed point; false for others (and for double points).
+  bool exact_fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const {
+    return rep_ && rep_->fraction(X, Y, D, E);
+  }
   /// The same, without a copy. pre: !is_double().
   const Exact& exact_ref() const { return rep_->get(); }
   /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as
