@@ -191,10 +191,12 @@ class Arrangement {
   /// Whether the curves form closed cycles (at every vertex as many curve ends arrive as leave):
   /// only then are winding numbers and filled areas defined.
   bool closed() const { return closed_; }
-  /// Filled area under a rule; nullopt when !closed().
+  /// Filled area under a rule: the exact value rounded to the nearest double (+-infinity beyond
+  /// the largest; docs/arrangement.md, "Areas"), computed on each call; nullopt when !closed().
   std::optional<double> filled_area(FillRule r) const;
   /// Signed area of face f, counterclockwise positive, inner boundaries subtracted (0 for the
-  /// unbounded face): from the exact geometry (chords and circular segments), rounded. Defined
+  /// unbounded face): the exact value (chords and circular segments of the exact geometry) rounded
+  /// to the nearest double. Defined
   /// whether or not closed(). The areas of all faces are computed on the first call (filled_area
   /// makes that call), once, safely from several threads: a build whose areas nobody asks for
   /// does not pay for them. pre: f is a face of this arrangement.

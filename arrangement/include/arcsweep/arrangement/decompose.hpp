@@ -78,10 +78,10 @@ std::array<Point, 4> corners(const Arrangement& a, const Trapezoid& t);
 /// or one-root, lazy); on an arc at a rational x, a one-root point. nullopt only for an arc at a
 /// one-root x, where the corner is a nested radical (still exactly defined by wall and curve).
 std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, int k);
-/// The area of a piece (floating point, like the face areas: from its corners plus the circular
-/// segments of arc sides).
+/// The area of a piece: the exact value (its exact corners, the circular segments of arc sides)
+/// rounded to the nearest double, like the face areas.
 double area(const Arrangement& a, const Trapezoid& t);
-/// Sum of the areas of the pieces.
+/// The exact sum of the pieces' areas, rounded once (equal to the faces' filled area).
 double total_area(const Arrangement& a, const Decomposition& d);
 /// Whether the piece's top and bottom are both segments.
 bool is_straight(const Arrangement& a, const Trapezoid& t);
