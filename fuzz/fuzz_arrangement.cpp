@@ -2,7 +2,9 @@
 //  * validate(): twin/next/prev/face consistency and Euler's formula;
 //  * the number of vertices equals a brute-force count: the distinct points among all x-monotone
 //    piece ends and all pairwise intersection points of the pieces (exact kernel intersections);
-//  * when the curves are closed: even-odd filled area == sum of |area| of odd faces.
+//  * when the curves are closed: even-odd filled area == sum of |area| of odd faces; and the filled
+//    areas, which are the exact values rounded to nearest, are the same after translating the input
+//    by a power of two (where that is exact) and 4^k times as large after scaling it by 2^k.
 // Any failure aborts.
 #include <algorithm>
 #include <cmath>
@@ -40,6 +42,42 @@ struct Reader : ByteReader {
 
 void check(bool ok) {
   if (!ok) std::abort();
+}
+
+// p mapped by f; false when some coordinate does not map exactly (inexact, or not finite).
+template <class F>
+bool map_exactly(const std::vector<CurveRecord>& in, F f, double radius_scale, std::vector<CurveRecord>& out) {
+  bool exact = true;
+  const auto m = [&](Point p) {
+    double x = 0, y = 0;
+    exact = exact && f(p.x, &x) && f(p.y, &y);
+    return Point{x, y};
+  };
+  out.clear();
+  for (const CurveRecord& c : in) {
+    if (const auto* s = std::get_if<Segment>(&c)) out.push_back(Segment{m(s->source), m(s->target)});
+    else if (const auto* a = std::get_if<ArcRecord>(&c)) out.push_back(ArcRecord{m(a->source), m(a->mid), m(a->target)});
+    else {
+      const auto& k = std::get<CircleRecord>(c);
+      const double r = k.radius * radius_scale;
+      exact = exact && std::isfinite(r) && std::fabs(r) >= 0x1p-1000;
+      out.push_back(CircleRecord{m(k.centre), r});
+    }
+  }
+  return exact;
+}
+
+// The filled areas of a and of the mapped input agree: equal, or 4^k apart, where both are normal
+// doubles (below, a scaled area's rounding differs).
+void check_areas_map(const Arrangement& a, const std::vector<CurveRecord>& mapped, int k) {
+  const Arrangement b = build_arrangement(mapped).value();
+  check(b.closed());
+  for (const FillRule rule : {FillRule::EvenOdd, FillRule::NonZero}) {
+    const double x = *a.filled_area(rule), y = *b.filled_area(rule);
+    const double want = std::ldexp(x, 2 * k);
+    if (x == 0 || std::fabs(x) < 0x1p-900 || std::fabs(want) < 0x1p-900 || !std::isfinite(want)) continue;
+    check(y == want);
+  }
 }
 
 }  // namespace
@@ -93,6 +131,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (a.faces()[f].winding % 2 != 0) odd += std::fabs(a.face_area(FaceId(static_cast<std::uint32_t>(f))));
     const double eo = *a.filled_area(FillRule::EvenOdd);
     check(std::fabs(odd - eo) <= 1e-9 * std::max(1.0, std::fabs(eo)));
+
+    std::vector<CurveRecord> mapped;
+    const int k = static_cast<int>(r.more() ? r.byte() % 81 : 0) - 40;  // scale by 2^k, k in -40 .. 40
+    const auto scale = [k](double v, double* out) {
+      *out = std::ldexp(v, k);
+      return v == 0 || (std::isfinite(*out) && std::fabs(*out) >= 0x1p-1000);
+    };
+    if (map_exactly(curves, scale, std::ldexp(1.0, k), mapped)) check_areas_map(a, mapped, k);
+    const double t = std::ldexp(1.0, r.more() ? r.byte() % 40 : 20);  // translate by 2^0 .. 2^39
+    const auto translate = [t](double v, double* out) {
+      // Exact when TwoSum's error term (Knuth: the rounding error of v + t, itself exact) is 0.
+      const double sum = v + t, back = sum - v;
+      *out = sum;
+      return (v - (sum - back)) + (t - back) == 0;
+    };
+    if (map_exactly(curves, translate, 1.0, mapped)) check_areas_map(a, mapped, 0);
   }
   return 0;
 }

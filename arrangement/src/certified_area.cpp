@@ -135,10 +135,20 @@ struct Registers {
 constexpr int kLevels = 8;  // precisions 128, 256, ..., 16384 bits
 constexpr mpfr_prec_t kFirstPrecision = 128;
 
+// Per thread; when the thread ends, MPFR's own per-thread caches (constants, the pools asin and
+// sin draw from) go with the registers.
+struct Kept {
+  std::unique_ptr<Registers> level[kLevels];
+  ~Kept() {
+    for (auto& r : level) r.reset();
+    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+  }
+};
+
 Registers& registers(int level) {
-  thread_local std::unique_ptr<Registers> kept[kLevels];
-  if (!kept[level]) kept[level] = std::make_unique<Registers>(kFirstPrecision << level);
-  return *kept[level];
+  thread_local Kept kept;
+  if (!kept.level[level]) kept.level[level] = std::make_unique<Registers>(kFirstPrecision << level);
+  return *kept.level[level];
 }
 
 // x = ax + bx sqrt(c), exactly enclosed.
@@ -297,8 +307,13 @@ void add_segment(Registers& g, const Circle& k, bool ccw, Mode m) {
   // s = sqrt(d2 / (4 r2)), at most 1 (a chord is no longer than the diameter).
   mpfr_mul_2ui(r2.lo, r2.lo, 2, MPFR_RNDD);
   mpfr_mul_2ui(r2.hi, r2.hi, 2, MPFR_RNDU);
-  div_positive(g.d, d2, r2);
-  sqrt_nonneg(g.d, g.d);
+  if (mpfr_sgn(r2.lo) > 0) {
+    div_positive(g.d, d2, r2);
+    sqrt_nonneg(g.d, g.d);
+  } else {  // an enclosure of r2 down to 0 (a radius near the smallest doubles): s anywhere in [0, 1]
+    mpfr_set_zero(g.d.lo, 1);
+    mpfr_set_ui(g.d.hi, 1, MPFR_RNDU);
+  }
   if (mpfr_cmp_ui(g.d.lo, 1) > 0) mpfr_set_ui(g.d.lo, 1, MPFR_RNDD);
   if (mpfr_cmp_ui(g.d.hi, 1) > 0) mpfr_set_ui(g.d.hi, 1, MPFR_RNDU);
   copy(g.s, g.d);

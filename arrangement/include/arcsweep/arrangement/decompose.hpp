@@ -103,6 +103,9 @@ struct Triangulation {
 /// An Error (Kind::Unsupported, naming the first such trapezoid) when a piece has an arc side.
 Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d,
                                   TriangleMethod method = TriangleMethod::Monotone);
+/// The area of the triangles as they are (their corners rounded to doubles), summed in doubles: a
+/// check of the output, not the region's area (that is total_area(a, d) or filled_area, exact
+/// values rounded once).
 double total_area(const Triangulation& t);
 
 /// Triangles of the filled region of closed curves under a fill rule, from the records directly:
