@@ -434,6 +434,28 @@ TEST_CASE("the independent checker agrees with the brute force", "[approx][biarc
   }
 }
 
+TEST_CASE("the checker's closed form for a line piece and one segment is the sampled distance", "[approx][biarc]") {
+  // One segment against a line piece: the closed form (largest end-to-segment distance). The same
+  // segment cut in two at its middle goes through the sampling path: both must agree.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-10, 10);
+  for (int k = 0; k < 50; ++k) {
+    Piece p;
+    p.kind = CurveKind::Line;
+    p.from = {u(rng), u(rng)};
+    p.to = {u(rng), u(rng)};
+    const Point a{u(rng), u(rng)}, b{u(rng), u(rng)}, m{(a.x + b.x) / 2, (a.y + b.y) / 2};
+    const double closed = measure_hausdorff(p, {Segment{a, b}});
+    const double sampled = measure_hausdorff(p, {Segment{a, m}, Segment{m, b}}, 4096);
+    CHECK(closed == Approx(sampled).epsilon(1e-6).margin(1e-9));
+  }
+  Piece same;
+  same.kind = CurveKind::Line;
+  same.from = {1, 2};
+  same.to = {3, 5};
+  CHECK(measure_hausdorff(same, {Segment{{1, 2}, {3, 5}}}) == 0);
+}
+
 TEST_CASE("options are checked", "[approx][biarc]") {
   Subpath s;
   Piece p;

@@ -90,6 +90,19 @@ Point piece_point(const Piece& p, double s) {
 
 double measure_hausdorff(const Piece& piece, const std::vector<CurveRecord>& records, int samples) {
   if (records.empty()) return piece.from == piece.to && piece.kind != CurveKind::Circle ? 0 : std::numeric_limits<double>::infinity();
+  // A line piece approximated by one segment (every piece of a polyline under --lines or biarcs):
+  // the distance from a point moving along one segment to the other segment is convex, so each
+  // direction's supremum is at an end: the Hausdorff distance is the largest of the four
+  // end-to-segment distances, in closed form, without sampling.
+  if (piece.kind == CurveKind::Line && records.size() == 1) {
+    if (const auto* seg = std::get_if<Segment>(&records[0])) {
+      const LD d = std::max(std::max(segment_distance(seg->source, seg->target, piece.from),
+                                     segment_distance(seg->source, seg->target, piece.to)),
+                            std::max(segment_distance(piece.from, piece.to, seg->source),
+                                     segment_distance(piece.from, piece.to, seg->target)));
+      return double(d);
+    }
+  }
   samples = std::max(samples, 16);
   double worst = 0;
   // piece -> records
