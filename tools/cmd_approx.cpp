@@ -68,6 +68,7 @@ int run_approx(const ApproxCliOptions& opt) {
               << ", \"proof_rejects\": " << s.proof_rejects << ", \"certify_nodes\": " << s.certify_nodes
               << ", \"unfilled_skipped\": " << scene->unfilled
               << ", \"zero_length_skipped\": " << scene->build.zero_length
+              << ", \"peak_rss_mb\": " << json_number(peak_rss_mb())
               << ", \"closing_segments\": " << scene->build.closing_lines << "}\n";
   } else {
     std::cout << "file          " << opt.input << '\n'

@@ -89,6 +89,7 @@ int run_arrange(const ArrangeOptions& opt) {
               << ", \"faces\": " << a.number_of_faces() << ", \"closed\": " << (a.closed() ? "true" : "false")
               << ", \"area_evenodd\": " << area_json(eo) << ", \"area_nonzero\": " << area_json(nz)
               << ", \"area_positive\": " << area_json(pos) << ", \"area_negative\": " << area_json(neg)
+              << ", \"peak_rss_mb\": " << json_number(peak_rss_mb())
               << ", \"build_ms\": " << json_number(build_ms) << ", \"predicates\": " << fs.calls
               << ", \"exact_fallbacks\": " << fs.exact;
     if (!opt.region.empty())

@@ -235,7 +235,8 @@ int run_decompose(const DecomposeCliOptions& opt) {
               << ", \"area\": " << json_area(area) << ", \"area_faces\": " << json_area(area_faces)
               << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(arrange_ms)
               << ", \"decompose_ms\": " << json_number(decompose_ms)
-              << ", \"triangulate_ms\": " << json_number(triangulate_ms) << ", \"build_ms\": " << json_number(build_ms)
+              << ", \"triangulate_ms\": " << json_number(triangulate_ms) << ", \"peak_rss_mb\": " << json_number(peak_rss_mb())
+              << ", \"build_ms\": " << json_number(build_ms)
               << "}\n";
   } else {
     std::cout << "file            " << opt.input << '\n'

@@ -34,6 +34,8 @@ std::string json_number(double v);
 /// An area as JSON: a number, or the string "overflow" ("-overflow") beyond the largest double
 /// (the library's +-infinity), so that null keeps meaning "no area" (curves not closed).
 std::string json_area(double v);
+/// The process's peak resident memory so far, in MiB (getrusage), for --json.
+double peak_rss_mb();
 /// Whether a path ends in ".svg" (any case).
 bool has_svg_extension(const std::string& path);
 /// A double with `digits` digits after the point, for tables.

@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include <sys/resource.h>
+
 #include "commands.hpp"
 
 namespace arcsweep::cli {
@@ -51,6 +53,12 @@ std::string json_area(double v) {
   if (v == std::numeric_limits<double>::infinity()) return "\"overflow\"";
   if (v == -std::numeric_limits<double>::infinity()) return "\"-overflow\"";
   return json_number(v);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
 bool has_svg_extension(const std::string& path) {
