@@ -392,6 +392,8 @@ class ArrangementBuilder : public SweepVisitor {
 struct Arrangement::AreaCache {
   std::once_flag once;
   std::vector<double> area;
+  std::once_flag filled_once;
+  double filled[4] = {0, 0, 0, 0};  // by FillRule
 };
 
 const std::vector<double>& Arrangement::areas() const {
@@ -420,26 +422,38 @@ std::vector<double> Arrangement::compute_areas() const {
 
 std::optional<double> Arrangement::filled_area(FillRule r) const {
   if (!closed_) return std::nullopt;
-  // The filled faces' boundary, each side once with the filled face on its left: one exact sum
-  // (a sum of the faces' rounded areas would add their roundings).
-  const auto filled = [&](FaceId f) { return f.index != 0 && is_filled(r, faces_[f.index].winding); };
-  return detail::certified_area([&](const detail::AreaSideSink& sink) {
-    for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-      const bool above = filled(halfedges_[2 * i].face), below = filled(halfedges_[2 * i + 1].face);
-      if (above == below) continue;
-      const HalfedgeId h(above ? 2 * i : 2 * i + 1);
-      const Edge& e = edges_[i];
-      const Support& s = supports_[e.support];
-      detail::AreaSide side;
-      side.u.point = &vertices_[(above ? e.left : e.right).index].point;
-      side.v.point = &vertices_[(above ? e.right : e.left).index].point;
-      if (s.is_arc()) {
-        side.circle = s.circle();
-        side.ccw = s.upper() != is_left_to_right(h);
-      }
-      sink(side);
-    }
+  if (!areas_) return 0.0;  // (a default-constructed arrangement: no faces)
+  // All four rules at once, on the first call: each is one exact sum over its filled region's
+  // boundary (not a sum of rounded faces), each edge's exact ends evaluated once for the four.
+  std::call_once(areas_->filled_once, [this] {
+    constexpr FillRule kRules[4] = {FillRule::EvenOdd, FillRule::NonZero, FillRule::Positive, FillRule::Negative};
+    const auto filled = [&](FaceId f, FillRule rule) { return f.index != 0 && is_filled(rule, faces_[f.index].winding); };
+    detail::certified_areas(
+        [&](const detail::AreaSideSink& sink) {
+          for (std::uint32_t i = 0; i < edges_.size(); ++i) {
+            detail::AreaSide side;
+            bool any = false;
+            for (int k = 0; k < 4; ++k) {
+              const bool above = filled(halfedges_[2 * i].face, kRules[k]), below = filled(halfedges_[2 * i + 1].face, kRules[k]);
+              // Left to right with the face above on its left: +1 when only that face is filled.
+              side.weight[k] = static_cast<signed char>(above == below ? 0 : above ? 1 : -1);
+              any = any || above != below;
+            }
+            if (!any) continue;
+            const Edge& e = edges_[i];
+            const Support& s = supports_[e.support];
+            side.u.point = &vertices_[e.left.index].point;
+            side.v.point = &vertices_[e.right.index].point;
+            if (s.is_arc()) {
+              side.circle = s.circle();
+              side.ccw = !s.upper();  // left to right: lower halves run counterclockwise
+            }
+            sink(side);
+          }
+        },
+        4, areas_->filled);
   });
+  return areas_->filled[static_cast<int>(r)];
 }
 
 std::string Arrangement::validate() const {

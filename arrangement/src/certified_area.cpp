@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -114,21 +115,36 @@ struct Registers {
   explicit Registers(mpfr_prec_t prec) : p(prec) {
     mpfr_init2(t, p);
     mpfr_init2(u, p);
+    mpfr_init2(half, p / 2 + 16);
   }
   ~Registers() {
     mpfr_clear(t);
     mpfr_clear(u);
+    mpfr_clear(half);
   }
   Registers(const Registers&) = delete;
   Registers& operator=(const Registers&) = delete;
   mpfr_prec_t p;
   mpfr_t t, u;
+  // asin at about half the precision: a circular segment is a small part of a region's area, so
+  // its bits below half the working precision rarely decide (and a later level has more).
+  mpfr_t half;
   Big ox{p}, oy{p};
   Big ux{p}, uy{p}, vx{p}, vy{p};
   Big a{p}, b{p}, c{p}, d{p}, e{p};
   Big s{p}, f{p};  // a circular segment's sin(theta / 2) and theta - sin theta
   mpz_class X, Y, D;  // a crossing's unreduced fraction
-  Big chords{p}, segments{p}, result{p};
+  Big seg{p}, term{p};
+  Big sum[4] = {Big{p}, Big{p}, Big{p}, Big{p}};
+  // Each circle's exact values as intervals, made once per evaluation (a circle bounds many sides).
+  struct CircleBig {
+    explicit CircleBig(mpfr_prec_t q) : cx(q), cy(q), r2(q) {}
+    Big cx, cy, r2;
+  };
+  std::unordered_map<const Circle*, CircleBig*> circles;
+  std::vector<std::unique_ptr<CircleBig>> circle_pool;
+  std::size_t circles_used = 0;
+  mpz_class cX, cY, cR, cD;  // a circle's integer form
   std::vector<std::unique_ptr<Big>> series;  // the circular segment's coefficients (see below)
 };
 
@@ -196,17 +212,41 @@ void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
   one_root(g, y, e.ay, e.by, g.c);
 }
 
-void circle_values(Registers& g, const Circle& k, Mode m, Big& cx, Big& cy, Big& r2) {
+// q / d (d > 0 after the sign is moved to q), enclosed.
+void quotient(Registers& g, Big& out, mpz_class& q, mpz_class& d) {
+  if (sgn(d) < 0) q = -q, d = -d;
+  mpfr_set_z(g.e.lo, d.get_mpz_t(), MPFR_RNDD);
+  mpfr_set_z(g.e.hi, d.get_mpz_t(), MPFR_RNDU);
+  mpfr_set_z(g.d.lo, q.get_mpz_t(), MPFR_RNDD);
+  mpfr_set_z(g.d.hi, q.get_mpz_t(), MPFR_RNDU);
+  div_positive(out, g.d, g.e);
+}
+
+// A circle's centre and squared radius: from its enclosures, or exactly (from its integer form
+// for circles through three points: no gcd, nothing cached in the circle), once per evaluation.
+const Registers::CircleBig& circle_values(Registers& g, const Circle& k, Mode m) {
+  const auto found = g.circles.find(&k);
+  if (found != g.circles.end()) return *found->second;
+  if (g.circles_used == g.circle_pool.size()) g.circle_pool.push_back(std::make_unique<Registers::CircleBig>(g.p));
+  Registers::CircleBig& c = *g.circle_pool[g.circles_used++];
+  g.circles.emplace(&k, &c);
   if (m == Mode::Enclosures) {
-    set(cx, k.cx_approx().lo(), k.cx_approx().hi());
-    set(cy, k.cy_approx().lo(), k.cy_approx().hi());
-    set(r2, k.r2_approx().lo(), k.r2_approx().hi());
+    set(c.cx, k.cx_approx().lo(), k.cx_approx().hi());
+    set(c.cy, k.cy_approx().lo(), k.cy_approx().hi());
+    set(c.r2, k.r2_approx().lo(), k.r2_approx().hi());
+  } else if (!k.has_exact() && k.integer_form(g.cX, g.cY, g.cR, g.cD)) {
+    mpz_class d = g.cD;
+    quotient(g, c.cx, g.cX, d);
+    d = g.cD;
+    quotient(g, c.cy, g.cY, d);
+    d = g.cD * g.cD;
+    quotient(g, c.r2, g.cR, d);
   } else {
-    set(cx, k.cx());
-    set(cy, k.cy());
-    set(r2, k.r2());
+    set(c.cx, k.cx());
+    set(c.cy, k.cy());
+    set(c.r2, k.r2());
   }
-  (void)g;
+  return c;
 }
 
 // A side's end: the point, or the curve at the point's x.
@@ -228,25 +268,28 @@ void end(Registers& g, const AreaEnd& e, Mode m, Big& x, Big& y) {
     return;
   }
   // y = cy +- sqrt(r2 - (x - cx)^2) on the upper (+) or lower half.
-  circle_values(g, *e.on->circle(), m, g.a, g.b, g.c);
-  sub(g.d, x, g.a);
+  const Registers::CircleBig& c = circle_values(g, *e.on->circle(), m);
+  sub(g.d, x, c.cx);
   square(g.e, g.d);
-  sub(g.c, g.c, g.e);
+  sub(g.c, c.r2, g.e);
   sqrt_nonneg(g.c, g.c);
   if (e.on->upper()) {
-    add(y, g.b, g.c);
+    add(y, c.cy, g.c);
   } else {
-    sub(y, g.b, g.c);
+    sub(y, c.cy, g.c);
   }
 }
 
 // theta - sin theta for theta = 2 asin s, s in [0, 1]: 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3),
-// every term positive. For s <= 1/16 the series, with its tail bounded: the terms after the K-th
-// shrink by s^2 <= 2^-8 each, so their sum is below term_K / (1 - 2^-8) (a proven bound, not a
-// tolerance); above, theta and sin theta themselves (theta - sin theta is increasing on [0, pi]).
+// every term positive. For s <= 1/2 the series, with its tail bounded: the terms after the K-th
+// shrink by s^2 <= 2^-bits each, so their sum is below term_K / (1 - 2^-bits) (a proven bound, not
+// a tolerance); above, from asin (theta - sin theta is increasing on [0, pi]).
 void theta_minus_sin(Registers& g, const Big& s, Big& f) {
-  if (mpfr_cmp_d(s.hi, 1.0 / 16) <= 0) {
-    const int K = static_cast<int>(g.p / 8) + 2;
+  // Bits each further term gains: -2 log2 s, at least 8, 4 or 2 below 1/16, 1/4, 1/2. (The series
+  // costs fewer operations than two asin calls up to s = 1/2, theta = 60 degrees.)
+  const int bits = mpfr_cmp_d(s.hi, 1.0 / 16) <= 0 ? 8 : mpfr_cmp_d(s.hi, 0.25) <= 0 ? 4 : mpfr_cmp_d(s.hi, 0.5) <= 0 ? 2 : 0;
+  if (bits > 0) {
+    const int K = static_cast<int>(g.p) / bits + 2;
     while (static_cast<int>(g.series.size()) < K + 1) {
       const int k = static_cast<int>(g.series.size());
       // c_k = C(2k, k) / (4^k (2k + 3)), exactly enclosed.
@@ -267,10 +310,12 @@ void theta_minus_sin(Registers& g, const Big& s, Big& f) {
       mul(g.b, f, g.a, g.t);
       add(f, g.b, *g.series[static_cast<std::size_t>(k)]);
     }
-    // Tail: sum_{k >= K} c_k s^(2k) <= c_K sigma^K / (1 - 2^-8), added to the upper end.
+    // Tail: sum_{k >= K} c_k s^(2k) <= c_K sigma^K / (1 - 2^-bits) (c_k decreases, sigma <=
+    // 2^-bits), added to the upper end.
     mpfr_pow_ui(g.u, g.a.hi, static_cast<unsigned long>(K), MPFR_RNDU);
     mpfr_mul(g.u, g.u, g.series[static_cast<std::size_t>(K)]->hi, MPFR_RNDU);
-    mpfr_mul_d(g.u, g.u, 256.0 / 255.0, MPFR_RNDU);
+    const double q = std::ldexp(1.0, -bits);
+    mpfr_div_d(g.u, g.u, 1 - q, MPFR_RNDU);  // 1 - 2^-bits is a double exactly
     mpfr_add(f.hi, f.hi, g.u, MPFR_RNDU);
     // times 4 s^3
     square(g.b, s);
@@ -280,21 +325,25 @@ void theta_minus_sin(Registers& g, const Big& s, Big& f) {
     mpfr_mul_2ui(f.hi, g.b.hi, 2, MPFR_RNDU);
     return;
   }
-  // theta = 2 asin(s), increasing in s; f = theta - sin theta, increasing in theta.
-  mpfr_asin(g.t, s.lo, MPFR_RNDD);
-  mpfr_mul_2ui(g.t, g.t, 1, MPFR_RNDD);
-  mpfr_sin(g.u, g.t, MPFR_RNDU);
-  mpfr_sub(f.lo, g.t, g.u, MPFR_RNDD);
-  if (mpfr_sgn(f.lo) < 0) mpfr_set_zero(f.lo, 1);
-  mpfr_asin(g.t, s.hi, MPFR_RNDU);
-  mpfr_mul_2ui(g.t, g.t, 1, MPFR_RNDU);
-  mpfr_sin(g.u, g.t, MPFR_RNDD);
-  mpfr_sub(f.hi, g.t, g.u, MPFR_RNDU);
+  // theta - sin theta = 2 (asin s - s sqrt(1 - s^2)) (sin theta = 2 s cos(theta / 2)): one
+  // transcendental function per end instead of two; asin is increasing, the rest an interval.
+  square(g.a, s);
+  mpfr_ui_sub(g.b.lo, 1, g.a.hi, MPFR_RNDD);  // 1 - s^2
+  mpfr_ui_sub(g.b.hi, 1, g.a.lo, MPFR_RNDU);
+  sqrt_nonneg(g.b, g.b);
+  mul(g.c, s, g.b, g.t);  // s sqrt(1 - s^2)
+  mpfr_asin(g.half, s.lo, MPFR_RNDD);
+  mpfr_sub(f.lo, g.half, g.c.hi, MPFR_RNDD);
+  mpfr_asin(g.half, s.hi, MPFR_RNDU);
+  mpfr_sub(f.hi, g.half, g.c.lo, MPFR_RNDU);
+  if (mpfr_sgn(f.lo) < 0) mpfr_set_zero(f.lo, 1);  // (it is >= 0)
+  mpfr_mul_2ui(f.lo, f.lo, 1, MPFR_RNDD);
+  mpfr_mul_2ui(f.hi, f.hi, 1, MPFR_RNDU);
 }
 
-// The area between the chord u -> v and the arc over it (r^2 (theta - sin theta) / 2 >= 0), into
-// g.segments with the side's sign. Reads g.ux..g.vy.
-void add_segment(Registers& g, const Circle& k, bool ccw, Mode m) {
+// The area between the chord u -> v and the arc over it (r^2 (theta - sin theta) / 2 >= 0), with
+// the side's sign, into g.seg. Reads g.ux..g.vy.
+void segment_term(Registers& g, const Circle& k, bool ccw, Mode m) {
   Big& d2 = g.a;  // |v - u|^2
   sub(g.b, g.vx, g.ux);
   square(d2, g.b);
@@ -302,8 +351,7 @@ void add_segment(Registers& g, const Circle& k, bool ccw, Mode m) {
   square(g.c, g.b);
   add(d2, d2, g.c);
   Big& r2 = g.e;
-  if (m == Mode::Enclosures) set(r2, k.r2_approx().lo(), k.r2_approx().hi());
-  else set(r2, k.r2());
+  copy(r2, circle_values(g, k, m).r2);
   // s = sqrt(d2 / (4 r2)), at most 1 (a chord is no longer than the diameter).
   mpfr_mul_2ui(r2.lo, r2.lo, 2, MPFR_RNDD);
   mpfr_mul_2ui(r2.hi, r2.hi, 2, MPFR_RNDU);
@@ -320,41 +368,48 @@ void add_segment(Registers& g, const Circle& k, bool ccw, Mode m) {
   theta_minus_sin(g, g.s, g.f);  // (uses a, b, c: r2 in e stays)
   // r^2 f / 2 = (4 r2) f / 8
   mul(g.b, r2, g.f, g.t);
-  mpfr_div_2ui(g.b.lo, g.b.lo, 3, MPFR_RNDD);
-  mpfr_div_2ui(g.b.hi, g.b.hi, 3, MPFR_RNDU);
   if (ccw) {
-    add(g.segments, g.segments, g.b);
-  } else {
-    sub(g.segments, g.segments, g.b);
+    mpfr_div_2ui(g.seg.lo, g.b.lo, 3, MPFR_RNDD);
+    mpfr_div_2ui(g.seg.hi, g.b.hi, 3, MPFR_RNDU);
+  } else {  // -(r2 f / 8)
+    mpfr_div_2ui(g.seg.lo, g.b.hi, 3, MPFR_RNDU);
+    mpfr_div_2ui(g.seg.hi, g.b.lo, 3, MPFR_RNDD);
+    mpfr_neg(g.seg.lo, g.seg.lo, MPFR_RNDD);
+    mpfr_neg(g.seg.hi, g.seg.hi, MPFR_RNDU);
   }
 }
 
-// The area interval of the sides at g's precision, about the origin o (a double point, any: it
-// only moves the terms).
-void evaluate(Registers& g, const AreaSides& sides, Point o, Mode m, Big& out) {
+// The sums' intervals at g's precision, about the origin o (a double point, any: it only moves
+// the terms), into g.sum[0 .. n).
+void evaluate(Registers& g, const AreaSides& sides, int n, Point o, Mode m) {
   set(g.ox, o.x, o.x);
   set(g.oy, o.y, o.y);
-  mpfr_set_zero(g.chords.lo, 1);
-  mpfr_set_zero(g.chords.hi, 1);
-  mpfr_set_zero(g.segments.lo, 1);
-  mpfr_set_zero(g.segments.hi, 1);
+  for (int k = 0; k < n; ++k) {
+    mpfr_set_zero(g.sum[k].lo, 1);
+    mpfr_set_zero(g.sum[k].hi, 1);
+  }
+  g.circles.clear();
+  g.circles_used = 0;
   sides([&](const AreaSide& s) {
     end(g, s.u, m, g.ux, g.uy);
     end(g, s.v, m, g.vx, g.vy);
-    if (s.circle) add_segment(g, *s.circle, s.ccw, m);
-    // (u - o) x (v - o)
+    // term = ((u - o) x (v - o)) / 2 + the circular segment
+    if (s.circle) segment_term(g, *s.circle, s.ccw, m);
     sub(g.ux, g.ux, g.ox);
     sub(g.uy, g.uy, g.oy);
     sub(g.vx, g.vx, g.ox);
     sub(g.vy, g.vy, g.oy);
     mul(g.a, g.ux, g.vy, g.t);
     mul(g.b, g.vx, g.uy, g.t);
-    sub(g.a, g.a, g.b);
-    add(g.chords, g.chords, g.a);
+    sub(g.term, g.a, g.b);
+    mpfr_div_2ui(g.term.lo, g.term.lo, 1, MPFR_RNDD);
+    mpfr_div_2ui(g.term.hi, g.term.hi, 1, MPFR_RNDU);
+    if (s.circle) add(g.term, g.term, g.seg);
+    for (int k = 0; k < n; ++k) {
+      if (s.weight[k] > 0) add(g.sum[k], g.sum[k], g.term);
+      else if (s.weight[k] < 0) sub(g.sum[k], g.sum[k], g.term);
+    }
   });
-  mpfr_div_2ui(out.lo, g.chords.lo, 1, MPFR_RNDD);
-  mpfr_div_2ui(out.hi, g.chords.hi, 1, MPFR_RNDU);
-  add(out, out, g.segments);
 }
 
 thread_local AreaStats g_stats;
@@ -364,12 +419,19 @@ thread_local AreaStats g_stats;
 AreaStats& area_stats() { return g_stats; }
 
 double certified_area(const AreaSides& sides) {
+  double out = 0;
+  certified_areas(sides, 1, &out);
+  return out;
+}
+
+void certified_areas(const AreaSides& sides, int n, double* out) {
+  assert(n >= 1 && n <= 4);
   ++g_stats.areas;
   Point o{0, 0};
   bool any = false;
   // Whether the enclosures can decide at all: in doubles (this only picks the stage to start
-  // from), the area's size against how far the enclosures of the constructed ends let it move.
-  double area = 0, spread = 0;
+  // from), each sum's size against how far the enclosures of the constructed ends let it move.
+  double area[4] = {0, 0, 0, 0}, spread = 0;
   const auto width = [](const RootPoint& p) {
     return p.is_double() ? 0.0 : (p.x_approx().hi() - p.x_approx().lo()) + (p.y_approx().hi() - p.y_approx().lo());
   };
@@ -378,33 +440,47 @@ double certified_area(const AreaSides& sides) {
     if (!any) o = u;
     any = true;
     const double ux = u.x - o.x, uy = u.y - o.y, vx = v.x - o.x, vy = v.y - o.y;
-    area += ux * vy - vx * uy;
+    for (int k = 0; k < n; ++k) area[k] += s.weight[k] * (ux * vy - vx * uy);
     spread += width(*s.u.point) * (std::fabs(vx) + std::fabs(vy)) + width(*s.v.point) * (std::fabs(ux) + std::fabs(uy));
   });
-  if (!any) return 0;
-  const bool try_enclosures = !(spread > 0x1p-50 * std::fabs(area));
-  for (int level = 0; level < kLevels; ++level) {
+  bool decided[4] = {false, false, false, false};
+  int left = n;
+  if (!any) {
+    for (int k = 0; k < n; ++k) out[k] = 0;
+    return;
+  }
+  bool try_enclosures = false;
+  for (int k = 0; k < n; ++k) try_enclosures = try_enclosures || !(spread > 0x1p-50 * std::fabs(area[k]));
+  for (int level = 0; level < kLevels && left > 0; ++level) {
     Registers& g = registers(level);
     for (const Mode m : {Mode::Enclosures, Mode::Exact}) {
+      if (left == 0) break;
       if (m == Mode::Enclosures && (level > 0 || !try_enclosures)) continue;  // more bits do not narrow an enclosure
       if (m == Mode::Exact) {
         if (level == 0) ++g_stats.exact;
         if (level == 1) ++g_stats.raised;
       }
-      Big& r = g.result;
-      evaluate(g, sides, o, m, r);
-      const double lo = mpfr_get_d(r.lo, MPFR_RNDN), hi = mpfr_get_d(r.hi, MPFR_RNDN);
-      if (lo == hi) return lo;  // both ends round to it: the exact value does too
-      if (level == kLevels - 1 && m == Mode::Exact) {
-        // The cap: the interval is far narrower than an ulp, so its middle's rounding is a double
-        // next to the exact value (faithful).
-        mpfr_add(g.t, r.lo, r.hi, MPFR_RNDN);
-        mpfr_div_2ui(g.t, g.t, 1, MPFR_RNDN);
-        return mpfr_get_d(g.t, MPFR_RNDN);
+      evaluate(g, sides, n, o, m);
+      for (int k = 0; k < n; ++k) {
+        if (decided[k]) continue;
+        const Big& r = g.sum[k];
+        const double lo = mpfr_get_d(r.lo, MPFR_RNDN), hi = mpfr_get_d(r.hi, MPFR_RNDN);
+        if (lo == hi) {  // both ends round to it: the exact value does too
+          out[k] = lo;
+        } else if (level == kLevels - 1 && m == Mode::Exact) {
+          // The cap: the interval is far narrower than an ulp, so its middle's rounding is a
+          // double next to the exact value (faithful).
+          mpfr_add(g.t, r.lo, r.hi, MPFR_RNDN);
+          mpfr_div_2ui(g.t, g.t, 1, MPFR_RNDN);
+          out[k] = mpfr_get_d(g.t, MPFR_RNDN);
+        } else {
+          continue;
+        }
+        decided[k] = true;
+        --left;
       }
     }
   }
-  return 0;  // (not reached)
 }
 
 void cycle_sides(const Arrangement& a, HalfedgeId start, const AreaSideSink& sink) {

@@ -33,6 +33,9 @@ struct AreaSide {
   AreaEnd u, v;
   const Circle* circle = nullptr;
   bool ccw = false;
+  /// For certified_areas: the side's weight (+1, -1 or 0) in each of the sums; certified_area
+  /// reads weight[0] only.
+  signed char weight[4] = {1, 0, 0, 0};
 };
 
 using AreaSideSink = std::function<void(const AreaSide&)>;
@@ -41,6 +44,9 @@ using AreaSides = std::function<void(const AreaSideSink&)>;
 
 /// The region's area rounded to the nearest double (see the top of this file).
 double certified_area(const AreaSides& sides);
+/// n <= 4 such sums at once, side k counted weight[k] times in sum k (one pass evaluates each
+/// side's exact ends once for all of them), into out[0 .. n).
+void certified_areas(const AreaSides& sides, int n, double* out);
 
 /// How many evaluations needed the points' exact values, and how many went past the first
 /// exact precision (for tests and benchmarks: the cost of exact areas). Per thread.
