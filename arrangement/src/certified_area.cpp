@@ -13,7 +13,7 @@ namespace arcsweep::detail {
 namespace {
 
 // A closed interval [lo, hi] of MPFR numbers. Every operation below rounds lo down and hi up, so
-// the exact value of what it computes lies inside (interval arithmetic: certified, no tolerance).
+// the exact value of what it computes lies inside: certified interval arithmetic.
 struct Big {
   mpfr_t lo, hi;
   explicit Big(mpfr_prec_t p) {
@@ -282,8 +282,8 @@ void end(Registers& g, const AreaEnd& e, Mode m, Big& x, Big& y) {
 
 // theta - sin theta for theta = 2 asin s, s in [0, 1]: 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3),
 // every term positive. For s <= 1/2 the series, with its tail bounded: the terms after the K-th
-// shrink by s^2 <= 2^-bits each, so their sum is below term_K / (1 - 2^-bits) (a proven bound, not
-// a tolerance); above, from asin (theta - sin theta is increasing on [0, pi]).
+// shrink by s^2 <= 2^-bits each, so their sum is below term_K / (1 - 2^-bits), a certified bound
+// added to the upper end; above, from asin (theta - sin theta is increasing on [0, pi]).
 void theta_minus_sin(Registers& g, const Big& s, Big& f) {
   // Bits each further term gains: -2 log2 s, at least 8, 4 or 2 below 1/16, 1/4, 1/2. (The series
   // costs fewer operations than two asin calls up to s = 1/2, theta = 60 degrees.)
@@ -429,8 +429,9 @@ void certified_areas(const AreaSides& sides, int n, double* out) {
   ++g_stats.areas;
   Point o{0, 0};
   bool any = false;
-  // Whether the enclosures can decide at all: in doubles (this only picks the stage to start
-  // from), each sum's size against how far the enclosures of the constructed ends let it move.
+  // Whether the enclosures can decide at all: in doubles, each sum's size against how far the
+  // enclosures of the constructed ends let it move. This only picks the stage to start from (the
+  // 2^-50 below is a cost heuristic, not a bound: every stage's answer is certified).
   double area[4] = {0, 0, 0, 0}, spread = 0;
   const auto width = [](const RootPoint& p) {
     return p.is_double() ? 0.0 : (p.x_approx().hi() - p.x_approx().lo()) + (p.y_approx().hi() - p.y_approx().lo());
