@@ -431,24 +431,16 @@ std::optional<double> Arrangement::filled_area(FillRule r) const {
     detail::certified_areas(
         [&](const detail::AreaSideSink& sink) {
           for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-            detail::AreaSide side;
+            // Left to right (half-edge 2i), the face above on its left.
+            detail::AreaSide side = detail::halfedge_side(*this, HalfedgeId(2 * i));
             bool any = false;
             for (int k = 0; k < 4; ++k) {
               const bool above = filled(halfedges_[2 * i].face, kRules[k]), below = filled(halfedges_[2 * i + 1].face, kRules[k]);
-              // Left to right with the face above on its left: +1 when only that face is filled.
+              // +1 when only the face above is filled, -1 when only the one below.
               side.weight[k] = static_cast<signed char>(above == below ? 0 : above ? 1 : -1);
               any = any || above != below;
             }
-            if (!any) continue;
-            const Edge& e = edges_[i];
-            const Support& s = supports_[e.support];
-            side.u.point = &vertices_[e.left.index].point;
-            side.v.point = &vertices_[e.right.index].point;
-            if (s.is_arc()) {
-              side.circle = s.circle();
-              side.ccw = !s.upper();  // left to right: lower halves run counterclockwise
-            }
-            sink(side);
+            if (any) sink(side);
           }
         },
         4, areas_->filled);

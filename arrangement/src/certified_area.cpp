@@ -176,6 +176,23 @@ void one_root(Registers& g, Big& x, const Rational& a, const Rational& b, const 
   add(x, x, g.d);
 }
 
+// q / d for integers (d != 0), enclosed.
+void quotient(Registers& g, Big& out, const mpz_class& q, const mpz_class& d) {
+  mpfr_set_z(g.e.lo, d.get_mpz_t(), MPFR_RNDD);
+  mpfr_set_z(g.e.hi, d.get_mpz_t(), MPFR_RNDU);
+  mpfr_set_z(g.d.lo, q.get_mpz_t(), MPFR_RNDD);
+  mpfr_set_z(g.d.hi, q.get_mpz_t(), MPFR_RNDU);
+  if (sgn(d) < 0) {  // q / d = (-q) / (-d): negate both intervals, [lo, hi] -> [-hi, -lo] (exact)
+    mpfr_swap(g.e.lo, g.e.hi);
+    mpfr_neg(g.e.lo, g.e.lo, MPFR_RNDD);
+    mpfr_neg(g.e.hi, g.e.hi, MPFR_RNDU);
+    mpfr_swap(g.d.lo, g.d.hi);
+    mpfr_neg(g.d.lo, g.d.lo, MPFR_RNDD);
+    mpfr_neg(g.d.hi, g.d.hi, MPFR_RNDU);
+  }
+  div_positive(out, g.d, g.e);
+}
+
 // The coordinates of an exact point.
 void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
   if (p.is_double()) {
@@ -191,15 +208,8 @@ void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
   }
   long E = 0;
   if (p.exact_fraction(g.X, g.Y, g.D, E)) {  // x = X 2^E / D: no gcd, no rationals
-    if (sgn(g.D) < 0) {
-      g.X = -g.X, g.Y = -g.Y, g.D = -g.D;
-    }
-    mpfr_set_z(g.e.lo, g.D.get_mpz_t(), MPFR_RNDD);
-    mpfr_set_z(g.e.hi, g.D.get_mpz_t(), MPFR_RNDU);
     for (auto [n, out] : {std::pair{&g.X, &x}, std::pair{&g.Y, &y}}) {
-      mpfr_set_z(g.d.lo, n->get_mpz_t(), MPFR_RNDD);
-      mpfr_set_z(g.d.hi, n->get_mpz_t(), MPFR_RNDU);
-      div_positive(*out, g.d, g.e);
+      quotient(g, *out, *n, g.D);
       mpfr_mul_2si(out->lo, out->lo, E, MPFR_RNDD);
       mpfr_mul_2si(out->hi, out->hi, E, MPFR_RNDU);
     }
@@ -210,16 +220,6 @@ void point(Registers& g, const RootPoint& p, Mode m, Big& x, Big& y) {
   sqrt_nonneg(g.c, g.c);
   one_root(g, x, e.ax, e.bx, g.c);
   one_root(g, y, e.ay, e.by, g.c);
-}
-
-// q / d (d > 0 after the sign is moved to q), enclosed.
-void quotient(Registers& g, Big& out, mpz_class& q, mpz_class& d) {
-  if (sgn(d) < 0) q = -q, d = -d;
-  mpfr_set_z(g.e.lo, d.get_mpz_t(), MPFR_RNDD);
-  mpfr_set_z(g.e.hi, d.get_mpz_t(), MPFR_RNDU);
-  mpfr_set_z(g.d.lo, q.get_mpz_t(), MPFR_RNDD);
-  mpfr_set_z(g.d.hi, q.get_mpz_t(), MPFR_RNDU);
-  div_positive(out, g.d, g.e);
 }
 
 // A circle's centre and squared radius: from its enclosures, or exactly (from its integer form
@@ -235,12 +235,10 @@ const Registers::CircleBig& circle_values(Registers& g, const Circle& k, Mode m)
     set(c.cy, k.cy_approx().lo(), k.cy_approx().hi());
     set(c.r2, k.r2_approx().lo(), k.r2_approx().hi());
   } else if (!k.has_exact() && k.integer_form(g.cX, g.cY, g.cR, g.cD)) {
-    mpz_class d = g.cD;
-    quotient(g, c.cx, g.cX, d);
-    d = g.cD;
-    quotient(g, c.cy, g.cY, d);
-    d = g.cD * g.cD;
-    quotient(g, c.r2, g.cR, d);
+    quotient(g, c.cx, g.cX, g.cD);
+    quotient(g, c.cy, g.cY, g.cD);
+    g.cD *= g.cD;
+    quotient(g, c.r2, g.cR, g.cD);
   } else {
     set(c.cx, k.cx());
     set(c.cy, k.cy());
@@ -412,11 +410,7 @@ void evaluate(Registers& g, const AreaSides& sides, int n, Point o, Mode m) {
   });
 }
 
-thread_local AreaStats g_stats;
-
 }  // namespace
-
-AreaStats& area_stats() { return g_stats; }
 
 double certified_area(const AreaSides& sides) {
   double out = 0;
@@ -426,7 +420,6 @@ double certified_area(const AreaSides& sides) {
 
 void certified_areas(const AreaSides& sides, int n, double* out) {
   assert(n >= 1 && n <= 4);
-  ++g_stats.areas;
   Point o{0, 0};
   bool any = false;
   // Whether the enclosures can decide at all: in doubles, each sum's size against how far the
@@ -457,10 +450,6 @@ void certified_areas(const AreaSides& sides, int n, double* out) {
     for (const Mode m : {Mode::Enclosures, Mode::Exact}) {
       if (left == 0) break;
       if (m == Mode::Enclosures && (level > 0 || !try_enclosures)) continue;  // more bits do not narrow an enclosure
-      if (m == Mode::Exact) {
-        if (level == 0) ++g_stats.exact;
-        if (level == 1) ++g_stats.raised;
-      }
       evaluate(g, sides, n, o, m);
       for (int k = 0; k < n; ++k) {
         if (decided[k]) continue;
@@ -484,20 +473,24 @@ void certified_areas(const AreaSides& sides, int n, double* out) {
   }
 }
 
+AreaSide halfedge_side(const Arrangement& a, HalfedgeId h) {
+  const Arrangement::Edge& e = a.edge(Arrangement::edge_of(h));
+  const bool ltr = Arrangement::is_left_to_right(h);
+  const Arrangement::Support& s = a.support(e.support);
+  AreaSide side;
+  side.u.point = &a.vertex(ltr ? e.left : e.right).point;
+  side.v.point = &a.vertex(ltr ? e.right : e.left).point;
+  if (s.is_arc()) {
+    side.circle = s.circle();
+    side.ccw = s.upper() != ltr;  // lower halves run counterclockwise left to right
+  }
+  return side;
+}
+
 void cycle_sides(const Arrangement& a, HalfedgeId start, const AreaSideSink& sink) {
   HalfedgeId h = start;
   do {
-    const Arrangement::Edge& e = a.edge(Arrangement::edge_of(h));
-    const bool ltr = Arrangement::is_left_to_right(h);
-    const Arrangement::Support& s = a.support(e.support);
-    AreaSide side;
-    side.u.point = &a.vertex(ltr ? e.left : e.right).point;
-    side.v.point = &a.vertex(ltr ? e.right : e.left).point;
-    if (s.is_arc()) {
-      side.circle = s.circle();
-      side.ccw = s.upper() != ltr;  // lower halves run counterclockwise left to right
-    }
-    sink(side);
+    sink(halfedge_side(a, h));
     h = a.halfedge(h).next;
   } while (h != start);
 }

@@ -48,13 +48,8 @@ double certified_area(const AreaSides& sides);
 /// side's exact ends once for all of them), into out[0 .. n).
 void certified_areas(const AreaSides& sides, int n, double* out);
 
-/// How many evaluations needed the points' exact values, and how many went past the first
-/// exact precision (for tests and benchmarks: the cost of exact areas). Per thread.
-struct AreaStats {
-  std::size_t areas = 0, exact = 0, raised = 0;
-};
-AreaStats& area_stats();
-
+/// Half-edge h as a side (the face on its left), from its origin to its target.
+AreaSide halfedge_side(const Arrangement& a, HalfedgeId h);
 /// The sides of one cycle of half-edges (the face on their left).
 void cycle_sides(const Arrangement& a, HalfedgeId start, const AreaSideSink& sink);
 

@@ -82,12 +82,7 @@ std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::functi
     } while (h != start);
     // Signed area: the exact value of the cycle, rounded.
     cycle.area = detail::certified_area([&](const detail::AreaSideSink& sink) {
-      for (const RegionCurve& c : cycle.curves) {
-        const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(c.halfedge)).support);
-        detail::AreaSide side{{&a.vertex(c.source).point, nullptr}, {&a.vertex(c.target).point, nullptr}, s.circle(), false};
-        side.ccw = s.is_arc() && s.upper() != Arrangement::is_left_to_right(c.halfedge);
-        sink(side);
-      }
+      for (const RegionCurve& c : cycle.curves) sink(detail::halfedge_side(a, c.halfedge));
     });
     cycles.push_back(std::move(cycle));
   }
