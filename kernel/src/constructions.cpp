@@ -261,39 +261,42 @@ class LineAtXRecipe final : public RootPoint::Recipe {
   RootPoint p_;
 };
 
-// The crossing of the line through a and b with the line through c and d, exactly; false when they
-// are parallel (or one line). x = a.x + l (b.x - a.x), l = ((c - a) x (d - c)) / ((b - a) x (d - c)),
-// on integers: the eight coordinates are integers times 2^E (dyadic.hpp), so the formula needs one
-// gcd per coordinate at the end instead of one per rational operation (a fifth of the work).
-bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
+// The crossing of the line through a and b with the line through c and d on integers: the eight
+// coordinates are integers times 2^E (dyadic.hpp), x = a.x + l (b.x - a.x),
+// l = ((c - a) x (d - c)) / ((b - a) x (d - c)), so x = xn 2^E / den and y = yn 2^E / den. Calls
+// emit(xn, yn, den, E) with Int128s for grid-like inputs (|u|, |v| < 2^32: den, num < 2^65, and
+// m[0] den + num ux, each term below 2^97, below 2^98), mpz_class otherwise; false when the lines
+// are parallel (or one line).
+template <class Emit>
+bool crossing_integers(Point a, Point b, Point c, Point d, Emit&& emit) {
   const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
   return dyadic::with_integers(in, 8, [&](const auto* m, long E, auto zero) {
-    using Z = decltype(zero);  // Int128 for grid-like inputs: |u|, |v| < 2^32, den, num < 2^65
-    const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
-    const Z den = ux * vy - uy * vx;
-    if (den == 0) return false;
-    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;  // l = num / den
-    // m[0] den + num ux: in 128 bits each term is below 2^97, the sum below 2^98.
-    const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
-    dyadic::set_quotient(*x, xn, den);
-    dyadic::set_quotient(*y, yn, den);
-    dyadic::scale2(*x, E);
-    dyadic::scale2(*y, E);
-    return true;
-  });
-}
-
-// The same as unreduced integers: x = X 2^E / D, y = Y 2^E / D (no gcd). false when parallel.
-bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_class& Y, mpz_class& D, long& E) {
-  const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
-  return dyadic::with_integers(in, 8, [&](const auto* m, long e, auto zero) {
     using Z = decltype(zero);
     const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
     const Z den = ux * vy - uy * vx;
     if (den == 0) return false;
-    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;
+    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;  // l = num / den
     const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
-    if constexpr (std::is_same_v<Z, mpz_class>) {
+    emit(xn, yn, den, E);
+    return true;
+  });
+}
+
+// The crossing exactly, canonical: one gcd per coordinate at the end instead of one per rational
+// operation (a fifth of the work).
+bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
+  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long E) {
+    dyadic::set_quotient(*x, xn, den);
+    dyadic::set_quotient(*y, yn, den);
+    dyadic::scale2(*x, E);
+    dyadic::scale2(*y, E);
+  });
+}
+
+// The same as unreduced integers: x = X 2^E / D, y = Y 2^E / D (no gcd).
+bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_class& Y, mpz_class& D, long& E) {
+  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long e) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(den)>, mpz_class>) {
       X = xn, Y = yn, D = den;
     } else {
       dyadic::set_int128(X.get_mpz_t(), xn);
@@ -301,7 +304,6 @@ bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_cla
       dyadic::set_int128(D.get_mpz_t(), den);
     }
     E = e;
-    return true;
   });
 }
 
