@@ -19,6 +19,7 @@
 
 #include "sweep.hpp"  // (internal: arrangement/src)
 
+#include "../tests/arrangement_families.hpp"
 #include "byte_reader.hpp"
 
 using namespace arcsweep;
@@ -44,26 +45,21 @@ void check(bool ok) {
   if (!ok) std::abort();
 }
 
-// p mapped by f; false when some coordinate does not map exactly (inexact, or not finite).
+// The input with every point mapped by f (circles' radii times radius_scale); false when some
+// coordinate or radius does not map exactly (f says so for coordinates).
 template <class F>
 bool map_exactly(const std::vector<CurveRecord>& in, F f, double radius_scale, std::vector<CurveRecord>& out) {
   bool exact = true;
-  const auto m = [&](Point p) {
+  out = families::map_points(in, [&](Point p) {
     double x = 0, y = 0;
     exact = exact && f(p.x, &x) && f(p.y, &y);
     return Point{x, y};
-  };
-  out.clear();
-  for (const CurveRecord& c : in) {
-    if (const auto* s = std::get_if<Segment>(&c)) out.push_back(Segment{m(s->source), m(s->target)});
-    else if (const auto* a = std::get_if<ArcRecord>(&c)) out.push_back(ArcRecord{m(a->source), m(a->mid), m(a->target)});
-    else {
-      const auto& k = std::get<CircleRecord>(c);
-      const double r = k.radius * radius_scale;
-      exact = exact && std::isfinite(r) && std::fabs(r) >= 0x1p-1000;
-      out.push_back(CircleRecord{m(k.centre), r});
+  });
+  for (CurveRecord& c : out)
+    if (auto* k = std::get_if<CircleRecord>(&c)) {
+      k->radius *= radius_scale;
+      exact = exact && std::isfinite(k->radius) && std::fabs(k->radius) >= 0x1p-1000;
     }
-  }
   return exact;
 }
 
