@@ -411,11 +411,14 @@ double Arrangement::face_area(FaceId f) const {
 
 std::vector<double> Arrangement::compute_areas() const {
   std::vector<double> area(faces_.size(), 0.0);
+  detail::VertexWords words(*this);
   for (std::uint32_t f = 1; f < faces_.size(); ++f) {
-    area[f] = detail::certified_area([&](const detail::AreaSideSink& sink) {
-      detail::cycle_sides(*this, faces_[f].outer, sink);
-      for (const HalfedgeId h : holes(FaceId(f))) detail::cycle_sides(*this, h, sink);
-    });
+    area[f] = detail::certified_area(
+        [&](const detail::AreaSideSink& sink) {
+          detail::cycle_sides(*this, faces_[f].outer, sink);
+          for (const HalfedgeId h : holes(FaceId(f))) detail::cycle_sides(*this, h, sink);
+        },
+        &words);
   }
   return area;
 }
@@ -428,6 +431,7 @@ std::optional<double> Arrangement::filled_area(FillRule r) const {
   std::call_once(areas_->filled_once, [this] {
     constexpr FillRule kRules[4] = {FillRule::EvenOdd, FillRule::NonZero, FillRule::Positive, FillRule::Negative};
     const auto filled = [&](FaceId f, FillRule rule) { return f.index != 0 && is_filled(rule, faces_[f.index].winding); };
+    detail::VertexWords words(*this);
     detail::certified_areas(
         [&](const detail::AreaSideSink& sink) {
           for (std::uint32_t i = 0; i < edges_.size(); ++i) {
@@ -443,7 +447,7 @@ std::optional<double> Arrangement::filled_area(FillRule r) const {
             if (any) sink(side);
           }
         },
-        4, areas_->filled);
+        4, areas_->filled, &words);
   });
   return areas_->filled[static_cast<int>(r)];
 }

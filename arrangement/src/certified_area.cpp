@@ -2,9 +2,15 @@
 
 #include <mpfr.h>
 
+#include <arcsweep/kernel/double_word.hpp>
+
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -410,16 +416,320 @@ void evaluate(Registers& g, const AreaSides& sides, int n, Point o, Mode m) {
   });
 }
 
+// The double-word stage (kernel/double_word.hpp): every term in about 106 bits with a certified
+// error bound, no allocation. It decides the rounding of most regions; where it cannot (a point or
+// circle without a double-word formula, a bound too wide, an arc wider than 60 degrees) the MPFR
+// stages above take over.
+
+// Coefficients of two series as double words (to_double_word): c_k = C(2k, k) / (4^k (2k + 1 +
+// 2 shift)), shift 1 for theta_minus_sin's, 0 for asin x = x sum_k c_k x^(2k).
+constexpr int kSeriesTerms = 40;
+std::vector<dw::Num> coefficients(int shift) {
+  std::vector<dw::Num> c(kSeriesTerms);
+  for (int k = 0; k < kSeriesTerms; ++k) {
+    mpz_class binom, den = 2 * k + 1 + 2 * shift;
+    mpz_bin_uiui(binom.get_mpz_t(), static_cast<unsigned long>(2 * k), static_cast<unsigned long>(k));
+    mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
+    Rational q(binom, den);
+    q.canonicalize();
+    c[static_cast<std::size_t>(k)] = to_double_word(q);
+  }
+  return c;
+}
+
+// Circles' double-word values (Circle::double_word) about one origin, in one evaluation: a small
+// direct-mapped table, since a circle bounds several sides (both sides of an edge, the corners of
+// trapezoids on it).
+class CircleWords {
+ public:
+  explicit CircleWords(Point o) : origin_(o) {}
+  bool get(const Circle& k, dw::Num* x, dw::Num* y, dw::Num* r) {
+    Slot& s = slots_[(reinterpret_cast<std::uintptr_t>(&k) >> 4) % kSlots];
+    if (s.circle != &k) {
+      s.circle = &k;
+      s.has = k.double_word(origin_, &s.cx, &s.cy, &s.r2);
+    }
+    *x = s.cx, *y = s.cy, *r = s.r2;
+    return s.has;
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 64;
+  struct Slot {
+    const Circle* circle = nullptr;
+    dw::Num cx, cy, r2;
+    bool has = false;
+  };
+  Point origin_;
+  Slot slots_[kSlots];
+};
+
+// An upper bound of the exact number x stands for (kGrow covers the two roundings: certified).
+double upper(const dw::Num& x) { return (std::fabs(x.hi) + std::fabs(x.lo) + x.err) * dw::detail::kGrow; }
+
+// sum_k c_k t^k for the exact t >= 0 that t stands for, t <= 2^-b with b >= 4; false otherwise. The
+// terms shrink by t at least (c_k decreases), so those from the K-th on sum to below
+// c_K t^K / (1 - t) <= 2 c_K 2^-bK, under 2^-110 of the first: a certified bound added to err.
+bool series(const std::vector<dw::Num>& c, const dw::Num& t, dw::Num* out) {
+  int e = 0;
+  std::frexp(upper(t), &e);  // t < 2^e
+  const int b = -e;
+  if (b < 4) return false;
+  const int K = (112 + b - 1) / b + 1;  // <= 30
+  assert(K < kSeriesTerms);
+  dw::Num f = c[static_cast<std::size_t>(K - 1)];
+  for (int k = K - 2; k >= 0; --k) f = f * t + c[static_cast<std::size_t>(k)];
+  f.err += std::ldexp(2 * c[static_cast<std::size_t>(K)].hi, -b * K) * dw::detail::kGrow;  // the certified tail
+  *out = f;
+  return true;
+}
+
+// Twice the area between the chord u -> v (about the origin of words) and its arc: r^2 (theta - sin theta), theta the
+// arc's angle (at most pi: sides are x-monotone), s = sin(theta / 2) = d / (2r) for the chord d.
+// - s^2 <= 2^-8: d^2 s f(s^2), theta - sin theta = 4 s^3 f(s^2) by theta_minus_sin's series,
+//   every term positive (no cancellation however flat the arc), at most 15 terms.
+// - above: theta = 32 asin(sin(theta / 32)), halving the angle four times by
+//   sin^2(a / 2) = sin^2 a / (2 (1 + cos a)), and sin theta = 2 s cos(theta / 2), where
+//   cos(theta / 2) = |m - c| / r for the chord's middle m (no cancellation near a half circle);
+//   asin's series on sin^2(theta / 32) <= 2^-6 takes at most 20 terms. theta - sin theta loses
+//   at most 9 of the 106 bits to cancellation (theta^2 / 6 >= 2^-9 here).
+bool segment_dw(const dw::Num& ux, const dw::Num& uy, const dw::Num& vx, const dw::Num& vy, const Circle& k,
+                CircleWords& words, dw::Num* out) {
+  static const std::vector<dw::Num> theta_terms = coefficients(1), asin_terms = coefficients(0);
+  dw::Num cx, cy, r2;
+  if (!words.get(k, &cx, &cy, &r2)) return false;
+  const dw::Num ex = vx - ux, ey = vy - uy;
+  const dw::Num d2 = ex * ex + ey * ey;
+  const dw::Num sigma = d2 / dw::scaled(r2, 2);  // s^2
+  if (!dw::ok(sigma) || !(sigma.hi > 0)) return false;
+  dw::Num f;
+  if (upper(sigma) <= 0x1p-8) {  // (which formula: both are certified)
+    if (!series(theta_terms, sigma, &f)) return false;
+    *out = d2 * dw::sqrt(sigma) * f;
+    return dw::ok(*out);
+  }
+  const dw::Num mx = dw::scaled(ux + vx, -1) - cx, my = dw::scaled(uy + vy, -1) - cy;
+  const dw::Num half_cos = dw::sqrt((mx * mx + my * my) / r2);  // cos(theta / 2)
+  dw::Num h = sigma, cos_a = half_cos;  // sin^2 and cos of the angle a, from theta / 2 down
+  for (int i = 0; i < 4; ++i) {
+    h = h / dw::scaled(dw::exact(1) + cos_a, 1);
+    if (i < 3) cos_a = dw::sqrt(dw::exact(1) - h);
+  }
+  if (!series(asin_terms, h, &f)) return false;
+  const dw::Num theta = dw::scaled(dw::sqrt(h) * f, 5);
+  *out = r2 * (theta - dw::scaled(dw::sqrt(sigma) * half_cos, 1));
+  return dw::ok(*out);
+}
+
+// A side's end minus o (words' origin when words is given).
+bool end_dw(const AreaEnd& e, Point o, VertexWords* words, CircleWords& circles, dw::Num* x, dw::Num* y) {
+  if (!(words && e.vertex != AreaEnd::kNoVertex ? words->get(e, x, y) : e.point->double_word(o, x, y))) return false;
+  if (!e.on) return true;
+  if (!e.on->is_arc()) {
+    const Point a = e.on->a(), b = e.on->b();
+    *y = dw::line_at_x(a.x, a.y, b.x, b.y, o.x, o.y, *x);
+    return dw::ok(*y);
+  }
+  dw::Num cx, cy, r2;
+  if (!circles.get(*e.on->circle(), &cx, &cy, &r2)) return false;
+  *y = dw::circle_at_x(cx, cy, r2, e.on->upper() ? 1 : -1, *x);
+  return dw::ok(*y);
+}
+
+// Twice each sum, about o (words' origin when words is given), into sum[0 .. n); false when some
+// side has no double-word form. With errors, each side's error bound is appended to it (in the
+// order of the sides); sides i with skip[i] are left out.
+bool evaluate_dw(const AreaSides& sides, int n, Point o, VertexWords* words, dw::Num* sum,
+                 std::vector<double>* errors = nullptr, const std::vector<char>* skip = nullptr) {
+  bool good = true;
+  for (int k = 0; k < n; ++k) sum[k] = dw::exact(0);
+  // Several sums: one per pattern of weights (3^n of them), each side added once, the patterns
+  // into the sums at the end.
+  constexpr int kPatterns = 81;
+  dw::Num pattern[kPatterns];
+  bool used[kPatterns] = {};
+  std::size_t i = 0;
+  CircleWords circles(o);
+  sides([&](const AreaSide& s) {
+    if (!good || (skip && (*skip)[i++])) return;
+    dw::Num ux, uy, vx, vy, seg;
+    if (!end_dw(s.u, o, words, circles, &ux, &uy) || !end_dw(s.v, o, words, circles, &vx, &vy) ||
+        (s.circle && !segment_dw(ux, uy, vx, vy, *s.circle, circles, &seg))) {
+      good = false;
+      return;
+    }
+    dw::Num term = ux * vy - vx * uy;
+    if (s.circle) term = s.ccw ? term + seg : term - seg;
+    if (errors) errors->push_back(term.err);
+    if (n == 1) {
+      if (s.weight[0] > 0) sum[0] = sum[0] + term;
+      else if (s.weight[0] < 0) sum[0] = sum[0] - term;
+      return;
+    }
+    int p = 0;
+    for (int k = n - 1; k >= 0; --k) p = 3 * p + s.weight[k] + 1;
+    pattern[p] = used[p] ? pattern[p] + term : term;
+    used[p] = true;
+  });
+  if (n > 1) {
+    for (int p = 0; p < kPatterns; ++p) {
+      if (!used[p]) continue;
+      for (int k = 0, q = p; k < n; ++k, q /= 3) {
+        if (q % 3 == 2) sum[k] = sum[k] + pattern[p];
+        else if (q % 3 == 0) sum[k] = sum[k] - pattern[p];
+      }
+    }
+  }
+  return good;
+}
+
+// Half the smaller of the gaps between h and its neighbours (exact).
+double half_gap(double h) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double below = std::fabs(h - std::nextafter(h, 0.0)), above = std::fabs(std::nextafter(h, h > 0 ? inf : -inf) - h);
+  return std::min(below, above) / 2;
+}
+
+// The double nearest to the number s stands for, when s's bound proves it (false otherwise).
+bool rounded_dw(const dw::Num& s, double* out) {
+  if (s.hi == 0 && s.lo == 0 && s.err == 0) {  // no operation: a sum of no terms
+    *out = 0;
+    return true;
+  }
+  if (!dw::ok(s)) return false;
+  const double h = s.hi;
+  // Zero, or near the subnormals (where kAbs would dominate): left to the MPFR stages. This only
+  // picks the stage; it is not a bound.
+  if (!(std::fabs(h) > 0x1p-960)) return false;
+  // Closer to h than half the smaller gap to its neighbours: rounds to h (no tie).
+  if (!((std::fabs(s.lo) + s.err) * dw::detail::kGrow < half_gap(h))) return false;  // (kGrow: certified)
+  *out = h;
+  return true;
+}
+
+thread_local AreaStages stages_used = AreaStages::All;
+thread_local AreaStageCounts counts;
+
+// The mixed stage, for sums the double-word stage (about origin d) left undecided because a few
+// sides' bounds are wide (a crossing of nearly tangent curves, a corner where an arc is nearly
+// vertical): those sides in MPFR from their exact values, the others' double-word sum as an
+// interval beside them. A side is exact here when its bound exceeds its share of a quarter of
+// the smallest half-gap among the undecided sums; when more than an eighth of the sides are (a
+// sum far smaller than its terms), the MPFR stages take the whole region instead.
+void mixed_stage(const AreaSides& sides, int n, Point d, VertexWords* words, const dw::Num* twice,
+                 const std::vector<double>& errors, bool* decided, double* out, int& left) {
+  double target = std::numeric_limits<double>::infinity();  // in units of twice the area
+  for (int k = 0; k < n; ++k) {
+    if (decided[k]) continue;
+    if (!dw::ok(twice[k]) || !(std::fabs(twice[k].hi) > 0x1p-900)) return;  // (as in rounded_dw: picks a stage)
+    target = std::min(target, half_gap(twice[k].hi) / 4);
+  }
+  const double share = target / static_cast<double>(errors.size());
+  std::vector<char> exact_side(errors.size());
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < errors.size(); ++i) count += (exact_side[i] = errors[i] > share ? 1 : 0);
+  if (count == 0 || count > errors.size() / 8 + 4) return;
+  dw::Num rest[4];  // twice the sums of the other sides
+  if (!evaluate_dw(sides, n, d, words, rest, nullptr, &exact_side)) return;
+  const AreaSides chosen = [&](const AreaSideSink& sink) {
+    std::size_t i = 0;
+    sides([&](const AreaSide& s) {
+      if (exact_side[i++]) sink(s);
+    });
+  };
+  for (int level = 0; level < 2 && left > 0; ++level) {
+    Registers& g = registers(level);
+    evaluate(g, chosen, n, d, Mode::Exact);
+    for (int k = 0; k < n; ++k) {
+      if (decided[k]) continue;
+      Big& r = g.sum[k];
+      // r + rest / 2, rest within [hi + lo - err, hi + lo + err], rounded outwards.
+      mpfr_set_d(g.t, rest[k].hi, MPFR_RNDD);
+      mpfr_add_d(g.t, g.t, rest[k].lo, MPFR_RNDD);
+      mpfr_sub_d(g.t, g.t, rest[k].err, MPFR_RNDD);
+      mpfr_div_2ui(g.t, g.t, 1, MPFR_RNDD);
+      mpfr_add(r.lo, r.lo, g.t, MPFR_RNDD);
+      mpfr_set_d(g.u, rest[k].hi, MPFR_RNDU);
+      mpfr_add_d(g.u, g.u, rest[k].lo, MPFR_RNDU);
+      mpfr_add_d(g.u, g.u, rest[k].err, MPFR_RNDU);
+      mpfr_div_2ui(g.u, g.u, 1, MPFR_RNDU);
+      mpfr_add(r.hi, r.hi, g.u, MPFR_RNDU);
+      const double lo = mpfr_get_d(r.lo, MPFR_RNDN), hi = mpfr_get_d(r.hi, MPFR_RNDN);
+      if (lo != hi) continue;  // both ends round to it: the exact value does too
+      out[k] = lo;
+      decided[k] = true;
+      --left;
+      ++counts.mixed;
+    }
+  }
+}
+
 }  // namespace
 
-double certified_area(const AreaSides& sides) {
+void set_area_stages(AreaStages stages) { stages_used = stages; }
+AreaStageCounts area_stage_counts() { return counts; }
+
+VertexWords::VertexWords(const Arrangement& a)
+    : entries_(static_cast<Entry*>(std::calloc(a.number_of_vertices() + 1, sizeof(Entry)))) {
+  static_assert(std::is_trivially_copyable_v<Entry>);
+  if (!entries_) throw std::bad_alloc();
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  for (std::uint32_t v = 0; v < a.number_of_vertices(); ++v) {
+    const Point p = a.vertex(VertexId(v)).point.approx();
+    if (v == 0 || p.x < x0) x0 = p.x;
+    if (v == 0 || p.x > x1) x1 = p.x;
+    if (v == 0 || p.y < y0) y0 = p.y;
+    if (v == 0 || p.y > y1) y1 = p.y;
+  }
+  origin_ = {x0 / 2 + x1 / 2, y0 / 2 + y1 / 2};
+}
+
+bool VertexWords::get(const AreaEnd& e, dw::Num* x, dw::Num* y) {
+  if (e.point->is_double()) return e.point->double_word(origin_, x, y);  // (exact, two additions)
+  Entry& k = entries_[e.vertex];
+  if (k.state == 0) k.state = e.point->double_word(origin_, &k.x, &k.y) ? 1 : -1;
+  *x = k.x;
+  *y = k.y;
+  return k.state > 0;
+}
+
+double certified_area(const AreaSides& sides, VertexWords* words) {
   double out = 0;
-  certified_areas(sides, 1, &out);
+  certified_areas(sides, 1, &out, words);
   return out;
 }
 
-void certified_areas(const AreaSides& sides, int n, double* out) {
+void certified_areas(const AreaSides& sides, int n, double* out, VertexWords* words) {
   assert(n >= 1 && n <= 4);
+  bool decided[4] = {false, false, false, false};
+  int left = n;
+  const auto settle = [&](int k, double v, long& counter) {
+    out[k] = v;
+    decided[k] = true;
+    --left;
+    ++counter;
+  };
+  // The double-word stage about origin d (words' when w is given): each sum's rounding decided by
+  // its bound, or left to what follows. twice and errors keep what the mixed stage needs.
+  const bool use_dw = stages_used == AreaStages::All;
+  thread_local std::vector<double> errors;
+  dw::Num twice[4];
+  Point d{0, 0};
+  VertexWords* dw_words = nullptr;
+  const auto double_words = [&](Point origin, VertexWords* w) {
+    errors.clear();
+    d = origin;
+    dw_words = w;
+    if (!evaluate_dw(sides, n, origin, w, twice, &errors)) return false;
+    for (int k = 0; k < n; ++k) {
+      double v = 0;
+      if (!decided[k] && rounded_dw(dw::scaled(twice[k], -1), &v)) settle(k, v, counts.double_word);
+    }
+    return true;
+  };
+  bool has_form = true;  // every side has a double-word form
+  if (use_dw && words) has_form = double_words(words->origin(), words);
+  if (left == 0) return;
   Point o{0, 0};
   bool any = false;
   // Whether the enclosures can decide at all: in doubles, each sum's size against how far the
@@ -437,12 +747,15 @@ void certified_areas(const AreaSides& sides, int n, double* out) {
     for (int k = 0; k < n; ++k) area[k] += s.weight[k] * (ux * vy - vx * uy);
     spread += width(*s.u.point) * (std::fabs(vx) + std::fabs(vy)) + width(*s.v.point) * (std::fabs(ux) + std::fabs(uy));
   });
-  bool decided[4] = {false, false, false, false};
-  int left = n;
   if (!any) {
     for (int k = 0; k < n; ++k) out[k] = 0;
     return;
   }
+  // About the region's own first point: its terms as small as they can be.
+  if (use_dw && has_form) has_form = double_words(o, nullptr);
+  if (left == 0) return;
+  if (use_dw && has_form) mixed_stage(sides, n, d, dw_words, twice, errors, decided, out, left);
+  if (left == 0) return;
   bool try_enclosures = false;
   for (int k = 0; k < n; ++k) try_enclosures = try_enclosures || !(spread > 0x1p-50 * std::fabs(area[k]));
   for (int level = 0; level < kLevels && left > 0; ++level) {
@@ -468,6 +781,7 @@ void certified_areas(const AreaSides& sides, int n, double* out) {
         }
         decided[k] = true;
         --left;
+        ++counts.multiple_precision;
       }
     }
   }
@@ -478,8 +792,10 @@ AreaSide halfedge_side(const Arrangement& a, HalfedgeId h) {
   const bool ltr = Arrangement::is_left_to_right(h);
   const Arrangement::Support& s = a.support(e.support);
   AreaSide side;
-  side.u.point = &a.vertex(ltr ? e.left : e.right).point;
-  side.v.point = &a.vertex(ltr ? e.right : e.left).point;
+  side.u.vertex = (ltr ? e.left : e.right).index;
+  side.v.vertex = (ltr ? e.right : e.left).index;
+  side.u.point = &a.vertex(VertexId(side.u.vertex)).point;
+  side.v.point = &a.vertex(VertexId(side.v.vertex)).point;
   if (s.is_arc()) {
     side.circle = s.circle();
     side.ccw = s.upper() != ltr;  // lower halves run counterclockwise left to right

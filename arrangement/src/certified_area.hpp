@@ -4,18 +4,28 @@
 // The exact area of a region is a sum over its boundary, traversed with the region on the left, of
 // shoelace terms (u x v) / 2 of exact ends u, v (rational or one-root points; a trapezoid's corner
 // on an arc may be a nested radical) and, for arcs, circular segments r^2 (theta - sin theta) / 2.
-// certified_area() evaluates that sum in interval arithmetic (MPFR, outward rounding) at rising
-// precision (Ziv's strategy) until both ends of the interval round to the same double: the
-// result is the exact value rounded to nearest. First from the points' certified enclosures (no
-// exact arithmetic: enough wherever the points are doubles or the region is large next to the
-// enclosures), then from their exact values. Where the precision cap cannot decide (an exact
-// value on a rounding boundary that the terms reach only in the limit) the result is a double
-// next to it (faithful). Beyond DBL_MAX the result is +-infinity; below the smallest normal
-// double, the nearest subnormal or zero.
+// certified_area() evaluates that sum in stages, each certified, until one proves which double the
+// exact value rounds to:
+// 1. double words with error bounds (kernel/double_word.hpp): each point from its construction's
+//    formula on doubles, about 106 bits; decides almost every region, with no allocation;
+// 2. mixed: where a few sides' bounds are wide (nearly tangent crossings), those sides exactly in
+//    MPFR and the others' double-word sum as an interval beside them;
+// 3. interval arithmetic (MPFR, outward rounding) at rising precision (Ziv's strategy), first from
+//    the points' certified enclosures, then from their exact values, until both ends of the
+//    interval round to the same double.
+// The result is the exact value rounded to nearest. Where the precision cap cannot decide (an
+// exact value on a rounding boundary that the terms reach only in the limit) the result is a
+// double next to it (faithful). Beyond DBL_MAX the result is +-infinity; below the smallest
+// normal double, the nearest subnormal or zero.
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
 #include <functional>
+#include <memory>
+#include <new>
 
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/kernel/double_word.hpp>
 
 namespace arcsweep::detail {
 
@@ -25,6 +35,8 @@ namespace arcsweep::detail {
 struct AreaEnd {
   const RootPoint* point = nullptr;
   const Arrangement::Support* on = nullptr;  ///< null: `point` itself; else the curve at point's x
+  std::uint32_t vertex = kNoVertex;          ///< the arrangement's vertex `point` is, if known
+  static constexpr std::uint32_t kNoVertex = 0xffffffffu;
 };
 
 /// A side from u to v with the region on its left: a segment (circle == nullptr) or an arc of
@@ -38,15 +50,53 @@ struct AreaSide {
   signed char weight[4] = {1, 0, 0, 0};
 };
 
+/// The double-word coordinates of an arrangement's vertices about one origin, each computed on its
+/// first use: a cache for one computation over many sides that share vertices (one thread).
+class VertexWords {
+ public:
+  /// About the middle of the vertices' bounding box (any double point would be exact; one near
+  /// the vertices keeps the terms small).
+  explicit VertexWords(const Arrangement& a);
+  Point origin() const { return origin_; }
+  /// The coordinates of end e's point minus origin(); false when it has no double-word form.
+  /// pre: e.vertex is a vertex of the arrangement.
+  bool get(const AreaEnd& e, dw::Num* x, dw::Num* y);
+
+ private:
+  struct Entry {
+    dw::Num x, y;
+    signed char state;  // 0 not yet computed, 1 computed, -1 no double-word form
+  };
+  struct Free {
+    void operator()(Entry* e) const { std::free(e); }
+  };
+  Point origin_;
+  // Zeroed by calloc (state 0), not by a loop: pages of entries never read are never touched.
+  std::unique_ptr<Entry[], Free> entries_;
+};
+
 using AreaSideSink = std::function<void(const AreaSide&)>;
 /// Calls its argument once per side of the region (it is called once per precision tried).
 using AreaSides = std::function<void(const AreaSideSink&)>;
 
-/// The region's area rounded to the nearest double (see the top of this file).
-double certified_area(const AreaSides& sides);
+/// The region's area rounded to the nearest double (see the top of this file). With `words`, the
+/// double-word stage first reads vertices from it (ends with a vertex), then, where that does not
+/// decide, evaluates the region about an origin of its own.
+double certified_area(const AreaSides& sides, VertexWords* words = nullptr);
 /// n <= 4 such sums at once, side k counted weight[k] times in sum k (one pass evaluates each
 /// side's exact ends once for all of them), into out[0 .. n).
-void certified_areas(const AreaSides& sides, int n, double* out);
+void certified_areas(const AreaSides& sides, int n, double* out, VertexWords* words = nullptr);
+
+/// Which stages decide the sums (for tests, which compare them): all of them (the double-word stage
+/// first), or the MPFR stages only. Per thread.
+enum class AreaStages { All, MultiplePrecisionOnly };
+void set_area_stages(AreaStages stages);
+/// Sums decided on this thread so far: by the double-word stage, by the mixed stage (a few sides
+/// exactly, the rest in double words) and by the MPFR stages.
+struct AreaStageCounts {
+  long double_word = 0, mixed = 0, multiple_precision = 0;
+};
+AreaStageCounts area_stage_counts();
 
 /// Half-edge h as a side (the face on its left), from its origin to its target.
 AreaSide halfedge_side(const Arrangement& a, HalfedgeId h);

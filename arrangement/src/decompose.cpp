@@ -385,8 +385,8 @@ detail::AreaEnd corner_end(const Arrangement& a, const Trapezoid& t, int k) {
   const std::uint32_t e = corner_edge(t, k).index;
   const VertexId u = corner_wall(t, k);
   const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
-  if (w != kNone) return detail::AreaEnd{&a.vertex(VertexId(w)).point, nullptr};
-  return detail::AreaEnd{&a.vertex(u).point, &a.support(a.edges()[e].support)};
+  if (w != kNone) return detail::AreaEnd{&a.vertex(VertexId(w)).point, nullptr, w};
+  return detail::AreaEnd{&a.vertex(u).point, &a.support(a.edges()[e].support), u.index};
 }
 
 // The four sides of a piece, counterclockwise: bottom left to right, right wall up, top right to
@@ -409,9 +409,12 @@ double area(const Arrangement& a, const Trapezoid& t) {
 
 double total_area(const Arrangement& a, const Decomposition& d) {
   // One exact sum over every piece's sides (from their exact corners), rounded once.
-  return detail::certified_area([&](const detail::AreaSideSink& sink) {
-    for (const Trapezoid& t : d.trapezoids) trapezoid_sides(a, t, sink);
-  });
+  detail::VertexWords words(a);
+  return detail::certified_area(
+      [&](const detail::AreaSideSink& sink) {
+        for (const Trapezoid& t : d.trapezoids) trapezoid_sides(a, t, sink);
+      },
+      &words);
 }
 
 bool is_straight(const Arrangement& a, const Trapezoid& t) {

@@ -65,6 +65,7 @@ std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::functi
   for (std::uint32_t f = 1; f < a.number_of_faces(); ++f) boundary.in[f] = selected(FaceId(f)) ? 1 : 0;
   std::vector<char> used(a.number_of_halfedges(), 0);
   std::vector<RegionCycle> cycles;
+  detail::VertexWords words(a);
   for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
     const HalfedgeId start(i);
     if (used[i] || !boundary(start)) continue;
@@ -81,9 +82,11 @@ std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::functi
       h = n;
     } while (h != start);
     // Signed area: the exact value of the cycle, rounded.
-    cycle.area = detail::certified_area([&](const detail::AreaSideSink& sink) {
-      for (const RegionCurve& c : cycle.curves) sink(detail::halfedge_side(a, c.halfedge));
-    });
+    cycle.area = detail::certified_area(
+        [&](const detail::AreaSideSink& sink) {
+          for (const RegionCurve& c : cycle.curves) sink(detail::halfedge_side(a, c.halfedge));
+        },
+        &words);
     cycles.push_back(std::move(cycle));
   }
   return cycles;

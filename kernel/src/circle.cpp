@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include <arcsweep/kernel/double_word.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
 #include "dyadic.hpp"
@@ -18,9 +19,12 @@ Circle::Circle(Rational cx, Rational cy, Rational r2) {
 }
 
 Circle::Circle(Point centre, double radius)
-    : Circle(Rational(centre.x), Rational(centre.y), Rational(radius) * Rational(radius)) {}
+    : Circle(Rational(centre.x), Rational(centre.y), Rational(radius) * Rational(radius)) {
+  p_[0] = centre;
+  radius_ = radius;
+}
 
-Circle::Circle(const Circle& o) : first_(o.first_), through_(o.through_) {
+Circle::Circle(const Circle& o) : first_(o.first_), through_(o.through_), radius_(o.radius_) {
   for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
   if (const Exact* e = o.known()) {
     exact_ = std::make_unique<Exact>(*e);
@@ -31,7 +35,7 @@ Circle::Circle(const Circle& o) : first_(o.first_), through_(o.through_) {
 
 // Moving from a circle other threads read is a race anyway: no synchronisation here.
 Circle::Circle(Circle&& o) noexcept
-    : first_(o.first_), through_(o.through_), exact_(std::move(o.exact_)), tight_(o.tight_) {
+    : first_(o.first_), through_(o.through_), radius_(o.radius_), exact_(std::move(o.exact_)), tight_(o.tight_) {
   for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
   state_.store(o.state_.load(std::memory_order_relaxed), std::memory_order_relaxed);
   o.state_.store(kLazy, std::memory_order_relaxed);
@@ -46,6 +50,7 @@ Circle& Circle::operator=(Circle&& o) noexcept {
   if (this != &o) {
     for (int i = 0; i < 3; ++i) p_[i] = o.p_[i];
     through_ = o.through_;
+    radius_ = o.radius_;
     exact_ = std::move(o.exact_);
     tight_ = o.tight_;
     first_ = o.first_;
@@ -61,6 +66,27 @@ void Circle::set_exact(Rational cx, Rational cy, Rational r2) const {
   tight_ = Enclosures{enclose(cx), enclose(cy), enclose(r2)};
   exact_ = std::make_unique<Exact>(Exact{std::move(cx), std::move(cy), std::move(r2)});
   state_.store(kExact, std::memory_order_release);
+}
+
+bool Circle::double_word(Point o, dw::Num* cx, dw::Num* cy, dw::Num* r2) const {
+  using dw::diff;
+  if (radius_ != 0) {
+    *cx = diff(p_[0].x, o.x);
+    *cy = diff(p_[0].y, o.y);
+    *r2 = dw::exact(radius_) * dw::exact(radius_);
+  } else if (through_) {  // the circumcentre formula of through(), on double words
+    const Point a = p_[0], b = p_[1], c = p_[2];
+    const dw::Num vx = diff(b.x, a.x), vy = diff(b.y, a.y), wx = diff(c.x, a.x), wy = diff(c.y, a.y);
+    const dw::Num d = dw::scaled(vx * wy - vy * wx, 1);
+    const dw::Num v2 = vx * vx + vy * vy, w2 = wx * wx + wy * wy;
+    const dw::Num ux = (wy * v2 - vy * w2) / d, uy = (vx * w2 - wx * v2) / d;
+    *cx = diff(a.x, o.x) + ux;
+    *cy = diff(a.y, o.y) + uy;
+    *r2 = ux * ux + uy * uy;
+  } else {
+    return false;
+  }
+  return dw::ok(*cx) && dw::ok(*cy) && dw::ok(*r2);
 }
 
 bool operator==(const Circle& a, const Circle& b) {
@@ -161,6 +187,13 @@ class ExtremeRecipe final : public RootPoint::Recipe {
     const Interval x = c_.cx_approx() + (side_ < 0 ? -r : r);
     *box = RootPoint::TightBox{x.lo(), x.hi(), c_.cy_approx().lo(), c_.cy_approx().hi()};
     return true;
+  }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    dw::Num cx, r2;
+    if (!c_.double_word(o, &cx, y, &r2)) return false;
+    const dw::Num r = dw::sqrt(r2);
+    *x = side_ < 0 ? cx - r : cx + r;
+    return dw::ok(*x);
   }
 
  private:

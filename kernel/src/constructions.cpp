@@ -9,6 +9,7 @@
 #include <optional>
 #include <type_traits>
 
+#include <arcsweep/kernel/double_word.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 #include <arcsweep/kernel/stats.hpp>
 
@@ -146,6 +147,18 @@ class LineCircleRecipe final : public RootPoint::Recipe {
     Candidates k;
     return tighter_candidate(k, line_circle_candidates(a_, b_, *c_, &k), sign_, box);
   }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    dw::Num cx, cy, r2;
+    if (!c_->double_word(o, &cx, &cy, &r2)) return false;
+    const dw::Num ax = dw::diff(a_.x, o.x), ay = dw::diff(a_.y, o.y);
+    const dw::Num dx = dw::diff(b_.x, a_.x), dy = dw::diff(b_.y, a_.y), ex = ax - cx, ey = ay - cy;
+    const dw::Num A = dx * dx + dy * dy, B = dx * ex + dy * ey, C = ex * ex + ey * ey - r2;
+    const dw::Num root = dw::sqrt(B * B - A * C);
+    const dw::Num t = ((sign_ > 0 ? root : -root) - B) / A;
+    *x = ax + t * dx;
+    *y = ay + t * dy;
+    return dw::ok(*x) && dw::ok(*y);
+  }
 
  private:
   Point a_, b_;
@@ -217,6 +230,17 @@ class CircleCircleRecipe final : public RootPoint::Recipe {
     Candidates k;
     return tighter_candidate(k, circle_candidates(*c1_, *c2_, &k), sign_, box);
   }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {  // circle_crossings' formula
+    dw::Num x1, y1, r1, x2, y2, r2;
+    if (!c1_->double_word(o, &x1, &y1, &r1) || !c2_->double_word(o, &x2, &y2, &r2)) return false;
+    const dw::Num dx = x2 - x1, dy = y2 - y1, D = dx * dx + dy * dy;
+    const dw::Num t0 = (D + r1 - r2) / dw::scaled(D, 1);
+    const dw::Num h = dw::sqrt((r1 - t0 * t0 * D) / D);
+    const dw::Num s = sign_ > 0 ? h : -h;
+    *x = x1 + t0 * dx - s * dy;
+    *y = y1 + t0 * dy + s * dx;
+    return dw::ok(*x) && dw::ok(*y);
+  }
 
  private:
   std::shared_ptr<const Circle> c1_, c2_;
@@ -239,6 +263,15 @@ class MirrorRecipe final : public RootPoint::Recipe {
     (void)crossing;
     return {std::move(qx), 0, std::move(qy), 0, 0};
   }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {  // exact_mirror's formula
+    dw::Num x1, y1, r1, x2, y2, r2;
+    if (!c1_->double_word(o, &x1, &y1, &r1) || !c2_->double_word(o, &x2, &y2, &r2)) return false;
+    const dw::Num dx = x2 - x1, dy = y2 - y1, px = dw::diff(p_.x, o.x), py = dw::diff(p_.y, o.y);
+    const dw::Num k = dw::scaled((px - x1) * dy - (py - y1) * dx, 1) / (dx * dx + dy * dy);
+    *x = px - k * dy;
+    *y = py + k * dx;
+    return dw::ok(*x) && dw::ok(*y);
+  }
 
  private:
   std::shared_ptr<const Circle> c1_, c2_;
@@ -254,6 +287,12 @@ class LineAtXRecipe final : public RootPoint::Recipe {
     const RootPoint::Exact e = p_.exact();
     const Rational m = (Rational(b_.y) - Rational(a_.y)) / (Rational(b_.x) - Rational(a_.x));
     return {e.ax, e.bx, Rational(a_.y) + (e.ax - Rational(a_.x)) * m, e.bx * m, e.c};
+  }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    dw::Num py;
+    if (!p_.double_word(o, x, &py)) return false;
+    *y = dw::line_at_x(a_.x, a_.y, b_.x, b_.y, o.x, o.y, *x);
+    return dw::ok(*y);
   }
 
  private:
@@ -325,6 +364,9 @@ class LineLineRecipe final : public RootPoint::Recipe {
   bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
     return crossing_fraction(a_, b_, c_, d_, X, Y, D, E);
   }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    return dw::crossing(a_.x, a_.y, b_.x, b_.y, c_.x, c_.y, d_.x, d_.y, o.x, o.y, x, y);
+  }
 
  private:
   Point a_, b_, c_, d_;
@@ -338,6 +380,10 @@ class SharedLinesRecipe final : public RootPoint::Recipe {
   bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
   bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
     return crossing_fraction(l1_.a(), l1_.b(), l2_.a(), l2_.b(), X, Y, D, E);
+  }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    const Point a = l1_.a(), b = l1_.b(), c = l2_.a(), d = l2_.b();
+    return dw::crossing(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y, o.x, o.y, x, y);
   }
 
  private:

@@ -12,6 +12,19 @@ Interval enclose(const Rational& q) {
   return Interval(std::nextafter(d, -inf), std::nextafter(d, inf));
 }
 
+dw::Num to_double_word(const Rational& q) {
+  // hi and lo truncated (as enclose()): |q - hi| < ulp(hi) <= 2^-52 |hi|, and lo, truncated from the
+  // exact q - hi, is within ulp(lo) <= 2^-104 |hi| of it (or, in the subnormals, within 2^-1074:
+  // kAbs covers both). two_sum normalises the pair exactly.
+  const double hi = q.get_d();
+  if (!std::isfinite(hi)) return {hi, 0, std::numeric_limits<double>::infinity()};
+  const double lo = Rational(q - Rational(hi)).get_d();
+  dw::Num z;
+  dw::detail::two_sum(hi, lo, z.hi, z.lo);
+  z.err = std::ldexp(std::fabs(hi), -102) * dw::detail::kGrow + dw::detail::kAbs;
+  return z;
+}
+
 bool is_square(const Rational& q, Rational* root) {
   if (sgn(q) < 0) return false;
   // mpq_class is canonical (lowest terms, positive denominator), so q is a square exactly when

@@ -1,5 +1,7 @@
 #include <arcsweep/kernel/root_point.hpp>
 
+#include <arcsweep/kernel/double_word.hpp>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -119,6 +121,17 @@ class RootPoint::Given final : public RootPoint::Recipe {
     cache_.store(new Exact(std::move(e)), std::memory_order_relaxed);
     given_ = true;
   }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {  // ax + bx sqrt(c) - o.x
+    const Exact& e = *cache_.load(std::memory_order_acquire);
+    *x = to_double_word(e.ax) - dw::exact(o.x);
+    *y = to_double_word(e.ay) - dw::exact(o.y);
+    if (sgn(e.c) != 0) {
+      const dw::Num root = dw::sqrt(to_double_word(e.c));
+      if (sgn(e.bx) != 0) *x = *x + to_double_word(e.bx) * root;
+      if (sgn(e.by) != 0) *y = *y + to_double_word(e.by) * root;
+    }
+    return dw::ok(*x) && dw::ok(*y);
+  }
 
  protected:
   Exact compute() const override { return *cache_.load(std::memory_order_acquire); }
@@ -187,6 +200,13 @@ Point RootPoint::approx_lazy() const {
   const Exact& e = rep_->get();
   const double root = std::sqrt(e.c.get_d());
   return {e.ax.get_d() + e.bx.get_d() * root, e.ay.get_d() + e.by.get_d() * root};
+}
+
+bool RootPoint::double_word(Point o, dw::Num* x, dw::Num* y) const {
+  if (rep_) return rep_->double_word(o, x, y);
+  *x = dw::diff(x_.lo(), o.x);
+  *y = dw::diff(y_.lo(), o.y);
+  return dw::ok(*x) && dw::ok(*y);
 }
 
 std::string RootPoint::to_string() const { return "(" + x().to_string() + ", " + y().to_string() + ")"; }

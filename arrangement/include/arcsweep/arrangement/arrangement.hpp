@@ -196,8 +196,7 @@ class Arrangement {
   std::optional<double> filled_area(FillRule r) const;
   /// Signed area of face f, counterclockwise positive, inner boundaries subtracted (0 for the
   /// unbounded face): the exact value (chords and circular segments of the exact geometry) rounded
-  /// to the nearest double. Defined
-  /// whether or not closed(). The areas of all faces are computed on the first call (filled_area
+  /// to the nearest double. Defined whether or not closed(). The areas of all faces are computed on the first call (filled_area
   /// makes that call), once, safely from several threads: a build whose areas nobody asks for
   /// does not pay for them. pre: f is a face of this arrangement.
   double face_area(FaceId f) const;

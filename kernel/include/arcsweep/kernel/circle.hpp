@@ -53,6 +53,11 @@ class Circle {
   /// circle given by centre and radius.
   const Point* through_points() const { return through_ ? p_ : nullptr; }
 
+  /// The centre minus o's and the squared radius as double words with certified error bounds
+  /// (<arcsweep/kernel/double_word.hpp>), from the centre and radius given or the three points;
+  /// false for other circles, or when a bound is not finite.
+  bool double_word(Point o, dw::Num* cx, dw::Num* cy, dw::Num* r2) const;
+
   /// Leftmost and rightmost points (cx -+ sqrt(r2), cy), lazy.
   RootPoint leftmost() const;
   RootPoint rightmost() const;
@@ -84,6 +89,7 @@ class Circle {
   // seen (acquire). Inline rather than behind the pointer: the filters read the enclosures often.
   mutable std::atomic<std::uint8_t> state_{kLazy};
   bool through_ = false;  // p_ defines the circle
+  double radius_ = 0;     // Circle(Point, double): the radius given (the centre in p_[0]); else 0
   mutable std::unique_ptr<Exact> exact_;
   Point p_[3] = {};           // through(): the points (the exact values follow from them)
   mutable Enclosures tight_;  // of the exact values (tighter than first_)

@@ -2,6 +2,7 @@
 // Exact rationals (GMP). Every finite double converts exactly.
 #include <gmpxx.h>
 
+#include <arcsweep/kernel/double_word.hpp>
 #include <arcsweep/kernel/interval.hpp>
 #include <arcsweep/kernel/sign.hpp>
 
@@ -17,6 +18,10 @@ inline Comparison compare(const Rational& a, const Rational& b) { return to_comp
 
 /// A certified enclosure of q: mpq_get_d truncates towards zero, so q lies within one ulp of it.
 Interval enclose(const Rational& q);
+
+/// q as a double word with a certified error bound (<arcsweep/kernel/double_word.hpp>); not
+/// finite (dw::ok false) beyond the doubles' range.
+dw::Num to_double_word(const Rational& q);
 
 /// Whether q is the square of a rational; if so and root != nullptr, *root = sqrt(q) (>= 0).
 bool is_square(const Rational& q, Rational* root = nullptr);

@@ -33,6 +33,10 @@
 
 namespace arcsweep {
 
+namespace dw {
+struct Num;  // <arcsweep/kernel/double_word.hpp>
+}
+
 namespace detail {
 /// Blocks for the small objects made per constructed point (recipes, shared lines): per-thread
 /// free lists in 8-byte size classes, a pointer pop or push instead of malloc's ~190 instructions
@@ -80,6 +84,15 @@ class RootPoint {
     /// need many exact points once (areas), not a canonical form.
     virtual bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const {
       (void)X, (void)Y, (void)D, (void)E;
+      return false;
+    }
+
+    /// The coordinates minus o's as double words with certified error bounds
+    /// (<arcsweep/kernel/double_word.hpp>), for recipes that have a formula on doubles; false
+    /// otherwise, or when a bound is not finite. For consumers that need many points to about 100
+    /// bits (areas) and fall back to the exact values where that is not enough.
+    virtual bool double_word(Point o, dw::Num* x, dw::Num* y) const {
+      (void)o, (void)x, (void)y;
       return false;
     }
 
@@ -174,16 +187,18 @@ class RootPoint {
   bool exact_fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const {
     return rep_ && rep_->fraction(X, Y, D, E);
   }
-  /// The same, without a copy. pre: !is_double().
+  /// exact() without a copy. pre: !is_double().
   const Exact& exact_ref() const { return rep_->get(); }
-  /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as
-  /// the arrangement does for its vertices once its sweep is done. Invalidates references from
-  /// exact_ref(); values and predicates are unchanged.
+  /// Recipe::double_word, and for a double point its coordinates minus o's exactly.
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const;
   /// Makes copies of this point safe to make and destroy on several threads at once (see the top
   /// of this file). Idempotent; nothing to do for double points.
   void share() const {
     if (rep_ && !rep_->shared_) rep_->shared_ = true;
   }
+  /// Drops a computed exact value that the recipe can compute again (memory: five rationals), as
+  /// the arrangement does for its vertices once its sweep is done. Invalidates references from
+  /// exact_ref(); values and predicates are unchanged.
   /// Not thread-safe: only while no other thread uses a copy of this point.
   void forget_exact() const {
     if (rep_ && !rep_->given_) delete rep_->cache_.exchange(nullptr, std::memory_order_acq_rel);
