@@ -167,7 +167,11 @@ class ArrangementBuilder : public SweepVisitor {
 
   void below(std::uint32_t v, std::uint32_t e) override { a_.vertices_[v].below = EdgeId(e); }
 
-  void finish() {
+  /// The half-edges, closedness, faces and windings; `step` is called after each of its
+  /// kFinishSteps parts (for progress).
+  static constexpr int kFinishSteps = 4;
+  template <class Step>
+  void finish(Step step) {
     // Every rotation slot taken by exactly one edge (each edge takes one of each kind, so that
     // holds when the counts match): next() is then a permutation and every face walk closes.
     if (left_.items() != a_.edges_.size() || right_.items() != a_.edges_.size())
@@ -175,12 +179,16 @@ class ArrangementBuilder : public SweepVisitor {
                    std::to_string(right_.items()) + " to the right, " + std::to_string(a_.edges_.size()) +
                    " edges arrived");
     link_halfedges();
+    step();
     check_closed();
     if (a_.closed_) windings_above_edges();
+    step();
     left_ = FlatLists();  // the rotations are in next/prev now
     right_ = FlatLists();
     make_faces();
+    step();
     if (a_.closed_) set_face_windings();
+    step();
     // (face areas: on first use, Arrangement::areas)
   }
 
@@ -609,7 +617,19 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
   try {
     Arrangement a;
     a.areas_ = std::make_shared<Arrangement::AreaCache>();
-    Pieces pieces = make_pieces(records);
+    // Progress (ArrangementOptions::progress): "pieces" counts records, "sweep" the pieces' ends
+    // passed, "faces" its parts; all inactive (a comparison each) without a callback.
+    Pieces pieces;
+    {
+      ProgressMeter meter(options.progress, "pieces", records.size());
+      make_pieces(records, pieces, &meter);
+      // Pieces in the order the sweep takes them in, when there are enough of them for cache
+      // misses to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an
+      // SVG) would pay the reordering for nothing. (The supports below are made in this order:
+      // edges name them by it.)
+      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
+      meter.finish();
+    }
     a.curves_ = pieces.curves;
     a.skipped_ = pieces.skipped;
     if (pieces.skipped > 0)
@@ -622,22 +642,26 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
     a.edges_.reserve(guess);
     a.curve_refs_.reserve(guess);
     ArrangementBuilder builder(a, guess, guess);
-    // Pieces in the order the sweep takes them in, when there are enough of them for cache misses
-    // to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an SVG) would
-    // pay the reordering for nothing. (The supports below are made in this order: edges name them
-    // by it.)
-    if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
-    a.sweep_stats_ = sweep(pieces.pieces, builder);
-    // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
-    // that they and the sweep's structures are never in memory together; then the pieces go,
-    // before the half-edges and faces are made.
-    a.make_supports(pieces.pieces);
-    BigVector<Piece>().swap(pieces.pieces);
-    builder.finish();
-    a.share_points();
+    a.sweep_stats_ = sweep(pieces.pieces, builder, options.progress);
+    {
+      // The supports, the DCEL's parts (ArrangementBuilder::finish) and the points' sharing.
+      ProgressMeter meter(options.progress, "faces", ArrangementBuilder::kFinishSteps + 2);
+      std::uint64_t done = 0;
+      // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
+      // that they and the sweep's structures are never in memory together; then the pieces go,
+      // before the half-edges and faces are made.
+      a.make_supports(pieces.pieces);
+      BigVector<Piece>().swap(pieces.pieces);
+      meter.update(++done);
+      builder.finish([&] { meter.update(++done); });
+      a.share_points();
+      meter.finish();
+    }
     if (options.validate) {
+      ProgressMeter meter(options.progress, "validate", 1);
       const std::string problem = a.validate();
       if (!problem.empty()) throw std::logic_error("arrangement failed validation: " + problem);
+      meter.finish();
     }
     return a;  // (moved into the Result: a local returned by value)
   } catch (const std::logic_error& e) {  // the sweep's and validate()'s consistency checks

@@ -338,14 +338,18 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
                  "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
   Decomposition d;
   d.rule = rule;
+  // Progress: the vertices ranked, the edges classified, then the vertices swept.
+  const std::size_t ne = a.number_of_edges(), nv = a.number_of_vertices();
+  ProgressMeter meter(options.progress, "decompose", 2 * static_cast<std::uint64_t>(nv) + ne);
   d.x_rank = x_ranks(a);
+  meter.update(nv);
   const detail::ThreadWork<RegionSweep::Buffers> buffers;
   RegionSweep sweep(options.merge, d, *buffers);
-  const std::size_t ne = a.number_of_edges();
-  sweep.reserve(ne, a.number_of_vertices());
+  sweep.reserve(ne, nv);
   std::vector<bool> face_filled(a.number_of_faces());
   for (std::size_t f = 0; f < a.number_of_faces(); ++f) face_filled[f] = is_filled(rule, a.faces()[f].winding);
   for (std::uint32_t e = 0; e < ne; ++e) {
+    meter.update(nv + e);
     const bool above = face_filled[a.halfedge(HalfedgeId(2 * e)).face.index];
     const bool below = face_filled[a.halfedge(HalfedgeId(2 * e + 1)).face.index];
     sweep.add_edge(e, above != below, above);
@@ -354,11 +358,13 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
   left.reserve(8);
   right.reserve(8);
   const auto same = [&a](std::uint32_t e1, std::uint32_t e2) { return same_support(a, e1, e2); };
-  for (std::uint32_t v = 0; v < a.number_of_vertices(); ++v) {
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    meter.update(nv + ne + v);
     a.incident_edges(VertexId(v), left, right);
     const EdgeId b = left.empty() ? a.below(VertexId(v)) : EdgeId();
     sweep.step(v, left, right, b.valid() ? b.index : kNone, same);
   }
+  meter.finish();
   return d;
 }
 
@@ -742,8 +748,12 @@ class SweepDecomposer final : public SweepVisitor {
                                    const DecomposeOptions& options) {
     const detail::ThreadWork<Work> work;
     Pieces& pieces = work->pieces;
-    make_pieces(records, pieces);
-    if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
+    {
+      ProgressMeter meter(options.progress, "pieces", records.size());
+      make_pieces(records, pieces, &meter);
+      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
+      meter.finish();
+    }
     // The arrangement's and the decomposition's arrays are the thread's kept ones, moved in and
     // (emptied) back out.
     Arrangement a;
@@ -760,10 +770,14 @@ class SweepDecomposer final : public SweepVisitor {
     bool closed = false;
     {
       SweepDecomposer visitor(a, rule, options, d, *work, 4 * pieces.pieces.size() + 2);
-      sweep(pieces.pieces, visitor);
+      sweep(pieces.pieces, visitor, options.progress);
       closed = visitor.closed_;
     }
-    if (closed) t = triangulate(a, d, method);
+    if (closed) {
+      ProgressMeter meter(options.progress, "triangles", 1);
+      t = triangulate(a, d, method);
+      if (*t) meter.finish();
+    }
     work->vertices = std::move(a.vertices_);
     work->edges = std::move(a.edges_);
     work->supports = std::move(a.supports_);

@@ -24,13 +24,13 @@ namespace arcsweep {
 
 Piece::Piece(const Segment& s, std::uint32_t in) : curve(x_monotone_segment(s)), input(in) {}
 
-Pieces make_pieces(const std::vector<CurveRecord>& records) {
+Pieces make_pieces(const std::vector<CurveRecord>& records, ProgressMeter* meter) {
   Pieces out;
-  make_pieces(records, out);
+  make_pieces(records, out, meter);
   return out;
 }
 
-void make_pieces(const std::vector<CurveRecord>& records, Pieces& out) {
+void make_pieces(const std::vector<CurveRecord>& records, Pieces& out, ProgressMeter* meter) {
   if (records.size() >= (std::size_t{1} << 31))  // CurveRef keeps a record's index in 31 bits
     throw std::length_error("arrangement: " + std::to_string(records.size()) + " records; at most 2^31 - 1 are supported");
   out.pieces.clear();
@@ -38,6 +38,7 @@ void make_pieces(const std::vector<CurveRecord>& records, Pieces& out) {
   out.skipped_records.clear();
   out.pieces.reserve(records.size() + records.size() / 4);
   for (std::uint32_t i = 0; i < records.size(); ++i) {
+    if (meter) meter->update(i);
     const std::size_t before = out.pieces.size();
     const auto add = [&](std::vector<XCurve> xs) {
       for (XCurve& x : xs) out.pieces.emplace_back(std::move(x), i);
@@ -442,8 +443,9 @@ class Sweep {
   // Pieces enter the sweep in xy order of their left ends, each when the sweep reaches it, and
   // leave it in xy order of their right ends: the event queue holds only pending intersections
   // (and the starts of bundles' rests), and strand slots only the active strands.
-  Sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor)
-      : visitor_(visitor),
+  Sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor, const ProgressFn& progress)
+      : meter_(progress, "sweep", 2 * static_cast<std::uint64_t>(pieces.size())),
+        visitor_(visitor),
         pieces_(pieces),
         events_(XYLess{}, ArenaAllocator<std::pair<const RootPoint, Event>>(&arena_)),
         status_(StatusLess{this}, ArenaAllocator<Slot>(&arena_)),
@@ -520,12 +522,15 @@ class Sweep {
       // (rarely exactly); its exact value, if it needed one (degenerate inputs: equal x of
       // distinct crossings), is recomputed then. Kept, it would hold ~200 bytes per vertex.
       p.forget_exact();
+      // Progress: the piece ends passed (each piece starts once and ends once), one comparison.
+      meter_.update(next_start_ + next_end_);
     }
     // Every strand ends at its piece's right end; one still in the status line means predicates
     // that contradict each other (a kernel bug, never the input): an error, not a wrong picture.
     if (status_size_ != 0)
       throw std::logic_error("internal error: the sweep ended with " + std::to_string(status_size_) +
                              " strands still in the status line");
+    meter_.finish();
     return stats_;
   }
 
@@ -950,6 +955,7 @@ class Sweep {
     return id;
   }
 
+  ProgressMeter meter_;  // first: its 0 is reported before the constructor's sorts
   const detail::ThreadWork<SweepWork> work_;  // the lists below live there
   SweepVisitor& visitor_;
   const BigVector<Piece>& pieces_;
@@ -1014,7 +1020,9 @@ bool StatusLess::operator()(const Slot& a, const Probe& q) const {
 
 }  // namespace
 
-SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor) { return Sweep(pieces, visitor).run(); }
+SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor, const ProgressFn& progress) {
+  return Sweep(pieces, visitor, progress).run();
+}
 
 void sort_pieces(BigVector<Piece>& pieces) {
   std::vector<std::uint32_t> order;

@@ -28,6 +28,7 @@
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/progress.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
 
@@ -59,9 +60,10 @@ struct Pieces {
   std::uint32_t skipped = 0;   ///< degenerate records (zero-length segments, ...), counted, not lost
   std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
 };
-Pieces make_pieces(const std::vector<CurveRecord>& records);
+/// `meter`, when given, is updated with the records done (out of records.size()); not finished.
+Pieces make_pieces(const std::vector<CurveRecord>& records, ProgressMeter* meter = nullptr);
 /// The same into `out` (its arrays' capacity reused: for many small calls).
-void make_pieces(const std::vector<CurveRecord>& records, Pieces& out);
+void make_pieces(const std::vector<CurveRecord>& records, Pieces& out, ProgressMeter* meter = nullptr);
 
 /// What the sweep reports. Vertices arrive in xy order; every edge is reported once, when its right
 /// end is reached, with its rank among the edges leaving its left vertex to the right and among
@@ -102,8 +104,9 @@ class SweepVisitor {
 };
 
 
-/// Runs the sweep over the pieces. Deterministic: the output depends only on the input.
-SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor);
+/// Runs the sweep over the pieces. Deterministic: the output depends only on the input. Reports
+/// the stage "sweep" to `progress` (when set): the pieces' ends passed, out of twice their count.
+SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor, const ProgressFn& progress = ProgressFn());
 
 /// Reorders pieces into the xy order of their left ends (ties keep their order), the order in
 /// which the sweep takes them in: it then reads them front to back instead of one cache miss per

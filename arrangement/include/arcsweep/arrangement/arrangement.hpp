@@ -20,6 +20,7 @@
 #include <arcsweep/kernel/fill_rule.hpp>
 #include <arcsweep/kernel/huge_pages.hpp>
 #include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/progress.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/xcurve.hpp>
 
@@ -62,6 +63,11 @@ struct ArrangementOptions {
 #else
   bool validate = true;
 #endif
+  /// Progress of the build (kernel/progress.hpp), stages in this order: "pieces" (the records cut
+  /// into x-monotone pieces, by record), "sweep" (the pieces' ends passed, out of twice their count;
+  /// most of the time), "faces" (half-edges, faces and windings, by part) and, when `validate` is
+  /// on, "validate". Empty (the default): no reports. Face areas are computed later, on first use.
+  ProgressFn progress;
 };
 
 class Arrangement {

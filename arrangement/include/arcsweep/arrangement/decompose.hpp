@@ -29,6 +29,7 @@
 
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/error.hpp>
+#include <arcsweep/kernel/progress.hpp>
 
 namespace arcsweep {
 
@@ -43,6 +44,11 @@ struct DecomposeOptions {
   /// Let a piece run on through vertices where its top or bottom curve goes on along the same
   /// support (fewer pieces; without it there is one piece per wall-to-wall slab).
   bool merge = true;
+  /// Progress (kernel/progress.hpp). decompose(): one stage, "decompose" (the vertices ranked, the
+  /// edges classified, the vertices swept). triangulate(records, ...): "pieces" (by record),
+  /// "sweep" (the pieces' ends passed; most of the time), "triangles" (when the curves are
+  /// closed). Empty (the default): no reports.
+  ProgressFn progress;
 };
 
 struct Decomposition {
