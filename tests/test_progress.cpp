@@ -141,6 +141,30 @@ TEST_CASE("progress: decompose and triangulate(records)", "[progress]") {
   CHECK(tri->triangles == tri_plain->triangles);
 }
 
+TEST_CASE("progress: approximate_scene and approximate_subpaths by input curve", "[progress]") {
+  const auto scene = approx::read_svg_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/tiger.svg");
+  REQUIRE(scene);
+  approx::ApproxOptions o;
+  o.tolerance = 0.5;
+  const auto reference = approx::approximate_scene(*scene, o, false);
+  REQUIRE(reference);
+
+  Recorder r;
+  o.progress = r.fn();
+  const auto result = approx::approximate_scene(*scene, o, false);
+  REQUIRE(result);
+  CHECK(r.stages() == Stages{"approx"});
+  CHECK(r.inside("approx") > 100);
+  CHECK(result->stats.arcs == reference->stats.arcs);
+  CHECK(result->stats.segments == reference->stats.segments);
+
+  Recorder s;
+  o.progress = s.fn();
+  approx::ApproxStats stats;
+  REQUIRE(approx::approximate_subpaths(scene->paths[0].subpaths, o, stats));
+  CHECK(s.stages() == Stages{"approx"});
+}
+
 TEST_CASE("progress: ProgressMeter on its own", "[progress]") {
   Recorder r;
   const ProgressFn fn = r.fn();

@@ -10,6 +10,7 @@
 #include <arcsweep/approx/measure.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cmath>
 #include <limits>
@@ -823,9 +824,15 @@ Result<std::vector<CurveRecord>> approximate_subpaths(const std::vector<Subpath>
                                                       ApproxStats& stats) {
   if (auto e = check_options(subpaths, o)) return *e;
   std::vector<CurveRecord> out;
+  std::uint64_t total = 0, done = 0;  // input curves, for the progress
+  for (const Subpath& s : subpaths) total += s.pieces.size();
+  ProgressMeter meter(o.progress, "approx", total);
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces)
+    for (const Piece& p : s.pieces) {
       if (auto e = approximate_piece_limited(p, o, out, stats)) return *e;
+      meter.update(++done);
+    }
+  meter.finish();
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include <arcsweep/approx/scene.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -13,6 +14,10 @@ namespace arcsweep::approx {
 Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& options, bool measure) {
   SceneApprox out;
   out.measured = measure;
+  std::uint64_t total = 0, done = 0;  // input curves, for the progress
+  for (const FilledPath& fp : scene.paths)
+    for (const Subpath& s : fp.subpaths) total += s.pieces.size();
+  ProgressMeter meter(options.progress, "approx", total);
   for (const FilledPath& fp : scene.paths) {
     ApproxPath ap;
     if (auto e = check_options(fp.subpaths, options)) {
@@ -30,11 +35,13 @@ Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& o
           const std::vector<CurveRecord> mine(ap.records.begin() + std::ptrdiff_t(first), ap.records.end());
           ap.measured_error = std::max(ap.measured_error, measure_hausdorff(p, mine));
         }
+        meter.update(++done);
       }
     }
     out.max_error = std::max(out.max_error, ap.measured_error);
     out.paths.push_back(std::move(ap));
   }
+  meter.finish();
   return out;
 }
 

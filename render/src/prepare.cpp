@@ -452,6 +452,7 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
   approx::ApproxOptions ao;
   ao.method = uses_arcs(options.method) ? approx::Method::Biarc : approx::Method::Lines;
   ao.tolerance = options.tolerance > 0 ? options.tolerance : kDefaultTolerancePx / view.scale;
+  ao.progress = options.progress;
   out.stats.tolerance = ao.tolerance;
   auto t0 = clock_type::now();
   auto approximated = approx::approximate_scene(scene, ao, false);
@@ -460,7 +461,9 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
   out.stats.curves = std::size_t(approximated->stats.arcs + approximated->stats.segments + approximated->stats.circles);
 
   Builder b(view, options, out);
+  ProgressMeter meter(options.progress, "paths", scene.paths.size());
   for (std::size_t i = 0; i < scene.paths.size(); ++i) {
+    meter.update(i);
     const approx::FilledPath& p = scene.paths[i];
     const std::vector<CurveRecord>& records = approximated->paths[i].records;
     if (records.empty()) continue;
@@ -483,6 +486,7 @@ Result<Prepared> prepare(const approx::Scene& scene, const View& view, const Pre
     }
     if (e) return *e;
   }
+  meter.finish();
   if (stencil) {
     b.flush_batch();
   } else if (!out.vertices.empty()) {

@@ -22,6 +22,7 @@
 #include <arcsweep/approx/path.hpp>
 #include <arcsweep/kernel/error.hpp>
 #include <arcsweep/kernel/point.hpp>
+#include <arcsweep/kernel/progress.hpp>
 
 namespace arcsweep::approx {
 
@@ -36,6 +37,10 @@ struct ApproxOptions {
   double angle_deg = 2.0;
   /// Split cubics at inflections before fitting (the seed study's advice; off fits S-biarcs).
   bool split_inflections = true;
+  /// Progress (kernel/progress.hpp) of approximate_scene and approximate_subpaths: one stage,
+  /// "approx", by input curve (path piece) done, over all paths; with approximate_scene's
+  /// `measure`, the measurement of each curve is part of it. Empty (the default): no reports.
+  ProgressFn progress;
 };
 
 /// What one run produced, summed over curves.

@@ -28,6 +28,7 @@
 #include <arcsweep/approx/svg.hpp>
 #include <arcsweep/arrangement/arrangement.hpp>
 #include <arcsweep/kernel/error.hpp>
+#include <arcsweep/kernel/progress.hpp>
 #include <arcsweep/render/context.hpp>
 #include <arcsweep/render/image.hpp>
 
@@ -72,6 +73,10 @@ struct PrepareOptions {
   /// Each piece (trapezoid, triangle; for the stencil methods each path) in a colour of its own,
   /// to see the decomposition.
   bool piece_colours = false;
+  /// Progress (kernel/progress.hpp), stages in this order: "approx" (the approximation, by input
+  /// curve) and "paths" (each path made into primitives: arranged and decomposed, triangulated or
+  /// fanned, by path). Empty (the default): no reports.
+  ProgressFn progress;
 };
 
 /// One vertex as the shaders read it (64 bytes).
