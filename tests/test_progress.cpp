@@ -71,7 +71,7 @@ TEST_CASE("progress: build_arrangement reports pieces, sweep, faces (and validat
   o.progress = r.fn();
   const auto built = build_arrangement(records, o);
   REQUIRE(built);
-  CHECK(r.stages() == Stages{"pieces", "sweep", "faces"});
+  CHECK(r.stages() == Stages{"pieces", "sort", "sweep", "faces"});
   // From the work: the sweep reports as it goes, and about every 1/1024 of it at most.
   CHECK(r.inside("sweep") > 100);
   CHECK(r.count("sweep") <= 1025);  // 0, at most 1023 between, 1
@@ -86,7 +86,7 @@ TEST_CASE("progress: build_arrangement reports pieces, sweep, faces (and validat
   o.validate = true;
   o.progress = v.fn();
   REQUIRE(build_arrangement(records, o));
-  CHECK(v.stages() == Stages{"pieces", "sweep", "faces", "validate"});
+  CHECK(v.stages() == Stages{"pieces", "sort", "sweep", "faces", "validate"});
 }
 
 TEST_CASE("progress: small and empty inputs still go from 0 to 1", "[progress]") {
@@ -98,7 +98,7 @@ TEST_CASE("progress: small and empty inputs still go from 0 to 1", "[progress]")
     o.validate = true;
     o.progress = r.fn();
     REQUIRE(build_arrangement(records, o));
-    CHECK(r.stages() == Stages{"pieces", "sweep", "faces", "validate"});
+    CHECK(r.stages() == Stages{"pieces", "sort", "sweep", "faces", "validate"});
   }
 }
 
@@ -134,7 +134,7 @@ TEST_CASE("progress: decompose and triangulate(records)", "[progress]") {
   o.progress = t.fn();
   const auto tri = triangulate(records, FillRule::NonZero, TriangleMethod::Monotone, o);
   REQUIRE(tri);
-  CHECK(t.stages() == Stages{"pieces", "sweep", "triangles"});
+  CHECK(t.stages() == Stages{"pieces", "sort", "sweep", "triangles"});
   CHECK(t.inside("sweep") > 100);
   const auto tri_plain = triangulate(records, FillRule::NonZero);
   REQUIRE(tri_plain);

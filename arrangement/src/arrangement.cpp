@@ -617,16 +617,21 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
   try {
     Arrangement a;
     a.areas_ = std::make_shared<Arrangement::AreaCache>();
-    // Progress (ArrangementOptions::progress): "pieces" counts records, "sweep" the pieces' ends
-    // passed, "faces" its parts; all inactive (a comparison each) without a callback.
+    // Progress (ArrangementOptions::progress): "pieces" counts records, "sort" is one step,
+    // "sweep" counts the pieces' ends passed, "faces" its parts; all inactive (a comparison each)
+    // without a callback.
     Pieces pieces;
     {
       ProgressMeter meter(options.progress, "pieces", records.size());
       make_pieces(records, pieces, &meter);
+      meter.finish();
+    }
+    {
       // Pieces in the order the sweep takes them in, when there are enough of them for cache
       // misses to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an
       // SVG) would pay the reordering for nothing. (The supports below are made in this order:
       // edges name them by it.)
+      ProgressMeter meter(options.progress, "sort", 1);
       if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
       meter.finish();
     }

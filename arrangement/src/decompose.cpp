@@ -751,6 +751,10 @@ class SweepDecomposer final : public SweepVisitor {
     {
       ProgressMeter meter(options.progress, "pieces", records.size());
       make_pieces(records, pieces, &meter);
+      meter.finish();
+    }
+    {
+      ProgressMeter meter(options.progress, "sort", 1);
       if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
       meter.finish();
     }

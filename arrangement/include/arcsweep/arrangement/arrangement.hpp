@@ -64,9 +64,10 @@ struct ArrangementOptions {
   bool validate = true;
 #endif
   /// Progress of the build (kernel/progress.hpp), stages in this order: "pieces" (the records cut
-  /// into x-monotone pieces, by record), "sweep" (the pieces' ends passed, out of twice their count;
-  /// most of the time), "faces" (half-edges, faces and windings, by part) and, when `validate` is
-  /// on, "validate". Empty (the default): no reports. Face areas are computed later, on first use.
+  /// into x-monotone pieces, by record), "sort" (the pieces in sweep order; one step), "sweep" (the
+  /// pieces' ends passed, out of twice their count; most of the time), "faces" (half-edges, faces
+  /// and windings, by part) and, when `validate` is on, "validate" (one step). Empty (the
+  /// default): no reports. Face areas are computed later, on first use (not reported).
   ProgressFn progress;
 };
 

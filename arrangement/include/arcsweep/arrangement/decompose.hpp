@@ -46,8 +46,8 @@ struct DecomposeOptions {
   bool merge = true;
   /// Progress (kernel/progress.hpp). decompose(): one stage, "decompose" (the vertices ranked, the
   /// edges classified, the vertices swept). triangulate(records, ...): "pieces" (by record),
-  /// "sweep" (the pieces' ends passed; most of the time), "triangles" (when the curves are
-  /// closed). Empty (the default): no reports.
+  /// "sort" (one step), "sweep" (the pieces' ends passed; most of the time), "triangles" (one
+  /// step, when the curves are closed). Empty (the default): no reports.
   ProgressFn progress;
 };
 
