@@ -167,9 +167,9 @@ endif()
 
 # ---- arcsweep bench (issue 26) ---------------------------------------------------------------
 if(TARGET arcsweep)
-  arcsweep_cli_test(bench_json ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,128|--repeat|1|--squares|50|--batching|both|--json|${out}/bench.json" RC 0
+  arcsweep_cli_test(bench_json ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,128|--repeat|1|--squares|50|--batching|both|--json|${out}/bench.json|--progress" RC 0
                     STDOUT "GL: [^\n]*4x MSAA[^\n]*\n[^\n]*\n\n[^\n]*spiral-low-winding.svg\nmethod +64\\^2 +128\\^2 +coverage\nstencil-arcs +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+x\nstencil-arcs \\(no batch\\) [^\n]+\n[^\n]*\n[^\n]*\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+\n\nsquares-50\n"
-                    STDERR "bench: 128x128 squares-50 triangles-glu\n")
+                    STDERR "arcsweep: bench: measure [1-9][0-9]?% 64x64 [^\n]*\n(arcsweep: bench: measure [^\n]*\n)*arcsweep: bench: measure 100% 128x128 squares-50 triangles-glu \\([0-9.]+ s\\)\n$")
   arcsweep_cli_test(bench_json_contents EXE ${CMAKE_COMMAND} ARGS "-E|cat|${out}/bench.json" RC 0
                     STDOUT "^{\"renderer\": \"[^\"]+\", \"version\": \"[^\"]+\", \"backend\": \"osmesa\", \"timing\": \"(wall|timer-query)\", \"msaa\": 4,\n \"results\": \\[\n  {\"file\": \"[^\"]*spiral-low-winding.svg\", \"method\": \"stencil-arcs\", \"batch\": true, \"size\": 64, \"msaa\": 4, \"ms\": [0-9.e-]+, \"floor_ms\": [0-9.e-]+, \"primitives\": [0-9]+,[^\n]*\n[^]]*\\],\n \"preprocessing\": \\[\n  {\"file\": [^\n]*\"approx_ms\": [0-9.e-]+, \"arrange_decompose_ms\": [0-9.e-]+, \"tessellate_ms\": [0-9.e-]+,")
   set_tests_properties(cli_bench_json_contents PROPERTIES DEPENDS cli_bench_json)
@@ -183,4 +183,65 @@ if(TARGET arcsweep)
   arcsweep_cli_test(bench_plot_written EXE ${CMAKE_COMMAND} ARGS "-E|cat|${out}/bench.png" RC 0 STDOUT "^.PNG")
   set_tests_properties(cli_bench_plot_written PROPERTIES DEPENDS cli_bench_plot)
   set_tests_properties(cli_bench_json cli_bench_plot PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
+endif()
+
+# ---- progress and --quiet (issue 28) ---------------------------------------------------------
+# --progress: plain lines on stderr (a whole 10 % step each, and every stage's 100 %), stdout
+# untouched; without it and with stderr not a terminal (as under ctest), nothing but warnings;
+# --quiet: not even those, errors and exit codes unchanged.
+if(TARGET arcsweep)
+  set(progress_input ${out}/progress-squares.curves)
+  add_test(NAME cli_progress_input COMMAND ${CMAKE_COMMAND} -DOUT=${progress_input} -P ${CMAKE_CURRENT_SOURCE_DIR}/progress_input.cmake)
+  set_tests_properties(cli_progress_input PROPERTIES FIXTURES_SETUP progress_input)
+  set(line "arcsweep: arrange: [a-z]+ [0-9]+% \\([0-9.]+ s\\)\n")  # one progress line
+  arcsweep_cli_test(arrange_progress ARGS "arrange|${progress_input}|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*\"vertices\": [0-9]+, [^\n]*\"closed\": true, [^\n]*}\n$"
+                    STDERR "^arcsweep: arrange: read 100% [^\n]*\n(${line})*arcsweep: arrange: sweep [1-9][0-9]?% [^\n]*\n(${line})*arcsweep: arrange: sweep 100% [^\n]*\n(${line})*arcsweep: arrange: areas 100% \\([0-9.]+ s\\)\n$")
+  arcsweep_cli_test(arrange_progress_only_lines ARGS "arrange|${progress_input}|--progress" RC 0
+                    STDOUT "^file +[^\n]*\n" STDERR "^(${line})+$")
+  arcsweep_cli_test(arrange_no_progress ARGS "arrange|${progress_input}|--json" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$" STDERR "^$")
+  arcsweep_cli_test(arrange_open_warning_only ARGS "arrange|${bad}/open.curves|--json" RC 0
+                    STDERR "^arcsweep: warning: [^\n]*open.curves: the curves do not form closed paths[^\n]*\n$")
+  arcsweep_cli_test(arrange_open_quiet ARGS "arrange|${bad}/open.curves|--json|--quiet" RC 0
+                    STDOUT "\"closed\": false, \"area_evenodd\": null" STDERR "^$")
+  arcsweep_cli_test(arrange_open_quiet_progress ARGS "arrange|${bad}/open.curves|--json|--quiet|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$" STDERR "^(${line})+$")
+  arcsweep_cli_test(arrange_quiet_error ARGS "arrange|${bad}/bad_number.curves|--quiet" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_number.curves:3: [^\n]*\n$")
+  arcsweep_cli_test(arrange_progress_error ARGS "arrange|${bad}/bad_number.curves|--progress|--json" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*bad_number.curves:3: [^\n]*\n$")
+  arcsweep_cli_test(arrange_progress_missing ARGS "arrange|${bad}/no_such_file.curves|--progress" RC 1 STDOUT "^$"
+                    STDERR "^arcsweep: [^\n]*no_such_file.curves: cannot open file")
+  arcsweep_cli_test(check_progress ARGS "check|${progress_input}|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*\"segments\": 3600, [^\n]*}\n$" STDERR "arcsweep: check: read 100% ")
+  arcsweep_cli_test(decompose_progress ARGS "decompose|${progress_input}|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$"
+                    STDERR "arcsweep: decompose: sweep 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: decompose: decompose 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: decompose: unmerged 100% [^\n]*\narcsweep: decompose: triangles 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: decompose: areas 100% [^\n]*\n$")
+  arcsweep_cli_test(decompose_svg_progress ARGS "decompose|${svg}/tiger.svg|--lines|--tolerance|1|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$"
+                    STDERR "arcsweep: decompose: approx [1-9][0-9]?% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: decompose: approx 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: decompose: paths 100% [^\n]*\n$")
+  arcsweep_cli_test(decompose_svg_quiet ARGS "decompose|${svg}/tiger.svg|--lines|--tolerance|1|--json|--quiet" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$" STDERR "^$")
+  arcsweep_cli_test(approx_progress ARGS "approx|${svg}/spiral-low-winding.svg|--biarc|--tolerance|0.1|-o|${out}/spiral-progress.curves|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$"
+                    STDERR "^arcsweep: approx: read 100% [^\n]*\narcsweep: approx: approx [1-9][0-9]?% [^\n]*\n(arcsweep: approx: approx [0-9]+% [^\n]*\n)*arcsweep: approx: approx 100% [^\n]*\narcsweep: approx: write 100% [^\n]*\n$")
+  arcsweep_cli_test(render_progress ARGS "render|${shapes}/hole.svg|--size|64|-o|${out}/hole-progress.png|--json|--progress" RC 0
+                    STDOUT "^{\"file\": [^\n]*}\n$"
+                    STDERR "arcsweep: render: approx 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: render: paths 100% [^\n]*\n(arcsweep[^\n]*\n)*arcsweep: render: draw 100% [^\n]*\narcsweep: render: write 100% [^\n]*\n$")
+  set_tests_properties(cli_render_progress PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
+  set_tests_properties(cli_arrange_progress cli_arrange_progress_only_lines cli_arrange_no_progress cli_check_progress
+                       cli_decompose_progress PROPERTIES FIXTURES_REQUIRED progress_input)
+  # Every subcommand has both options in its --help.
+  foreach(command check arrange approx decompose render demo bench)
+    arcsweep_cli_test(${command}_help_progress ARGS "${command}|--help" RC 0 STDOUT "\n +--progress [^\n]*\n(.*\n)? +--quiet ")
+  endforeach()
+  # On a terminal (util-linux `script`, where there is one), a quick run prints no bar: only its
+  # output and its warnings.
+  find_program(ARCSWEEP_SCRIPT script)
+  if(ARCSWEEP_SCRIPT)
+    arcsweep_cli_test(arrange_terminal_quick EXE ${ARCSWEEP_SCRIPT}
+                      ARGS "-qec|$<TARGET_FILE:arcsweep> arrange ${sample} --json|/dev/null" RC 0
+                      STDOUT "^arcsweep: warning: [^\n]*degenerate records skipped[^\n]*\r?\n{\"file\": [^\n]*}\r?\n$")
+  endif()
 endif()

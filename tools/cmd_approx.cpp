@@ -13,6 +13,7 @@
 #include <arcsweep/approx/svg.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace arcsweep::cli {
 
@@ -31,13 +32,15 @@ struct ApproxCliOptions {
 };
 
 int run_approx(const ApproxCliOptions& opt) {
-  auto scene = approx::read_svg_file(opt.input);
+  Progress progress("approx");
+  auto scene = read_svg_reporting(opt.input, progress);
   if (!scene) return report(scene.error());
-  for (const std::string& w : scene->warnings) std::cerr << "arcsweep: warning: " << w << '\n';
+  for (const std::string& w : scene->warnings) warn(w);
 
   const char* method = nullptr;
   approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, opt.seed, opt.tolerance, &method);
   o.split_inflections = !opt.no_inflection_split;
+  o.progress = progress.fn();  // by input curve, each measured too
 
   auto result = approx::approximate_scene(scene.value(), o, true);
   if (!result) {
@@ -46,12 +49,15 @@ int run_approx(const ApproxCliOptions& opt) {
     return report(e);
   }
   {
+    ProgressMeter meter(progress.fn(), "write", 1);
     std::ofstream out(opt.output, std::ios::binary);
     if (!out) return report(Error{Error::Kind::Io, "cannot open file for writing", opt.output, 0});
     approx::write_scene_curves(out, scene.value(), result.value());
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.output, 0});
+    meter.finish();
   }
+  progress.done();
   warn_uncertified(opt.input, result->stats);
   const approx::ApproxStats& s = result->stats;
   long input_total = 0;
@@ -107,6 +113,7 @@ Command add_approx(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "output .curves file")->required();
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
   sub->add_flag("--no-inflection-split", opt->no_inflection_split, "fit across inflections (S-biarcs)");
+  add_output_flags(sub);
   sub->callback([opt, sub] {
     if (!opt->biarc && !opt->lines && !(opt->angle_deg > 0) && !opt->seed)
       throw CLI::ValidationError("approx", "one of --biarc, --lines, --angle-deg, --seed-biarc is required");

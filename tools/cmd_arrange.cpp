@@ -16,6 +16,7 @@
 #include <arcsweep/kernel/stats.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace arcsweep::cli {
 namespace {
@@ -32,26 +33,31 @@ struct ArrangeOptions {
 std::string area_json(const std::optional<double>& a) { return a ? json_area(*a) : "null"; }
 
 int run_arrange(const ArrangeOptions& opt) {
-  const auto input = read_curves_file(opt.file);
+  Progress progress("arrange");
+  const auto input = read_curves_reporting(opt.file, progress);
   if (!input) return report(input.error());
   reset_filter_stats();
   ArrangementOptions ao;
   ao.validate = opt.validate;
+  ao.progress = progress.fn();  // pieces, sweep, faces (, validate)
   const auto t0 = std::chrono::steady_clock::now();
   auto built = build_arrangement(input->records, ao);
   if (!built) return report(Error{built.error().kind, built.error().message, opt.file, 0});
   const Arrangement a = std::move(*built);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const FilterStats fs = filter_stats_total();
-  for (const std::string& w : a.warnings()) std::cerr << "arcsweep: warning: " << opt.file << ": " << w << '\n';
+  for (const std::string& w : a.warnings()) warn(opt.file + ": " + w);
   if (!opt.svg.empty()) {
+    ProgressMeter meter(progress.fn(), "svg", 1);
     std::ofstream out(opt.svg);
     if (!out) return report(Error{Error::Kind::Io, "cannot write " + opt.svg, opt.svg, 0});
     write_svg(out, a);
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
+    meter.finish();
   }
   std::size_t region_cycles = 0, region_holes = 0;
   if (!opt.region.empty()) {
+    ProgressMeter meter(progress.fn(), "region", 1);
     const FillRule rule = parse_fill_rule(opt.rule).value_or(FillRule::NonZero);  // validated by CLI11
     auto cycles = region_boundary(a, rule);
     if (!cycles) return report(Error{cycles.error().kind, cycles.error().message, opt.file, 0});
@@ -80,9 +86,19 @@ int run_arrange(const ArrangeOptions& opt) {
     }
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.region, 0});
+    meter.finish();
   }
-  const auto eo = a.filled_area(FillRule::EvenOdd), nz = a.filled_area(FillRule::NonZero);
-  const auto pos = a.filled_area(FillRule::Positive), neg = a.filled_area(FillRule::Negative);
+  // The faces' areas are computed by the first call (once), then summed per rule.
+  ProgressMeter area_meter(progress.fn(), "areas", 4);
+  const auto eo = a.filled_area(FillRule::EvenOdd);
+  area_meter.update(1);
+  const auto nz = a.filled_area(FillRule::NonZero);
+  area_meter.update(2);
+  const auto pos = a.filled_area(FillRule::Positive);
+  area_meter.update(3);
+  const auto neg = a.filled_area(FillRule::Negative);
+  area_meter.finish();
+  progress.done();
   if (opt.json) {
     std::cout << "{\"file\": " << json_string(opt.file) << ", \"curves\": " << a.curves() << ", \"skipped\": " << a.skipped()
               << ", \"vertices\": " << a.number_of_vertices() << ", \"edges\": " << a.number_of_edges()
@@ -131,6 +147,7 @@ Command add_arrange(CLI::App& app) {
                   "write the filled region's boundary (closed cycles: outer counterclockwise, holes clockwise) to this .curves or .svg file");
   sub->add_option("--fill-rule", opt->rule, "the rule of --region: evenodd, nonzero (the default), positive or negative")
       ->check(CLI::IsMember({"evenodd", "nonzero", "positive", "negative"}));
+  add_output_flags(sub);
   return {sub, [opt] { return run_arrange(*opt); }};
 }
 

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "render_common.hpp"
 
 #ifndef ARCSWEEP_SOURCE_DIR
@@ -172,11 +173,17 @@ int run_bench(const BenchOptions& opt) {
   if (opt.batching != "on") batchings.push_back(false);
 
   // Inputs.
+  Progress progress("bench");
   std::vector<Input> inputs;
-  for (const std::string& path : opt.inputs) {
-    auto scene = approx::read_svg_file(path);
-    if (!scene) return report(scene.error());
-    inputs.push_back({path, std::move(scene.value())});
+  {
+    ProgressMeter meter(progress.fn(), "read", opt.inputs.size());
+    for (const std::string& path : opt.inputs) {
+      auto scene = approx::read_svg_file(path);
+      if (!scene) return report(scene.error());
+      inputs.push_back({path, std::move(scene.value())});
+      meter.update(inputs.size());
+    }
+    meter.finish();
   }
   if (opt.squares > 0) {
     const std::string name = "squares-" + std::to_string(opt.squares);
@@ -193,7 +200,17 @@ int run_bench(const BenchOptions& opt) {
   if (!context) return report(context.error());
   const render::ContextInfo& info = context.value()->info();
   const int samples = opt.msaa > 0 ? opt.msaa : std::min(4, info.max_samples);
-  const bool progress = true;
+  // Progress: the measurements done (one floor per size, then every input, method and batching),
+  // the one running named after the percentage.
+  const auto measured = [&](render::Method m, bool batch) {
+    const bool stencil = m == render::Method::StencilArcs || m == render::Method::StencilLines;
+    return stencil || batch || batchings.size() != 2;  // batching is a stencil matter
+  };
+  std::uint64_t per_input = 0;
+  for (render::Method m : methods)
+    for (bool batch : batchings) per_input += measured(m, batch);
+  ProgressMeter meter(progress.fn(), "measure", sizes.size() * (1 + inputs.size() * per_input));
+  std::uint64_t done = 0;
   std::vector<Row> rows;
   bool timer_query = false;
   for (int size : sizes) {
@@ -201,18 +218,19 @@ int run_bench(const BenchOptions& opt) {
     if (!renderer) return report(renderer.error());
     render::View full;
     full.width = full.height = size;
-    if (progress) std::cerr << "bench: " << size << "x" << size << " fill-rate floor\n";
+    progress.set_detail(std::to_string(size) + "x" + std::to_string(size) + " fill-rate floor");
     auto floor_ms = time_frames(*renderer.value(), floor_scene(full), opt.repeat, timer_query);
     if (!floor_ms) return report(floor_ms.error());
+    meter.update(++done);
     for (const Input& in : inputs) {
       auto view = render::fit_view(in.scene, size, size);
       if (!view) return report(Error{view.error().kind, view.error().message, in.name, 0});
       for (render::Method m : methods) {
         const bool stencil = m == render::Method::StencilArcs || m == render::Method::StencilLines;
         for (bool batch : batchings) {
-          if (!stencil && !batch && batchings.size() == 2) continue;  // batching is a stencil matter
-          if (progress) std::cerr << "bench: " << size << "x" << size << " " << in.name << " " << render::method_name(m)
-                                  << (stencil && !batch ? " (no batch)" : "") << '\n';
+          if (!measured(m, batch)) continue;
+          progress.set_detail(std::to_string(size) + "x" + std::to_string(size) + " " + in.name + " " +
+                              render::method_name(m) + (stencil && !batch ? " (no batch)" : ""));
           render::PrepareOptions po;
           po.method = m;
           po.tolerance = opt.tolerance;
@@ -230,10 +248,14 @@ int run_bench(const BenchOptions& opt) {
           r.stats = prepared->stats;
           r.prepare_ms = prepare_ms;
           rows.push_back(r);
+          meter.update(++done);
         }
       }
     }
   }
+
+  meter.finish();
+  progress.done();
 
   // The table: per file, one row per method, ms per frame and its ratio to the floor per size.
   std::cout << "GL: " << context.value()->describe() << "; " << samples << "x MSAA; ms per frame, median of " << opt.repeat
@@ -320,6 +342,7 @@ Command add_bench(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", opt->json, "write every figure to this JSON file");
   sub->add_option("--plot", opt->plot, "draw ms per frame against size, one line per method, the floor dashed, to this PNG");
+  add_output_flags(sub);
   return {sub, [opt] { return run_bench(*opt); }};
 }
 

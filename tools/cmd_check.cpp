@@ -6,6 +6,7 @@
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace arcsweep::cli {
 namespace {
@@ -16,8 +17,10 @@ struct CheckOptions {
 };
 
 int run_check(const CheckOptions& opt) {
-  const auto curves = arcsweep::read_curves_file(opt.file);
+  Progress progress("check");
+  const auto curves = read_curves_reporting(opt.file, progress);
   if (!curves) return report(curves.error());
+  progress.done();
   const arcsweep::CurveCounts n = arcsweep::count_curves(curves->records);
   const auto records = static_cast<long>(curves->records.size());
   if (opt.json) {
@@ -42,6 +45,7 @@ Command add_check(CLI::App& app) {
   auto opt = std::make_shared<CheckOptions>();
   sub->add_option("FILE", opt->file, "input .curves file")->required();
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
+  add_output_flags(sub);
   return {sub, [opt] { return run_check(*opt); }};
 }
 

@@ -26,6 +26,7 @@
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace arcsweep::cli {
 namespace {
@@ -120,11 +121,17 @@ int run_decompose(const DecomposeCliOptions& opt) {
   double approx_ms = 0;
   const bool svg_input = has_svg_extension(opt.input);
   std::size_t skipped = 0;
+  // Progress: a .curves file is one path, reported by the library's stages; an SVG's paths are
+  // many small calls, reported path by path ("paths") after the approximation.
+  Progress progress("decompose");
+  const ProgressFn none;
+  const ProgressFn& one_path = svg_input ? none : progress.fn();
   if (svg_input) {
-    auto scene = approx::read_svg_file(opt.input);
+    auto scene = read_svg_reporting(opt.input, progress);
     if (!scene) return report(scene.error());
-    for (const std::string& w : scene->warnings) std::cerr << "arcsweep: warning: " << w << '\n';
-    const approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance);
+    for (const std::string& w : scene->warnings) warn(w);
+    approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance);
+    o.progress = progress.fn();
     const auto t0 = clock::now();
     auto result = approx::approximate_scene(scene.value(), o, false);
     approx_ms = ms_since(t0);
@@ -141,9 +148,8 @@ int run_decompose(const DecomposeCliOptions& opt) {
     }
   } else {
     if (opt.biarc || opt.lines || opt.angle_deg > 0 || opt.tolerance > 0)
-      std::cerr << "arcsweep: warning: " << opt.input
-                << ": --biarc/--lines/--angle-deg/--tolerance apply to .svg input only; ignored\n";
-    auto input = read_curves_file(opt.input);
+      warn(opt.input + ": --biarc/--lines/--angle-deg/--tolerance apply to .svg input only; ignored");
+    auto input = read_curves_reporting(opt.input, progress);
     if (!input) return report(input.error());
     paths.push_back(std::move(input->records));
     rules.push_back(forced ? *forced : FillRule::NonZero);
@@ -154,17 +160,25 @@ int run_decompose(const DecomposeCliOptions& opt) {
   DecomposeOptions merged, unmerged;
   merged.merge = !opt.no_merge;
   unmerged.merge = false;
+  ArrangementOptions built_options;
+  if (!svg_input) {
+    built_options.progress = one_path;
+    merged.progress = one_path;
+    unmerged.progress = progress.renamed("unmerged");  // the count without merging: the same sweep again
+  }
+  ProgressMeter paths_meter(svg_input ? progress.fn() : none, "paths", paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
+    paths_meter.update(i);
     PathResult& r = results[i];
     if (i < fills.size()) r.fill = fills[i].first, r.opacity = fills[i].second;
     auto t0 = clock::now();
-    auto built = build_arrangement(paths[i]);
+    auto built = build_arrangement(paths[i], built_options);
     if (!built) return report(Error{built.error().kind, built.error().message, opt.input, 0});
     r.arrangement = std::move(*built);
     arrange_ms += ms_since(t0);
     skipped += r.arrangement.skipped();
     const std::string where = svg_input ? opt.input + ": path " + std::to_string(i) : opt.input;
-    for (const std::string& w : r.arrangement.warnings()) std::cerr << "arcsweep: warning: " << where << ": " << w << '\n';
+    for (const std::string& w : r.arrangement.warnings()) warn(where + ": " + w);
     t0 = clock::now();
     auto d = decompose(r.arrangement, rules[i], merged);
     decompose_ms += ms_since(t0);
@@ -177,15 +191,24 @@ int run_decompose(const DecomposeCliOptions& opt) {
     r.unmerged = opt.no_merge ? r.decomposition.trapezoids.size()
                               : decompose(r.arrangement, rules[i], unmerged)->trapezoids.size();
     t0 = clock::now();
-    auto tri = triangulate(r.arrangement, r.decomposition,
-                           opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
-    if (tri) r.triangles = std::move(*tri);  // none when a side is an arc (the output says so)
+    {
+      ProgressMeter meter(one_path, "triangles", 1);
+      auto tri = triangulate(r.arrangement, r.decomposition,
+                             opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
+      if (tri) r.triangles = std::move(*tri);  // none when a side is an arc (the output says so)
+      meter.finish();
+    }
     triangulate_ms += ms_since(t0);
+    ProgressMeter meter(one_path, "areas", 2);
     r.area = total_area(r.arrangement, r.decomposition);
+    meter.update(1);
     r.area_faces = r.arrangement.filled_area(rules[i]).value_or(0);
+    meter.finish();
   }
+  paths_meter.finish();
 
   if (!opt.svg.empty()) {
+    ProgressMeter meter(progress.fn(), "svg", 1);
     std::ofstream out(opt.svg);
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.svg, 0});
     std::vector<DecompositionView> views;
@@ -195,15 +218,19 @@ int run_decompose(const DecomposeCliOptions& opt) {
     write_decomposition_svg(out, views, so);
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
+    meter.finish();
   }
 
   if (!opt.export_file.empty()) {
+    ProgressMeter meter(progress.fn(), "export", 1);
     std::ofstream out(opt.export_file);
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.export_file, 0});
     write_export(out, results, rules);
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "write failed", opt.export_file, 0});
+    meter.finish();
   }
+  progress.done();
 
   std::size_t trapezoids = 0, unmerged_total = 0, monotone = 0, walls = 0, vertices = 0, edges = 0, straight_paths = 0;
   std::size_t triangles = 0;
@@ -279,6 +306,7 @@ Command add_decompose(CLI::App& app) {
   sub->add_option("--svg", opt->svg, "draw the pieces, each in its own colour, over the outline, to this SVG file");
   sub->add_option("--export", opt->export_file,
                   "write every path's pieces (x-range, bottom and top curve) and triangles to this JSON file");
+  add_output_flags(sub);
   sub->callback([opt] {
     if (has_svg_extension(opt->input) && !(opt->angle_deg > 0) && !(opt->tolerance > 0))
       throw CLI::ValidationError("--tolerance", "required for .svg input (with --biarc or --lines)");

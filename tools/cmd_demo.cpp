@@ -13,6 +13,7 @@
 #include <arcsweep/render/reference.hpp>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "render_common.hpp"
 
 #ifndef ARCSWEEP_DATA_DIR
@@ -35,7 +36,8 @@ struct DemoOptions {
 };
 
 int run_demo(const DemoOptions& opt) {
-  auto scene = approx::read_svg_file(opt.input);
+  Progress progress("demo");
+  auto scene = read_svg_reporting(opt.input, progress);
   if (!scene) return report(scene.error());
   std::error_code ec;
   std::filesystem::create_directories(opt.out, ec);
@@ -49,7 +51,9 @@ int run_demo(const DemoOptions& opt) {
 
   std::optional<render::Image> reference;
   std::string reference_note;
+  ProgressMeter reference_meter(progress.fn(), "reference", 1);
   auto ref = render::reference_picture(opt.input, view->width);
+  reference_meter.finish();
   if (ref) {
     reference = std::move(ref.value());
     const std::string path = opt.out + "/" + stem + "-reference.png";
@@ -59,6 +63,7 @@ int run_demo(const DemoOptions& opt) {
     reference_note = "none (" + ref.error().to_string() + "); the differ column is empty";
   }
 
+  clear_progress();  // (the table is printed row by row as the methods are done)
   std::cout << "arcsweep demo: " << opt.input << " (" << scene->paths.size() << " filled paths) at " << view->width << "x"
             << view->height << ", " << samples << "x MSAA, each path's own fill rule\n"
             << "GL:        " << context.value()->describe() << '\n'
@@ -66,7 +71,10 @@ int run_demo(const DemoOptions& opt) {
   std::printf("%-15s %-30s %10s %9s  %s\n", "method", "primitives", "ms/frame", "differ", "picture");
   bool all_close = true;
   bool timer_query = false;
+  ProgressMeter meter(progress.fn(), "methods", render::kAllMethods.size());
+  std::uint64_t done = 0;
   for (render::Method m : render::kAllMethods) {
+    progress.set_detail(render::method_name(m));
     render::PrepareOptions po;
     po.method = m;
     po.tolerance = opt.tolerance;
@@ -92,9 +100,14 @@ int run_demo(const DemoOptions& opt) {
         all_close = false;
       }
     }
+    clear_progress();
     std::printf("%-15s %-30s %10s %9s  %s\n", render::method_name(m), primitives.c_str(), fixed(run->median_ms, 2).c_str(),
                 differ.c_str(), path.c_str());
+    std::fflush(stdout);  // (the row before the bar is drawn again)
+    meter.update(++done);
   }
+  meter.finish();
+  progress.done();
   std::cout << "\nms/frame: median of 5 frames after a warm-up, "
             << (timer_query ? "GL timer queries (GL_TIME_ELAPSED)" : "wall clock to glFinish")
             << "; differ: pixels with a channel more than 25 % off the reference (limit 0.5 %)\n";
@@ -118,6 +131,7 @@ Command add_demo(CLI::App& app) {
   sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--diff", opt->diff, "also write DIR/<name>-<method>-diff.png: the differing pixels in red over the reference");
+  add_output_flags(sub);
   return {sub, [opt] { return run_demo(*opt); }};
 }
 

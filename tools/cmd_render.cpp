@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "render_common.hpp"
 
 namespace arcsweep::cli {
@@ -39,9 +40,10 @@ int run_render(const RenderCliOptions& opt) {
     return kExitUsage;
   }
   const auto method = render::parse_method(opt.method);  // validated by CLI11
-  auto scene = approx::read_svg_file(opt.input);
+  Progress progress("render");
+  auto scene = read_svg_reporting(opt.input, progress);
   if (!scene) return report(scene.error());
-  for (const std::string& warning : scene->warnings) std::cerr << "arcsweep: warning: " << warning << '\n';
+  for (const std::string& warning : scene->warnings) warn(warning);
   if (w < 1 || (opt.size.find('x') != std::string::npos && h < 1))
     return report(Error{Error::Kind::Value, "--size " + opt.size + ": a picture needs at least one pixel a side", "", 0});
   auto view = render::fit_view(scene.value(), int(std::min(w, 1L << 30)), int(std::min(h, 1L << 30)));
@@ -57,10 +59,16 @@ int run_render(const RenderCliOptions& opt) {
   po.tolerance = opt.tolerance;
   po.batch = !opt.no_batch;
   po.piece_colours = opt.piece_colours;
+  po.progress = progress.fn();  // approx, paths, then draw (render_scene)
   auto run = render_scene(*context.value(), scene.value(), view.value(), po, samples, opt.repeat,
                          opt.timing == "query" ? render::Timing::Query : opt.timing == "wall" ? render::Timing::Wall : render::Timing::Auto);
   if (!run) return report(Error{run.error().kind, run.error().message, opt.input, 0});
-  if (auto e = render::write_png(opt.output, run->image)) return report(*e);
+  {
+    ProgressMeter meter(progress.fn(), "write", 1);
+    if (auto e = render::write_png(opt.output, run->image)) return report(*e);
+    meter.finish();
+  }
+  progress.done();
 
   const render::PrepareStats& s = run->prepared.stats;
   const char* timing = run->timer_query ? "timer-query" : "wall";
@@ -127,6 +135,7 @@ Command add_render(CLI::App& app) {
   sub->add_flag("--piece-colours", opt->piece_colours,
                 "each trapezoid or triangle (each path, for the stencil methods) in a colour of its own");
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
+  add_output_flags(sub);
   return {sub, [opt] { return run_render(*opt); }};
 }
 

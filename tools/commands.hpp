@@ -47,7 +47,7 @@ std::string fixed(double v, int digits);
 approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, double tolerance,
                                      const char** name = nullptr);
 
-/// Warns on stderr when the approximation of `file` emitted pieces without a proof of the tolerance
+/// Warns on stderr (unless --quiet) when the approximation of `file` emitted pieces without a proof of the tolerance
 /// (ApproxStats::uncertified; none in any test or bundled file), so that it never passes unseen.
 void warn_uncertified(const std::string& file, const approx::ApproxStats& stats);
 

@@ -11,10 +11,12 @@
 #include <sys/resource.h>
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace arcsweep::cli {
 
 int report(const Error& e) {
+  clear_progress();
   std::cerr << "arcsweep: " << e.to_string() << '\n';
   return kExitFailure;
 }
@@ -95,9 +97,9 @@ approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, do
 
 void warn_uncertified(const std::string& file, const approx::ApproxStats& stats) {
   if (stats.uncertified == 0) return;
-  std::cerr << "arcsweep: warning: " << file << ": " << stats.uncertified
-            << " approximated piece(s) could not be proven within the tolerance (emitted anyway; their error is not"
-               " guaranteed)\n";
+  warn(file + ": " + std::to_string(stats.uncertified) +
+       " approximated piece(s) could not be proven within the tolerance (emitted anyway; their error is not"
+       " guaranteed)");
 }
 
 }  // namespace arcsweep::cli

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 namespace arcsweep::cli {
@@ -46,12 +47,15 @@ Result<RenderRun> render_scene(const render::Context& context, const approx::Sce
   auto up = renderer.value()->upload(run.prepared);
   if (!up) return up.error();
   run.upload_ms = up.value();
+  ProgressMeter meter(options.progress, "draw", static_cast<std::uint64_t>(repeat) + 1);
   for (int i = 0; i <= repeat; ++i) {
     auto f = renderer.value()->draw(timing);
     if (!f) return f.error();
     run.timer_query = f->timer_query;
     if (i > 0) run.frame_ms.push_back(f->ms);  // frame 0 warms up (shader compilation, first use)
+    meter.update(static_cast<std::uint64_t>(i) + 1);
   }
+  meter.finish();
   std::vector<double> sorted = run.frame_ms;
   std::sort(sorted.begin(), sorted.end());
   run.median_ms = sorted.empty() ? 0 : sorted[sorted.size() / 2];

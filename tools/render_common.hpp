@@ -21,6 +21,7 @@ struct RenderRun {
 };
 
 /// Prepares, uploads, draws one warm-up frame and `repeat` timed ones, and reads the picture.
+/// options.progress gets prepare()'s stages, then "draw" (by frame).
 Result<RenderRun> render_scene(const render::Context& context, const approx::Scene& scene, const render::View& view,
                                const render::PrepareOptions& options, int samples, int repeat, render::Timing timing);
 
