@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <arcsweep/approx/svg.hpp>
 #include <arcsweep/render/context.hpp>
@@ -303,4 +305,32 @@ TEST_CASE("PNG files round-trip and bad ones are errors", "[render]") {
   CHECK_FALSE(read_png(cut).ok());
   CHECK(write_png("/no/such/dir/x.png", im).has_value());
   CHECK_FALSE(compare(im, Image{}).ok());
+}
+
+TEST_CASE("prepare reports approx then paths, each from 0 to 1, the same result as without", "[render]") {
+  const approx::Scene scene = load(kData + "tiger.svg");
+  const View view = fit_view(scene, 256).value();
+  for (const Method m : kAllMethods) {
+    PrepareOptions po;
+    po.method = m;
+    const auto plain = prepare(scene, view, po);
+    REQUIRE(plain.ok());
+    std::vector<std::pair<std::string, double>> calls;
+    po.progress = [&calls](const char* stage, double fraction) { calls.emplace_back(stage, fraction); };
+    const auto reported = prepare(scene, view, po);
+    REQUIRE(reported.ok());
+    CHECK(reported->vertices.size() == plain->vertices.size());
+    std::vector<std::string> stages;
+    for (std::size_t i = 0; i < calls.size(); ++i) {
+      if (i == 0 || calls[i].first != calls[i - 1].first) {
+        stages.push_back(calls[i].first);
+        CHECK(calls[i].second == 0.0);
+      } else {
+        CHECK(calls[i].second >= calls[i - 1].second);
+      }
+      if (i + 1 == calls.size() || calls[i + 1].first != calls[i].first) CHECK(calls[i].second == 1.0);
+    }
+    CHECK(stages == std::vector<std::string>{"approx", "paths"});
+    CHECK(calls.size() > 100);  // the tiger's 130 paths and ~2000 curves report as they go
+  }
 }
