@@ -626,15 +626,6 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
       make_pieces(records, pieces, &meter);
       meter.finish();
     }
-    {
-      // Pieces in the order the sweep takes them in, when there are enough of them for cache
-      // misses to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an
-      // SVG) would pay the reordering for nothing. (The supports below are made in this order:
-      // edges name them by it.)
-      ProgressMeter meter(options.progress, "sort", 1);
-      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
-      meter.finish();
-    }
     a.curves_ = pieces.curves;
     a.skipped_ = pieces.skipped;
     if (pieces.skipped > 0)
@@ -647,6 +638,15 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
     a.edges_.reserve(guess);
     a.curve_refs_.reserve(guess);
     ArrangementBuilder builder(a, guess, guess);
+    {
+      // Pieces in the order the sweep takes them in, when there are enough of them for cache
+      // misses to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an
+      // SVG) would pay the reordering for nothing. (The supports below are made in this order:
+      // edges name them by it.)
+      ProgressMeter meter(options.progress, "sort", 1);
+      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
+      meter.finish();
+    }
     a.sweep_stats_ = sweep(pieces.pieces, builder, options.progress);
     {
       // The supports, the DCEL's parts (ArrangementBuilder::finish) and the points' sharing.
