@@ -1,6 +1,7 @@
 # arcsweep::arrangement — the exact sweep, the DCEL, faces, winding numbers, fill regions.
 add_library(arcsweep_arrangement
   src/arrangement.cpp
+  src/boolean.cpp
   src/certified_area.cpp
   src/decompose.cpp
   src/region.cpp

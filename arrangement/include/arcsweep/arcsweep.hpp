@@ -12,6 +12,7 @@
 #include <arcsweep/kernel/progress.hpp>
 
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/boolean.hpp>
 #include <arcsweep/arrangement/decompose.hpp>
 #include <arcsweep/arrangement/region.hpp>
 #include <arcsweep/arrangement/svg.hpp>

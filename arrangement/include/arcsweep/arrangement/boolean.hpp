@@ -1,0 +1,81 @@
+#pragma once
+// Boolean operations and overlay on regions bounded by segments and arcs (docs/boolean.md).
+//
+// A Region is the set of points whose winding number, counted over its closed curves, its fill
+// rule fills. The operands' curves are arranged together once (the exact sweep: no operand is
+// ever noded or repaired first, and self-crossing, overlapping or touching curves are fine); each
+// face then knows its winding number under every operand, so any combination of the operands is
+// a set of faces, exactly. Results are exact (vertices are the arrangement's exact points; areas
+// the exact value rounded to the nearest double) and their boundaries are written as the cycles
+// of region.hpp: outer boundaries counterclockwise, holes clockwise, none crossing or overlapping
+// another.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/region.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+#include <arcsweep/kernel/error.hpp>
+#include <arcsweep/kernel/fill_rule.hpp>
+
+namespace arcsweep {
+
+/// Closed curves (segments, three-point arcs, circles) and the rule that says which winding
+/// numbers are inside.
+struct Region {
+  std::vector<CurveRecord> curves;
+  FillRule rule = FillRule::NonZero;
+};
+
+enum class BooleanOp { Union, Intersection, Difference, Xor };
+/// "union", "intersection", "difference", "xor".
+const char* to_string(BooleanOp op);
+
+/// The arrangement of several regions' curves, and each face's winding number under each of them
+/// (kept sparsely: a face lists only the operands whose winding is not 0 there, so a map of
+/// thousands of parcels costs a few entries a face).
+class Overlay {
+ public:
+  Arrangement arrangement;
+  std::vector<FillRule> rules;  ///< one per operand
+
+  std::size_t operands() const { return rules.size(); }
+  /// Face f's winding number under operand i's curves.
+  int winding_of(FaceId f, std::size_t i) const;
+  /// Whether face f lies in operand i's region (never for the unbounded face).
+  bool inside(FaceId f, std::size_t i) const { return f.index != 0 && is_filled(rules[i], winding_of(f, i)); }
+  /// The operands whose region holds face f, by index, ascending (an overlay's labels, for
+  /// joining attributes).
+  std::vector<std::uint32_t> covering(FaceId f) const;
+
+ private:
+  friend Result<Overlay> overlay(const std::vector<Region>&, const ArrangementOptions&);
+  std::vector<std::uint32_t> begin_;                    // per face, into windings_ (and one past)
+  std::vector<std::pair<std::uint32_t, int>> windings_;  // (operand, winding), by operand
+};
+
+/// Arranges the regions' curves together. An Error when a region's curves are not closed (the
+/// message names the operand and where its curve ends do not pair up) or a record is bad (as
+/// build_arrangement). Empty regions are fine: they cover nothing.
+Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOptions& options = {});
+
+/// A combination of an overlay's operands: the faces selected, their boundary and exact area.
+struct BooleanResult {
+  Overlay overlay;
+  std::vector<char> selected;         ///< per face of overlay.arrangement
+  std::vector<RegionCycle> boundary;  ///< region.hpp's cycles (the region on their left)
+  double area = 0;  ///< the exact area rounded to the nearest double (+-infinity beyond the largest)
+};
+
+/// a op b, each operand under its own fill rule.
+Result<BooleanResult> boolean(const Region& a, const Region& b, BooleanOp op, const ArrangementOptions& options = {});
+/// The union of many regions at once (one sweep: GIS "dissolve").
+Result<BooleanResult> unite(const std::vector<Region>& regions, const ArrangementOptions& options = {});
+/// Any combination: the faces where `keep` (given whether each operand holds the face) is true.
+Result<BooleanResult> combine(const std::vector<Region>& regions, const std::function<bool(const std::vector<bool>&)>& keep,
+                              const ArrangementOptions& options = {});
+
+}  // namespace arcsweep
