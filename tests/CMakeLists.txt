@@ -74,6 +74,21 @@ if(TARGET arcsweep)
                     STDOUT "region +[^\n]*squares-region.svg  \\(nonzero: 1 cycles, 0 holes\\)")
   arcsweep_cli_test(arrange_region_open ARGS "arrange|${CMAKE_CURRENT_SOURCE_DIR}/data/open.curves|--region|${CMAKE_CURRENT_BINARY_DIR}/x.curves" RC 1
                     STDERR "open.curves: the curves do not form closed paths, so no region is filled")
+  # Boolean operations: two_squares.curves under even-odd is two L shapes (area 6); square_b.curves
+  # is [1,3]^2, so the intersection is square_b without [1,2]^2 (area 3), the union under nonzero 7.
+  arcsweep_cli_test(boolean_intersection ARGS "boolean|${bad}/two_squares.curves|${bad}/square_b.curves|--op|intersection|--fill-rule|evenodd|--json" RC 0
+                    STDOUT "^{\"op\": \"intersection\", [^\n]*\"area\": 3, \"outer_boundaries\": 1, \"holes\": 0,")
+  arcsweep_cli_test(boolean_one_operand ARGS "boolean|${bad}/two_squares.curves|-o|${CMAKE_CURRENT_BINARY_DIR}/squares-union.curves|--svg|${CMAKE_CURRENT_BINARY_DIR}/squares-union.svg" RC 0
+                    STDOUT "^union of [^\n]*\narea +7\nboundary +1 outer, 0 holes; 0 arcs, 8 segments\n")
+  arcsweep_cli_test(boolean_one_operand_again ARGS "arrange|${CMAKE_CURRENT_BINARY_DIR}/squares-union.curves|--json" RC 0
+                    STDOUT "\"closed\": true, \"area_evenodd\": 7, \"area_nonzero\": 7,")
+  set_tests_properties(cli_boolean_one_operand_again PROPERTIES DEPENDS cli_boolean_one_operand)
+  arcsweep_cli_test(boolean_open ARGS "boolean|${bad}/square_b.curves|${bad}/open.curves" RC 1 STDOUT "^$"
+                    STDERR "open.curves: B: its curves are not closed \\(4 vertices where its curve ends do not pair up")
+  arcsweep_cli_test(boolean_needs_b ARGS "boolean|${bad}/square_b.curves|--op|xor" RC 2 STDERR "xor needs two operands")
+  arcsweep_cli_test(boolean_svg ARGS "boolean|${PROJECT_SOURCE_DIR}/data/self_intersecting_path.svg|${PROJECT_SOURCE_DIR}/data/venn.curves|--op|xor|--lines|--tolerance|0.5|--json|--quiet" RC 0
+                    STDOUT "\"op\": \"xor\", [^\n]*\"area\": [0-9]")
+  arcsweep_cli_test(boolean_help ARGS "boolean|--help" RC 0 STDOUT "--op")
   arcsweep_cli_test(version ARGS "--version" RC 0 STDOUT "^arcsweep ${PROJECT_VERSION}\n$")
   arcsweep_cli_test(help ARGS "--help" RC 0 STDOUT "check")
   arcsweep_cli_test(check_help ARGS "check|--help" RC 0 STDOUT "--json")

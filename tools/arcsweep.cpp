@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
       add_render(app),
       add_demo(app),
       add_bench(app),
+      add_boolean(app),
   };
 
   try {

@@ -63,29 +63,10 @@ int run_arrange(const ArrangeOptions& opt) {
     if (!cycles) return report(Error{cycles.error().kind, cycles.error().message, opt.file, 0});
     region_cycles = cycles->size();
     for (const RegionCycle& c : *cycles) region_holes += c.hole();
-    std::ofstream out(opt.region);
-    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.region, 0});
-    if (has_svg_extension(opt.region)) {
-      // The region in its own box, y up as in .curves (the path is flipped into SVG's y down).
-      double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-      for (const RegionCycle& c : *cycles)
-        for (const RegionCurve& k : c.curves) {
-          const double r2 = k.circle ? std::sqrt(k.circle->r2_approx().mid()) : 0;
-          for (const Point& p : {k.source_approx, k.mid_approx, k.target_approx}) {
-            x0 = std::min(x0, p.x - r2), y0 = std::min(y0, p.y - r2), x1 = std::max(x1, p.x + r2), y1 = std::max(y1, p.y + r2);
-          }
-        }
-      if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
-      out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(-y1) << " "
-          << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path transform=\"scale(1,-1)\" fill=\"#3a6ea5\" "
-          << "fill-rule=\"nonzero\" d=\"" << region_svg_path(*cycles) << "\"/>\n</svg>\n";
-    } else {
-      out << "# the " << opt.rule << " region of " << opt.file << ": " << region_cycles << " cycles (" << region_holes
-          << " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles\n";
-      write_curves(out, region_records(*cycles));
-    }
-    out.flush();
-    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.region, 0});
+    const std::string comment = "the " + opt.rule + " region of " + opt.file + ": " + std::to_string(region_cycles) + " cycles (" +
+                                std::to_string(region_holes) +
+                                " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles";
+    if (const int rc = write_region(opt.region, *cycles, comment)) return rc;
     meter.finish();
   }
   // The faces' areas are computed by the first call (once), then summed per rule.

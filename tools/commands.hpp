@@ -7,10 +7,12 @@
 // stderr), 2 bad usage (CLI11's message on stderr).
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <arcsweep/approx/approximate.hpp>
+#include <arcsweep/arrangement/region.hpp>
 #include <arcsweep/kernel/error.hpp>
 
 namespace arcsweep::cli {
@@ -36,6 +38,16 @@ std::string json_number(double v);
 std::string json_area(double v);
 /// The process's peak resident memory so far, in MiB (getrusage), for --json.
 double peak_rss_mb();
+/// An outline drawn under a region in write_region's SVG: cycles and a stroke colour.
+struct Outline {
+  const std::vector<RegionCycle>* cycles;
+  const char* colour;
+};
+/// Writes a region's boundary to `path`: `.svg` (the region filled in its own box over the
+/// outlines; y up as in .curves when flip_y, else SVG document coordinates as read from an .svg),
+/// else `.curves` (after a `# comment` line). Returns 0, or reports an Io error (1).
+int write_region(const std::string& path, const std::vector<RegionCycle>& cycles, const std::string& comment,
+                 const std::vector<Outline>& outlines = {}, bool flip_y = true);
 /// Whether a path ends in ".svg" (any case).
 bool has_svg_extension(const std::string& path);
 /// A double with `digits` digits after the point, for tables.
@@ -58,5 +70,6 @@ Command add_decompose(CLI::App& app);  // issue 5: tools/cmd_decompose.cpp
 Command add_render(CLI::App& app);     // issue 22: tools/cmd_render.cpp
 Command add_demo(CLI::App& app);       // issue 22: tools/cmd_demo.cpp
 Command add_bench(CLI::App& app);      // issue 26: tools/cmd_bench.cpp
+Command add_boolean(CLI::App& app);    // tools/cmd_boolean.cpp
 
 }  // namespace arcsweep::cli

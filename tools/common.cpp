@@ -4,11 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <string>
 
 #include <sys/resource.h>
+
+#include <arcsweep/kernel/curves_io.hpp>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -100,6 +103,43 @@ void warn_uncertified(const std::string& file, const approx::ApproxStats& stats)
   warn(file + ": " + std::to_string(stats.uncertified) +
        " approximated piece(s) could not be proven within the tolerance (emitted anyway; their error is not"
        " guaranteed)");
+}
+
+int write_region(const std::string& path, const std::vector<RegionCycle>& cycles, const std::string& comment,
+                 const std::vector<Outline>& outlines, bool flip_y) {
+  std::ofstream out(path);
+  if (!out) return report(Error{Error::Kind::Io, "cannot write file", path, 0});
+  if (has_svg_extension(path)) {
+    // The box of every curve's ends and middle (an arc is at most a half circle, so close to it;
+    // a margin covers the rest); with flip_y, y up: paths are flipped into SVG's y down.
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    const auto extend = [&](const std::vector<RegionCycle>& cs) {
+      for (const RegionCycle& c : cs)
+        for (const RegionCurve& k : c.curves)
+          for (const Point& p : {k.source_approx, k.mid_approx, k.target_approx})
+            x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    };
+    extend(cycles);
+    for (const Outline& o : outlines) extend(*o.cycles);
+    if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
+    const double stroke = std::max(x1 - x0, y1 - y0) / 400;
+    x0 -= 8 * stroke, y0 -= 8 * stroke, x1 += 8 * stroke, y1 += 8 * stroke;
+    const char* flip = flip_y ? " transform=\"scale(1,-1)\"" : "";
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(flip_y ? -y1 : y0) << " "
+        << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path" << flip << " fill=\"#3a6ea5\"" << (outlines.empty() ? "" : " fill-opacity=\"0.6\"")
+        << " fill-rule=\"nonzero\" d=\""
+        << region_svg_path(cycles) << "\"/>\n";
+    for (const Outline& o : outlines)
+      out << "<path" << flip << " fill=\"none\" stroke=\"" << o.colour << "\" stroke-width=\"" << json_number(stroke)
+          << "\" d=\"" << region_svg_path(*o.cycles) << "\"/>\n";
+    out << "</svg>\n";
+  } else {
+    out << "# " << comment << "\n";
+    write_curves(out, region_records(cycles));
+  }
+  out.flush();
+  if (!out) return report(Error{Error::Kind::Io, "write failed", path, 0});
+  return kExitOk;
 }
 
 }  // namespace arcsweep::cli
