@@ -1,0 +1,83 @@
+// Fuzz target: bytes -> two operands of closed rings (segments and arcs between points of a small
+// grid, and circles) under fill rules from the bytes -> boolean operations, then check
+//  * A u B and B u A, A n B and B n A have the same area (each is one exact value, rounded);
+//  * A - A is empty, and A xor B's area is A - B's plus B - A's (to rounding: separately rounded);
+//  * |A u B| + |A n B| = |A| + |B| (to rounding);
+//  * every boundary, arranged again, has winding 0 or 1 on every face.
+// Any failure aborts.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include <arcsweep/arrangement/boolean.hpp>
+
+#include "byte_reader.hpp"
+
+using namespace arcsweep;
+
+namespace {
+
+struct Reader : ByteReader {
+  using ByteReader::ByteReader;
+  Point point() {
+    const double x = static_cast<double>(static_cast<int>(byte() % 13) - 6) / 2;  // -3 .. 3, step 1/2
+    return {x, static_cast<double>(static_cast<int>(byte() % 13) - 6) / 2};
+  }
+  // A closed ring of 2 to 5 corners, each side a segment or an arc through a point off it; or a circle.
+  void ring(std::vector<CurveRecord>& out) {
+    const int n = 2 + byte() % 4;
+    if (n == 5 && byte() % 2) {
+      out.push_back(CircleRecord{point(), 0.5 + byte() % 6 * 0.5});
+      return;
+    }
+    std::vector<Point> p;
+    for (int i = 0; i < n; ++i) p.push_back(point());
+    for (int i = 0; i < n; ++i) {
+      if (byte() % 3 == 0) out.push_back(ArcRecord{p[i], point(), p[(i + 1) % n]});
+      else out.push_back(Segment{p[i], p[(i + 1) % n]});
+    }
+  }
+  Region operand() {
+    Region r;
+    r.rule = static_cast<FillRule>(byte() % 4);
+    const int rings = 1 + byte() % 3;
+    for (int i = 0; i < rings; ++i) ring(r.curves);
+    return r;
+  }
+};
+
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+
+bool close(double x, double y) { return std::fabs(x - y) <= 1e-9 * std::max({1.0, std::fabs(x), std::fabs(y)}); }
+
+double area(const Region& a, const Region& b, BooleanOp op) {
+  const Result<BooleanResult> r = boolean(a, b, op);
+  check(static_cast<bool>(r));  // closed operands never fail
+  const Arrangement again = build_arrangement(region_records(r->boundary)).value();
+  check(again.closed());
+  for (std::uint32_t f = 0; f < again.number_of_faces(); ++f) {
+    const int w = again.face(FaceId(f)).winding;
+    check(w == 0 || w == 1);
+  }
+  return r->area;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  Reader r(data, size);
+  const Region A = r.operand(), B = r.operand();
+  const Region none{};
+  const double a = area(A, none, BooleanOp::Union), b = area(B, none, BooleanOp::Union);
+  const double u = area(A, B, BooleanOp::Union), i = area(A, B, BooleanOp::Intersection);
+  check(u == area(B, A, BooleanOp::Union));
+  check(i == area(B, A, BooleanOp::Intersection));
+  check(close(u + i, a + b));
+  check(area(A, A, BooleanOp::Difference) == 0);
+  check(close(area(A, B, BooleanOp::Xor), area(A, B, BooleanOp::Difference) + area(B, A, BooleanOp::Difference)));
+  return 0;
+}
