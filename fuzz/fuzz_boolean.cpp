@@ -3,7 +3,10 @@
 //  * A u B and B u A, A n B and B n A have the same area (each is one exact value, rounded);
 //  * A - A is empty, and A xor B's area is A - B's plus B - A's (to rounding: separately rounded);
 //  * |A u B| + |A n B| = |A| + |B| (to rounding);
-//  * every boundary, arranged again, has winding 0 or 1 on every face.
+//  * every boundary, written to doubles and arranged again, has the same area and winding 0 or 1
+//    on every face but slivers that the rounding of its ends made (docs/boolean.md: two arcs
+//    tangent at a point can cross once their ends and middles are doubles), whose area together
+//    is below 1e-9 of the result's.
 // Any failure aborts.
 #include <algorithm>
 #include <cmath>
@@ -59,10 +62,13 @@ double area(const Region& a, const Region& b, BooleanOp op) {
   check(static_cast<bool>(r));  // closed operands never fail
   const Arrangement again = build_arrangement(region_records(r->boundary)).value();
   check(again.closed());
-  for (std::uint32_t f = 0; f < again.number_of_faces(); ++f) {
+  double slivers = 0;
+  for (std::uint32_t f = 1; f < again.number_of_faces(); ++f) {
     const int w = again.face(FaceId(f)).winding;
-    check(w == 0 || w == 1);
+    if (w != 0 && w != 1) slivers += std::fabs(again.face_area(FaceId(f)));
   }
+  check(slivers <= 1e-9 * std::max(1.0, std::fabs(r->area)));
+  check(close(again.filled_area(FillRule::NonZero).value(), r->area));
   return r->area;
 }
 

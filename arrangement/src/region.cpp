@@ -36,19 +36,15 @@ RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
   c.counterclockwise = s.upper() != left_to_right;
   const double cx = c.circle->cx_approx().mid(), cy = c.circle->cy_approx().mid();
   const double r = std::sqrt(c.circle->r2_approx().mid());
-  // An x-monotone piece: its middle is at the mean of its ends' angles within its half.
-  double t0 = std::atan2(c.source_approx.y - cy, c.source_approx.x - cx);
-  double t1 = std::atan2(c.target_approx.y - cy, c.target_approx.x - cx);
-  // Angles within the piece's half: [0, pi] for the upper one, [-pi, 0] for the lower one (its
-  // ends' rounded positions can fall just across).
-  const auto into_half = [&](double t) {
-    if (s.upper()) return t >= 0 ? t : t < -M_PI / 2 ? M_PI : 0.0;
-    return t <= 0 ? t : t > M_PI / 2 ? -M_PI : 0.0;
-  };
-  t0 = into_half(t0);
-  t1 = into_half(t1);
-  const double tm = (t0 + t1) / 2;
-  c.mid_approx = {cx + r * std::cos(tm), cy + r * std::sin(tm)};
+  // The middle of an x-monotone piece (at most a half circle) lies on the chord's perpendicular
+  // through the centre, on the arc's side: above the chord on an upper half, below on a lower one.
+  // No angles: a half circle's middle above or below an exact centre comes out exact.
+  double bx = -(c.target_approx.y - c.source_approx.y), by = c.target_approx.x - c.source_approx.x;
+  if ((by > 0) != s.upper()) bx = -bx, by = -by;
+  const double lb = std::hypot(bx, by);
+  if (lb > 0) bx /= lb, by /= lb;
+  else bx = 0, by = s.upper() ? 1 : -1;  // (ends rounded to one point)
+  c.mid_approx = {cx + r * bx, cy + r * by};
   return c;
 }
 

@@ -4,6 +4,8 @@
 #include <CGAL/Arr_circle_segment_traits_2.h>
 #include <CGAL/Arrangement_with_history_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/General_polygon_set_2.h>
+#include <CGAL/Gps_circle_segment_traits_2.h>
 
 #include <chrono>
 #include <cmath>
@@ -144,6 +146,100 @@ Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas) {
   }
   out.area_evenodd = evenodd;
   out.area_nonzero = nonzero;
+  return out;
+}
+
+namespace {
+
+using GpsTraits = CGAL::Gps_circle_segment_traits_2<Kernel>;
+using PolygonSet = CGAL::General_polygon_set_2<GpsTraits>;
+using GPolygon = GpsTraits::General_polygon_2;
+using GPolygonWithHoles = GpsTraits::General_polygon_with_holes_2;
+using GCurve = GpsTraits::Curve_2;
+using GXCurve = GpsTraits::X_monotone_curve_2;
+
+// Twice the signed area of a closed sequence of x-monotone curves (chords about o plus circular
+// segments), in doubles.
+double twice_area(const GPolygon& p) {
+  if (p.size() == 0) return 0;
+  const double ox = CGAL::to_double(p.curves_begin()->source().x()), oy = CGAL::to_double(p.curves_begin()->source().y());
+  double sum = 0;
+  for (auto c = p.curves_begin(); c != p.curves_end(); ++c) {
+    const double ux = CGAL::to_double(c->source().x()), uy = CGAL::to_double(c->source().y());
+    const double vx = CGAL::to_double(c->target().x()), vy = CGAL::to_double(c->target().y());
+    sum += (ux - ox) * (vy - oy) - (uy - oy) * (vx - ox);
+    if (c->is_linear()) continue;
+    const auto& k = c->supporting_circle();
+    const double cx = CGAL::to_double(k.center().x()), cy = CGAL::to_double(k.center().y());
+    const double r2 = CGAL::to_double(k.squared_radius());
+    const double ax = ux - cx, ay = uy - cy, bx = vx - cx, by = vy - cy;
+    const double theta = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
+    const double segment = r2 * theta_minus_sin(theta);  // twice the circular segment
+    sum += c->orientation() == CGAL::COUNTERCLOCKWISE ? segment : -segment;
+  }
+  return sum;
+}
+
+double area(const PolygonSet& s) {
+  std::vector<GPolygonWithHoles> parts;
+  s.polygons_with_holes(std::back_inserter(parts));
+  double sum = 0;
+  for (const GPolygonWithHoles& p : parts) {
+    sum += twice_area(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) sum += twice_area(*h);  // (clockwise: negative)
+  }
+  return sum / 2;
+}
+
+PolygonSet operand(const std::vector<std::vector<arcsweep::CurveRecord>>& rings) {
+  PolygonSet set;
+  const GpsTraits traits;
+  for (const auto& ring : rings) {
+    GPolygon p;
+    for (const arcsweep::CurveRecord& r : ring) {
+      std::vector<CGAL::Object> pieces;
+      if (const auto* s = std::get_if<arcsweep::Segment>(&r)) {
+        if (s->is_degenerate()) continue;
+        traits.make_x_monotone_2_object()(GCurve(kp(s->source), kp(s->target)), std::back_inserter(pieces));
+      } else if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) {
+        if (arcsweep::classify(*a) == arcsweep::ArcKind::Arc)
+          traits.make_x_monotone_2_object()(GCurve(kp(a->source), kp(a->mid), kp(a->target)), std::back_inserter(pieces));
+        else if (arcsweep::classify(*a) == arcsweep::ArcKind::Segment)
+          traits.make_x_monotone_2_object()(GCurve(kp(a->source), kp(a->target)), std::back_inserter(pieces));
+      } else {
+        const auto& c = std::get<arcsweep::CircleRecord>(r);
+        const Kernel::FT rad(c.radius);
+        traits.make_x_monotone_2_object()(GCurve(Kernel::Circle_2(kp(c.centre), rad * rad, CGAL::COUNTERCLOCKWISE)),
+                                          std::back_inserter(pieces));
+      }
+      for (const CGAL::Object& o : pieces) {
+        GXCurve x;
+        if (CGAL::assign(x, o)) p.push_back(x);
+      }
+    }
+    if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+    set.join(p);
+  }
+  return set;
+}
+
+}  // namespace
+
+BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
+                           const std::vector<std::vector<arcsweep::CurveRecord>>& b) {
+  const PolygonSet A = operand(a), B = operand(b);
+  BooleanAreas out;
+  out.a = area(A);
+  out.b = area(B);
+  PolygonSet u = A, i = A, d = A, x = A;
+  u.join(B);
+  i.intersection(B);
+  d.difference(B);
+  x.symmetric_difference(B);
+  out.union_ = area(u);
+  out.intersection = area(i);
+  out.difference = area(d);
+  out.symmetric_difference = area(x);
   return out;
 }
 

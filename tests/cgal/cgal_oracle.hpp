@@ -22,4 +22,14 @@ struct Result {
 /// benchmarks).
 Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas = true);
 
+/// The areas of two operands and of their union, intersection, difference (a - b) and symmetric
+/// difference, by CGAL's General_polygon_set_2 over Gps_circle_segment_traits_2 (Epeck). An operand
+/// is the union of its rings; each ring is one simple closed curve (its records in order, either
+/// orientation), as CGAL requires. Areas in doubles from the exact result's curves.
+struct BooleanAreas {
+  double a = 0, b = 0, union_ = 0, intersection = 0, difference = 0, symmetric_difference = 0;
+};
+BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
+                           const std::vector<std::vector<arcsweep::CurveRecord>>& b);
+
 }  // namespace cgal_oracle
