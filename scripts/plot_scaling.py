@@ -60,6 +60,9 @@ def main(path, png):
         ax.legend(fontsize=8)
     ax1.set_ylabel("CPU time, user + system (s)")
     ax1.set_title("Time against n")
+    ticks = [t for t in (50, 100, 200, 500, 1000, 2000, 5000) if t <= 1.5 * max(float(r["peak_rss_mb"]) for r in rows)]
+    ax2.set_yticks(ticks, [str(t) for t in ticks])
+    ax2.minorticks_off()
     ax2.set_ylabel("peak resident memory (MiB)")
     ax2.set_title("Peak memory against n")
     fig.tight_layout()
