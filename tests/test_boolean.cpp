@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
 
 #include "arrangement_families.hpp"
 
@@ -131,4 +132,38 @@ TEST_CASE("boolean: empty and open operands", "[boolean]") {
   // Two open operands whose ends meet each other are still open, each on its own.
   Region half1{{Segment{{0, 0}, {1, 0}}, Segment{{1, 0}, {1, 1}}}}, half2{{Segment{{1, 1}, {0, 1}}, Segment{{0, 1}, {0, 0}}}};
   CHECK(!boolean(half1, half2, BooleanOp::Union));
+}
+
+TEST_CASE("boolean: the US county map unites to its outline, without holes along shared borders", "[boolean][map]") {
+  // data/us-counties.curves (scripts/us_counties.R): 3,085 polygons from the R package maps,
+  // borders shared exactly, mostly clockwise, a few neighbours overlapping, some rings touching or
+  // crossing themselves. Each closed run of segments is its own region.
+  const Result<CurveFile> file = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/us-counties.curves");
+  REQUIRE(file);
+  std::vector<Region> rings;
+  for (std::size_t i = 0; i < file->records.size();) {
+    const Point first = std::get<Segment>(file->records[i]).source;
+    Region r;
+    while (i < file->records.size()) {
+      const Segment s = std::get<Segment>(file->records[i++]);
+      r.curves.push_back(s);
+      if (s.target == first) break;
+    }
+    rings.push_back(std::move(r));
+  }
+  CHECK(rings.size() >= 3085);  // (a polygon that comes back to its first point counts twice)
+  const BooleanResult u = unite(rings).value();
+  std::size_t holes = 0;
+  for (const RegionCycle& c : u.boundary) holes += c.hole();
+  CHECK(holes == 0);  // no gap along any shared border
+  // The area as a sum over the covered faces instead (each face's area rounded, then summed).
+  double by_faces = 0;
+  std::size_t overlaps = 0;
+  for (std::uint32_t f = 1; f < u.overlay.arrangement.number_of_faces(); ++f) {
+    const std::size_t k = u.overlay.covering(FaceId(f)).size();
+    if (k > 0) by_faces += std::fabs(u.overlay.arrangement.face_area(FaceId(f)));
+    overlaps += k > 1;
+  }
+  CHECK(close(u.area, by_faces));
+  CHECK(overlaps < 20);  // every bounded face but a few overlaps is one county's
 }
