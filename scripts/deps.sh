@@ -23,6 +23,7 @@ ARCSWEEP_PACKAGES_TEST=(
   "${ARCSWEEP_PACKAGES_DEMO[@]}"
   catch2            # the tests
   libcgal-dev       # CGAL: the differential-test oracle and benchmark peer
+  libgeos-dev libpolyclipping-dev  # GEOS and Clipper 6: bench_boolean's peers
   clang libclang-rt-14-dev
 )
 

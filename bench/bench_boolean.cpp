@@ -1,0 +1,209 @@
+// The union of a real map's polygons (data/us-counties.curves: 3,085 counties, borders shared
+// exactly, as the data has them), by arcsweep's unite() and by the peers in the same run: GEOS
+// (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion)
+// and Clipper 6 (integer coordinates, nonzero union). Each row: the best of --repeat runs, its
+// ratio to arcsweep's time, the area, its difference from arcsweep's exact area, and the holes of
+// the result; a peer that fails says so.
+//
+//   bench_boolean [--repeat N] [--file MAP.curves]
+#include <geos_c.h>
+#include <polyclipping/clipper.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <arcsweep/arrangement/boolean.hpp>
+#include <arcsweep/kernel/curves_io.hpp>
+
+using namespace arcsweep;
+
+namespace {
+
+using Ring = std::vector<Point>;
+
+double best_ms(int repeat, const std::function<void()>& f) {
+  double best = 1e300;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+struct Row {
+  std::string peer;
+  double ms = 0;
+  bool ok = false;
+  double area = 0;
+  long holes = 0;
+  std::string note;
+};
+
+// ---- GEOS -----------------------------------------------------------------------------------
+std::string geos_error;  // the last message of GEOS's error handler
+
+GEOSGeometry* geos_polygons(GEOSContextHandle_t h, const std::vector<Ring>& rings) {
+  std::vector<GEOSGeometry*> polys;
+  for (const Ring& r : rings) {
+    if (r.size() < 3) continue;  // (no area)
+    GEOSCoordSequence* s = GEOSCoordSeq_create_r(h, static_cast<unsigned>(r.size() + 1), 2);
+    for (std::size_t i = 0; i <= r.size(); ++i) GEOSCoordSeq_setXY_r(h, s, static_cast<unsigned>(i), r[i % r.size()].x, r[i % r.size()].y);
+    GEOSGeometry* ring = GEOSGeom_createLinearRing_r(h, s);
+    if (!ring) continue;  // (fewer than 4 points)
+    polys.push_back(GEOSGeom_createPolygon_r(h, ring, nullptr, 0));
+  }
+  return GEOSGeom_createCollection_r(h, GEOS_MULTIPOLYGON, polys.data(), static_cast<unsigned>(polys.size()));
+}
+
+long geos_holes(GEOSContextHandle_t h, const GEOSGeometry* g) {
+  long holes = 0;
+  for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i) {
+    const GEOSGeometry* p = GEOSGetGeometryN_r(h, g, i);
+    if (GEOSGeomTypeId_r(h, p) == GEOS_POLYGON) holes += GEOSGetNumInteriorRings_r(h, p);
+  }
+  return holes;
+}
+
+Row geos_row(const std::string& name, int repeat, const std::vector<Ring>& rings,
+             const std::function<GEOSGeometry*(GEOSContextHandle_t, const GEOSGeometry*)>& op) {
+  GEOSContextHandle_t h = GEOS_init_r();
+  GEOSContext_setErrorMessageHandler_r(h, [](const char* m, void*) { geos_error = m; }, nullptr);
+  GEOSGeometry* input = geos_polygons(h, rings);
+  Row row;
+  row.peer = name;
+  GEOSGeometry* last = nullptr;
+  row.ms = best_ms(repeat, [&] {
+    if (last) GEOSGeom_destroy_r(h, last);
+    geos_error.clear();
+    last = op(h, input);
+  });
+  if (last) {
+    row.ok = GEOSArea_r(h, last, &row.area) == 1;
+    row.holes = geos_holes(h, last);
+    GEOSGeom_destroy_r(h, last);
+  } else {
+    row.note = "failed: " + geos_error;
+  }
+  GEOSGeom_destroy_r(h, input);
+  GEOS_finish_r(h);
+  return row;
+}
+
+// ---- Clipper 6 ------------------------------------------------------------------------------
+Row clipper_row(int repeat, const std::vector<Ring>& rings) {
+  // Degrees to integers: 1e-7 degree steps (about 1 cm), as GIS tools do with Clipper.
+  constexpr double scale = 1e7;
+  ClipperLib::Paths paths;
+  for (const Ring& r : rings) {
+    ClipperLib::Path p;
+    for (const Point& q : r) p.push_back({static_cast<ClipperLib::cInt>(std::llround(q.x * scale)), static_cast<ClipperLib::cInt>(std::llround(q.y * scale))});
+    paths.push_back(std::move(p));
+  }
+  Row row;
+  row.peer = "Clipper 6 union (nonzero, coordinates rounded to 1e-7)";
+  ClipperLib::Paths out;
+  row.ms = best_ms(repeat, [&] {
+    ClipperLib::Clipper c;
+    c.AddPaths(paths, ClipperLib::ptSubject, true);
+    out.clear();
+    c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  });
+  row.ok = true;
+  for (const ClipperLib::Path& p : out) {
+    const double a = ClipperLib::Area(p) / (scale * scale);
+    row.area += a;
+    row.holes += a < 0;  // holes run the other way
+  }
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 5;
+  std::string file = std::string(ARCSWEEP_SOURCE_DIR) + "/data/us-counties.curves";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--file") && i + 1 < argc) file = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: bench_boolean [--repeat N] [--file MAP.curves]\n");
+      return 2;
+    }
+  }
+  const Result<CurveFile> input = read_curves_file(file);
+  if (!input) {
+    std::fprintf(stderr, "bench_boolean: %s: %s\n", file.c_str(), input.error().message.c_str());
+    return 1;
+  }
+  // Rings: runs of segments that come back to their first point.
+  std::vector<Region> regions;
+  std::vector<Ring> rings;
+  std::size_t points = 0;
+  for (std::size_t i = 0; i < input->records.size();) {
+    const auto* first = std::get_if<Segment>(&input->records[i]);
+    if (!first) {
+      std::fprintf(stderr, "bench_boolean: %s: segments only\n", file.c_str());
+      return 1;
+    }
+    Region r;
+    Ring ring;
+    while (i < input->records.size()) {
+      const Segment s = std::get<Segment>(input->records[i++]);
+      r.curves.push_back(s);
+      if (!(s.source == s.target)) ring.push_back(s.source);
+      if (s.target == first->source) break;
+    }
+    points += ring.size();
+    regions.push_back(std::move(r));
+    rings.push_back(std::move(ring));
+  }
+  std::printf("%s: %zu rings, %zu points; best of %d runs\n\n", file.c_str(), rings.size(), points, repeat);
+
+  std::vector<Row> rows;
+  {
+    Row row;
+    row.peer = "arcsweep unite (exact, one sweep, raw rings)";
+    double area = 0;
+    long holes = 0;
+    row.ms = best_ms(repeat, [&] {
+      const BooleanResult u = unite(regions).value();
+      area = u.area;
+      holes = 0;
+      for (const RegionCycle& c : u.boundary) holes += c.hole();
+    });
+    row.ok = true;
+    row.area = area;
+    row.holes = holes;
+    rows.push_back(row);
+  }
+  rows.push_back(geos_row("GEOS 3.11 UnaryUnion (raw polygons)", repeat, rings,
+                          [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSUnaryUnion_r(h, g); }));
+  rows.push_back(geos_row("GEOS 3.11 MakeValid each, then UnaryUnion", repeat, rings, [](GEOSContextHandle_t h, const GEOSGeometry* g) {
+    std::vector<GEOSGeometry*> valid;
+    for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i) valid.push_back(GEOSMakeValid_r(h, GEOSGetGeometryN_r(h, g, i)));
+    GEOSGeometry* all = GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, valid.data(), static_cast<unsigned>(valid.size()));
+    GEOSGeometry* u = GEOSUnaryUnion_r(h, all);
+    GEOSGeom_destroy_r(h, all);
+    return u;
+  }));
+  rows.push_back(geos_row("GEOS 3.11 CoverageUnion (valid coverages only)", repeat, rings,
+                          [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSCoverageUnion_r(h, g); }));
+  rows.push_back(clipper_row(repeat, rings));
+
+  const double ours = rows[0].ms, exact = rows[0].area;
+  std::printf("| method | ms | time / arcsweep | area | minus arcsweep's | holes |\n|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    if (!r.ok) {
+      std::printf("| %s | %.1f | %.2f | %s | | |\n", r.peer.c_str(), r.ms, r.ms / ours, r.note.c_str());
+      continue;
+    }
+    std::printf("| %s | %.1f | %.2f | %.12g | %.3g | %ld |\n", r.peer.c_str(), r.ms, r.ms / ours, r.area, r.area - exact, r.holes);
+  }
+  return 0;
+}
