@@ -81,13 +81,7 @@ int run_boolean(const BooleanCliOptions& opt) {
       [&](const std::vector<bool>& in) {
         bool a = false, b = false;
         for (std::size_t i = 0; i < in.size(); ++i) (i < in_a ? a : b) = (i < in_a ? a : b) || in[i];
-        switch (op) {
-          case BooleanOp::Union: return a || b;
-          case BooleanOp::Intersection: return a && b;
-          case BooleanOp::Difference: return a && !b;
-          case BooleanOp::Xor: return a != b;
-        }
-        return false;
+        return holds(op, a, b);
       },
       build);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -203,18 +203,7 @@ Result<BooleanResult> combine(const std::vector<Region>& regions, const std::fun
 }
 
 Result<BooleanResult> boolean(const Region& a, const Region& b, BooleanOp op, const ArrangementOptions& options) {
-  return combine(
-      {a, b},
-      [op](const std::vector<bool>& in) {
-        switch (op) {
-          case BooleanOp::Union: return in[0] || in[1];
-          case BooleanOp::Intersection: return in[0] && in[1];
-          case BooleanOp::Difference: return in[0] && !in[1];
-          case BooleanOp::Xor: return in[0] != in[1];
-        }
-        return false;
-      },
-      options);
+  return combine({a, b}, [op](const std::vector<bool>& in) { return holds(op, in[0], in[1]); }, options);
 }
 
 Result<BooleanResult> unite(const std::vector<Region>& regions, const ArrangementOptions& options) {

@@ -33,6 +33,16 @@ struct Region {
 enum class BooleanOp { Union, Intersection, Difference, Xor };
 /// "union", "intersection", "difference", "xor".
 const char* to_string(BooleanOp op);
+/// Whether a point in a (in_a) and in b (in_b) is in a op b.
+constexpr bool holds(BooleanOp op, bool in_a, bool in_b) {
+  switch (op) {
+    case BooleanOp::Union: return in_a || in_b;
+    case BooleanOp::Intersection: return in_a && in_b;
+    case BooleanOp::Difference: return in_a && !in_b;
+    case BooleanOp::Xor: return in_a != in_b;
+  }
+  return false;
+}
 
 /// The arrangement of several regions' curves, and each face's winding number under each of them
 /// (kept sparsely: a face lists only the operands whose winding is not 0 there, so a map of
