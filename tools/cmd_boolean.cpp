@@ -37,11 +37,12 @@ struct BooleanCliOptions {
 // One operand: the regions of its paths (one for a .curves file).
 std::optional<Error> read_operand(const std::string& file, const std::string& rule, const BooleanCliOptions& opt,
                                   Progress& progress, std::vector<Region>* out) {
-  const std::optional<FillRule> forced = rule.empty() ? std::nullopt : parse_fill_rule(rule);  // validated by CLI11
+  const bool forced = !rule.empty();
+  const FillRule forced_rule = parse_fill_rule(rule).value_or(FillRule::NonZero);  // (validated by CLI11)
   if (!has_svg_extension(file)) {
     auto input = read_curves_reporting(file, progress);
     if (!input) return input.error();
-    out->push_back(Region{std::move(input->records), forced.value_or(FillRule::NonZero)});
+    out->push_back(Region{std::move(input->records), forced_rule});
     return std::nullopt;
   }
   auto scene = read_svg_reporting(file, progress);
@@ -57,7 +58,7 @@ std::optional<Error> read_operand(const std::string& file, const std::string& ru
   }
   warn_uncertified(file, result->stats);
   for (std::size_t i = 0; i < result->paths.size(); ++i)
-    out->push_back(Region{std::move(result->paths[i].records), forced.value_or(scene->paths[i].rule)});
+    out->push_back(Region{std::move(result->paths[i].records), forced ? forced_rule : scene->paths[i].rule});
   return std::nullopt;
 }
 
