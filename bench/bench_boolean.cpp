@@ -3,7 +3,8 @@
 // (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion)
 // and Clipper 6 (integer coordinates, nonzero union). Each row: the best of --repeat runs, its
 // ratio to arcsweep's time, the area, its difference from arcsweep's exact area, and the holes of
-// the result; a peer that fails says so.
+// the result; a peer that fails says so. Then the union of n simple shapes with arcs against
+// CGAL's General_polygon_set_2 (which needs simple rings, and crashes on the map's raw ones).
 //
 //   bench_boolean [--repeat N] [--file MAP.curves]
 #include <geos_c.h>
@@ -14,11 +15,15 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
+
+#include "boolean_shapes.hpp"
+#include "cgal_oracle.hpp"
 
 using namespace arcsweep;
 
@@ -204,6 +209,27 @@ int main(int argc, char** argv) {
       continue;
     }
     std::printf("| %s | %.1f | %.2f | %.12g | %.3g | %ld |\n", r.peer.c_str(), r.ms, r.ms / ours, r.area, r.area - exact, r.holes);
+  }
+
+  // Arcs: the union of overlapping convex polygons, arc polygons and circles (simple rings, which
+  // CGAL needs), against General_polygon_set_2's aggregated join (circle-segment traits, Epeck).
+  std::printf("\nThe union of n simple shapes (a third each convex polygons, convex polygons with arc sides, circles;\n"
+              "radius 15 to 45 in a box of side 20 sqrt(n)), against CGAL General_polygon_set_2::join(begin, end)\n\n");
+  std::printf("| n | arcsweep ms | CGAL ms | CGAL / arcsweep | area | CGAL's minus ours |\n|---|---|---|---|---|---|\n");
+  for (const int n : {100, 300, 1000}) {
+    std::mt19937_64 rng(static_cast<unsigned>(n));
+    const std::vector<shapes::Ring> shapes = shapes::random_operand(rng, n, 20 * std::sqrt(static_cast<double>(n)));
+    std::vector<Region> regions;
+    for (const shapes::Ring& s : shapes) regions.push_back(Region{s, FillRule::NonZero});
+    double ours_area = 0;
+    const double ms = best_ms(repeat, [&] { ours_area = unite(regions).value().area; });
+    double cgal_s = 1e300, cgal_area = 0;
+    for (int i = 0; i < std::min(repeat, 3); ++i) {
+      double s = 0;
+      cgal_area = cgal_oracle::union_area(shapes, &s);
+      cgal_s = std::min(cgal_s, s);
+    }
+    std::printf("| %d | %.1f | %.1f | %.1f | %.12g | %.3g |\n", n, ms, cgal_s * 1e3, cgal_s * 1e3 / ms, ours_area, cgal_area - ours_area);
   }
   return 0;
 }

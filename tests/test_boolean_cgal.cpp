@@ -12,56 +12,15 @@
 
 #include <arcsweep/arrangement/boolean.hpp>
 
+#include "boolean_shapes.hpp"
 #include "cgal_oracle.hpp"
 
 using namespace arcsweep;
 
 namespace {
 
-using Ring = std::vector<CurveRecord>;
-
-// A convex polygon of k corners on a circle (angular gaps of 40 to 120 degrees), counterclockwise
-// or not; with `bulge`, every side an arc whose middle is pushed outwards by bulge times the side
-// (at most 0.05: each arc leaves its corners within 12 degrees of the side, less than the turn
-// there, so the ring stays simple).
-Ring convex_ring(std::mt19937_64& rng, double cx, double cy, double r, double bulge, bool ccw) {
-  std::uniform_real_distribution<double> gap(40, 120);
-  std::vector<double> angle{0};
-  while (true) {
-    const double next = angle.back() + gap(rng);
-    if (next > 360 - 40) break;
-    angle.push_back(next);
-  }
-  std::vector<Point> p;
-  for (double a : angle) p.push_back({cx + r * std::cos(a * M_PI / 180), cy + r * std::sin(a * M_PI / 180)});
-  if (!ccw) std::reverse(p.begin(), p.end());
-  Ring ring;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Point a = p[i], b = p[(i + 1) % p.size()];
-    if (bulge == 0) {
-      ring.push_back(Segment{a, b});
-      continue;
-    }
-    // Outwards: to the right of a -> b for a counterclockwise ring, to the left otherwise.
-    const double s = ccw ? bulge : -bulge;
-    ring.push_back(ArcRecord{a, {(a.x + b.x) / 2 + s * (b.y - a.y), (a.y + b.y) / 2 - s * (b.x - a.x)}, b});
-  }
-  return ring;
-}
-
-std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes) {
-  std::uniform_real_distribution<double> at(0, 100), size(15, 45), bulge(0.01, 0.05);
-  std::vector<Ring> rings;
-  for (int i = 0; i < shapes; ++i) {
-    const double cx = at(rng), cy = at(rng), r = size(rng);
-    switch (rng() % 3) {
-      case 0: rings.push_back(convex_ring(rng, cx, cy, r, 0, true)); break;
-      case 1: rings.push_back(convex_ring(rng, cx, cy, r, bulge(rng), true)); break;
-      default: rings.push_back({CircleRecord{{cx, cy}, r}});
-    }
-  }
-  return rings;
-}
+using shapes::Ring;
+using shapes::random_operand;
 
 // The union of counterclockwise rings is their nonzero region; with every ring turned clockwise
 // (`reverse`), their negative region.

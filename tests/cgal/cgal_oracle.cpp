@@ -191,8 +191,8 @@ double area(const PolygonSet& s) {
   return sum / 2;
 }
 
-PolygonSet operand(const std::vector<std::vector<arcsweep::CurveRecord>>& rings) {
-  PolygonSet set;
+std::vector<GPolygon> polygons(const std::vector<std::vector<arcsweep::CurveRecord>>& rings) {
+  std::vector<GPolygon> out;
   const GpsTraits traits;
   for (const auto& ring : rings) {
     GPolygon p;
@@ -218,12 +218,27 @@ PolygonSet operand(const std::vector<std::vector<arcsweep::CurveRecord>>& rings)
       }
     }
     if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
-    set.join(p);
+    out.push_back(std::move(p));
   }
+  return out;
+}
+
+PolygonSet operand(const std::vector<std::vector<arcsweep::CurveRecord>>& rings) {
+  PolygonSet set;
+  for (const GPolygon& p : polygons(rings)) set.join(p);
   return set;
 }
 
 }  // namespace
+
+double union_area(const std::vector<std::vector<arcsweep::CurveRecord>>& rings, double* seconds) {
+  const std::vector<GPolygon> p = polygons(rings);
+  PolygonSet set;
+  const auto t0 = std::chrono::steady_clock::now();
+  set.join(p.begin(), p.end());
+  *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return area(set);
+}
 
 BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
                            const std::vector<std::vector<arcsweep::CurveRecord>>& b) {

@@ -32,4 +32,9 @@ struct BooleanAreas {
 BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
                            const std::vector<std::vector<arcsweep::CurveRecord>>& b);
 
+/// The union of simple rings (as boolean_areas takes them) by General_polygon_set_2's aggregated
+/// join (one call over all of them), for the benchmark: its area, and the seconds the join took
+/// (the rings' conversion to CGAL's curves not included).
+double union_area(const std::vector<std::vector<arcsweep::CurveRecord>>& rings, double* seconds);
+
 }  // namespace cgal_oracle
