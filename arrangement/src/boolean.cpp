@@ -6,7 +6,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "certified_area.hpp"
@@ -43,65 +42,81 @@ namespace {
 
 using Windings = std::vector<std::pair<std::uint32_t, int>>;  // (operand, winding != 0), by operand
 
-// w + sign * delta (both by operand), zeros dropped.
-Windings add(const Windings& w, const Windings& delta, int sign) {
-  Windings out;
-  out.reserve(w.size() + delta.size());
-  std::size_t i = 0, j = 0;
-  while (i < w.size() || j < delta.size()) {
-    if (j == delta.size() || (i < w.size() && w[i].first < delta[j].first)) {
-      out.push_back(w[i++]);
-    } else if (i == w.size() || delta[j].first < w[i].first) {
-      out.push_back({delta[j].first, sign * delta[j].second});
+// Appends to `flat` the list at flat[first, first + count) plus sign * delta (both by operand),
+// zeros dropped; returns the new list's length. (By index: appending may move `flat`.)
+std::uint32_t append_sum(Windings& flat, std::uint32_t first, std::uint32_t count, const Windings& delta, int sign) {
+  const std::size_t start = flat.size();
+  std::uint32_t i = 0;
+  std::size_t j = 0;
+  while (i < count || j < delta.size()) {
+    if (j == delta.size() || (i < count && flat[first + i].first < delta[j].first)) {
+      const std::pair<std::uint32_t, int> x = flat[first + i++];  // (a copy: push_back may move flat)
+      flat.push_back(x);
+    } else if (i == count || delta[j].first < flat[first + i].first) {
+      flat.push_back({delta[j].first, sign * delta[j].second});
       ++j;
     } else {
-      const int v = w[i].second + sign * delta[j].second;
-      if (v != 0) out.push_back({w[i].first, v});
+      const int v = flat[first + i].second + sign * delta[j].second;
+      if (v != 0) flat.push_back({delta[j].first, v});
       ++i, ++j;
     }
   }
-  return out;
+  return static_cast<std::uint32_t>(flat.size() - start);
 }
 
-// The crossing number of edge e per operand (winding above minus winding below), zeros dropped.
-Windings crossing_by_operand(const Arrangement& a, EdgeId e, const std::vector<std::uint32_t>& operand_of) {
-  Windings d;
+// The crossing number of edge e per operand (winding above minus winding below), zeros dropped,
+// into d (cleared first).
+void crossing_by_operand(const Arrangement& a, EdgeId e, const std::vector<std::uint32_t>& operand_of, Windings& d) {
+  d.clear();
   for (const CurveRef& r : a.curves(e)) d.push_back({operand_of[r.curve], r.rightward ? 1 : -1});
+  if (d.size() == 1) return;  // the common case: one curve along the edge
   std::sort(d.begin(), d.end());
-  Windings out;
+  std::size_t n = 0;
   for (const auto& [k, v] : d) {
-    if (!out.empty() && out.back().first == k) out.back().second += v;
-    else out.push_back({k, v});
+    if (n > 0 && d[n - 1].first == k) d[n - 1].second += v;
+    else d[n++] = {k, v};
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& p) { return p.second == 0; }), out.end());
-  return out;
+  d.resize(n);
+  d.erase(std::remove_if(d.begin(), d.end(), [](const auto& p) { return p.second == 0; }), d.end());
 }
 
 // An Error naming the first operand whose curve ends do not pair up at some vertex, or none.
 std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<std::uint32_t>& operand_of) {
-  // (vertex, operand, arrivals - departures) for every curve end, summed by vertex and operand.
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, int>> ends;
+  // Every curve end as (operand, arrivals - departures), bucketed by vertex (a counting sort).
+  const std::size_t nv = a.number_of_vertices();
+  std::vector<std::uint32_t> at(nv + 1, 0);
+  for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
+    const std::uint32_t k = static_cast<std::uint32_t>(a.curves(EdgeId(e)).size());
+    at[a.edge(EdgeId(e)).left.index + 1] += k;
+    at[a.edge(EdgeId(e)).right.index + 1] += k;
+  }
+  for (std::size_t v = 0; v < nv; ++v) at[v + 1] += at[v];
+  std::vector<std::pair<std::uint32_t, int>> ends(at[nv]);
+  std::vector<std::uint32_t> fill(at.begin(), at.end() - 1);
   for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
     const Arrangement::Edge& x = a.edge(EdgeId(e));
     for (const CurveRef& r : a.curves(EdgeId(e))) {
       const int s = r.rightward ? 1 : -1;  // rightward: leaves the left end, arrives at the right
-      ends.emplace_back(x.left.index, operand_of[r.curve], -s);
-      ends.emplace_back(x.right.index, operand_of[r.curve], s);
+      ends[fill[x.left.index]++] = {operand_of[r.curve], -s};
+      ends[fill[x.right.index]++] = {operand_of[r.curve], s};
     }
   }
-  std::sort(ends.begin(), ends.end());
   std::uint32_t worst_operand = 0, count = 0;
   VertexId first;
-  for (std::size_t i = 0; i < ends.size();) {
-    std::size_t j = i;
-    int balance = 0;
-    while (j < ends.size() && std::get<0>(ends[j]) == std::get<0>(ends[i]) && std::get<1>(ends[j]) == std::get<1>(ends[i]))
-      balance += std::get<2>(ends[j++]);
-    if (balance != 0 && (count == 0 || std::get<1>(ends[i]) == worst_operand)) {
-      if (count == 0) worst_operand = std::get<1>(ends[i]), first = VertexId(std::get<0>(ends[i]));
-      ++count;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    auto* lo = ends.data() + at[v];
+    auto* hi = ends.data() + at[v + 1];
+    std::sort(lo, hi);  // (a few ends a vertex)
+    for (auto* i = lo; i != hi;) {
+      auto* j = i;
+      int balance = 0;
+      while (j != hi && j->first == i->first) balance += (j++)->second;
+      if (balance != 0 && (count == 0 || i->first == worst_operand)) {
+        if (count == 0) worst_operand = i->first, first = VertexId(v);
+        ++count;
+      }
+      i = j;
     }
-    i = j;
   }
   if (count == 0) return std::nullopt;
   const Point p = a.vertex(first).point.approx();
@@ -155,10 +170,13 @@ Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOpt
   if (std::optional<Error> e = unpaired_ends(a, operand_of)) return *e;
   // Windings per operand, face by face from the unbounded one (0 everywhere): across an edge, the
   // face above has the winding of the face below plus the edge's crossing number (per operand).
+  // Each face's list is appended to one flat array as the face is reached.
   const std::size_t nf = a.number_of_faces();
-  std::vector<Windings> w(nf);
+  std::vector<std::uint32_t> first(nf, 0), count(nf, 0);
   std::vector<char> known(nf, 0);
+  Windings flat, delta;
   std::vector<std::uint32_t> queue{0};
+  queue.reserve(nf);
   known[0] = 1;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const FaceId f(queue[q]);
@@ -168,8 +186,9 @@ Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOpt
         const FaceId g = a.halfedge(Arrangement::twin(h)).face;
         if (!known[g.index]) {
           // h has f on its left: left to right, f is above the edge and g below.
-          const Windings d = crossing_by_operand(a, Arrangement::edge_of(h), operand_of);
-          w[g.index] = add(w[f.index], d, Arrangement::is_left_to_right(h) ? -1 : 1);
+          crossing_by_operand(a, Arrangement::edge_of(h), operand_of, delta);
+          first[g.index] = static_cast<std::uint32_t>(flat.size());
+          count[g.index] = append_sum(flat, first[f.index], count[f.index], delta, Arrangement::is_left_to_right(h) ? -1 : 1);
           known[g.index] = 1;
           queue.push_back(g.index);
         }
@@ -179,10 +198,12 @@ Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOpt
     if (a.face(f).outer.valid()) visit(a.face(f).outer);
     for (const HalfedgeId h : a.holes(f)) visit(h);
   }
+  // In face order.
   o.begin_.resize(nf + 1);
+  o.windings_.reserve(flat.size());
   for (std::size_t f = 0; f < nf; ++f) {
     o.begin_[f] = static_cast<std::uint32_t>(o.windings_.size());
-    o.windings_.insert(o.windings_.end(), w[f].begin(), w[f].end());
+    o.windings_.insert(o.windings_.end(), flat.begin() + first[f], flat.begin() + first[f] + count[f]);
   }
   o.begin_[nf] = static_cast<std::uint32_t>(o.windings_.size());
   return o;
