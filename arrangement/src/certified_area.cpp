@@ -503,7 +503,7 @@ bool segment_dw(const dw::Num& ux, const dw::Num& uy, const dw::Num& vx, const d
   const dw::Num sigma = d2 / dw::scaled(r2, 2);  // s^2
   if (!dw::ok(sigma) || !(sigma.hi > 0)) return false;
   dw::Num f;
-  if (upper(sigma) <= 0x1p-8) {  // (which formula: both are certified)
+  if (upper(sigma) <= 0x1p-8) {  // picks a formula, not a bound: both are certified
     if (!series(theta_terms, sigma, &f)) return false;
     *out = d2 * dw::sqrt(sigma) * f;
     return dw::ok(*out);
@@ -600,7 +600,7 @@ bool rounded_dw(const dw::Num& s, double* out) {
   const double h = s.hi;
   // Zero, or near the subnormals (where kAbs would dominate): left to the MPFR stages. This only
   // picks the stage; it is not a bound.
-  if (!(std::fabs(h) > 0x1p-960)) return false;
+  if (!(std::fabs(h) > 0x1p-960)) return false;  // picks a stage, not a bound (certified either way)
   // Closer to h than half the smaller gap to its neighbours: rounds to h (no tie).
   if (!((std::fabs(s.lo) + s.err) * dw::detail::kGrow < half_gap(h))) return false;  // (kGrow: certified)
   *out = h;
@@ -621,7 +621,7 @@ void mixed_stage(const AreaSides& sides, int n, Point d, VertexWords* words, con
   double target = std::numeric_limits<double>::infinity();  // in units of twice the area
   for (int k = 0; k < n; ++k) {
     if (decided[k]) continue;
-    if (!dw::ok(twice[k]) || !(std::fabs(twice[k].hi) > 0x1p-900)) return;  // (as in rounded_dw: picks a stage)
+    if (!dw::ok(twice[k]) || !(std::fabs(twice[k].hi) > 0x1p-900)) return;  // picks a stage, not a bound (certified)
     target = std::min(target, half_gap(twice[k].hi) / 4);
   }
   const double share = target / static_cast<double>(errors.size());
@@ -757,7 +757,7 @@ void certified_areas(const AreaSides& sides, int n, double* out, VertexWords* wo
   if (use_dw && has_form) mixed_stage(sides, n, d, dw_words, twice, errors, decided, out, left);
   if (left == 0) return;
   bool try_enclosures = false;
-  for (int k = 0; k < n; ++k) try_enclosures = try_enclosures || !(spread > 0x1p-50 * std::fabs(area[k]));
+  for (int k = 0; k < n; ++k) try_enclosures = try_enclosures || !(spread > 0x1p-50 * std::fabs(area[k]));  // a cost heuristic, not a bound: every stage is certified
   for (int level = 0; level < kLevels && left > 0; ++level) {
     Registers& g = registers(level);
     for (const Mode m : {Mode::Enclosures, Mode::Exact}) {

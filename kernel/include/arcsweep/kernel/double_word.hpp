@@ -4,7 +4,7 @@
 // number it stands for. A cheap stage before multiple-precision arithmetic for sums that need more
 // than a double but rarely more than a double word (areas, docs/arrangement.md "Areas").
 //
-// Every bound is proven, none is a tolerance:
+// Every bound is certified (proven), so this is a certified filter stage:
 // - The addition and the multiplication are Algorithms 6 (AccurateDWPlusDW) and 12 (DWTimesDW3)
 //   of Joldes, Muller and Popescu, "Tight and rigorous error bounds for basic building blocks of
 //   double-word arithmetic" (ACM TOMS 44(2), 2017), whose relative errors are proven below
@@ -28,10 +28,10 @@ struct Num {
 };
 
 namespace detail {
-constexpr double kRel = 0x1p-100;     // > the proven relative errors of + and * (see the top)
-constexpr double kGrow = 1 + 0x1p-48;  // covers the roundings of a bound's own formula
-constexpr double kAbs = 0x1p-1000;     // covers what underflow can add to one operation
-constexpr double kDown = 1 - 0x1p-50;  // makes a lower bound computed to nearest a lower bound
+constexpr double kRel = 0x1p-100;     // certified: > the proven relative errors of + and * (see the top)
+constexpr double kGrow = 1 + 0x1p-48;  // certified: covers the roundings of a bound's own formula
+constexpr double kAbs = 0x1p-1000;     // certified: covers what underflow can add to one operation
+constexpr double kDown = 1 - 0x1p-50;  // certified: keeps a lower bound computed to nearest below
 
 inline void two_sum(double a, double b, double& s, double& e) {
   s = a + b;
@@ -106,8 +106,9 @@ inline Num operator/(const Num& x, const Num& y) {
   const double ylow = (std::fabs(y.hi) - std::fabs(y.lo)) * kDown;  // <= |Y|
   const double yexact = (ylow - y.err * kGrow) * kDown;               // <= |the exact divisor|
   if (!(yexact > 0)) return failed();
+  constexpr double u = 0x1p-53;  // certified: the relative error of one rounding to nearest
   const double rounding =
-      ((r.err + std::fabs(r.lo)) / ylow + std::fabs(r.hi) * (std::fabs(y.lo) / ylow / std::fabs(y.hi)) + 0x1p-53 * std::fabs(q1)) * kGrow;
+      ((r.err + std::fabs(r.lo)) / ylow + std::fabs(r.hi) * (std::fabs(y.lo) / ylow / std::fabs(y.hi)) + u * std::fabs(q1)) * kGrow;
   // The operands' errors: |x'/y' - X/Y| <= (ex + |X/Y| ey) / |y'|.
   q.err = bound((x.err + (mag(q) + rounding) * y.err) / yexact, rounding);
   return q;
@@ -130,8 +131,9 @@ inline Num sqrt(const Num& x) {
   Num q;
   two_sum(q0, q1, q.hi, q.lo);
   const double big_r = std::fabs(r.hi) + std::fabs(r.lo) + r.err;  // >= |R| (to nearest: kGrow)
+  constexpr double u = 0x1p-53;  // certified: the relative error of one rounding to nearest
   const double rounding =
-      ((r.err + std::fabs(r.lo)) / q0 + std::fabs(r.hi) * (big_r / (2 * q0) / q0 / q0) + 0x1p-53 * std::fabs(q1)) * kGrow;
+      ((r.err + std::fabs(r.lo)) / q0 + std::fabs(r.hi) * (big_r / (2 * q0) / q0 / q0) + u * std::fabs(q1)) * kGrow;
   // The operand's error: |sqrt(x') - sqrt(X)| <= ex / sqrt(X), sqrt(X) >= q - rounding.
   const double root_low = ((std::fabs(q.hi) - std::fabs(q.lo)) * kDown - rounding) * kDown;
   const double carried = root_low > 0 ? std::fmin(x.err / root_low, near_zero) : near_zero;
