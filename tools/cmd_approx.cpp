@@ -33,32 +33,23 @@ struct ApproxCliOptions {
 
 int run_approx(const ApproxCliOptions& opt) {
   Progress progress("approx");
-  auto scene = read_svg_reporting(opt.input, progress);
-  if (!scene) return report(scene.error());
-  for (const std::string& w : scene->warnings) warn(w);
-
   const char* method = nullptr;
   approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, opt.seed, opt.tolerance, &method);
   o.split_inflections = !opt.no_inflection_split;
-  o.progress = progress.fn();  // by input curve, each measured too
-
-  auto result = approx::approximate_scene(scene.value(), o, true);
-  if (!result) {
-    Error e = result.error();
-    e.file = opt.input;
-    return report(e);
-  }
+  auto svg = approximate_svg(opt.input, o, /*measure=*/true, progress);  // progress by input curve, each measured too
+  if (!svg) return report(svg.error());
+  const approx::Scene* scene = &svg->scene;
+  const approx::SceneApprox* result = &svg->result;
   {
     ProgressMeter meter(progress.fn(), "write", 1);
     std::ofstream out(opt.output, std::ios::binary);
     if (!out) return report(Error{Error::Kind::Io, "cannot open file for writing", opt.output, 0});
-    approx::write_scene_curves(out, scene.value(), result.value());
+    approx::write_scene_curves(out, *scene, *result);
     out.flush();
     if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.output, 0});
     meter.finish();
   }
   progress.done();
-  warn_uncertified(opt.input, result->stats);
   const approx::ApproxStats& s = result->stats;
   long input_total = 0;
   for (long n : s.input) input_total += n;

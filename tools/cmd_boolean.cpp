@@ -45,20 +45,10 @@ std::optional<Error> read_operand(const std::string& file, const std::string& ru
     out->push_back(Region{std::move(input->records), forced_rule});
     return std::nullopt;
   }
-  auto scene = read_svg_reporting(file, progress);
-  if (!scene) return scene.error();
-  for (const std::string& w : scene->warnings) warn(w);
-  approx::ApproxOptions o = approx_options(opt.lines, 0, /*seed=*/false, opt.tolerance);
-  o.progress = progress.fn();
-  auto result = approx::approximate_scene(scene.value(), o, false);
-  if (!result) {
-    Error e = result.error();
-    e.file = file;
-    return e;
-  }
-  warn_uncertified(file, result->stats);
-  for (std::size_t i = 0; i < result->paths.size(); ++i)
-    out->push_back(Region{std::move(result->paths[i].records), forced ? forced_rule : scene->paths[i].rule});
+  auto svg = approximate_svg(file, approx_options(opt.lines, 0, /*seed=*/false, opt.tolerance), false, progress);
+  if (!svg) return svg.error();
+  for (std::size_t i = 0; i < svg->result.paths.size(); ++i)
+    out->push_back(Region{std::move(svg->result.paths[i].records), forced ? forced_rule : svg->scene.paths[i].rule});
   return std::nullopt;
 }
 

@@ -127,24 +127,14 @@ int run_decompose(const DecomposeCliOptions& opt) {
   const ProgressFn none;
   const ProgressFn& one_path = svg_input ? none : progress.fn();
   if (svg_input) {
-    auto scene = read_svg_reporting(opt.input, progress);
-    if (!scene) return report(scene.error());
-    for (const std::string& w : scene->warnings) warn(w);
-    approx::ApproxOptions o = approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance);
-    o.progress = progress.fn();
-    const auto t0 = clock::now();
-    auto result = approx::approximate_scene(scene.value(), o, false);
-    approx_ms = ms_since(t0);
-    if (!result) {
-      Error e = result.error();
-      e.file = opt.input;
-      return report(e);
-    }
-    warn_uncertified(opt.input, result->stats);
-    for (std::size_t i = 0; i < result->paths.size(); ++i) {
-      fills.push_back({approx::to_hex(scene->paths[i].fill), scene->paths[i].opacity});
-      paths.push_back(std::move(result->paths[i].records));
-      rules.push_back(forced ? *forced : scene->paths[i].rule);
+    auto svg = approximate_svg(opt.input, approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance), false, progress);
+    if (!svg) return report(svg.error());
+    approx_ms = svg->approx_ms;
+    const approx::Scene& scene = svg->scene;
+    for (std::size_t i = 0; i < svg->result.paths.size(); ++i) {
+      fills.push_back({approx::to_hex(scene.paths[i].fill), scene.paths[i].opacity});
+      paths.push_back(std::move(svg->result.paths[i].records));
+      rules.push_back(forced ? *forced : scene.paths[i].rule);
     }
   } else {
     if (opt.biarc || opt.lines || opt.angle_deg > 0 || opt.tolerance > 0)

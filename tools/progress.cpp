@@ -1,7 +1,10 @@
 // Warnings and progress on stderr (progress.hpp).
 #include "progress.hpp"
 
+#include "commands.hpp"
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -222,6 +225,24 @@ Result<approx::Scene> read_svg_reporting(const std::string& path, Progress& prog
   auto r = approx::read_svg_file(path);
   if (r) meter.finish();
   return r;
+}
+
+Result<SvgApproximation> approximate_svg(const std::string& path, approx::ApproxOptions options, bool measure,
+                                         Progress& progress) {
+  auto scene = read_svg_reporting(path, progress);
+  if (!scene) return scene.error();
+  for (const std::string& w : scene->warnings) warn(w);
+  options.progress = progress.fn();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto result = approx::approximate_scene(scene.value(), options, measure);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!result) {
+    Error e = result.error();
+    e.file = path;
+    return e;
+  }
+  warn_uncertified(path, result->stats);
+  return SvgApproximation{std::move(*scene), std::move(*result), ms};
 }
 
 }  // namespace arcsweep::cli

@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <arcsweep/approx/scene.hpp>
 #include <arcsweep/approx/svg.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
 #include <arcsweep/kernel/progress.hpp>
@@ -84,5 +85,17 @@ class Progress {
 Result<CurveFile> read_curves_reporting(const std::string& path, Progress& progress);
 /// read_svg_file within the stage "read" (its start and its end only: the XML is parsed whole).
 Result<approx::Scene> read_svg_reporting(const std::string& path, Progress& progress);
+
+/// An SVG file's filled paths and their approximation.
+struct SvgApproximation {
+  approx::Scene scene;
+  approx::SceneApprox result;
+  double approx_ms = 0;  ///< the approximation's wall time
+};
+/// Reads an SVG file (its warnings printed), approximates it under `options` (progress reported
+/// to `progress`; `measure` as approximate_scene's) and warns about uncertified pieces; an error
+/// names the file. What approx, decompose and boolean do with an .svg input.
+Result<SvgApproximation> approximate_svg(const std::string& path, approx::ApproxOptions options, bool measure,
+                                         Progress& progress);
 
 }  // namespace arcsweep::cli
