@@ -34,31 +34,32 @@ struct BooleanCliOptions {
   std::string picture;
 };
 
-// One operand: the regions of its paths (one for a .curves file).
-std::optional<Error> read_operand(const std::string& file, const std::string& rule, const BooleanCliOptions& opt,
-                                  Progress& progress, std::vector<Region>* out) {
+// One operand (`name` A or B): the regions of its paths (one for a .curves file).
+std::optional<Error> read_operand(const std::string& name, const std::string& file, const std::string& rule,
+                                  const BooleanCliOptions& opt, Progress& progress, std::vector<Region>* out) {
   const bool forced = !rule.empty();
   const FillRule forced_rule = parse_fill_rule(rule).value_or(FillRule::NonZero);  // (validated by CLI11)
   if (!has_svg_extension(file)) {
     auto input = read_curves_reporting(file, progress);
     if (!input) return input.error();
-    out->push_back(Region{std::move(input->records), forced_rule});
+    out->push_back(Region{std::move(input->records), forced_rule, name, file});
     return std::nullopt;
   }
   auto svg = approximate_svg(file, approx_options(opt.lines, 0, /*seed=*/false, opt.tolerance), false, progress);
   if (!svg) return svg.error();
   for (std::size_t i = 0; i < svg->result.paths.size(); ++i)
-    out->push_back(Region{std::move(svg->result.paths[i].records), forced ? forced_rule : svg->scene.paths[i].rule});
+    out->push_back(Region{std::move(svg->result.paths[i].records), forced ? forced_rule : svg->scene.paths[i].rule,
+                          name + " (path " + std::to_string(i) + ")", file});
   return std::nullopt;
 }
 
 int run_boolean(const BooleanCliOptions& opt) {
   Progress progress("boolean");
   std::vector<Region> regions;
-  if (std::optional<Error> e = read_operand(opt.a, opt.rule_a, opt, progress, &regions)) return report(*e);
+  if (std::optional<Error> e = read_operand("A", opt.a, opt.rule_a, opt, progress, &regions)) return report(*e);
   const std::size_t in_a = regions.size();
   if (!opt.b.empty())
-    if (std::optional<Error> e = read_operand(opt.b, opt.rule_b, opt, progress, &regions)) return report(*e);
+    if (std::optional<Error> e = read_operand("B", opt.b, opt.rule_b, opt, progress, &regions)) return report(*e);
   const BooleanOp op = opt.op == "intersection" ? BooleanOp::Intersection
                        : opt.op == "difference" ? BooleanOp::Difference
                        : opt.op == "xor"        ? BooleanOp::Xor
@@ -78,17 +79,8 @@ int run_boolean(const BooleanCliOptions& opt) {
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   progress.done();
   if (!result) {
-    Error e = result.error();
-    // Name the file rather than the operand's index among the paths.
-    const std::string prefix = "operand ";
-    if (e.message.compare(0, prefix.size(), prefix) == 0) {
-      const std::size_t i = std::stoul(e.message.substr(prefix.size()));
-      e.message = (i < in_a ? "A" : "B") + e.message.substr(e.message.find(':'));
-      e.file = i < in_a ? opt.a : opt.b;
-      if (has_svg_extension(e.file)) e.message += " (path " + std::to_string(i < in_a ? i : i - in_a) + ")";
-    } else if (e.file.empty()) {
-      e.file = opt.a;
-    }
+    Error e = result.error();  // (an open operand's error names it and its file)
+    if (e.file.empty()) e.file = opt.a;
     return report(e);
   }
   const BooleanResult& r = *result;

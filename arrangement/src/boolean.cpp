@@ -81,7 +81,8 @@ void crossing_by_operand(const Arrangement& a, EdgeId e, const std::vector<std::
 }
 
 // An Error naming the first operand whose curve ends do not pair up at some vertex, or none.
-std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<std::uint32_t>& operand_of) {
+std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<Region>& regions,
+                                   const std::vector<std::uint32_t>& operand_of) {
   // Every curve end as (operand, arrivals - departures), bucketed by vertex (a counting sort).
   const std::size_t nv = a.number_of_vertices();
   std::vector<std::uint32_t> at(nv + 1, 0);
@@ -122,10 +123,11 @@ std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<std::
   const Point p = a.vertex(first).point.approx();
   std::ostringstream m;
   m.precision(17);
-  m << "operand " << worst_operand << ": its curves are not closed (" << count
+  const Region& r = regions[worst_operand];
+  m << (r.name.empty() ? "operand " + std::to_string(worst_operand) : r.name) << ": its curves are not closed (" << count
     << (count == 1 ? " vertex" : " vertices") << " where its curve ends do not pair up, the first at (" << p.x << ", "
     << p.y << ")), so it bounds no region";
-  return Error{Error::Kind::Value, m.str(), "", 0};
+  return Error{Error::Kind::Value, m.str(), r.file, 0};
 }
 
 // The result's boundary and area from the faces selected.
@@ -167,7 +169,7 @@ Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOpt
   o.arrangement = std::move(*built);
   for (const Region& r : regions) o.rules.push_back(r.rule);
   const Arrangement& a = o.arrangement;
-  if (std::optional<Error> e = unpaired_ends(a, operand_of)) return *e;
+  if (std::optional<Error> e = unpaired_ends(a, regions, operand_of)) return *e;
   // Windings per operand, face by face from the unbounded one (0 everywhere): across an edge, the
   // face above has the winding of the face below plus the edge's crossing number (per operand).
   // Each face's list is appended to one flat array as the face is reached.

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,8 @@ namespace arcsweep {
 struct Region {
   std::vector<CurveRecord> curves;
   FillRule rule = FillRule::NonZero;
+  std::string name{};  ///< what errors call it (empty: "operand i", i its index among the operands)
+  std::string file{};  ///< where it came from, for its errors' `file` (may be empty)
 };
 
 enum class BooleanOp { Union, Intersection, Difference, Xor };
