@@ -284,6 +284,17 @@ void end(Registers& g, const AreaEnd& e, Mode m, Big& x, Big& y) {
   }
 }
 
+// C(2k, k) / (4^k (2k + 1 + 2 shift)), exactly: the k-th coefficient of asin x / x in x^2 (shift
+// 0) and of theta_minus_sin's series below (shift 1).
+Rational series_coefficient(int k, int shift) {
+  mpz_class binom, den = 2 * k + 1 + 2 * shift;
+  mpz_bin_uiui(binom.get_mpz_t(), static_cast<unsigned long>(2 * k), static_cast<unsigned long>(k));
+  mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
+  Rational q(binom, den);
+  q.canonicalize();
+  return q;
+}
+
 // theta - sin theta for theta = 2 asin s, s in [0, 1]: 4 sum_k C(2k, k) / (4^k (2k + 3)) s^(2k + 3),
 // every term positive. For s <= 1/2 the series, with its tail bounded: the terms after the K-th
 // shrink by s^2 <= 2^-bits each, so their sum is below term_K / (1 - 2^-bits), a certified bound
@@ -296,15 +307,8 @@ void theta_minus_sin(Registers& g, const Big& s, Big& f) {
     const int K = static_cast<int>(g.p) / bits + 2;
     while (static_cast<int>(g.series.size()) < K + 1) {
       const int k = static_cast<int>(g.series.size());
-      // c_k = C(2k, k) / (4^k (2k + 3)), exactly enclosed.
-      mpz_class binom;
-      mpz_bin_uiui(binom.get_mpz_t(), static_cast<unsigned long>(2 * k), static_cast<unsigned long>(k));
-      mpz_class den = 2 * k + 3;
-      mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
       auto c = std::make_unique<Big>(g.p);
-      Rational q(binom, den);
-      q.canonicalize();
-      set(*c, q);
+      set(*c, series_coefficient(k, 1));  // exactly enclosed
       g.series.push_back(std::move(c));
     }
     square(g.a, s);  // sigma = s^2
@@ -426,14 +430,7 @@ void evaluate(Registers& g, const AreaSides& sides, int n, Point o, Mode m) {
 constexpr int kSeriesTerms = 40;
 std::vector<dw::Num> coefficients(int shift) {
   std::vector<dw::Num> c(kSeriesTerms);
-  for (int k = 0; k < kSeriesTerms; ++k) {
-    mpz_class binom, den = 2 * k + 1 + 2 * shift;
-    mpz_bin_uiui(binom.get_mpz_t(), static_cast<unsigned long>(2 * k), static_cast<unsigned long>(k));
-    mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * k));
-    Rational q(binom, den);
-    q.canonicalize();
-    c[static_cast<std::size_t>(k)] = to_double_word(q);
-  }
+  for (int k = 0; k < kSeriesTerms; ++k) c[static_cast<std::size_t>(k)] = to_double_word(series_coefficient(k, shift));
   return c;
 }
 
