@@ -146,26 +146,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_boolean: %s: %s\n", file.c_str(), input.error().message.c_str());
     return 1;
   }
-  // Rings: runs of segments that come back to their first point.
+  // Each ring its own region for us; its points (zero-length sides dropped) for the peers.
+  const std::vector<std::vector<Segment>> segment_rings = shapes::segment_rings(input->records);
+  if (segment_rings.empty() && !input->records.empty()) {
+    std::fprintf(stderr, "bench_boolean: %s: segments only\n", file.c_str());
+    return 1;
+  }
   std::vector<Region> regions;
   std::vector<Ring> rings;
   std::size_t points = 0;
-  for (std::size_t i = 0; i < input->records.size();) {
-    const auto* first = std::get_if<Segment>(&input->records[i]);
-    if (!first) {
-      std::fprintf(stderr, "bench_boolean: %s: segments only\n", file.c_str());
-      return 1;
-    }
-    Region r;
+  for (const std::vector<Segment>& sides : segment_rings) {
+    regions.push_back(Region{std::vector<CurveRecord>(sides.begin(), sides.end())});
     Ring ring;
-    while (i < input->records.size()) {
-      const Segment s = std::get<Segment>(input->records[i++]);
-      r.curves.push_back(s);
+    for (const Segment& s : sides)
       if (!(s.source == s.target)) ring.push_back(s.source);
-      if (s.target == first->source) break;
-    }
     points += ring.size();
-    regions.push_back(std::move(r));
     rings.push_back(std::move(ring));
   }
   std::printf("%s: %zu rings, %zu points; best of %d runs\n\n", file.c_str(), rings.size(), points, repeat);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <variant>
 #include <vector>
 
 #include <arcsweep/kernel/point.hpp>
@@ -55,6 +56,24 @@ inline std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes, double
       case 1: rings.push_back(convex_ring(rng, cx, cy, r, bulge(rng), true)); break;
       default: rings.push_back({CircleRecord{{cx, cy}, r}});
     }
+  }
+  return rings;
+}
+
+/// A polygon map's records cut into rings: runs of segments that come back to their first point
+/// (the form of data/us-counties.curves; a polygon that comes back to its first point midway makes
+/// two). Empty when a record is not a segment.
+inline std::vector<std::vector<Segment>> segment_rings(const std::vector<CurveRecord>& records) {
+  std::vector<std::vector<Segment>> rings;
+  for (std::size_t i = 0; i < records.size();) {
+    std::vector<Segment> ring;
+    while (i < records.size()) {
+      const auto* s = std::get_if<Segment>(&records[i++]);
+      if (!s) return {};
+      ring.push_back(*s);
+      if (s->target == ring.front().source) break;
+    }
+    rings.push_back(std::move(ring));
   }
   return rings;
 }

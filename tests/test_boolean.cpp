@@ -10,6 +10,7 @@
 #include <arcsweep/kernel/curves_io.hpp>
 
 #include "arrangement_families.hpp"
+#include "boolean_shapes.hpp"
 
 using namespace arcsweep;
 using namespace families;
@@ -141,16 +142,8 @@ TEST_CASE("boolean: the US county map unites to its outline, without holes along
   const Result<CurveFile> file = read_curves_file(std::string(ARCSWEEP_SOURCE_DIR) + "/data/us-counties.curves");
   REQUIRE(file);
   std::vector<Region> rings;
-  for (std::size_t i = 0; i < file->records.size();) {
-    const Point first = std::get<Segment>(file->records[i]).source;
-    Region r;
-    while (i < file->records.size()) {
-      const Segment s = std::get<Segment>(file->records[i++]);
-      r.curves.push_back(s);
-      if (s.target == first) break;
-    }
-    rings.push_back(std::move(r));
-  }
+  for (const std::vector<Segment>& ring : shapes::segment_rings(file->records))
+    rings.push_back(Region{std::vector<CurveRecord>(ring.begin(), ring.end())});
   CHECK(rings.size() >= 3085);  // (a polygon that comes back to its first point counts twice)
   const BooleanResult u = unite(rings).value();
   std::size_t holes = 0;
