@@ -72,7 +72,8 @@ int run_boolean(const BooleanCliOptions& opt) {
       regions,
       [&](const std::vector<bool>& in) {
         bool a = false, b = false;
-        for (std::size_t i = 0; i < in.size(); ++i) (i < in_a ? a : b) = (i < in_a ? a : b) || in[i];
+        for (std::size_t i = 0; i < in.size(); ++i)
+          if (in[i]) (i < in_a ? a : b) = true;
         return holds(op, a, b);
       },
       build);
