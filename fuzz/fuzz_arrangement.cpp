@@ -101,16 +101,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Arrangement a = build_arrangement(curves, o).value();
   check(a.validate().empty());
 
-  // Brute force: distinct piece ends and pairwise intersection points.
-  const Pieces pieces = make_pieces(curves);
+  // Brute force: distinct subcurve ends and pairwise intersection points.
+  const Subcurves input = make_subcurves(curves);
+  const BigVector<Subcurve>& subcurves = input.subcurves;
   std::vector<RootPoint> pts;
-  for (const Piece& p : pieces.pieces) {
+  for (const Subcurve& p : subcurves) {
     pts.push_back(p.curve.left());
     pts.push_back(p.curve.right());
   }
-  for (std::size_t i = 0; i < pieces.pieces.size(); ++i)
-    for (std::size_t j = i + 1; j < pieces.pieces.size(); ++j) {
-      const XIntersection x = intersect(pieces.pieces[i].curve, pieces.pieces[j].curve);
+  for (std::size_t i = 0; i < subcurves.size(); ++i)
+    for (std::size_t j = i + 1; j < subcurves.size(); ++j) {
+      const XIntersection x = intersect(subcurves[i].curve, subcurves[j].curve);
       for (const RootIntersection& q : x.points) pts.push_back(q.point);
       if (x.overlap) {
         pts.push_back(x.overlap_left);

@@ -269,32 +269,32 @@ TEST_CASE("circular segments: short arcs (by the chord) and long ones (by the an
 
 namespace {
 
-// What a sweep reports, in a form that does not depend on the pieces' indices: the vertices in
+// What a sweep reports, in a form that does not depend on the subcurves' indices: the vertices in
 // order, and every edge as (left vertex, right vertex, its input curves and their directions).
 struct Reported : SweepVisitor {
   std::vector<RootPoint> vertices;
   std::vector<std::vector<std::uint32_t>> edges;
-  void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override { vertices.push_back(p); }
-  void edge(std::uint32_t, std::uint32_t lv, std::uint32_t, std::uint32_t rv, std::uint32_t, std::uint32_t,
-            CurveRefs curves) override {
-    std::vector<std::uint32_t> e{lv, rv};
-    for (const CurveRef& r : curves) e.push_back(2 * r.curve + r.rightward);
-    std::sort(e.begin() + 2, e.end());
-    edges.push_back(e);
+  void event(const SweepEvent& ev) override {
+    vertices.push_back(ev.point);
+    for (const SweepEdge& x : ev.arriving) {
+      std::vector<std::uint32_t> e{x.left.index, ev.vertex.index};
+      for (const CurveRef& r : x.curves) e.push_back(2 * r.curve + r.rightward);
+      std::sort(e.begin() + 2, e.end());
+      edges.push_back(e);
+    }
   }
-  void below(std::uint32_t, std::uint32_t) override {}
 };
 
-Reported swept(const BigVector<Piece>& pieces) {
+Reported swept(const BigVector<Subcurve>& subcurves) {
   Reported r;
-  sweep(pieces, r);
+  sweep(subcurves, r);
   std::sort(r.edges.begin(), r.edges.end());
   return r;
 }
 
 }  // namespace
 
-TEST_CASE("sort_pieces: the sweep's order, a permutation, and the same sweep either way", "[arrangement][sweep]") {
+TEST_CASE("sort_subcurves: the sweep's order, a permutation, and the same sweep either way", "[arrangement][sweep]") {
   const std::vector<std::vector<CurveRecord>> inputs = {
       families::grid_segments(400, 3, 6),  // overlaps and shared ends: many ties in the order
       families::mixed(150, 4),             // arcs: ends that are not doubles
@@ -302,27 +302,27 @@ TEST_CASE("sort_pieces: the sweep's order, a permutation, and the same sweep eit
       families::short_segments(5000, 7, 1000, 20),  // as many pieces as build_arrangement reorders
   };
   for (const std::vector<CurveRecord>& c : inputs) {
-    const Pieces given = make_pieces(c);
-    BigVector<Piece> sorted = given.pieces;
-    sort_pieces(sorted);
-    REQUIRE(sorted.size() == given.pieces.size());
+    const Subcurves given = make_subcurves(c);
+    BigVector<Subcurve> sorted = given.subcurves;
+    sort_subcurves(sorted);
+    REQUIRE(sorted.size() == given.subcurves.size());
     for (std::size_t i = 1; i < sorted.size(); ++i) CHECK_FALSE(xy_less(sorted[i].curve.left(), sorted[i - 1].curve.left()));
-    // A permutation: the same pieces (input index and ends), and ties in their given order.
-    const auto id = [](const Piece& p) {
+    // A permutation: the same subcurves (input index and ends), and ties in their given order.
+    const auto id = [](const Subcurve& p) {
       const Point l = p.curve.left().approx(), r = p.curve.right().approx();
       return std::make_tuple(p.input, l.x, l.y, r.x, r.y);
     };
     std::vector<decltype(id(sorted[0]))> a, b;
-    for (const Piece& p : given.pieces) a.push_back(id(p));
-    for (const Piece& p : sorted) b.push_back(id(p));
+    for (const Subcurve& p : given.subcurves) a.push_back(id(p));
+    for (const Subcurve& p : sorted) b.push_back(id(p));
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     CHECK(a == b);
     for (std::size_t i = 1; i < sorted.size(); ++i)
       if (compare_xy(sorted[i].curve.left(), sorted[i - 1].curve.left()) == Comparison::Equal)
-        CHECK(sorted[i - 1].input <= sorted[i].input);  // make_pieces emits pieces by input index
-    // The sweep does not depend on the order it is given the pieces in.
-    const Reported x = swept(given.pieces), y = swept(sorted);
+        CHECK(sorted[i - 1].input <= sorted[i].input);  // make_subcurves emits them by input index
+    // The sweep does not depend on the order it is given the subcurves in.
+    const Reported x = swept(given.subcurves), y = swept(sorted);
     REQUIRE(x.vertices.size() == y.vertices.size());
     for (std::size_t v = 0; v < x.vertices.size(); ++v) CHECK(compare_xy(x.vertices[v], y.vertices[v]) == Comparison::Equal);
     CHECK(x.edges == y.edges);
@@ -334,69 +334,82 @@ TEST_CASE("sweep: a visitor may run another sweep from its callbacks, and kept b
   // Sweeps keep their work lists per thread between calls (src/thread_work.hpp); a sweep started
   // while one runs on the same thread gets fresh lists. Both must report what they report alone,
   // and a sweep after a large one what it reported before it.
-  const Pieces small = make_pieces(families::grid_segments(60, 5, 4));
-  const Pieces large = make_pieces(families::short_segments(20000, 3, 1000, 20));
-  const Reported alone = swept(small.pieces), large_alone = swept(large.pieces);
+  const Subcurves small = make_subcurves(families::grid_segments(60, 5, 4));
+  const Subcurves large = make_subcurves(families::short_segments(20000, 3, 1000, 20));
+  const Reported alone = swept(small.subcurves), large_alone = swept(large.subcurves);
   struct Nesting : Reported {
-    const BigVector<Piece>* inner_pieces = nullptr;
+    const BigVector<Subcurve>* inner_subcurves = nullptr;
     Reported inner;
     bool ran = false;
-    void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t l, std::uint32_t r) override {
-      Reported::vertex(v, p, l, r);
+    void event(const SweepEvent& ev) override {
+      Reported::event(ev);
       if (!ran) {
         ran = true;
-        sweep(*inner_pieces, inner);
+        sweep(*inner_subcurves, inner);
         std::sort(inner.edges.begin(), inner.edges.end());
       }
     }
   };
   Nesting outer;
-  outer.inner_pieces = &large.pieces;
-  sweep(small.pieces, outer);
+  outer.inner_subcurves = &large.subcurves;
+  sweep(small.subcurves, outer);
   std::sort(outer.edges.begin(), outer.edges.end());
   REQUIRE(outer.ran);
   CHECK(outer.edges == alone.edges);
   CHECK(outer.vertices.size() == alone.vertices.size());
   CHECK(outer.inner.edges == large_alone.edges);
-  CHECK(swept(small.pieces).edges == alone.edges);  // after the large one: trimmed, refilled
+  CHECK(swept(small.subcurves).edges == alone.edges);  // after the large one: trimmed, refilled
 }
 
-TEST_CASE("sweep: a strands visitor that wants no edges gets the same strands and no edge() calls",
+TEST_CASE("sweep: each edge is opened once and closed once, with one number, and `below` names an open edge",
           "[arrangement][sweep]") {
-  // What strands() reports, per vertex: the opening numbers arriving and leaving, the edge below.
-  struct Strands : SweepVisitor {
-    bool edges_wanted = true;
-    std::size_t edge_calls = 0, below_calls = 0, vertices = 0;
-    std::vector<std::vector<std::uint32_t>> seen;
-    void vertex(std::uint32_t, const RootPoint&, std::uint32_t, std::uint32_t) override { ++vertices; }
-    void edge(std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t,
-              CurveRefs) override { ++edge_calls; }
-    void below(std::uint32_t, std::uint32_t) override { ++below_calls; }
-    bool wants_strands() const override { return true; }
-    bool wants_edges() const override { return edges_wanted; }
-    void strands(std::uint32_t v, const std::uint32_t* left, std::size_t n_left, const Opened* right, std::size_t n_right,
-                 std::uint32_t below) override {
-      std::vector<std::uint32_t> s{v, below, static_cast<std::uint32_t>(n_left)};
-      s.insert(s.end(), left, left + n_left);
-      for (std::size_t i = 0; i < n_right; ++i) s.insert(s.end(), {right[i].edge, static_cast<std::uint32_t>(right[i].crossing), right[i].piece});
-      seen.push_back(s);
+  // The visitor's contract (sweep.hpp, SweepEvent): edges are numbered in the order they open;
+  // an arriving edge carries the left vertex and rank it opened with; `below` is set only when
+  // nothing arrives, and names an edge open at that moment.
+  struct Contract : SweepVisitor {
+    struct Opened {
+      std::uint32_t left, rank, support;
+      bool closed = false;
+    };
+    std::vector<Opened> opened;
+    std::size_t events = 0, closed = 0, belows = 0, problems = 0;
+    void event(const SweepEvent& ev) override {
+      problems += ev.vertex.index != events++;
+      problems += !ev.arriving.empty() && ev.below.valid();
+      if (ev.below.valid()) {
+        ++belows;
+        problems += ev.below.index >= opened.size() || opened[ev.below.index].closed;
+      }
+      for (std::uint32_t k = 0; k < ev.arriving.size(); ++k) {
+        const SweepEdge& x = ev.arriving[k];
+        if (x.id.index >= opened.size() || opened[x.id.index].closed) {
+          ++problems;
+          continue;
+        }
+        Opened& o = opened[x.id.index];
+        problems += o.left != x.left.index || o.rank != x.left_rank || o.support != x.support;
+        o.closed = true;
+        ++closed;
+      }
+      for (std::uint32_t k = 0; k < ev.leaving.size(); ++k) {
+        const SweepEdge& x = ev.leaving[k];
+        problems += x.id.index != opened.size() || x.left != ev.vertex || x.left_rank != k || x.curves.empty();
+        opened.push_back({ev.vertex.index, k, x.support});
+      }
     }
   };
-  std::size_t below_calls = 0;
+  std::size_t belows = 0;
   for (const std::vector<CurveRecord>& c : {families::grid_segments(200, 3, 6), families::mixed(60, 2),
                                             families::closed_polygons(20, 6, 3, 200)}) {
-    const Pieces p = make_pieces(c);
-    Strands with, without;
-    without.edges_wanted = false;
-    sweep(p.pieces, with);
-    sweep(p.pieces, without);
+    const Subcurves input = make_subcurves(c);
+    Contract v;
+    sweep(input.subcurves, v);
     const Arrangement a = build_arrangement(c).value();
-    CHECK(with.edge_calls == a.number_of_edges());
-    below_calls += with.below_calls;
-    CHECK(without.edge_calls == 0);
-    CHECK(without.below_calls == 0);
-    CHECK(without.vertices == with.vertices);
-    CHECK(without.seen == with.seen);
+    CHECK(v.problems == 0);
+    CHECK(v.events == a.number_of_vertices());
+    CHECK(v.opened.size() == a.number_of_edges());
+    CHECK(v.closed == a.number_of_edges());
+    belows += v.belows;
   }
-  CHECK(below_calls > 0);  // (the inputs have vertices with nothing to their left above an edge)
+  CHECK(belows > 0);  // (the inputs have vertices with nothing to their left above an edge)
 }

@@ -141,31 +141,32 @@ class ArrangementBuilder : public SweepVisitor {
     right_.reserve(vertices, edges);
   }
 
-  void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) override {
-    assert(v == a_.vertices_.size());
-    (void)v;
-    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId(), EdgeId()});
-    left_.add(n_left);
-    right_.add(n_right);
+  // Vertices and edges are numbered as the sweep reaches them: an edge when its right end is
+  // reached (the order of its arriving list), so the arrangement's edges are in xy order of their
+  // right ends. A vertex's `below` holds the sweep's number (opening order) of the edge below it
+  // until finish() renumbers it.
+  void event(const SweepEvent& ev) override {
+    assert(ev.vertex.index == a_.vertices_.size());
+    a_.vertices_.push_back(Arrangement::Vertex{ev.point, HalfedgeId(), ev.below});
+    left_.add(ev.arriving.size());
+    right_.add(ev.leaving.size());
+    for (std::size_t i = 0; i < ev.leaving.size(); ++i) number_of_opened_.push_back(kNone);
+    for (std::uint32_t rank = 0; rank < ev.arriving.size(); ++rank) {
+      const SweepEdge& x = ev.arriving[rank];
+      const std::uint32_t e = static_cast<std::uint32_t>(a_.edges_.size());
+      Arrangement::Edge edge;
+      edge.left = x.left;
+      edge.right = ev.vertex;
+      edge.support = x.support;
+      edge.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
+      if (x.curves.size() == 1) a_.curve_refs_.push_back(x.curves.front());  // the common case: no range insert
+      else a_.curve_refs_.insert(a_.curve_refs_.end(), x.curves.begin(), x.curves.end());
+      a_.edges_.push_back(edge);
+      number_of_opened_[x.id.index] = e;
+      take(right_, x.left.index, x.left_rank, e);
+      take(left_, ev.vertex.index, rank, e);
+    }
   }
-
-  void edge(std::uint32_t e, std::uint32_t lv, std::uint32_t lrank, std::uint32_t rv, std::uint32_t rrank,
-            std::uint32_t piece, CurveRefs curves) override {
-    assert(e == a_.edges_.size());
-    (void)e;
-    Arrangement::Edge x;
-    x.left = VertexId(lv);
-    x.right = VertexId(rv);
-    x.support = piece;
-    x.curves_begin = static_cast<std::uint32_t>(a_.curve_refs_.size());
-    if (curves.size() == 1) a_.curve_refs_.push_back(*curves.begin());  // the common case: no range insert
-    else a_.curve_refs_.insert(a_.curve_refs_.end(), curves.begin(), curves.end());
-    a_.edges_.push_back(x);
-    take(right_, lv, lrank, e);
-    take(left_, rv, rrank, e);
-  }
-
-  void below(std::uint32_t v, std::uint32_t e) override { a_.vertices_[v].below = EdgeId(e); }
 
   /// The half-edges, closedness, faces and windings; `step` is called after each of its
   /// kFinishSteps parts (for progress).
@@ -178,6 +179,9 @@ class ArrangementBuilder : public SweepVisitor {
       inconsistent("vertices announced " + std::to_string(left_.items()) + " edge ends from the left and " +
                    std::to_string(right_.items()) + " to the right, " + std::to_string(a_.edges_.size()) +
                    " edges arrived");
+    for (Arrangement::Vertex& v : a_.vertices_)
+      if (v.below.valid()) v.below = EdgeId(number_of_opened_[v.below.index]);
+    BigVector<std::uint32_t>().swap(number_of_opened_);
     link_halfedges();
     step();
     check_closed();
@@ -394,6 +398,7 @@ class ArrangementBuilder : public SweepVisitor {
   static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
+  BigVector<std::uint32_t> number_of_opened_;  // per edge in the sweep's numbering: the arrangement's
   BigVector<int> winding_above_;  // per edge: the winding number right above it (when closed)
 };
 
@@ -599,21 +604,23 @@ XCurve Arrangement::curve(EdgeId e) const {
   return XCurve::arc(*owner, s.upper(), l, r, true);
 }
 
-void Arrangement::make_supports(const BigVector<Piece>& pieces) {
-  supports_.reserve(pieces.size());
-  for (const Piece& p : pieces) {
-    if (p.curve.is_segment()) {
-      const XCurve::LinePoints l = p.curve.line_points();
-      supports_.push_back(Support::line(l.a, l.b));
+void make_supports(const BigVector<Subcurve>& subcurves, BigVector<Arrangement::Support>& supports,
+                   std::vector<std::shared_ptr<const Circle>>* circles) {
+  supports.reserve(supports.size() + subcurves.size());
+  for (const Subcurve& c : subcurves) {
+    if (c.curve.is_segment()) {
+      const XCurve::LinePoints l = c.curve.line_points();
+      supports.push_back(Arrangement::Support::line(l.a, l.b));
     } else {
-      supports_.push_back(Support::arc(&p.curve.circle(), p.curve.is_upper()));
-      circles_.push_back(p.curve.circle_ptr());
+      supports.push_back(Arrangement::Support::arc(&c.curve.circle(), c.curve.is_upper()));
+      if (circles) circles->push_back(c.curve.circle_ptr());
     }
   }
-  // One owner per circle, sorted by address (curve() finds a support's there).
-  std::sort(circles_.begin(), circles_.end());
-  circles_.erase(std::unique(circles_.begin(), circles_.end()), circles_.end());
-  circles_.shrink_to_fit();
+  if (!circles) return;
+  // One owner per circle, sorted by address (Arrangement::curve() finds a support's there).
+  std::sort(circles->begin(), circles->end());
+  circles->erase(std::unique(circles->begin(), circles->end()), circles->end());
+  circles->shrink_to_fit();
 }
 
 Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
@@ -622,45 +629,45 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
     Arrangement a;
     a.areas_ = std::make_shared<Arrangement::AreaCache>();
     // Progress (ArrangementOptions::progress): "pieces" counts records, "sort" is one step,
-    // "sweep" counts the pieces' ends passed, "faces" its parts; all inactive (a comparison each)
+    // "sweep" counts the subcurves' ends passed, "faces" its parts; all inactive (a comparison each)
     // without a callback.
-    Pieces pieces;
+    Subcurves input;
     {
       ProgressMeter meter(options.progress, "pieces", records.size());
-      make_pieces(records, pieces, &meter);
+      make_subcurves(records, input, &meter);
       meter.finish();
     }
-    a.curves_ = pieces.curves;
-    a.skipped_ = pieces.skipped;
-    if (pieces.skipped > 0)
-      a.warnings_.push_back(std::to_string(pieces.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
+    a.curves_ = input.curves;
+    a.skipped_ = input.skipped;
+    if (input.skipped > 0)
+      a.warnings_.push_back(std::to_string(input.skipped) + " degenerate records skipped (zero-length segments, arcs with coinciding ends, radius-0 circles)");
     // Capacity never written costs no memory (it is not resident), and growing copies the array:
-    // room for 4 vertices and edges per piece covers inputs with few crossings per curve (short
+    // room for 4 vertices and edges per subcurve covers inputs with few crossings per curve (short
     // segments have about 3) without a copy.
-    const std::size_t guess = 4 * pieces.pieces.size() + 2;
+    const std::size_t guess = 4 * input.subcurves.size() + 2;
     a.vertices_.reserve(guess);
     a.edges_.reserve(guess);
     a.curve_refs_.reserve(guess);
     ArrangementBuilder builder(a, guess, guess);
     {
-      // Pieces in the order the sweep takes them in, when there are enough of them for cache
-      // misses to matter (120 bytes each: 4096 fill about an L2 cache); small inputs (a path of an
-      // SVG) would pay the reordering for nothing. (The supports below are made in this order:
+      // Subcurves in the order the sweep takes them in, when there are enough of them for cache
+      // misses to matter (4096 fill about an L2 cache); small inputs (a path of an SVG) would pay
+      // the reordering for nothing. (The supports below are made in this order:
       // edges name them by it.)
       ProgressMeter meter(options.progress, "sort", 1);
-      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);
+      if (input.subcurves.size() >= 4096) sort_subcurves(input.subcurves);
       meter.finish();
     }
-    a.sweep_stats_ = sweep(pieces.pieces, builder, options.progress);
+    a.sweep_stats_ = sweep(input.subcurves, builder, options.progress);
     {
       // The supports, the DCEL's parts (ArrangementBuilder::finish) and the points' sharing.
       ProgressMeter meter(options.progress, "faces", ArrangementBuilder::kFinishSteps + 2);
       std::uint64_t done = 0;
       // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
-      // that they and the sweep's structures are never in memory together; then the pieces go,
+      // that they and the sweep's structures are never in memory together; then the subcurves go,
       // before the half-edges and faces are made.
-      a.make_supports(pieces.pieces);
-      BigVector<Piece>().swap(pieces.pieces);
+      make_supports(input.subcurves, a.supports_, &a.circles_);
+      BigVector<Subcurve>().swap(input.subcurves);
       meter.update(++done);
       builder.finish([&] { meter.update(++done); });
       a.share_points();

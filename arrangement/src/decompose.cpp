@@ -18,11 +18,34 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
+// What the pieces' corners and triangles are made from: the vertices' points, the edges' ends and
+// supports. An arrangement has them beside its DCEL; the decomposition done during the sweep
+// (SweepDecomposer) has only them, in lists of its own.
+class Skeleton {
+ public:
+  Skeleton(const BigVector<Arrangement::Vertex>& vertices, const BigVector<Arrangement::Edge>& edges,
+           const BigVector<Arrangement::Support>& supports)
+      : vertices_(vertices), edges_(edges), supports_(supports) {}
+  Skeleton(const Arrangement& a) : Skeleton(a.vertices(), a.edges(), a.supports()) {}  // NOLINT: a view of it
+
+  std::size_t number_of_vertices() const { return vertices_.size(); }
+  const BigVector<Arrangement::Vertex>& vertices() const { return vertices_; }
+  const BigVector<Arrangement::Edge>& edges() const { return edges_; }
+  const Arrangement::Vertex& vertex(VertexId v) const { return vertices_[v.index]; }
+  const Arrangement::Edge& edge(EdgeId e) const { return edges_[e.index]; }
+  const Arrangement::Support& support(std::uint32_t s) const { return supports_[s]; }
+
+ private:
+  const BigVector<Arrangement::Vertex>& vertices_;
+  const BigVector<Arrangement::Edge>& edges_;
+  const BigVector<Arrangement::Support>& supports_;
+};
+
 // Whether edges e1 and e2, which both pass through one vertex, lie on one line or circle half.
 // Two lines through a common point are one line exactly when their directions are parallel: one
 // cross product instead of two orientations.
-bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
-  const std::uint32_t s1 = a.edges()[e1].support, s2 = a.edges()[e2].support;
+bool same_support(const Skeleton& a, EdgeId e1, EdgeId e2) {
+  const std::uint32_t s1 = a.edge(e1).support, s2 = a.edge(e2).support;
   if (s1 == s2) return true;
   const Arrangement::Support& p = a.support(s1);
   const Arrangement::Support& q = a.support(s2);
@@ -40,7 +63,7 @@ bool same_x(const RootPoint& p, const RootPoint& q) {
 
 // Decomposition::x_rank: the vertices are numbered in xy order, so one exact comparison of each
 // vertex's x with its predecessor's ranks them all.
-std::vector<std::uint32_t> x_ranks(const Arrangement& a) {
+std::vector<std::uint32_t> x_ranks(const Skeleton& a) {
   std::vector<std::uint32_t> rank(a.number_of_vertices());
   std::uint32_t r = 0;
   for (std::size_t v = 1; v < rank.size(); ++v) {
@@ -51,7 +74,7 @@ std::vector<std::uint32_t> x_ranks(const Arrangement& a) {
 }
 
 // The sweep over the boundary edges. Status lines are doubly linked lists over keys: kBot and kTop
-// (sentinels) and edge e as e + 2. One list holds all edges (to place vertices that have no edge
+// (sentinels) and edge e as key(e) (= e + 2). One list holds all edges (to place vertices that have no edge
 // to their left, from the edge right below them), one the boundary edges only. A gap is keyed by
 // the boundary edge below it (kBot for the lowest). What drives it (the DCEL's vertices in order,
 // or the arrangement's sweep itself) adds each edge before the step at its left vertex.
@@ -59,121 +82,118 @@ class RegionSweep {
  public:
   static constexpr std::uint32_t kBot = 0, kTop = 1;
 
-  struct Buffers;  // its lists (below), kept by the caller
-  RegionSweep(bool merge, Decomposition& out, Buffers& b) : merge_(merge), out_(out), kept_(b) {
-    swap_lists();  // (members, not references: the steps read them directly)
-    nodes_.assign(2, Node{});
-    nodes_[kBot].up = nodes_[kBot].bup = kTop;
-    nodes_[kTop].down = nodes_[kTop].bdown = kBot;
-    for (std::vector<std::uint32_t>* l : {&piece_index_, &L_, &R_, &LB_, &RB_}) l->clear();
+  RegionSweep(bool merge, Decomposition& out) : merge_(merge), out_(out) {
+    b_->nodes.assign(2, Node{});
+    b_->nodes[kBot].up = b_->nodes[kBot].bup = kTop;
+    b_->nodes[kTop].down = b_->nodes[kTop].bdown = kBot;
+    for (std::vector<std::uint32_t>* l : {&b_->arriving, &b_->leaving, &b_->arriving_boundary, &b_->leaving_boundary}) l->reserve(8);
+    b_->piece_index.reserve(16);  // (a path of an SVG has a few monotone pieces)
   }
-  ~RegionSweep() { swap_lists(); }
   RegionSweep(const RegionSweep&) = delete;
   RegionSweep& operator=(const RegionSweep&) = delete;
 
   void reserve(std::size_t edges, std::size_t vertices) {
-    nodes_.reserve(edges + 2);
+    b_->nodes.reserve(edges + 2);
     // About one piece per vertex (walls from every vertex).
     out_.trapezoids.reserve(vertices);
   }
   // Edge e: whether it is a boundary edge (filled on one side only), whether its upper side is.
-  void add_edge(std::uint32_t e, bool boundary, bool filled_above) {
-    const std::uint32_t k = e + 2;
-    if (k == nodes_.size()) nodes_.emplace_back();  // (edges arrive in order during the sweep)
-    else if (k > nodes_.size()) nodes_.resize(k + 1);
-    nodes_[k].boundary = boundary;
-    nodes_[k].filled_above = filled_above;
+  void add_edge(EdgeId e, bool boundary, bool filled_above) {
+    const std::uint32_t k = key(e);
+    if (k == b_->nodes.size()) b_->nodes.emplace_back();  // (edges arrive in order during the sweep)
+    else if (k > b_->nodes.size()) b_->nodes.resize(k + 1);
+    b_->nodes[k].boundary = boundary;
+    b_->nodes[k].filled_above = filled_above;
     out_.boundary_edges += boundary;
   }
 
   // Vertex v with the edges arriving from the left and those leaving to the right (each bottom to
-  // top; edge ids, read by edge_index), and, when none arrive, the edge right below v (kNone for
-  // none). same(e1, e2): whether two edges through v lie on one line or circle half.
+  // top; EdgeIds or SweepEdges), and, when none arrive, the edge right below v (invalid for none).
+  // same(e1, e2): whether two edges through v lie on one line or circle half.
   template <class Left, class Right, class Same>
-  void step(std::uint32_t v, const Left& left, const Right& right, std::uint32_t below_edge, const Same& same) {
+  void step(std::uint32_t v, const Left& left, const Right& right, EdgeId below_edge, const Same& same) {
     if (left.end() - left.begin() == 1 && right.end() - right.begin() == 1 &&
-        pass_through(v, edge_index(*left.begin()) + 2, edge_index(*right.begin()) + 2, same))
+        pass_through(v, key(*left.begin()), key(*right.begin()), same))
       return;
     // The full status line.
-    L_.clear();
-    R_.clear();
-    for (const auto& e : left) L_.push_back(edge_index(e) + 2);
-    for (const auto& e : right) R_.push_back(edge_index(e) + 2);
+    b_->arriving.clear();
+    b_->leaving.clear();
+    for (const auto& e : left) b_->arriving.push_back(key(e));
+    for (const auto& e : right) b_->leaving.push_back(key(e));
     std::uint32_t below, above;
-    if (!L_.empty()) {
-      below = nodes_[L_.front()].down;
-      above = nodes_[L_.back()].up;
+    if (!b_->arriving.empty()) {
+      below = b_->nodes[b_->arriving.front()].down;
+      above = b_->nodes[b_->arriving.back()].up;
 #ifndef NDEBUG
-      for (std::size_t i = 0; i + 1 < L_.size(); ++i) assert(nodes_[L_[i]].up == L_[i + 1]);
+      for (std::size_t i = 0; i + 1 < b_->arriving.size(); ++i) assert(b_->nodes[b_->arriving[i]].up == b_->arriving[i + 1]);
 #endif
     } else {
-      below = below_edge == kNone ? kBot : below_edge + 2;
-      above = nodes_[below].up;
+      below = below_edge.valid() ? key(below_edge) : kBot;
+      above = b_->nodes[below].up;
     }
-    link<&Node::up, &Node::down>(below, R_, above);
+    link<&Node::up, &Node::down>(below, b_->leaving, above);
 
     // The boundary status line.
-    LB_.clear();
-    RB_.clear();
-    for (const std::uint32_t e : L_)
-      if (nodes_[e].boundary) LB_.push_back(e);
-    for (const std::uint32_t e : R_)
-      if (nodes_[e].boundary) RB_.push_back(e);
-    if (LB_.empty() && RB_.empty()) return;
+    b_->arriving_boundary.clear();
+    b_->leaving_boundary.clear();
+    for (const std::uint32_t e : b_->arriving)
+      if (b_->nodes[e].boundary) b_->arriving_boundary.push_back(e);
+    for (const std::uint32_t e : b_->leaving)
+      if (b_->nodes[e].boundary) b_->leaving_boundary.push_back(e);
+    if (b_->arriving_boundary.empty() && b_->leaving_boundary.empty()) return;
     ++out_.walls;
     std::uint32_t bbelow;
-    if (!LB_.empty()) {
-      bbelow = nodes_[LB_.front()].bdown;
+    if (!b_->arriving_boundary.empty()) {
+      bbelow = b_->nodes[b_->arriving_boundary.front()].bdown;
     } else {
       bbelow = below;
-      while (bbelow != kBot && !nodes_[bbelow].boundary) {
-        bbelow = nodes_[bbelow].down;
-        ++out_.locate_steps;
+      while (bbelow != kBot && !b_->nodes[bbelow].boundary) {
+        bbelow = b_->nodes[bbelow].down;
       }
     }
-    const std::uint32_t babove = LB_.empty() ? nodes_[bbelow].bup : nodes_[LB_.back()].bup;
+    const std::uint32_t babove = b_->arriving_boundary.empty() ? b_->nodes[bbelow].bup : b_->nodes[b_->arriving_boundary.back()].bup;
 
-    if (LB_.empty()) {  // v splits the gap it lies in
+    if (b_->arriving_boundary.empty()) {  // v splits the gap it lies in
       close(bbelow, babove, v);
-      link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
-      open(bbelow, RB_.front(), v, new_piece());
-      for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
-      open(RB_.back(), babove, v, new_piece());
+      link<&Node::bup, &Node::bdown>(bbelow, b_->leaving_boundary, babove);
+      open(bbelow, b_->leaving_boundary.front(), v, new_piece());
+      for (std::size_t i = 0; i + 1 < b_->leaving_boundary.size(); ++i) open(b_->leaving_boundary[i], b_->leaving_boundary[i + 1], v, new_piece());
+      open(b_->leaving_boundary.back(), babove, v, new_piece());
       return;
     }
-    if (RB_.empty()) {  // the gaps around v's left edges end; one gap goes on
-      close(bbelow, LB_.front(), v);
-      for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
-      close(LB_.back(), babove, v);
-      link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
+    if (b_->leaving_boundary.empty()) {  // the gaps around v's left edges end; one gap goes on
+      close(bbelow, b_->arriving_boundary.front(), v);
+      for (std::size_t i = 0; i + 1 < b_->arriving_boundary.size(); ++i) close(b_->arriving_boundary[i], b_->arriving_boundary[i + 1], v);
+      close(b_->arriving_boundary.back(), babove, v);
+      link<&Node::bup, &Node::bdown>(bbelow, b_->leaving_boundary, babove);
       open(bbelow, babove, v, new_piece());
       return;
     }
     // Edges on both sides. The lowest and highest gaps go on through v when their curve at v goes
     // on along the same support. Either way they stay in their x-monotone pieces: the two curves
     // beside each of those walls lie on opposite sides of v, so v is not pointy towards them.
-    const bool lower_on = merge_ && same(LB_.front() - 2, RB_.front() - 2);
+    const bool lower_on = merge_ && same(edge_of(b_->arriving_boundary.front()), edge_of(b_->leaving_boundary.front()));
     // (one boundary edge on each side, the common case: the same pair)
-    const bool upper_on = LB_.size() == 1 && RB_.size() == 1 ? lower_on
-                                                              : merge_ && same(LB_.back() - 2, RB_.back() - 2);
+    const bool upper_on = b_->arriving_boundary.size() == 1 && b_->leaving_boundary.size() == 1 ? lower_on
+                                                              : merge_ && same(edge_of(b_->arriving_boundary.back()), edge_of(b_->leaving_boundary.back()));
     std::uint32_t lower_piece = kNone, upper_piece = kNone;
     if (!lower_on) {
-      close(bbelow, LB_.front(), v);
-      lower_piece = nodes_[bbelow].gap.piece;
+      close(bbelow, b_->arriving_boundary.front(), v);
+      lower_piece = b_->nodes[bbelow].gap.piece;
     }
-    for (std::size_t i = 0; i + 1 < LB_.size(); ++i) close(LB_[i], LB_[i + 1], v);
-    const Gap upper_gap = nodes_[LB_.back()].gap;
+    for (std::size_t i = 0; i + 1 < b_->arriving_boundary.size(); ++i) close(b_->arriving_boundary[i], b_->arriving_boundary[i + 1], v);
+    const Gap upper_gap = b_->nodes[b_->arriving_boundary.back()].gap;
     if (!upper_on) {
-      close(LB_.back(), babove, v);
+      close(b_->arriving_boundary.back(), babove, v);
       upper_piece = upper_gap.piece;
     }
-    link<&Node::bup, &Node::bdown>(bbelow, RB_, babove);
-    if (!lower_on) open(bbelow, RB_.front(), v, lower_piece);
-    for (std::size_t i = 0; i + 1 < RB_.size(); ++i) open(RB_[i], RB_[i + 1], v, new_piece());
+    link<&Node::bup, &Node::bdown>(bbelow, b_->leaving_boundary, babove);
+    if (!lower_on) open(bbelow, b_->leaving_boundary.front(), v, lower_piece);
+    for (std::size_t i = 0; i + 1 < b_->leaving_boundary.size(); ++i) open(b_->leaving_boundary[i], b_->leaving_boundary[i + 1], v, new_piece());
     if (upper_on) {
-      nodes_[RB_.back()].gap = upper_gap;
+      b_->nodes[b_->leaving_boundary.back()].gap = upper_gap;
     } else {
-      open(RB_.back(), babove, v, upper_piece);
+      open(b_->leaving_boundary.back(), babove, v, upper_piece);
     }
   }
 
@@ -196,109 +216,91 @@ class RegionSweep {
   // support). False (nothing done) when l or r is not a boundary edge.
   template <class Same>
   bool pass_through(std::uint32_t v, std::uint32_t l, std::uint32_t r, const Same& same) {
-    if (!nodes_[l].boundary || !nodes_[r].boundary) return false;
-    const std::uint32_t below = nodes_[l].down, above = nodes_[l].up;
-    const std::uint32_t bbelow = nodes_[l].bdown, babove = nodes_[l].bup;
-    nodes_[r].down = below;
-    nodes_[r].up = above;
-    nodes_[below].up = r;
-    nodes_[above].down = r;
+    if (!b_->nodes[l].boundary || !b_->nodes[r].boundary) return false;
+    const std::uint32_t below = b_->nodes[l].down, above = b_->nodes[l].up;
+    const std::uint32_t bbelow = b_->nodes[l].bdown, babove = b_->nodes[l].bup;
+    b_->nodes[r].down = below;
+    b_->nodes[r].up = above;
+    b_->nodes[below].up = r;
+    b_->nodes[above].down = r;
     ++out_.walls;
-    const Gap upper_gap = nodes_[l].gap;
-    const bool on = merge_ && same(l - 2, r - 2);
+    const Gap upper_gap = b_->nodes[l].gap;
+    const bool on = merge_ && same(edge_of(l), edge_of(r));
     if (!on) {
       close(bbelow, l, v);
       close(l, babove, v);
     }
-    nodes_[r].bdown = bbelow;
-    nodes_[r].bup = babove;
-    nodes_[bbelow].bup = r;
-    nodes_[babove].bdown = r;
+    b_->nodes[r].bdown = bbelow;
+    b_->nodes[r].bup = babove;
+    b_->nodes[bbelow].bup = r;
+    b_->nodes[babove].bdown = r;
     if (on) {
-      nodes_[r].gap = upper_gap;
+      b_->nodes[r].gap = upper_gap;
     } else {
-      open(bbelow, r, v, nodes_[bbelow].gap.piece);
+      open(bbelow, r, v, b_->nodes[bbelow].gap.piece);
       open(r, babove, v, upper_gap.piece);
     }
     return true;
   }
 
-  static std::uint32_t edge_index(EdgeId e) { return e.index; }
-  static std::uint32_t edge_index(std::uint32_t e) { return e; }
-  static std::uint32_t edge_index(const SweepVisitor::Opened& o) { return o.edge; }
+  // Keys of the status lines: the two sentinels, then the edges.
+  static std::uint32_t key(EdgeId e) { return e.index + 2; }
+  static std::uint32_t key(const SweepEdge& e) { return key(e.id); }
+  static EdgeId edge_of(std::uint32_t key) { return EdgeId(key - 2); }
 
   template <std::uint32_t Node::*Up, std::uint32_t Node::*Down>
   void link(std::uint32_t below, const std::vector<std::uint32_t>& chain, std::uint32_t above) {
     std::uint32_t prev = below;
     for (const std::uint32_t e : chain) {
-      nodes_[e].*Down = prev;
-      nodes_[prev].*Up = e;
+      b_->nodes[e].*Down = prev;
+      b_->nodes[prev].*Up = e;
       prev = e;
     }
-    nodes_[prev].*Up = above;
-    nodes_[above].*Down = prev;
+    b_->nodes[prev].*Up = above;
+    b_->nodes[above].*Down = prev;
   }
 
   std::uint32_t new_piece() {
-    piece_index_.push_back(kNone);
-    return static_cast<std::uint32_t>(piece_index_.size() - 1);
+    b_->piece_index.push_back(kNone);
+    return static_cast<std::uint32_t>(b_->piece_index.size() - 1);
   }
 
   void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
-    nodes_[key].gap = Gap{v, key == kBot ? kNone : key, top, piece};
+    b_->nodes[key].gap = Gap{v, key == kBot ? kNone : key, top, piece};
   }
 
   // The gap keyed `key` ends at the wall of v, under `top`.
   void close(std::uint32_t key, std::uint32_t top, std::uint32_t v) {
-    if (key == kBot || !nodes_[key].filled_above) return;
-    const Gap& g = nodes_[key].gap;
+    if (key == kBot || !b_->nodes[key].filled_above) return;
+    const Gap& g = b_->nodes[key].gap;
     assert(top != kTop && g.open != kNone);
     if (out_.x_rank[g.open] == out_.x_rank[v]) return;  // a wall of length zero in x
     Trapezoid t;
     t.left = VertexId(g.open);
     t.right = VertexId(v);
-    t.bottom = EdgeId(g.bottom - 2);
-    t.top = EdgeId(g.top - 2);
-    t.bottom_end = EdgeId(key - 2);
-    t.top_end = EdgeId(top - 2);
-    if (piece_index_[g.piece] == kNone) piece_index_[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
-    t.piece = piece_index_[g.piece];
+    t.bottom = edge_of(g.bottom);
+    t.top = edge_of(g.top);
+    t.bottom_end = edge_of(key);
+    t.top_end = edge_of(top);
+    if (b_->piece_index[g.piece] == kNone) b_->piece_index[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
+    t.monotone_piece = b_->piece_index[g.piece];
     out_.trapezoids.push_back(t);
-  }
-
-  void swap_lists() {
-    nodes_.swap(kept_.nodes);
-    piece_index_.swap(kept_.piece_index);
-    L_.swap(kept_.L);
-    R_.swap(kept_.R);
-    LB_.swap(kept_.LB);
-    RB_.swap(kept_.RB);
   }
 
   const bool merge_;
   Decomposition& out_;
-  Buffers& kept_;
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> piece_index_;  // piece id -> index among the emitted ones
-  std::vector<std::uint32_t> L_, R_, LB_, RB_;
-
- public:
   struct Buffers {
-    Buffers() {
-      for (std::vector<std::uint32_t>* l : {&L, &R, &LB, &RB}) l->reserve(8);
-      piece_index.reserve(16);  // (a path of an SVG has a few; grown by copies from 1 it cost 4 each)
-    }
     std::vector<Node> nodes;
-    std::vector<std::uint32_t> piece_index, L, R, LB, RB;
-    void trim() {
-      detail::release_if_large(nodes);
-      for (std::vector<std::uint32_t>* l : {&piece_index, &L, &R, &LB, &RB}) detail::release_if_large(*l);
-    }
+    std::vector<std::uint32_t> piece_index;  // gap piece id -> index among the emitted monotone pieces
+    // step()'s lists, bottom to top: the keys of the edges arriving and leaving, and of the
+    // boundary edges among them.
+    std::vector<std::uint32_t> arriving, leaving, arriving_boundary, leaving_boundary;
   };
+  detail::Kept<Buffers> b_;
 };
 
 // y of the support of edge e at x (doubles; output conversion).
-double y_on(const Arrangement& a, std::uint32_t e, double x) {
+double y_on(const Skeleton& a, std::uint32_t e, double x) {
   const Arrangement::Support& s = a.support(a.edges()[e].support);
   if (!s.is_arc()) {
     const Point p = s.a(), q = s.b();
@@ -313,7 +315,7 @@ double y_on(const Arrangement& a, std::uint32_t e, double x) {
 
 // Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
 // kNone; and the point as doubles. With x_rank (Decomposition::x_rank), x is compared by rank.
-[[gnu::always_inline]] inline std::uint32_t wall_vertex(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall,
+[[gnu::always_inline]] inline std::uint32_t wall_vertex(const Skeleton& a, std::uint32_t e, VertexId u, bool left_wall,
                           const std::uint32_t* x_rank = nullptr) {
   const Arrangement::Edge& x = a.edges()[e];
   const VertexId end = left_wall ? x.left : x.right;
@@ -323,7 +325,11 @@ double y_on(const Arrangement& a, std::uint32_t e, double x) {
   return same_x ? end.index : kNone;
 }
 
-Point wall_point(const Arrangement& a, std::uint32_t e, VertexId u, bool left_wall) {
+bool straight(const Skeleton& a, const Trapezoid& t) {
+  return !a.support(a.edge(t.bottom).support).is_arc() && !a.support(a.edge(t.top).support).is_arc();
+}
+
+Point wall_point(const Skeleton& a, std::uint32_t e, VertexId u, bool left_wall) {
   const std::uint32_t w = wall_vertex(a, e, u, left_wall);
   if (w != kNone) return a.vertex(VertexId(w)).point.approx();
   const double x = a.vertex(u).point.approx().x;
@@ -343,8 +349,7 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
   ProgressMeter meter(options.progress, "decompose", 2 * static_cast<std::uint64_t>(nv) + ne);
   d.x_rank = x_ranks(a);
   meter.update(nv);
-  const detail::ThreadWork<RegionSweep::Buffers> buffers;
-  RegionSweep sweep(options.merge, d, *buffers);
+  RegionSweep sweep(options.merge, d);
   sweep.reserve(ne, nv);
   std::vector<bool> face_filled(a.number_of_faces());
   for (std::size_t f = 0; f < a.number_of_faces(); ++f) face_filled[f] = is_filled(rule, a.faces()[f].winding);
@@ -352,17 +357,18 @@ Result<Decomposition> decompose(const Arrangement& a, FillRule rule, const Decom
     meter.update(nv + e);
     const bool above = face_filled[a.halfedge(HalfedgeId(2 * e)).face.index];
     const bool below = face_filled[a.halfedge(HalfedgeId(2 * e + 1)).face.index];
-    sweep.add_edge(e, above != below, above);
+    sweep.add_edge(EdgeId(e), above != below, above);
   }
   std::vector<EdgeId> left, right;
   left.reserve(8);
   right.reserve(8);
-  const auto same = [&a](std::uint32_t e1, std::uint32_t e2) { return same_support(a, e1, e2); };
+  const Skeleton skeleton(a);
+  const auto same = [&skeleton](EdgeId e1, EdgeId e2) { return same_support(skeleton, e1, e2); };
   for (std::uint32_t v = 0; v < nv; ++v) {
     meter.update(nv + ne + v);
     a.incident_edges(VertexId(v), left, right);
     const EdgeId b = left.empty() ? a.below(VertexId(v)) : EdgeId();
-    sweep.step(v, left, right, b.valid() ? b.index : kNone, same);
+    sweep.step(v, left, right, b, same);
   }
   meter.finish();
   return d;
@@ -387,7 +393,7 @@ std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, 
 namespace {
 
 // Corner k of a piece as an exact end: its vertex, or its wall's x on the edge.
-detail::AreaEnd corner_end(const Arrangement& a, const Trapezoid& t, int k) {
+detail::AreaEnd corner_end(const Skeleton& a, const Trapezoid& t, int k) {
   const std::uint32_t e = corner_edge(t, k).index;
   const VertexId u = corner_wall(t, k);
   const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
@@ -397,7 +403,7 @@ detail::AreaEnd corner_end(const Arrangement& a, const Trapezoid& t, int k) {
 
 // The four sides of a piece, counterclockwise: bottom left to right, right wall up, top right to
 // left, left wall down.
-void trapezoid_sides(const Arrangement& a, const Trapezoid& t, const detail::AreaSideSink& sink) {
+void trapezoid_sides(const Skeleton& a, const Trapezoid& t, const detail::AreaSideSink& sink) {
   const detail::AreaEnd c[4] = {corner_end(a, t, 0), corner_end(a, t, 1), corner_end(a, t, 2), corner_end(a, t, 3)};
   const Arrangement::Support& b = a.support(a.edge(t.bottom).support);
   const Arrangement::Support& u = a.support(a.edge(t.top).support);
@@ -423,9 +429,7 @@ double total_area(const Arrangement& a, const Decomposition& d) {
       &words);
 }
 
-bool is_straight(const Arrangement& a, const Trapezoid& t) {
-  return !a.support(a.edge(t.bottom).support).is_arc() && !a.support(a.edge(t.top).support).is_arc();
-}
+bool is_straight(const Arrangement& a, const Trapezoid& t) { return straight(a, t); }
 
 namespace {
 
@@ -434,22 +438,12 @@ namespace {
 // there (were the edge to change at u's x, its end would be a vertex at that x).
 class Corners {
  public:
-  // Its tables live in `buffers` (refilled here).
-  struct Buffers {
-    std::vector<std::uint32_t> slot, wall_edge, exact_slot;
-    std::vector<RootPoint> exact;
-    void trim() {
-      for (std::vector<std::uint32_t>* v : {&slot, &wall_edge, &exact_slot}) detail::release_if_large(*v);
-      detail::release_if_large(exact);
-    }
-  };
-  Corners(const Arrangement& a, const std::uint32_t* x_rank, Triangulation& out, Buffers& buffers)
-      : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())), kept_(buffers) {
-    swap_tables();  // (members, not references; swapped back by the destructor)
-    slot_.assign(3 * a.number_of_vertices(), kNone);
-    wall_edge_.assign(2 * a.number_of_vertices(), kNone);
-    exact_slot_.assign(2 * a.number_of_vertices(), kNone);
-    exact_.clear();
+  Corners(const Skeleton& a, const std::uint32_t* x_rank, Triangulation& out)
+      : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())) {
+    b_->slot.assign(3 * a.number_of_vertices(), kNone);
+    b_->wall_edge.assign(2 * a.number_of_vertices(), kNone);
+    b_->exact_slot.assign(2 * a.number_of_vertices(), kNone);
+    b_->exact.clear();
   }
   // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
   // V + 2u (+1) the wall points below (above) u.
@@ -457,13 +451,13 @@ class Corners {
     const std::uint32_t w = wall_vertex(a_, e, u, left_wall, x_rank_);
     if (w != kNone) return w;
     const std::uint32_t k = 2 * u.index + (top ? 1 : 0);
-    wall_edge_[k] = e;
+    b_->wall_edge[k] = e;
     return nv_ + k;
   }
   bool is_vertex(std::uint32_t key) const { return key < nv_; }
   // Its index in the output vertex array (the point as doubles, added on first use).
   std::uint32_t slot(std::uint32_t key) {
-    std::uint32_t& s = slot_[key];
+    std::uint32_t& s = b_->slot[key];
     if (s == kNone) {
       s = static_cast<std::uint32_t>(out_.vertices.size());
       // (Written in place: a Point pushed from registers is stored in halves and reloaded whole, a
@@ -473,7 +467,7 @@ class Corners {
         q = a_.vertex(VertexId(key)).point.approx();
       } else {
         const VertexId u((key - nv_) / 2);
-        q = wall_point(a_, wall_edge_[key - nv_], u, true);
+        q = wall_point(a_, b_->wall_edge[key - nv_], u, true);
       }
     }
     return s;
@@ -497,15 +491,15 @@ class Corners {
   // wall's x.
   // (Valid until the next make_exact: all of a predicate's corners are made first.)
   const RootPoint& exact(std::uint32_t key) const {
-    return is_vertex(key) ? a_.vertex(VertexId(key)).point : exact_[exact_slot_[key - nv_]];
+    return is_vertex(key) ? a_.vertex(VertexId(key)).point : b_->exact[b_->exact_slot[key - nv_]];
   }
   void make_exact(std::uint32_t key) {
     if (is_vertex(key)) return;
-    std::uint32_t& i = exact_slot_[key - nv_];
+    std::uint32_t& i = b_->exact_slot[key - nv_];
     if (i != kNone) return;
-    const Arrangement::Support& s = a_.support(a_.edges()[wall_edge_[key - nv_]].support);
-    i = static_cast<std::uint32_t>(exact_.size());
-    exact_.push_back(point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point));
+    const Arrangement::Support& s = a_.support(a_.edges()[b_->wall_edge[key - nv_]].support);
+    i = static_cast<std::uint32_t>(b_->exact.size());
+    b_->exact.push_back(point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point));
   }
 
  private:
@@ -526,23 +520,19 @@ class Corners {
     if (up == 0) return q == r ? std::optional<Orientation>(Collinear) : std::nullopt;
     return (x > xo) == (up > 0) ? LeftTurn : RightTurn;
   }
-  const Arrangement& a_;
+  const Skeleton a_;
   const std::uint32_t* x_rank_;  // Decomposition::x_rank
   Triangulation& out_;
   std::uint32_t nv_;
-  void swap_tables() {
-    slot_.swap(kept_.slot);
-    wall_edge_.swap(kept_.wall_edge);
-    exact_slot_.swap(kept_.exact_slot);
-    exact_.swap(kept_.exact);
-  }
-  Buffers& kept_;
-  std::vector<std::uint32_t> slot_, wall_edge_;
-  std::vector<std::uint32_t> exact_slot_;  // per wall point: its index in exact_, or kNone
-  std::vector<RootPoint> exact_;           // wall points needed exactly (few)
+  struct Buffers {
+    std::vector<std::uint32_t> slot;        // per key: its index in the output vertices, or kNone
+    std::vector<std::uint32_t> wall_edge;   // per wall point: the edge it lies on
+    std::vector<std::uint32_t> exact_slot;  // per wall point: its index in `exact`, or kNone
+    std::vector<RootPoint> exact;           // wall points needed exactly (few)
+  };
+  detail::Kept<Buffers> b_;
 
  public:
-  ~Corners() { swap_tables(); }
   Corners(const Corners&) = delete;
   Corners& operator=(const Corners&) = delete;
 };
@@ -573,42 +563,19 @@ void trapezoid_triangles(const PieceCorners& k, Corners& corners, Triangulation&
 
 // A corner key and its chain, in one word (a struct of a key and a bool is built on the stack
 // field by field and copied whole: a store-forwarding stall per corner).
-struct V {
+struct ChainCorner {
   std::uint64_t bits;
-  static V make(std::uint32_t k, bool upper) { return V{k | (std::uint64_t{upper} << 32)}; }
+  static ChainCorner make(std::uint32_t k, bool upper) { return ChainCorner{k | (std::uint64_t{upper} << 32)}; }
   std::uint32_t k() const { return static_cast<std::uint32_t>(bits); }
   bool upper() const { return (bits >> 32) != 0; }
 };
-// Reused buffers of monotone_triangles.
+// The buffers of monotone_triangles, and of triangulate's counting sort of trapezoids by piece.
 struct Scratch {
-  Scratch() {  // room for typical pieces, so that the first ones do not grow the buffers
-    run.reserve(16);
-    lower.reserve(32);
-    upper.reserve(32);
-    u.reserve(64);
-    st.reserve(64);
-    tris.reserve(64);
-  }
   std::vector<PieceCorners> run;  // the trapezoids of one piece, left to right (triangulate's)
-  std::vector<std::uint32_t> lower, upper;
-  std::vector<V> u, st;
+  std::vector<std::uint32_t> lower, upper;  // the piece's chains
+  std::vector<ChainCorner> merged, stack;    // the chains merged in xy order; the stack algorithm's stack
   std::vector<std::array<std::uint32_t, 3>> tris;
-};
-
-// What triangulate() keeps per thread between calls (thread_work.hpp).
-struct TriangulateWork {
-  Scratch scratch;
-  Corners::Buffers corners;
-  std::vector<std::uint32_t> start, order, fill;  // the counting sort of trapezoids by piece
-  void trim() {
-    detail::release_if_large(scratch.run);
-    for (std::vector<std::uint32_t>* v : {&scratch.lower, &scratch.upper, &start, &order, &fill})
-      detail::release_if_large(*v);
-    detail::release_if_large(scratch.u);
-    detail::release_if_large(scratch.st);
-    detail::release_if_large(scratch.tris);
-    corners.trim();
-  }
+  std::vector<std::uint32_t> start, order, fill;
 };
 
 // The x-monotone polygon of consecutive pieces (left to right) by the stack algorithm (de Berg et
@@ -633,20 +600,20 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
   // Merge into xy order; a corner on both chains (a pointy end) once. At equal x the lower chain's
   // corners lie below the upper chain's (the piece is between them), so only x is compared: the
   // x of the corner's wall vertex, an arrangement vertex (no exact y of a wall point needed).
-  std::vector<V>& u = sc.u;
-  u.clear();
+  std::vector<ChainCorner>& merged = sc.merged;
+  merged.clear();
   std::size_t i = 0, j = 0;
   while (i < lower.size() || j < upper.size()) {
     if (i < lower.size() && j < upper.size() && lower[i] == upper[j]) {
-      u.push_back(V::make(lower[i++], false));
+      merged.push_back(ChainCorner::make(lower[i++], false));
       ++j;
     } else if (i == lower.size() || (j < upper.size() && corners.x_less(upper[j], lower[i]))) {
-      u.push_back(V::make(upper[j++], true));
+      merged.push_back(ChainCorner::make(upper[j++], true));
     } else {
-      u.push_back(V::make(lower[i++], false));
+      merged.push_back(ChainCorner::make(lower[i++], false));
     }
   }
-  if (u.size() < 3) return true;
+  if (merged.size() < 3) return true;
   std::vector<std::array<std::uint32_t, 3>>& tris = sc.tris;
   tris.clear();
   bool ok = true;
@@ -663,30 +630,30 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
     if (o == LeftTurn) push_triangle(tris, p, q, r);
     else if (o == RightTurn) push_triangle(tris, p, r, q);
   };  // (corner keys; mapped to output slots once the whole piece succeeded)
-  std::vector<V>& st = sc.st;
-  st.assign({u[0], u[1]});
-  for (std::size_t k = 2; k + 1 < u.size() && ok; ++k) {
-    if (u[k].upper() != st.back().upper()) {
-      for (std::size_t s = st.size() - 1; s > 0; --s) emit(u[k].k(), st[s].k(), st[s - 1].k());
-      const V prev = u[k - 1];
-      st.assign({prev, u[k]});
+  std::vector<ChainCorner>& stack = sc.stack;
+  stack.assign({merged[0], merged[1]});
+  for (std::size_t k = 2; k + 1 < merged.size() && ok; ++k) {
+    if (merged[k].upper() != stack.back().upper()) {
+      for (std::size_t s = stack.size() - 1; s > 0; --s) emit(merged[k].k(), stack[s].k(), stack[s - 1].k());
+      const ChainCorner prev = merged[k - 1];
+      stack.assign({prev, merged[k]});
     } else {
-      V v = st.back();
-      st.pop_back();
-      while (!st.empty()) {
-        const Orientation o = orient(st.back().k(), v.k(), u[k].k());
-        if (u[k].upper() ? o != RightTurn : o != LeftTurn) break;
+      ChainCorner v = stack.back();
+      stack.pop_back();
+      while (!stack.empty()) {
+        const Orientation o = orient(stack.back().k(), v.k(), merged[k].k());
+        if (merged[k].upper() ? o != RightTurn : o != LeftTurn) break;
         // (its orientation is o, just decided: not tested again)
-        if (o == LeftTurn) push_triangle(tris, st.back().k(), v.k(), u[k].k());
-        else push_triangle(tris, st.back().k(), u[k].k(), v.k());
-        v = st.back();
-        st.pop_back();
+        if (o == LeftTurn) push_triangle(tris, stack.back().k(), v.k(), merged[k].k());
+        else push_triangle(tris, stack.back().k(), merged[k].k(), v.k());
+        v = stack.back();
+        stack.pop_back();
       }
-      st.push_back(v);
-      st.push_back(u[k]);
+      stack.push_back(v);
+      stack.push_back(merged[k]);
     }
   }
-  for (std::size_t s = st.size() - 1; s > 0 && ok; --s) emit(u.back().k(), st[s].k(), st[s - 1].k());
+  for (std::size_t s = stack.size() - 1; s > 0 && ok; --s) emit(merged.back().k(), stack[s].k(), stack[s - 1].k());
   if (!ok) return false;
   for (const auto& t : tris) push_triangle(out.triangles, corners.slot(t[0]), corners.slot(t[1]), corners.slot(t[2]));
   return true;
@@ -694,9 +661,11 @@ bool monotone_triangles(const std::vector<PieceCorners>& run, Corners& corners, 
 
 }  // namespace
 
-Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, TriangleMethod method) {
+namespace {
+
+Result<Triangulation> triangulate_skeleton(const Skeleton& a, const Decomposition& d, TriangleMethod method) {
   for (std::size_t k = 0; k < d.trapezoids.size(); ++k)
-    if (!is_straight(a, d.trapezoids[k]))
+    if (!straight(a, d.trapezoids[k]))
       return Error{Error::Kind::Unsupported,
                    "the filled region has a side on a circular arc (trapezoid " + std::to_string(k) +
                        "): triangles need straight edges (flatten the arcs)",
@@ -704,8 +673,7 @@ Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, 
   Triangulation out;
   std::vector<std::uint32_t> own_rank;
   if (d.x_rank.size() != a.number_of_vertices()) own_rank = x_ranks(a);
-  const detail::ThreadWork<TriangulateWork> work;
-  Corners corners(a, own_rank.empty() ? d.x_rank.data() : own_rank.data(), out, work->corners);
+  Corners corners(a, own_rank.empty() ? d.x_rank.data() : own_rank.data(), out);
   out.triangles.reserve(2 * d.trapezoids.size());
   out.vertices.reserve(a.number_of_vertices() + d.trapezoids.size());
   const auto corners_of = [&](const Trapezoid& t) {
@@ -719,21 +687,25 @@ Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, 
   }
   // The trapezoids of each x-monotone piece, in order (the sweep emits each piece's trapezoids left
   // to right): a counting sort by piece.
-  std::vector<std::uint32_t>& start = work->start;
-  std::vector<std::uint32_t>& order = work->order;
-  std::vector<std::uint32_t>& fill = work->fill;
+  detail::Kept<Scratch> scratch;
+  scratch->run.reserve(16);  // (room for typical pieces: the first ones do not grow the buffers)
+  for (std::vector<std::uint32_t>* v : {&scratch->lower, &scratch->upper}) v->reserve(32);
+  for (std::vector<ChainCorner>* v : {&scratch->merged, &scratch->stack}) v->reserve(64);
+  scratch->tris.reserve(64);
+  std::vector<std::uint32_t>& start = scratch->start;
+  std::vector<std::uint32_t>& order = scratch->order;
+  std::vector<std::uint32_t>& fill = scratch->fill;
   start.assign(d.monotone_pieces + 1, 0);
   order.resize(d.trapezoids.size());
-  for (const Trapezoid& t : d.trapezoids) ++start[t.piece + 1];
+  for (const Trapezoid& t : d.trapezoids) ++start[t.monotone_piece + 1];
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) start[p + 1] += start[p];
   fill.assign(start.begin(), start.end() - 1);
-  for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].piece]++] = k;
-  Scratch& scratch = work->scratch;
-  std::vector<PieceCorners>& run = scratch.run;
+  for (std::uint32_t k = 0; k < d.trapezoids.size(); ++k) order[fill[d.trapezoids[k].monotone_piece]++] = k;
+  std::vector<PieceCorners>& run = scratch->run;
   for (std::size_t p = 0; p < d.monotone_pieces; ++p) {
     run.clear();
     for (std::uint32_t i = start[p]; i < start[p + 1]; ++i) run.push_back(corners_of(d.trapezoids[order[i]]));
-    if (!monotone_triangles(run, corners, scratch, out)) {
+    if (!monotone_triangles(run, corners, *scratch, out)) {
       ++out.fallback_pieces;
       for (const PieceCorners& c : run) trapezoid_triangles(c, corners, out);
     }
@@ -741,166 +713,122 @@ Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, 
   return out;
 }
 
-// The decomposition done during the arrangement's sweep (SweepVisitor::strands): each edge's
-// winding numbers follow from the edge below it as it opens, so the region sweep needs no faces.
-// The arrangement it fills has vertices, edges (numbered in opening order) and supports only,
-// what corners and triangles are made from; it never leaves triangulate() below.
+}  // namespace
+
+Result<Triangulation> triangulate(const Arrangement& a, const Decomposition& d, TriangleMethod method) {
+  return triangulate_skeleton(a, d, method);
+}
+
+// The decomposition done during the arrangement's sweep: each edge's winding numbers follow from
+// the edge below it as it opens, so the region sweep needs no faces, and no DCEL is built. It
+// keeps the vertices, the edges (numbered in the sweep's opening order) and their supports, what
+// corners and triangles are made from.
 class SweepDecomposer final : public SweepVisitor {
  public:
   static Result<Triangulation> run(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,
                                    const DecomposeOptions& options) {
-    const detail::ThreadWork<Work> work;
-    Pieces& pieces = work->pieces;
+    detail::Kept<Buffers> b;
     {
       ProgressMeter meter(options.progress, "pieces", records.size());
-      make_pieces(records, pieces, &meter);
+      make_subcurves(records, b->input, &meter);
       meter.finish();
     }
     {
       ProgressMeter meter(options.progress, "sort", 1);
-      if (pieces.pieces.size() >= 4096) sort_pieces(pieces.pieces);  // (as build_arrangement does)
+      if (b->input.subcurves.size() >= 4096) sort_subcurves(b->input.subcurves);  // (as build_arrangement does)
       meter.finish();
     }
-    // The arrangement's and the decomposition's arrays are the thread's kept ones, moved in and
-    // (emptied) back out.
-    Arrangement a;
-    a.vertices_ = std::move(work->vertices);
-    a.edges_ = std::move(work->edges);
-    a.supports_ = std::move(work->supports);
-    a.supports_.clear();
-    a.make_supports(pieces.pieces);
+    make_supports(b->input.subcurves, b->supports, nullptr);  // (the subcurves own the circles)
+    // The decomposition's arrays are the thread's kept ones, moved in and (emptied) back out.
     Decomposition d;
     d.rule = rule;
-    d.x_rank = std::move(work->x_rank);
-    d.trapezoids = std::move(work->trapezoids);
-    std::optional<Result<Triangulation>> t;
+    d.x_rank = std::move(b->x_rank);
+    d.trapezoids = std::move(b->trapezoids);
     bool closed = false;
     {
-      SweepDecomposer visitor(a, rule, options, d, *work, 4 * pieces.pieces.size() + 2);
-      sweep(pieces.pieces, visitor, options.progress);
+      SweepDecomposer visitor(rule, options.merge, d, *b, 4 * b->input.subcurves.size() + 2);
+      sweep(b->input.subcurves, visitor, options.progress);
       closed = visitor.closed_;
     }
+    std::optional<Result<Triangulation>> t;
     if (closed) {
       ProgressMeter meter(options.progress, "triangles", 1);
-      t = triangulate(a, d, method);
+      t = triangulate_skeleton(Skeleton(b->vertices, b->edges, b->supports), d, method);
       if (*t) meter.finish();
     }
-    work->vertices = std::move(a.vertices_);
-    work->edges = std::move(a.edges_);
-    work->supports = std::move(a.supports_);
-    work->x_rank = std::move(d.x_rank);
-    work->trapezoids = std::move(d.trapezoids);
+    b->x_rank = std::move(d.x_rank);
+    b->trapezoids = std::move(d.trapezoids);
     if (!closed)
       return Error{Error::Kind::Value,
                    "the curves do not form closed paths, so there is no filled region to decompose", "", 0};
     return std::move(*t);
   }
 
-  bool wants_strands() const override { return true; }
-  bool wants_edges() const override { return false; }
-
-  void vertex(std::uint32_t, const RootPoint& p, std::uint32_t, std::uint32_t) override {
+  void event(const SweepEvent& ev) override {
     // Decomposition::x_rank as the vertices arrive (x_ranks() does the same after a build).
-    d_.x_rank.push_back(a_.vertices_.empty() ? 0 : d_.x_rank.back() + (same_x(a_.vertices_.back().point, p) ? 0 : 1));
-    a_.vertices_.push_back(Arrangement::Vertex{p, HalfedgeId(), EdgeId()});
-  }
-  void edge(std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t,
-            CurveRefs) override {}
-  void below(std::uint32_t, std::uint32_t) override {}
-
-  void strands(std::uint32_t v, const std::uint32_t* left, std::size_t n_left, const Opened* right,
-               std::size_t n_right, std::uint32_t below) override {
+    d_.x_rank.push_back(b_.vertices.empty() ? 0 : d_.x_rank.back() + (same_x(b_.vertices.back().point, ev.point) ? 0 : 1));
+    b_.vertices.push_back(Arrangement::Vertex{ev.point, HalfedgeId(), EdgeId()});
     if (!closed_) return;
     int in = 0;
-    for (std::size_t i = 0; i < n_left; ++i) {
-      a_.edges_[left[i]].right = VertexId(v);
-      in += crossing_[left[i]];
+    for (const SweepEdge& x : ev.arriving) {
+      b_.edges[x.id.index].right = ev.vertex;
+      in += b_.crossing[x.id.index];
     }
-    // The winding number right below the edges leaving v.
-    int w = n_left > 0 ? winding_above_[left[0]] - crossing_[left[0]] : below == kNoEdge ? 0 : winding_above_[below];
+    // The winding number right below the edges leaving the vertex.
+    int w = !ev.arriving.empty() ? b_.winding_above[ev.arriving.front().id.index] - b_.crossing[ev.arriving.front().id.index]
+            : ev.below.valid()   ? b_.winding_above[ev.below.index]
+                                 : 0;
     int out = 0;
-    for (std::size_t i = 0; i < n_right; ++i) {
-      const Opened& o = right[i];
-      assert(o.edge == a_.edges_.size());
-      Arrangement::Edge& e = a_.edges_.emplace_back();
-      e.left = VertexId(v);
-      e.support = o.piece;
+    for (const SweepEdge& x : ev.leaving) {
+      assert(x.id.index == b_.edges.size());
+      Arrangement::Edge& e = b_.edges.emplace_back();
+      e.left = ev.vertex;
+      e.support = x.support;
+      const int crossing = crossing_number(x.curves);
       const bool filled_below = is_filled(rule_, w);
-      w += o.crossing;
+      w += crossing;
       const bool filled_above = is_filled(rule_, w);
-      crossing_.push_back(o.crossing);
-      winding_above_.push_back(w);
-      regions_.add_edge(o.edge, filled_above != filled_below, filled_above);
-      out += o.crossing;
+      b_.crossing.push_back(crossing);
+      b_.winding_above.push_back(w);
+      regions_.add_edge(x.id, filled_above != filled_below, filled_above);
+      out += crossing;
     }
     if (in != out) {  // curve ends that do not pair up at v: no winding numbers from here on
       closed_ = false;
       return;
     }
-    const auto same = [this](std::uint32_t e1, std::uint32_t e2) { return same_support(a_, e1, e2); };
-    regions_.step(v, Arrangement::Range<std::uint32_t>{left, left + n_left},
-                  Arrangement::Range<Opened>{right, right + n_right}, n_left > 0 ? kNone : below, same);
+    const Skeleton skeleton(b_.vertices, b_.edges, b_.supports);
+    const auto same = [&skeleton](EdgeId e1, EdgeId e2) { return same_support(skeleton, e1, e2); };
+    regions_.step(ev.vertex.index, ev.arriving, ev.leaving, ev.below, same);
   }
 
  private:
   // What run() keeps per thread between calls (thread_work.hpp).
-  struct Work {
-    Pieces pieces;
+  struct Buffers {
+    Subcurves input;
     BigVector<Arrangement::Vertex> vertices;
-    BigVector<Arrangement::Edge> edges;
+    BigVector<Arrangement::Edge> edges;  // opening order; right ends set as they arrive
     BigVector<Arrangement::Support> supports;
     std::vector<std::uint32_t> x_rank;
     std::vector<Trapezoid> trapezoids;
-    std::vector<int> crossing, winding_above;
-    RegionSweep::Buffers regions;
-    void trim() {
-      detail::release_if_large(pieces.pieces);
-      detail::release_if_large(pieces.skipped_records);
-      detail::release_if_large(vertices);
-      detail::release_if_large(edges);
-      detail::release_if_large(supports);
-      detail::release_if_large(x_rank);
-      detail::release_if_large(trapezoids);
-      detail::release_if_large(crossing);
-      detail::release_if_large(winding_above);
-      regions.trim();
-    }
+    std::vector<int> crossing, winding_above;  // per edge
   };
 
-  SweepDecomposer(Arrangement& a, FillRule rule, const DecomposeOptions& o, Decomposition& d, Work& work,
-                  std::size_t guess)
-      : a_(a), rule_(rule), d_(d), regions_(o.merge, d, work.regions), work_(work) {
-    crossing_.swap(work.crossing);
-    winding_above_.swap(work.winding_above);
-    a_.vertices_.clear();
-    a_.edges_.clear();
-    d_.x_rank.clear();
-    d_.trapezoids.clear();
-    crossing_.clear();
-    winding_above_.clear();
-    a_.vertices_.reserve(guess);
-    a_.edges_.reserve(guess);
+  SweepDecomposer(FillRule rule, bool merge, Decomposition& d, Buffers& b, std::size_t guess)
+      : rule_(rule), d_(d), b_(b), regions_(merge, d) {
+    b_.vertices.reserve(guess);
+    b_.edges.reserve(guess);
     d_.x_rank.reserve(guess);
-    crossing_.reserve(guess);
-    winding_above_.reserve(guess);
+    b_.crossing.reserve(guess);
+    b_.winding_above.reserve(guess);
     regions_.reserve(guess, guess);
   }
 
-  Arrangement& a_;
   const FillRule rule_;
   Decomposition& d_;
+  Buffers& b_;
   RegionSweep regions_;
-  Work& work_;
-  std::vector<int> crossing_, winding_above_;  // per edge (opening order); the kept ones, swapped back below
   bool closed_ = true;
-
- public:
-  ~SweepDecomposer() override {
-    crossing_.swap(work_.crossing);
-    winding_above_.swap(work_.winding_above);
-  }
-  SweepDecomposer(const SweepDecomposer&) = delete;
-  SweepDecomposer& operator=(const SweepDecomposer&) = delete;
 };
 
 Result<Triangulation> triangulate(const std::vector<CurveRecord>& records, FillRule rule, TriangleMethod method,

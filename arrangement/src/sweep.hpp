@@ -21,8 +21,13 @@
 //  * vertical segments (steepest curves under the perturbation) and arcs with vertical tangents at
 //    the leftmost and rightmost points of their circles;
 //  * full circles (two x-monotone halves) and duplicate curves (one bundle);
-//  * zero-length segments and degenerate arcs never reach the sweep: make_pieces() counts them.
+//  * zero-length segments and degenerate arcs never reach the sweep: make_subcurves() counts them.
+//
+// The sweep's parts (sweep.cpp): the EventQueue (the subcurves' ends in two sorted lists and the
+// pending intersections), the StatusLine (the strands the sweep line crosses, bottom to top), the
+// Strands (their records), and Sweep::process_event, which takes one event point through its steps.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
@@ -34,84 +39,86 @@
 
 namespace arcsweep {
 
-/// A view of the input curves along an edge (valid during the visitor call).
-struct CurveRefs {
-  const CurveRef* first = nullptr;
+/// A view of an array owned by the sweep (valid during the visitor call).
+template <class T>
+struct Span {
+  const T* first = nullptr;
   std::size_t count = 0;
-  const CurveRef* begin() const { return first; }
-  const CurveRef* end() const { return first + count; }
+  const T* begin() const { return first; }
+  const T* end() const { return first + count; }
   std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  const T& operator[](std::size_t i) const { return first[i]; }
+  const T& front() const { return first[0]; }
+  const T& back() const { return first[count - 1]; }
 };
+/// The input curves along an edge.
+using CurveRefs = Span<CurveRef>;
 
-/// An x-monotone piece of input curve `curve`.
-struct Piece {
-  Piece() = default;
-  Piece(XCurve c, std::uint32_t in) : curve(std::move(c)), input(in) {}
-  /// The piece of a (non-degenerate) segment record, made in place (no copy of the curve).
-  Piece(const Segment& s, std::uint32_t in);
+/// An x-monotone piece of input curve `input` (a segment, an arc within one half of its circle):
+/// what the sweep takes in.
+struct Subcurve {
+  Subcurve() = default;
+  Subcurve(XCurve c, std::uint32_t in) : curve(std::move(c)), input(in) {}
+  /// The subcurve of a (non-degenerate) segment record, made in place (no copy of the curve).
+  Subcurve(const Segment& s, std::uint32_t in);
   XCurve curve;
   std::uint32_t input = 0;
 };
 
-/// The x-monotone pieces of the input, and what was skipped.
-struct Pieces {
-  BigVector<Piece> pieces;
-  std::uint32_t curves = 0;    ///< input records that became pieces
+/// The x-monotone subcurves of the input, and what was skipped.
+struct Subcurves {
+  BigVector<Subcurve> subcurves;
+  std::uint32_t curves = 0;    ///< input records that became subcurves
   std::uint32_t skipped = 0;   ///< degenerate records (zero-length segments, ...), counted, not lost
   std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
 };
 /// `meter`, when given, is updated with the records done (out of records.size()); not finished.
-Pieces make_pieces(const std::vector<CurveRecord>& records, ProgressMeter* meter = nullptr);
+Subcurves make_subcurves(const std::vector<CurveRecord>& records, ProgressMeter* meter = nullptr);
 /// The same into `out` (its arrays' capacity reused: for many small calls).
-void make_pieces(const std::vector<CurveRecord>& records, Pieces& out, ProgressMeter* meter = nullptr);
+void make_subcurves(const std::vector<CurveRecord>& records, Subcurves& out, ProgressMeter* meter = nullptr);
 
-/// What the sweep reports. Vertices arrive in xy order; every edge is reported once, when its right
-/// end is reached, with its rank among the edges leaving its left vertex to the right and among
-/// those arriving at its right vertex from the left (both counted bottom to top).
+/// An edge as the sweep reports it. Edges are numbered once, in the order the sweep opens them
+/// (leaves their left vertex); an edge appears in the `leaving` list of its left vertex's event and
+/// in the `arriving` list of its right vertex's.
+struct SweepEdge {
+  EdgeId id;                  ///< opening order
+  VertexId left;              ///< its left vertex
+  std::uint32_t left_rank;    ///< its place among the edges leaving `left`, from the bottom
+  std::uint32_t support;      ///< the subcurve (index into the sweep's input) whose line or circle half it lies on
+  CurveRefs curves;           ///< the input curves along it, with their directions
+};
+
+/// One event point of the sweep, reported once everything at it is known.
+struct SweepEvent {
+  VertexId vertex;                ///< vertices are numbered in xy order
+  const RootPoint& point;
+  Span<SweepEdge> arriving;       ///< edges ending here (from the left), bottom to top: their right rank is their index
+  Span<SweepEdge> leaving;        ///< edges starting here (to the right), bottom to top: left == vertex, left_rank = index
+  EdgeId below;                   ///< when nothing arrives: the edge right below the vertex; invalid when nothing lies below
+};
+
+/// What follows the sweep: one call per event point, in xy order.
 class SweepVisitor {
  public:
   virtual ~SweepVisitor() = default;
-  /// A vertex at p with n_left edges arriving from the left and n_right leaving to the right.
-  virtual void vertex(std::uint32_t v, const RootPoint& p, std::uint32_t n_left, std::uint32_t n_right) = 0;
-  /// `piece` is the index of the input piece whose support (line or circle half) the edge lies on.
-  virtual void edge(std::uint32_t e, std::uint32_t left_vertex, std::uint32_t left_rank, std::uint32_t right_vertex,
-                    std::uint32_t right_rank, std::uint32_t piece, CurveRefs curves) = 0;
-  /// For a vertex with no edges to its left: the edge right below it (reported once that edge is
-  /// known), or nothing when nothing lies below (the unbounded face).
-  virtual void below(std::uint32_t v, std::uint32_t e) = 0;
-
-  /// Visitors that follow the status line itself (the decomposition done during the sweep, without
-  /// a DCEL) return true; the sweep then numbers the edges a second way, in the order it opens
-  /// them (when it leaves their left vertex), and calls strands() right after each vertex().
-  virtual bool wants_strands() const { return false; }
-  /// A visitor that reads the edges through strands() only may return false here: edge() and
-  /// below() are then not called (and the sweep keeps no list of the vertices waiting for the edge
-  /// below them).
-  virtual bool wants_edges() const { return true; }
-  /// An edge as it leaves vertex v: its number in opening order, the sum over its input curves of
-  /// +1 (running left to right) or -1, and the input piece whose support it lies on.
-  struct Opened {
-    std::uint32_t edge;
-    int crossing;
-    std::uint32_t piece;
-  };
-  /// At vertex v: the edges arriving from the left (their opening numbers) and those leaving to the
-  /// right, each bottom to top, and the edge right below v (opening number; kNoEdge when nothing
-  /// lies below, or when edges arrive from the left).
-  static constexpr std::uint32_t kNoEdge = 0xffffffffu;
-  virtual void strands(std::uint32_t /*v*/, const std::uint32_t* /*left*/, std::size_t /*n_left*/,
-                       const Opened* /*right*/, std::size_t /*n_right*/, std::uint32_t /*below*/) {}
+  virtual void event(const SweepEvent& e) = 0;
 };
 
+/// One support per subcurve, in their order, appended to `supports` (edges name them by the
+/// sweep's SweepEdge::support); with `circles`, the circles' owners, one per circle, sorted by
+/// address.
+void make_supports(const BigVector<Subcurve>& subcurves, BigVector<Arrangement::Support>& supports,
+                   std::vector<std::shared_ptr<const Circle>>* circles);
 
-/// Runs the sweep over the pieces. Deterministic: the output depends only on the input. Reports
-/// the stage "sweep" to `progress` (when set): the pieces' ends passed, out of twice their count.
-SweepStats sweep(const BigVector<Piece>& pieces, SweepVisitor& visitor, const ProgressFn& progress = ProgressFn());
+/// Runs the sweep over the subcurves. Deterministic: the output depends only on the input. Reports
+/// the stage "sweep" to `progress` (when set): the subcurves' ends passed, out of twice their count.
+SweepStats sweep(const BigVector<Subcurve>& subcurves, SweepVisitor& visitor, const ProgressFn& progress = ProgressFn());
 
-/// Reorders pieces into the xy order of their left ends (ties keep their order), the order in
+/// Reorders subcurves into the xy order of their left ends (ties keep their order), the order in
 /// which the sweep takes them in: it then reads them front to back instead of one cache miss per
-/// piece on large inputs. Optional (sweep() takes pieces in any order); a visitor's piece
+/// subcurve on large inputs. Optional (sweep() takes them in any order); a visitor's support
 /// indices are indices into the reordered array.
-void sort_pieces(BigVector<Piece>& pieces);
+void sort_subcurves(BigVector<Subcurve>& subcurves);
 
 }  // namespace arcsweep

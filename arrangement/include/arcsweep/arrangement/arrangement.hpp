@@ -53,7 +53,6 @@ struct SweepStats {
   std::uint64_t max_status = 0;
 };
 
-struct Piece;  // the sweep's (internal)
 
 struct ArrangementOptions {
   /// Check the DCEL (twin/next/prev/face consistency, Euler) after building; a failure is an
@@ -160,6 +159,8 @@ class Arrangement {
   const BigVector<Vertex>& vertices() const { return vertices_; }
   const BigVector<Edge>& edges() const { return edges_; }
   const BigVector<Face>& faces() const { return faces_; }
+  /// The lines and circle halves the edges lie on (Edge::support indexes them).
+  const BigVector<Support>& supports() const { return supports_; }
   /// The geometry of an edge, left to right (made on demand from its support and its vertices).
   XCurve curve(EdgeId e) const;
   /// The input curves along an edge, with their directions.
@@ -219,14 +220,11 @@ class Arrangement {
 
  private:
   friend class ArrangementBuilder;
-  friend class SweepDecomposer;  // decompose.cpp: vertices, edges and supports only (no DCEL)
   friend Result<Arrangement> build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
   struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
   const std::vector<double>& areas() const;
   std::vector<double> compute_areas() const;
-  // One support per piece, in their order (edges name them by it), and the circles' owners.
   void share_points() const;  // RootPoint::share() for every vertex: readers on many threads may copy them
-  void make_supports(const BigVector<Piece>& pieces);
   // Arrays that reach megabytes are BigVectors (kernel/huge_pages.hpp: fewer page faults).
   BigVector<Vertex> vertices_;
   BigVector<Halfedge> halfedges_;

@@ -37,7 +37,7 @@ struct Trapezoid {
   VertexId left, right;       ///< the walls stand at x(left) < x(right)
   EdgeId bottom, top;         ///< the bottom and top curves: their edges at the left wall
   EdgeId bottom_end, top_end; ///< ... and at the right wall (same line or circle half)
-  std::uint32_t piece = 0;    ///< its x-monotone piece (0 .. monotone_pieces - 1), left to right in it
+  std::uint32_t monotone_piece = 0;  ///< its x-monotone piece (0 .. monotone_pieces - 1), left to right in it
 };
 
 struct DecomposeOptions {
@@ -46,7 +46,7 @@ struct DecomposeOptions {
   bool merge = true;
   /// Progress (kernel/progress.hpp). decompose(): one stage, "decompose" (the vertices ranked, the
   /// edges classified, the vertices swept). triangulate(records, ...): "pieces" (by record),
-  /// "sort" (one step), "sweep" (the pieces' ends passed; most of the time), "triangles" (one
+  /// "sort" (one step), "sweep" (the subcurves' ends passed; most of the time), "triangles" (one
   /// step, when the curves are closed). Empty (the default): no reports.
   ProgressFn progress;
 };
@@ -57,7 +57,6 @@ struct Decomposition {
   std::size_t monotone_pieces = 0;  ///< x-monotone pieces with walls only at pointy vertices
   std::size_t boundary_edges = 0;   ///< edges between a filled and an unfilled face
   std::size_t walls = 0;            ///< vertices on the boundary (each casts a wall up and down)
-  std::size_t locate_steps = 0;     ///< non-boundary edges stepped over to find a wall's ends
   /// Per vertex of the arrangement (they are numbered in xy order): how many distinct vertex
   /// x-coordinates lie left of it. Two vertices have the same x exactly when their ranks are
   /// equal, so the walls' comparisons after the sweep are lookups (triangulate reads them; it
