@@ -81,7 +81,7 @@ int run_arrange(const ArrangeOptions& opt) {
   area_meter.finish();
   progress.done();
   if (opt.json) {
-    std::cout << "{\"file\": " << json_string(opt.file) << ", \"curves\": " << a.curves() << ", \"skipped\": " << a.skipped()
+    std::cout << "{\"file\": " << json_string(opt.file) << ", \"curves\": " << a.number_of_input_curves() << ", \"skipped\": " << a.skipped()
               << ", \"vertices\": " << a.number_of_vertices() << ", \"edges\": " << a.number_of_edges()
               << ", \"faces\": " << a.number_of_faces() << ", \"closed\": " << (a.closed() ? "true" : "false")
               << ", \"area_evenodd\": " << area_json(eo) << ", \"area_nonzero\": " << area_json(nz)
@@ -95,7 +95,7 @@ int run_arrange(const ArrangeOptions& opt) {
     std::cout << "}\n";
   } else {
     std::cout << "file          " << opt.file << '\n'
-              << "curves        " << a.curves() << "  (skipped " << a.skipped() << ")\n"
+              << "curves        " << a.number_of_input_curves() << "  (skipped " << a.skipped() << ")\n"
               << "vertices      " << a.number_of_vertices() << '\n'
               << "edges         " << a.number_of_edges() << '\n'
               << "faces         " << a.number_of_faces() << "  (including the unbounded face)\n"

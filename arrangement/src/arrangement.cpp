@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -111,7 +112,7 @@ class FlatLists {
   void add(std::size_t n) {
     size_ += n;
     // Zeros (empty slots) past size_, grown by a quarter at a time rather than per list (a resize
-    // per vertex cost ~100 instructions); reserved capacity is touched only as it is reached.
+    // per vertex is far slower); reserved capacity is touched only as it is reached.
     if (size_ > data_.size()) data_.resize(std::max(size_, data_.size() + data_.size() / 4 + 64));
     offset_.push_back(static_cast<std::uint32_t>(size_));  // ids are 32-bit: so are their counts
   }
@@ -249,21 +250,44 @@ class ArrangementBuilder : public SweepVisitor {
     }
   }
 
+  // The faces: the cycles of next(), the connected components and their outer cycles, a bounded
+  // face per remaining cycle, and each component's outer cycle as a hole of the face it lies in.
   void make_faces() {
-    const std::size_t nh = a_.halfedges_.size();
-    // Cycles of next(). Until the faces are known, a half-edge's face field holds its cycle.
+    Cycles c;
+    trace_cycles(c);
+    find_components(c);
+    find_outer_cycles(c);
+    make_bounded_faces(c);
+    place_holes(c);
     auto& halfedges = a_.halfedges_;
-    const auto cycle_of = [&](std::uint32_t h) { return halfedges[h].face.index; };
-    BigVector<HalfedgeId> cycle_start;
-    for (std::size_t h = 0; h < nh; ++h) {
+    for (std::size_t h = 0; h < halfedges.size(); ++h) halfedges[h].face = FaceId(c.face_of[cycle_of(HalfedgeId(static_cast<std::uint32_t>(h)))]);
+  }
+
+  // What make_faces() finds on the way.
+  struct Cycles {
+    BigVector<HalfedgeId> start;          // a half-edge of each cycle of next()
+    std::vector<std::uint32_t> leftmost;  // per connected component: its first vertex in xy order
+    std::vector<std::uint32_t> outer;     // per component: its outer cycle
+    std::vector<bool> is_outer;           // per cycle
+    BigVector<std::uint32_t> face_of;     // per cycle: its face
+  };
+  // Until the faces are known, a half-edge's face field holds its cycle.
+  std::uint32_t cycle_of(HalfedgeId h) const { return a_.halfedges_[h.index].face.index; }
+
+  void trace_cycles(Cycles& c) {
+    auto& halfedges = a_.halfedges_;
+    for (std::size_t h = 0; h < halfedges.size(); ++h) {
       if (halfedges[h].face.valid()) continue;
-      const FaceId c(static_cast<std::uint32_t>(cycle_start.size()));
-      cycle_start.push_back(HalfedgeId(static_cast<std::uint32_t>(h)));
+      const FaceId cycle(static_cast<std::uint32_t>(c.start.size()));
+      c.start.push_back(HalfedgeId(static_cast<std::uint32_t>(h)));
       for (HalfedgeId x(static_cast<std::uint32_t>(h)); !halfedges[x.index].face.valid(); x = halfedges[x.index].next)
-        halfedges[x.index].face = c;
+        halfedges[x.index].face = cycle;
     }
-    // Connected components; the first vertex of each (the sweep numbers vertices in xy order) is
-    // its leftmost, and the cycle through the top edge leaving it is the component's outer cycle.
+  }
+
+  // Connected components (union-find over the edges), each by its first vertex: the sweep numbers
+  // vertices in xy order, so that is its leftmost.
+  void find_components(Cycles& c) {
     BigVector<std::uint32_t> parent(a_.vertices_.size());
     std::iota(parent.begin(), parent.end(), 0u);
     const auto find = [&](std::uint32_t x) {
@@ -274,49 +298,58 @@ class ArrangementBuilder : public SweepVisitor {
       const std::uint32_t a = find(e.left.index), b = find(e.right.index);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
-    std::vector<std::uint32_t> leftmost;  // one vertex per component, in xy order
-    leftmost.reserve(8);                   // (a few for a path of an SVG: no growth by copies)
+    c.leftmost.reserve(8);  // (a few for a path of an SVG: no growth by copies)
     for (std::uint32_t v = 0; v < a_.vertices_.size(); ++v)
-      if (find(v) == v) leftmost.push_back(v);
-    a_.components_ = leftmost.size();
-    std::vector<bool> is_outer_cycle(cycle_start.size(), false);
-    std::vector<std::uint32_t> outer_cycle(leftmost.size());
-    for (std::size_t k = 0; k < leftmost.size(); ++k) {
-      // Its out is the bottom edge leaving it, and with nothing to its left the top one comes
-      // next clockwise (link_halfedges).
-      const HalfedgeId out = a_.vertices_[leftmost[k]].out;
+      if (find(v) == v) c.leftmost.push_back(v);
+    a_.components_ = c.leftmost.size();
+  }
+
+  // A component's outer cycle runs through the top edge leaving its leftmost vertex: that
+  // vertex's out is the bottom edge leaving it, and with nothing to its left the top one comes
+  // next clockwise (link_halfedges).
+  void find_outer_cycles(Cycles& c) {
+    c.is_outer.assign(c.start.size(), false);
+    c.outer.resize(c.leftmost.size());
+    for (std::size_t k = 0; k < c.leftmost.size(); ++k) {
+      const HalfedgeId out = a_.vertices_[c.leftmost[k]].out;
       assert(Arrangement::is_left_to_right(out));
-      const HalfedgeId top = halfedges[Arrangement::twin(out).index].next;
-      outer_cycle[k] = cycle_of(top.index);
-      is_outer_cycle[outer_cycle[k]] = true;
+      const HalfedgeId top = a_.halfedges_[Arrangement::twin(out).index].next;
+      c.outer[k] = cycle_of(top);
+      c.is_outer[c.outer[k]] = true;
     }
-    // Faces: the unbounded face, then one per remaining cycle (a bounded face's outer boundary).
-    a_.faces_.reserve(1 + cycle_start.size() - leftmost.size());  // exactly: no growth peak
+  }
+
+  // The unbounded face, then one per cycle that is no component's outer cycle (a bounded face's
+  // outer boundary).
+  void make_bounded_faces(Cycles& c) {
+    a_.faces_.reserve(1 + c.start.size() - c.leftmost.size());  // exactly: no growth peak
     a_.faces_.assign(1, Arrangement::Face{});
-    BigVector<std::uint32_t> face_of_cycle(cycle_start.size(), kNone);
-    for (std::uint32_t c = 0; c < cycle_start.size(); ++c) {
-      if (is_outer_cycle[c]) continue;
-      face_of_cycle[c] = static_cast<std::uint32_t>(a_.faces_.size());
+    c.face_of.assign(c.start.size(), kNone);
+    for (std::uint32_t k = 0; k < c.start.size(); ++k) {
+      if (c.is_outer[k]) continue;
+      c.face_of[k] = static_cast<std::uint32_t>(a_.faces_.size());
       Arrangement::Face f;
-      f.outer = cycle_start[c];
+      f.outer = c.start[k];
       a_.faces_.push_back(std::move(f));
     }
-    // Holes: a component lies in the face right above the edge below its leftmost vertex (the
-    // face to the left of that edge's left-to-right half-edge), or in the unbounded face.
-    std::vector<std::uint32_t> hole_face(leftmost.size());
-    for (std::size_t k = 0; k < leftmost.size(); ++k) {
-      const std::uint32_t v = leftmost[k];
+  }
+
+  // A component lies in the face right above the edge below its leftmost vertex (the face to the
+  // left of that edge's left-to-right half-edge), or in the unbounded face: its outer cycle is a
+  // hole of that face. The holes go into one flat list grouped by face (a counting sort; within a
+  // face in xy order of the components).
+  void place_holes(Cycles& c) {
+    std::vector<std::uint32_t> hole_face(c.leftmost.size());
+    for (std::size_t k = 0; k < c.leftmost.size(); ++k) {
       std::uint32_t f = 0;
-      if (const EdgeId b = a_.vertices_[v].below; b.valid()) {
-        const std::uint32_t c = cycle_of(2 * b.index);
-        f = face_of_cycle[c];
+      if (const EdgeId b = a_.vertices_[c.leftmost[k]].below; b.valid()) {
+        f = c.face_of[cycle_of(HalfedgeId(2 * b.index))];
         assert(f != kNone);  // a component's outer cycle is resolved before any to its right
       }
-      face_of_cycle[outer_cycle[k]] = f;
+      c.face_of[c.outer[k]] = f;
       hole_face[k] = f;
       ++a_.faces_[f].holes_count;
     }
-    // One flat list, grouped by face (counting sort; within a face in xy order of the components).
     std::uint32_t at = 0;
     for (Arrangement::Face& f : a_.faces_) {
       f.holes_begin = at;
@@ -324,11 +357,10 @@ class ArrangementBuilder : public SweepVisitor {
       f.holes_count = 0;
     }
     a_.holes_.resize(at);
-    for (std::size_t k = 0; k < leftmost.size(); ++k) {
+    for (std::size_t k = 0; k < c.leftmost.size(); ++k) {
       Arrangement::Face& f = a_.faces_[hole_face[k]];
-      a_.holes_[f.holes_begin + f.holes_count++] = cycle_start[outer_cycle[k]];
+      a_.holes_[f.holes_begin + f.holes_count++] = c.start[c.outer[k]];
     }
-    for (std::size_t h = 0; h < nh; ++h) halfedges[h].face = FaceId(face_of_cycle[cycle_of(static_cast<std::uint32_t>(h))]);
   }
 
   // The winding number just above every edge, in the order of the sweep (vertices are numbered in
@@ -465,93 +497,113 @@ std::optional<double> Arrangement::filled_area(FillRule r) const {
   return areas_->filled[static_cast<int>(r)];
 }
 
-std::string Arrangement::validate() const {
-  std::ostringstream err;
-  const std::size_t nh = halfedges_.size();
-  if (nh != 2 * edges_.size()) return "half-edge count is not twice the edge count";
-  for (std::uint32_t i = 0; i < nh; ++i) {
-    const HalfedgeId h(i);
-    const Halfedge& x = halfedges_[i];
-    if (!x.next.valid() || !x.prev.valid() || x.next.index >= nh || x.prev.index >= nh) {
-      err << "half-edge " << i << ": next/prev unset";
-      return err.str();
-    }
-    if (halfedges_[x.next.index].prev != h || halfedges_[x.prev.index].next != h) {
-      err << "half-edge " << i << ": next/prev are not inverse";
-      return err.str();
-    }
-    if (origin(x.next) != target(h)) {
-      err << "half-edge " << i << ": next does not start where it ends";
-      return err.str();
-    }
-    if (!x.face.valid() || x.face.index >= faces_.size() || halfedges_[x.next.index].face != x.face) {
-      err << "half-edge " << i << ": face inconsistent along its cycle";
-      return err.str();
-    }
-    if (origin(twin(h)) == origin(h)) {
-      err << "half-edge " << i << ": twin starts at the same vertex";
-      return err.str();
-    }
-  }
-  for (std::uint32_t v = 0; v < vertices_.size(); ++v) {
-    const HalfedgeId o = vertices_[v].out;
-    if (!o.valid() || o.index >= nh || origin(o).index != v) {
-      err << "vertex " << v << ": its half-edge does not leave it";
-      return err.str();
-    }
-  }
-  for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-    const Edge& x = edges_[e];
-    const XCurve c = curve(EdgeId(e));
-    if (compare_xy(c.left(), c.right()) != Comparison::Smaller || !on_curve(c.left(), c) || !on_curve(c.right(), c)) {
-      err << "edge " << e << ": its vertices are not ends of a piece of its support";
-      return err.str();
-    }
-    (void)x;
-  }
-  // Every half-edge on exactly one listed boundary cycle of its face.
-  std::vector<int> seen(nh, 0);
-  std::size_t listed = 0;
-  for (std::uint32_t f = 0; f < faces_.size(); ++f) {
-    const Face& face = faces_[f];
-    if ((f == 0) == face.outer.valid()) {
-      err << "face " << f << ": outer boundary " << (f == 0 ? "on the unbounded face" : "missing");
-      return err.str();
-    }
-    const HoleRange hs = holes(FaceId(f));
-    std::vector<HalfedgeId> starts(hs.begin(), hs.end());
-    if (face.outer.valid()) starts.push_back(face.outer);
-    for (const HalfedgeId s : starts) {
-      HalfedgeId h = s;
-      do {
-        if (halfedges_[h.index].face.index != f || seen[h.index]++) {
-          err << "face " << f << ": boundary cycles overlap or belong to another face";
-          return err.str();
-        }
-        ++listed;
-        h = halfedges_[h.index].next;
-      } while (h != s);
-    }
-  }
-  if (listed != nh) return "some half-edges are on no face's boundary";
-  // Winding numbers (closed paths): 0 outside, and across every edge they change by its crossing.
-  if (closed_) {
-    if (faces_[0].winding != 0) return "the unbounded face has a nonzero winding number";
-    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      const int above = faces_[halfedges_[2 * e].face.index].winding, below = faces_[halfedges_[2 * e + 1].face.index].winding;
-      if (above - below != crossing(EdgeId(e))) {
-        err << "edge " << e << ": the winding numbers of its faces differ by " << above - below << ", its crossing number is "
-            << crossing(EdgeId(e));
-        return err.str();
-      }
-    }
-  }
-  // Euler for a planar graph with C components: V - E + F = 1 + C.
-  const long lhs = static_cast<long>(vertices_.size()) - static_cast<long>(edges_.size()) + static_cast<long>(faces_.size());
-  if (lhs != 1 + static_cast<long>(components_)) {
-    err << "Euler's formula fails: V - E + F = " << lhs << ", 1 + components = " << 1 + components_;
+// validate()'s checks, one per property of the DCEL; each gives the first problem it finds, or
+// nothing.
+struct Arrangement::Validation {
+  using Problem = std::optional<std::string>;
+  template <class... T>
+  static Problem problem(const T&... parts) {
+    std::ostringstream err;
+    (err << ... << parts);
     return err.str();
   }
+
+  // next and prev are inverse permutations, a half-edge's next starts where it ends, a cycle
+  // keeps one face, and twins run opposite ways.
+  static Problem halfedges(const Arrangement& a) {
+    const std::size_t nh = a.halfedges_.size();
+    if (nh != 2 * a.edges_.size()) return std::string("half-edge count is not twice the edge count");
+    for (std::uint32_t i = 0; i < nh; ++i) {
+      const HalfedgeId h(i);
+      const Halfedge& x = a.halfedges_[i];
+      if (!x.next.valid() || !x.prev.valid() || x.next.index >= nh || x.prev.index >= nh)
+        return problem("half-edge ", i, ": next/prev unset");
+      if (a.halfedges_[x.next.index].prev != h || a.halfedges_[x.prev.index].next != h)
+        return problem("half-edge ", i, ": next/prev are not inverse");
+      if (a.origin(x.next) != a.target(h)) return problem("half-edge ", i, ": next does not start where it ends");
+      if (!x.face.valid() || x.face.index >= a.faces_.size() || a.halfedges_[x.next.index].face != x.face)
+        return problem("half-edge ", i, ": face inconsistent along its cycle");
+      if (a.origin(twin(h)) == a.origin(h)) return problem("half-edge ", i, ": twin starts at the same vertex");
+    }
+    return std::nullopt;
+  }
+
+  // Every vertex's half-edge leaves it.
+  static Problem vertices(const Arrangement& a) {
+    for (std::uint32_t v = 0; v < a.vertices_.size(); ++v) {
+      const HalfedgeId o = a.vertices_[v].out;
+      if (!o.valid() || o.index >= a.halfedges_.size() || a.origin(o).index != v)
+        return problem("vertex ", v, ": its half-edge does not leave it");
+    }
+    return std::nullopt;
+  }
+
+  // Every edge's vertices are, left to right, the ends of a piece of its support (exactly).
+  static Problem edges(const Arrangement& a) {
+    for (std::uint32_t e = 0; e < a.edges_.size(); ++e) {
+      const XCurve c = a.curve(EdgeId(e));
+      if (compare_xy(c.left(), c.right()) != Comparison::Smaller || !on_curve(c.left(), c) || !on_curve(c.right(), c))
+        return problem("edge ", e, ": its vertices are not ends of a piece of its support");
+    }
+    return std::nullopt;
+  }
+
+  // Only the unbounded face lacks an outer boundary, and every half-edge is on exactly one listed
+  // boundary cycle of its face.
+  static Problem face_cycles(const Arrangement& a) {
+    const std::size_t nh = a.halfedges_.size();
+    std::vector<int> seen(nh, 0);
+    std::size_t listed = 0;
+    for (std::uint32_t f = 0; f < a.faces_.size(); ++f) {
+      const Face& face = a.faces_[f];
+      if ((f == 0) == face.outer.valid())
+        return problem("face ", f, ": outer boundary ", f == 0 ? "on the unbounded face" : "missing");
+      const HoleRange hs = a.holes(FaceId(f));
+      std::vector<HalfedgeId> starts(hs.begin(), hs.end());
+      if (face.outer.valid()) starts.push_back(face.outer);
+      for (const HalfedgeId s : starts) {
+        HalfedgeId h = s;
+        do {
+          if (a.halfedges_[h.index].face.index != f || seen[h.index]++)
+            return problem("face ", f, ": boundary cycles overlap or belong to another face");
+          ++listed;
+          h = a.halfedges_[h.index].next;
+        } while (h != s);
+      }
+    }
+    if (listed != nh) return std::string("some half-edges are on no face's boundary");
+    return std::nullopt;
+  }
+
+  // Closed paths: winding number 0 outside, and across every edge a change by its crossing number.
+  static Problem windings(const Arrangement& a) {
+    if (!a.closed_) return std::nullopt;
+    if (a.faces_[0].winding != 0) return std::string("the unbounded face has a nonzero winding number");
+    for (std::uint32_t e = 0; e < a.edges_.size(); ++e) {
+      const int above = a.faces_[a.halfedges_[2 * e].face.index].winding;
+      const int below = a.faces_[a.halfedges_[2 * e + 1].face.index].winding;
+      if (above - below != a.crossing(EdgeId(e)))
+        return problem("edge ", e, ": the winding numbers of its faces differ by ", above - below,
+                       ", its crossing number is ", a.crossing(EdgeId(e)));
+    }
+    return std::nullopt;
+  }
+
+  // Euler's formula for a planar graph with C components: V - E + F = 1 + C.
+  static Problem euler(const Arrangement& a) {
+    const long lhs = static_cast<long>(a.vertices_.size()) - static_cast<long>(a.edges_.size()) +
+                     static_cast<long>(a.faces_.size());
+    if (lhs != 1 + static_cast<long>(a.components_))
+      return problem("Euler's formula fails: V - E + F = ", lhs, ", 1 + components = ", 1 + a.components_);
+    return std::nullopt;
+  }
+};
+
+std::string Arrangement::validate() const {
+  // (In this order: each check may rely on the ones before, e.g. face_cycles on valid next ids.)
+  for (const auto check : {&Validation::halfedges, &Validation::vertices, &Validation::edges, &Validation::face_cycles,
+                           &Validation::windings, &Validation::euler})
+    if (const Validation::Problem p = check(*this)) return *p;
   return {};
 }
 
@@ -663,7 +715,7 @@ Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, c
       // The supports, the DCEL's parts (ArrangementBuilder::finish) and the points' sharing.
       ProgressMeter meter(options.progress, "faces", ArrangementBuilder::kFinishSteps + 2);
       std::uint64_t done = 0;
-      // The supports hold what the DCEL needs of the pieces (lines and circles), made only now so
+      // The supports hold what the DCEL needs of the subcurves (lines and circles), made only now so
       // that they and the sweep's structures are never in memory together; then the subcurves go,
       // before the half-edges and faces are made.
       make_supports(input.subcurves, a.supports_, &a.circles_);

@@ -206,7 +206,7 @@ class NodeArena {
       return f;
     }
     const std::size_t size = c * kGrain;
-    if (left_ < size) {  // after the inline first chunk, chunks of 4 KiB doubling up to 256 KiB (not zeroed)
+    if (left_ < size) {  // after the inline first chunk, chunks doubling in size up to kMaxChunk (not zeroed)
       const std::size_t bytes = std::min<std::size_t>(kMaxChunk, std::size_t{4096} << std::min<std::size_t>(chunks_.size(), 6));
       chunks_.emplace_back(new Block[bytes / sizeof(Block)]);
       cur_ = reinterpret_cast<char*>(chunks_.back().get());
@@ -237,7 +237,7 @@ class NodeArena {
   };
   static constexpr std::size_t kGrain = 16, kClasses = 32, kMaxChunk = 1 << 18;
   Free* free_[kClasses] = {};
-  Block first_[128];  // the first chunk, 2 KiB, inline: a small sweep (a path of an SVG) mallocs none
+  Block first_[128];  // the first chunk, inline: a small sweep (a path of an SVG) mallocs none
   std::vector<std::unique_ptr<Block[]>> chunks_;
   char* cur_ = reinterpret_cast<char*>(first_);
   std::size_t left_ = sizeof(first_);
@@ -697,7 +697,7 @@ class EventQueue {
       ids_by(subcurves_, RightEnd{}, b_->ends, b_->keys);
     }
     // The sort keys are done with: all but a small input's go now, not at the end of the sweep
-    // (they would add 24 bytes per subcurve to its peak).
+    // (they would add to its peak memory).
     detail::release_if_large(b_->keys, std::size_t{64} << 10);
   }
 

@@ -63,8 +63,8 @@ struct ArrangementOptions {
   bool validate = true;
 #endif
   /// Progress of the build (kernel/progress.hpp), stages in this order: "pieces" (the records cut
-  /// into x-monotone pieces, by record), "sort" (the pieces in sweep order; one step), "sweep" (the
-  /// pieces' ends passed, out of twice their count; most of the time), "faces" (half-edges, faces
+  /// into x-monotone subcurves, by record), "sort" (the subcurves in sweep order; one step), "sweep"
+  /// (the subcurves' ends passed, out of twice their count; most of the time), "faces" (half-edges, faces
   /// and windings, by part) and, when `validate` is on, "validate" (one step). Empty (the
   /// default): no reports. Face areas are computed later, on first use (not reported).
   ProgressFn progress;
@@ -83,8 +83,8 @@ class Arrangement {
     HalfedgeId next, prev;
     FaceId face;  ///< the face to its left
   };
-  /// The line or circle half an edge lies on (shared by all edges of one input piece). One per
-  /// input piece, made from it once the sweep is done: 40 bytes, the line's points or the circle
+  /// The line or circle half an edge lies on (shared by all edges of one x-monotone subcurve of an
+  /// input curve). One per subcurve, made from it once the sweep is done: the line's points or the circle
   /// (kept alive by the arrangement) in the same place.
   class Support {
    public:
@@ -163,13 +163,13 @@ class Arrangement {
   const BigVector<Support>& supports() const { return supports_; }
   /// The geometry of an edge, left to right (made on demand from its support and its vertices).
   XCurve curve(EdgeId e) const;
-  /// The input curves along an edge, with their directions.
   /// One half-edge of each inner boundary of face f (components inside it, in xy order of their
   /// leftmost vertices).
   HoleRange holes(FaceId f) const {
     const Face& x = faces_[f.index];
     return {holes_.data() + x.holes_begin, holes_.data() + x.holes_begin + x.holes_count};
   }
+  /// The input curves along an edge, with their directions.
   CurveRange curves(EdgeId e) const {
     const std::uint32_t end = e.index + 1 < edges_.size() ? edges_[e.index + 1].curves_begin
                                                           : static_cast<std::uint32_t>(curve_refs_.size());
@@ -210,8 +210,8 @@ class Arrangement {
   double face_area(FaceId f) const;
 
   /// Input bookkeeping.
-  std::uint32_t curves() const { return curves_; }    ///< input records that took part
-  std::uint32_t skipped() const { return skipped_; }  ///< degenerate records, counted not lost
+  std::uint32_t number_of_input_curves() const { return curves_; }  ///< input records that took part
+  std::uint32_t skipped() const { return skipped_; }                ///< degenerate records, counted not lost
   const std::vector<std::string>& warnings() const { return warnings_; }
   const SweepStats& sweep_stats() const { return sweep_stats_; }
 
@@ -220,8 +220,9 @@ class Arrangement {
 
  private:
   friend class ArrangementBuilder;
-  friend Result<Arrangement> build_arrangement(const std::vector<CurveRecord>&, const struct ArrangementOptions&);
-  struct AreaCache;  // the faces' areas, made on first use (arrangement.cpp)
+  friend Result<Arrangement> build_arrangement(const std::vector<CurveRecord>&, const ArrangementOptions&);
+  struct AreaCache;   // the faces' areas, made on first use (arrangement.cpp)
+  struct Validation;  // validate()'s checks (arrangement.cpp)
   const std::vector<double>& areas() const;
   std::vector<double> compute_areas() const;
   void share_points() const;  // RootPoint::share() for every vertex: readers on many threads may copy them
