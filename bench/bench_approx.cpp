@@ -20,7 +20,7 @@ std::vector<Cubic> cubics_of(const char* file) {
   if (!scene) return out;
   for (const auto& p : scene->paths)
     for (const auto& s : p.subpaths)
-      for (const auto& pc : s.pieces)
+      for (const auto& pc : s.curves)
         if (pc.kind == CurveKind::Cubic || pc.kind == CurveKind::Quadratic) out.push_back(pc.cubic);
   return out;
 }

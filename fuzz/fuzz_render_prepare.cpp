@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!scene) return 0;
   long pieces = 0;
   for (const approx::FilledPath& p : scene->paths)
-    for (const approx::Subpath& s : p.subpaths) pieces += static_cast<long>(s.pieces.size());
+    for (const approx::Subpath& s : p.subpaths) pieces += static_cast<long>(s.curves.size());
   if (pieces == 0 || pieces > 40) return 0;
   auto view = fit_view(scene.value(), 48);
   if (!view) {

@@ -54,13 +54,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<Subpath> all;
   for (const FilledPath& p : scene->paths)
     for (const Subpath& s : p.subpaths) {
-      if (s.pieces.empty()) fail("empty subpath", "");
-      pieces += static_cast<long>(s.pieces.size());
+      if (s.curves.empty()) fail("empty subpath", "");
+      pieces += static_cast<long>(s.curves.size());
       all.push_back(s);
-      if (s.pieces.size() == 1 && s.pieces[0].kind == CurveKind::Circle) continue;
-      for (std::size_t i = 0; i < s.pieces.size(); ++i) {
-        const Piece& a = s.pieces[i];
-        const Piece& b = s.pieces[(i + 1) % s.pieces.size()];
+      if (s.curves.size() == 1 && s.curves[0].kind == CurveKind::Circle) continue;
+      for (std::size_t i = 0; i < s.curves.size(); ++i) {
+        const PathCurve& a = s.curves[i];
+        const PathCurve& b = s.curves[(i + 1) % s.curves.size()];
         if (!(a.to == b.from)) fail("subpath not closed bit for bit", std::to_string(i));
       }
     }

@@ -58,9 +58,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto sub = build_subpaths(r.value(), Affine{});
   if (!sub) return 0;  // overflow: a reported error is fine
   for (const Subpath& s : sub.value()) {
-    for (std::size_t i = 0; i < s.pieces.size(); ++i) {
-      const Piece& p = s.pieces[i];
-      if (p.to != s.pieces[(i + 1) % s.pieces.size()].from) fail("subpath", "not a closed chain");
+    for (std::size_t i = 0; i < s.curves.size(); ++i) {
+      const PathCurve& p = s.curves[i];
+      if (p.to != s.curves[(i + 1) % s.curves.size()].from) fail("subpath", "not a closed chain");
     }
   }
   const double mag = extent(sub.value());
@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const Subpath& s : sub.value()) {
     const auto recs = approximate_subpaths({s}, o, st);
     if (!recs) {
-      // The one refusal allowed: the documented work limit per curve (kWorkPerPiece).
+      // The one refusal allowed: the documented work limit per curve (kWorkPerCurve).
       if (recs.error().message.find("too complex, raise the tolerance") != std::string::npos) return 0;
       fail("approximation refused valid options", recs.error().message);
     }

@@ -419,7 +419,7 @@ TEST_CASE("the independent checker agrees with the brute force", "[approx][biarc
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 10; ++k) {
-    Piece p;
+    PathCurve p;
     p.kind = CurveKind::Cubic;
     p.cubic = Cubic{{Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}, Point{u(rng), u(rng)}}};
     p.from = p.cubic.p[0];
@@ -429,7 +429,7 @@ TEST_CASE("the independent checker agrees with the brute force", "[approx][biarc
     o.tolerance = 0.02;
     std::vector<CurveRecord> recs;
     ApproxStats st;
-    approximate_piece(p, o, recs, st);
+    approximate_curve(p, o, recs, st);
     CHECK(measure_hausdorff(p, recs) == Approx(hausdorff(p.cubic, recs)).margin(2e-5));
   }
 }
@@ -440,7 +440,7 @@ TEST_CASE("the checker's closed form for a line piece and one segment is the sam
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-10, 10);
   for (int k = 0; k < 50; ++k) {
-    Piece p;
+    PathCurve p;
     p.kind = CurveKind::Line;
     p.from = {u(rng), u(rng)};
     p.to = {u(rng), u(rng)};
@@ -449,7 +449,7 @@ TEST_CASE("the checker's closed form for a line piece and one segment is the sam
     const double sampled = measure_hausdorff(p, {Segment{a, m}, Segment{m, b}}, 4096);
     CHECK(closed == Approx(sampled).epsilon(1e-6).margin(1e-9));
   }
-  Piece same;
+  PathCurve same;
   same.kind = CurveKind::Line;
   same.from = {1, 2};
   same.to = {3, 5};
@@ -458,10 +458,10 @@ TEST_CASE("the checker's closed form for a line piece and one segment is the sam
 
 TEST_CASE("options are checked", "[approx][biarc]") {
   Subpath s;
-  Piece p;
+  PathCurve p;
   p.from = {0, 0};
   p.to = {1e6, 0};
-  s.pieces = {p};
+  s.curves = {p};
   ApproxOptions o;
   ApproxStats st;
   o.tolerance = 0;
@@ -476,7 +476,7 @@ TEST_CASE("biarcs and lines: a hairpin whose last stretch rounds to its end poin
   // Found by fuzz_svg_path (corpus/svg_path/regress_uncertified_hairpin): coordinates near 1.1e9
   // (resolution 2.4e-7) and a hook at the end smaller than that, so the greedy could not fit
   // anything there and emitted uncertified pieces. Now certified by the control points' ball.
-  Piece p;
+  PathCurve p;
   p.kind = CurveKind::Cubic;
   p.cubic = Cubic{{Point{1102449650, 1}, Point{2204899296, 1}, Point{1102449651, 2}, Point{1102449655, 2}}};
   p.from = p.cubic.p[0];
@@ -511,12 +511,12 @@ TEST_CASE("arcs whose radius is huge or tiny against the distance or size of the
       ApproxOptions o;
       o.method = m;
       o.tolerance = 1e-3 * mag;
-      for (const Piece& piece : sub.value()[0].pieces) {
+      for (const PathCurve& piece : sub.value()[0].curves) {
         if (piece.kind == CurveKind::Line) continue;
         INFO(d << (m == Method::Biarc ? " biarc" : " lines") << ", piece sweep " << piece.dtheta);
         std::vector<CurveRecord> out;
         ApproxStats st;
-        approximate_piece(piece, o, out, st);
+        approximate_curve(piece, o, out, st);
         CHECK(st.uncertified == 0);
         CHECK(st.max_bound <= o.tolerance);
         CHECK(measure_hausdorff(piece, out) <= o.tolerance);

@@ -45,7 +45,7 @@ std::vector<Point> starts(const Scene& s) {
   std::vector<Point> out;
   for (const auto& p : s.paths)
     for (const auto& sp : p.subpaths)
-      for (const auto& pc : sp.pieces) out.push_back(pc.from);
+      for (const auto& pc : sp.curves) out.push_back(pc.from);
   return out;
 }
 
@@ -118,12 +118,12 @@ TEST_CASE("path geometry: relative commands, S/T reflection, closing", "[approx]
   auto sub = build_subpaths(c, Affine{}, &n);
   REQUIRE(sub.ok());
   REQUIRE(sub->size() == 2);
-  const auto& sq = sub.value()[0].pieces;
+  const auto& sq = sub.value()[0].curves;
   REQUIRE(sq.size() == 4);
   CHECK(sq[0].to == Point{15, 10});
   CHECK(sq[3].to == Point{10, 10});
   // the second subpath starts at the first one's start + (1, 1) (relative moveto after z)
-  const auto& cu = sub.value()[1].pieces;
+  const auto& cu = sub.value()[1].curves;
   REQUIRE(cu.size() == 3);  // two cubics + the closing line
   CHECK(cu[0].from == Point{11, 11});
   CHECK(cu[1].cubic.p[1] == Point{12, 10});  // reflection of (11, 12) about (12, 11)
@@ -131,14 +131,14 @@ TEST_CASE("path geometry: relative commands, S/T reflection, closing", "[approx]
   CHECK(n.closing_lines == 2);  // z after a gap closes with a segment, and so does the open end
   // shared end points are the same doubles
   for (const auto& s : sub.value())
-    for (std::size_t i = 0; i < s.pieces.size(); ++i) CHECK(s.pieces[i].to == s.pieces[(i + 1) % s.pieces.size()].from);
+    for (std::size_t i = 0; i < s.curves.size(); ++i) CHECK(s.curves[i].to == s.curves[(i + 1) % s.curves.size()].from);
 }
 
 TEST_CASE("path geometry: circular and elliptical arcs", "[approx][svg]") {
   SECTION("a circular arc stays circular under a similarity") {
     auto sub = build_subpaths(parse_ok("M0 0 A5 5 0 0 1 10 0"), Affine::rotate_deg(30) * Affine::scale(2, 2));
     REQUIRE(sub.ok());
-    const Piece& p = sub.value()[0].pieces[0];
+    const PathCurve& p = sub.value()[0].curves[0];
     CHECK(p.kind == CurveKind::CircularArc);
     CHECK(p.radius == Approx(10));
     CHECK(std::abs(p.dtheta) == Approx(M_PI));
@@ -146,12 +146,12 @@ TEST_CASE("path geometry: circular and elliptical arcs", "[approx][svg]") {
   SECTION("non-uniform scale makes it elliptical") {
     auto sub = build_subpaths(parse_ok("M0 0 A5 5 0 0 1 10 0"), Affine::scale(1, 2));
     REQUIRE(sub.ok());
-    CHECK(sub.value()[0].pieces[0].kind == CurveKind::EllipticalArc);
+    CHECK(sub.value()[0].curves[0].kind == CurveKind::EllipticalArc);
   }
   SECTION("too small radii are scaled up (F.6.6)") {
     auto sub = build_subpaths(parse_ok("M0 0 A1 1 0 0 1 10 0"), Affine{});
     REQUIRE(sub.ok());
-    const Piece& p = sub.value()[0].pieces[0];
+    const PathCurve& p = sub.value()[0].curves[0];
     CHECK(p.radius == Approx(5));
     CHECK(near(p.arc_point(p.theta0 + p.dtheta / 2), Point{5, -5}, 1e-9));  // sweep=1: y-down clockwise on screen
   }
@@ -164,7 +164,7 @@ TEST_CASE("path geometry: circular and elliptical arcs", "[approx][svg]") {
         const std::string d = std::string("M0 0 A1e16 1e16 30 ") + (large ? "1 " : "0 ") + (sweep ? "1" : "0") + " 0 1";
         auto sub = build_subpaths(parse_ok(d), Affine{});
         REQUIRE(sub.ok());
-        const Piece& p = sub.value()[0].pieces[0];
+        const PathCurve& p = sub.value()[0].curves[0];
         INFO(d << ": dtheta " << p.dtheta);
         const Point mid = p.arc_point(p.theta0 + p.dtheta / 2);
         if (large) {
@@ -180,7 +180,7 @@ TEST_CASE("path geometry: circular and elliptical arcs", "[approx][svg]") {
   SECTION("zero radius is a line") {
     auto sub = build_subpaths(parse_ok("M0 0 A0 1 0 0 1 10 0"), Affine{});
     REQUIRE(sub.ok());
-    CHECK(sub.value()[0].pieces[0].kind == CurveKind::Line);
+    CHECK(sub.value()[0].curves[0].kind == CurveKind::Line);
   }
 }
 
@@ -231,19 +231,19 @@ TEST_CASE("svg: shapes, transforms and styles", "[approx][svg]") {
     const Scene s = svg_ok("<circle cx='1' cy='2' r='3' transform='rotate(30) scale(2)'/><ellipse rx='2' ry='1'/>"
                            "<rect width='10' height='4' rx='1'/>");
     REQUIRE(s.paths.size() == 3);
-    const Piece& c = s.paths[0].subpaths[0].pieces[0];
+    const PathCurve& c = s.paths[0].subpaths[0].curves[0];
     CHECK(c.kind == CurveKind::Circle);
     CHECK(c.radius == Approx(6));
-    CHECK(s.paths[1].subpaths[0].pieces[0].kind == CurveKind::EllipticalArc);
+    CHECK(s.paths[1].subpaths[0].curves[0].kind == CurveKind::EllipticalArc);
     int arcs = 0;
-    for (const auto& pc : s.paths[2].subpaths[0].pieces) arcs += pc.kind == CurveKind::CircularArc;
+    for (const auto& pc : s.paths[2].subpaths[0].curves) arcs += pc.kind == CurveKind::CircularArc;
     CHECK(arcs == 4);
   }
   SECTION("polygon, polyline, line") {
     const Scene s = svg_ok("<polygon points='0,0 1,0 1,1'/><polyline points='0 0 2 0 2 2'/><line x1='0' y1='0' x2='1' y2='1'/>");
     REQUIRE(s.paths.size() == 3);
-    CHECK(s.paths[0].subpaths[0].pieces.size() == 3);
-    CHECK(s.paths[1].subpaths[0].pieces.size() == 3);  // closed for filling
+    CHECK(s.paths[0].subpaths[0].curves.size() == 3);
+    CHECK(s.paths[1].subpaths[0].curves.size() == 3);  // closed for filling
   }
   SECTION("use with x, y and its own transform") {
     const Scene s = svg_ok("<defs><rect id='r' width='1' height='1'/></defs><use href='#r' x='5' y='1'/>"
@@ -299,20 +299,20 @@ TEST_CASE("svg: percentage lengths refer to the viewport", "[approx][svg]") {
   const Scene s = svg_ok("<rect x='10%' y='10%' width='50%' height='50%'/><circle cx='50%' cy='50%' r='10%'/>",
                          " width='10cm' height='5cm' viewBox='0 0 200 100'");
   REQUIRE(s.paths.size() == 2);
-  const auto& rect = s.paths[0].subpaths[0].pieces;
+  const auto& rect = s.paths[0].subpaths[0].curves;
   CHECK(rect[0].from == Point{20, 10});
   CHECK(rect[0].to == Point{120, 10});
   CHECK(rect[1].to == Point{120, 60});
-  const Piece& c = s.paths[1].subpaths[0].pieces[0];
+  const PathCurve& c = s.paths[1].subpaths[0].curves[0];
   CHECK(c.kind == CurveKind::Circle);
   CHECK(c.centre == Point{100, 50});
   CHECK(c.radius == Approx(std::sqrt(25000.0) / 10).epsilon(1e-15));
   // Without a viewBox, width and height (in px) are the viewport.
   const Scene t = svg_ok("<rect x='25%' y='0' width='50%' height='50%'/>", " width='400' height='300'");
   REQUIRE(t.paths.size() == 1);
-  CHECK(t.paths[0].subpaths[0].pieces[0].from == Point{100, 0});
-  CHECK(t.paths[0].subpaths[0].pieces[0].to == Point{300, 0});
-  CHECK(t.paths[0].subpaths[0].pieces[1].to == Point{300, 150});
+  CHECK(t.paths[0].subpaths[0].curves[0].from == Point{100, 0});
+  CHECK(t.paths[0].subpaths[0].curves[0].to == Point{300, 0});
+  CHECK(t.paths[0].subpaths[0].curves[1].to == Point{300, 150});
 }
 
 TEST_CASE("svg: the bundled samples read", "[approx][svg]") {
@@ -323,7 +323,7 @@ TEST_CASE("svg: the bundled samples read", "[approx][svg]") {
   CHECK(hi->paths[0].rule == FillRule::EvenOdd);
   long cubics = 0;
   for (const auto& sp : hi->paths[0].subpaths)
-    for (const auto& p : sp.pieces) cubics += p.kind == CurveKind::Cubic;
+    for (const auto& p : sp.curves) cubics += p.kind == CurveKind::Cubic;
   CHECK(cubics == 30);  // as data/SOURCES.md says
   auto tiger = read_svg_file(dir + "tiger.svg");
   REQUIRE(tiger.ok());

@@ -28,7 +28,7 @@ namespace {
 
 // A work budget, so that no input can make the approximation run for hours (fuzz_svg_path found
 // a cubic with a control point at 1e86 and an elliptical arc needing a million spans). Active
-// only inside approximate_subpaths / approximate_scene_piece; exhausting it is an input error.
+// only inside approximate_subpaths / approximate_scene; exhausting it is an input error.
 struct WorkLimit {};
 thread_local long g_work_left = 0;
 thread_local bool g_work_active = false;
@@ -513,11 +513,11 @@ void seed_biarcs(const Cubic& q, double tol, int depth, std::vector<CurveRecord>
 
 // ---- arcs, ellipses, circles -----------------------------------------------------------------
 
-/// The proof of a conic piece's chain (docs/approx.md, "Arcs, circles and ellipses"): +infinity
+/// The proof of a conic curve's chain (docs/approx.md, "Arcs, circles and ellipses"): +infinity
 /// for the seed's angle rule, which promises nothing.
-/// A circular arc piece as the circle (centre, radius): unit space is the plane scaled about the
+/// A circular arc curve as the circle (centre, radius): unit space is the plane scaled about the
 /// centre; its sweep there has the sign of the document's turn.
-detail::ConicProof circle_proof(const Piece& p, double sweep) {
+detail::ConicProof circle_proof(const PathCurve& p, double sweep) {
   return detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, p.ellipse.det() < 0 ? -sweep : sweep);
 }
 
@@ -542,7 +542,7 @@ void emit(std::vector<CurveRecord>& recs, double bound, const ApproxOptions& o, 
 }
 
 /// Points at n equal steps of the parameter (the ends exactly `from` and `to`).
-std::vector<Point> arc_points(const Piece& p, long n, bool halves) {
+std::vector<Point> arc_points(const PathCurve& p, long n, bool halves) {
   const long steps = halves ? 2 * n : n;
   std::vector<Point> pts(static_cast<std::size_t>(steps + 1));
   for (long i = 0; i <= steps; ++i)
@@ -560,7 +560,7 @@ std::vector<CurveRecord> chords(const std::vector<Point>& pts) {
 /// Circular arc pieces of sweep <= 180 degrees through the arc (biarcs: the arc itself, up to the
 /// rounding of the records' middle points), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target;
 /// the proof then bounds the rounding of the points too, and more chords are used if it fails).
-void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
+void circular_arc(const PathCurve& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
                   ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta);
   long n = 0;
@@ -593,7 +593,7 @@ void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::ve
 /// Elliptical arcs: the affine image of the unit circle. Lines: chords of the parameter (the
 /// unit-circle sagitta times the largest stretch within the target, then proven). Biarc: cubics
 /// proven within tol/4 of the ellipse, then biarcs within the rest (tol - their proven bound).
-void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double target, std::vector<CurveRecord>& out,
+void elliptical_arc(const PathCurve& p, const ApproxOptions& o, double tol, double target, std::vector<CurveRecord>& out,
                     ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta), stretch = p.ellipse.max_stretch();
   const detail::ConicProof frame(p.ellipse, p.centre, p.dtheta);
@@ -692,7 +692,7 @@ namespace {
 /// units in the last place per radius) and s + d is within the tolerance, that chord is emitted
 /// (nothing for a closed curve), with s + d as its proven bound. Certified methods only, and not
 /// for a biarc circle (emitted exactly).
-bool tiny_conic(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
+bool tiny_conic(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   if (o.method != Method::Biarc && o.method != Method::Lines) return false;
   if (p.kind == CurveKind::Circle && o.method == Method::Biarc) return false;
   const double coords = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
@@ -719,7 +719,7 @@ bool tiny_conic(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>
 
 }  // namespace
 
-void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
+void approximate_curve(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   ++stats.input[static_cast<std::size_t>(p.kind)];
   const double mag = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
                                std::abs(p.centre.x) + p.radius, std::abs(p.centre.y) + p.radius});
@@ -781,7 +781,7 @@ double extent(const std::vector<Subpath>& subpaths) {
   double mag = 0;
   const auto grow = [&](Point q) { mag = std::max({mag, std::abs(q.x), std::abs(q.y)}); };
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces) {
+    for (const PathCurve& p : s.curves) {
       grow(p.from);
       grow(p.to);
       switch (p.kind) {
@@ -825,28 +825,28 @@ Result<std::vector<CurveRecord>> approximate_subpaths(const std::vector<Subpath>
   if (auto e = check_options(subpaths, o)) return *e;
   std::vector<CurveRecord> out;
   std::uint64_t total = 0, done = 0;  // input curves, for the progress
-  for (const Subpath& s : subpaths) total += s.pieces.size();
+  for (const Subpath& s : subpaths) total += s.curves.size();
   ProgressMeter meter(o.progress, "approx", total);
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces) {
-      if (auto e = approximate_piece_limited(p, o, out, stats)) return *e;
+    for (const PathCurve& p : s.curves) {
+      if (auto e = approximate_curve_limited(p, o, out, stats)) return *e;
       meter.update(++done);
     }
   meter.finish();
   return out;
 }
 
-std::optional<Error> approximate_piece_limited(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out,
+std::optional<Error> approximate_curve_limited(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out,
                                                ApproxStats& stats) {
-  g_work_left = kWorkPerPiece;
+  g_work_left = kWorkPerCurve;
   g_work_active = true;
   std::optional<Error> err;
   try {
-    approximate_piece(p, o, out, stats);
+    approximate_curve(p, o, out, stats);
   } catch (const WorkLimit&) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "a curve (%s) needs more than %ld fits/spans at tolerance %g: too complex, raise the tolerance",
-                  curve_kind_name(p.kind), kWorkPerPiece, o.tolerance);
+                  curve_kind_name(p.kind), kWorkPerCurve, o.tolerance);
     err = Error{Error::Kind::Value, buf, "", 0};
   }
   g_work_active = false;

@@ -60,7 +60,7 @@ double record_distance(const CurveRecord& r, Point q) {
   return double(std::abs(dist(c.centre.x, c.centre.y, q.x, q.y) - LD(c.radius)));
 }
 
-Point piece_point(const Piece& p, double s) {
+Point curve_point(const PathCurve& p, double s) {
   if (s <= 0) return p.from;
   if (s >= 1 && p.kind != CurveKind::Circle) return p.to;
   switch (p.kind) {
@@ -88,34 +88,34 @@ Point piece_point(const Piece& p, double s) {
   return p.from;
 }
 
-double measure_hausdorff(const Piece& piece, const std::vector<CurveRecord>& records, int samples) {
-  if (records.empty()) return piece.from == piece.to && piece.kind != CurveKind::Circle ? 0 : std::numeric_limits<double>::infinity();
-  // A line piece approximated by one segment (every piece of a polyline under --lines or biarcs):
+double measure_hausdorff(const PathCurve& curve, const std::vector<CurveRecord>& records, int samples) {
+  if (records.empty()) return curve.from == curve.to && curve.kind != CurveKind::Circle ? 0 : std::numeric_limits<double>::infinity();
+  // A line curve approximated by one segment (every segment of a polyline under --lines or biarcs):
   // the distance from a point moving along one segment to the other segment is convex, so each
   // direction's supremum is at an end: the Hausdorff distance is the largest of the four
   // end-to-segment distances, in closed form, without sampling.
-  if (piece.kind == CurveKind::Line && records.size() == 1) {
+  if (curve.kind == CurveKind::Line && records.size() == 1) {
     if (const auto* seg = std::get_if<Segment>(&records[0])) {
-      const LD d = std::max(std::max(segment_distance(seg->source, seg->target, piece.from),
-                                     segment_distance(seg->source, seg->target, piece.to)),
-                            std::max(segment_distance(piece.from, piece.to, seg->source),
-                                     segment_distance(piece.from, piece.to, seg->target)));
+      const LD d = std::max(std::max(segment_distance(seg->source, seg->target, curve.from),
+                                     segment_distance(seg->source, seg->target, curve.to)),
+                            std::max(segment_distance(curve.from, curve.to, seg->source),
+                                     segment_distance(curve.from, curve.to, seg->target)));
       return double(d);
     }
   }
   samples = std::max(samples, 16);
   double worst = 0;
-  // piece -> records
+  // curve -> records
   for (int i = 0; i <= samples; ++i) {
-    const Point q = piece_point(piece, double(i) / samples);
+    const Point q = curve_point(curve, double(i) / samples);
     double d = std::numeric_limits<double>::infinity();
     for (const auto& r : records) d = std::min(d, record_distance(r, q));
     worst = std::max(worst, d);
   }
-  // records -> piece: nearest-point search on the piece
+  // records -> curve: nearest-point search on the curve
   const int grid = std::max(64, samples / 2);
   std::vector<Point> g(static_cast<std::size_t>(grid) + 1);
-  for (int i = 0; i <= grid; ++i) g[static_cast<std::size_t>(i)] = piece_point(piece, double(i) / grid);
+  for (int i = 0; i <= grid; ++i) g[static_cast<std::size_t>(i)] = curve_point(curve, double(i) / grid);
   auto nearest = [&](Point q) {
     // Every local minimum of the grid distance is refined (a curve may pass the same place twice,
     // e.g. a loop whose ends coincide, so the first minimum need not be the right one).
@@ -125,7 +125,7 @@ double measure_hausdorff(const Piece& piece, const std::vector<CurveRecord>& rec
     // golden section on [best-1, best+1] / grid (the distance is unimodal there for a fine grid)
     const LD phi = 0.6180339887498948482L;
     auto f = [&](LD s) {
-      const Point p = piece_point(piece, double(s));
+      const Point p = curve_point(curve, double(s));
       return dist(p.x, p.y, q.x, q.y);
     };
     auto golden = [&](int at) {

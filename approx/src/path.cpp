@@ -34,7 +34,7 @@ const char* curve_kind_name(CurveKind k) {
   return "?";
 }
 
-Point Piece::arc_point(double theta) const { return centre + ellipse.apply_linear({std::cos(theta), std::sin(theta)}); }
+Point PathCurve::arc_point(double theta) const { return centre + ellipse.apply_linear({std::cos(theta), std::sin(theta)}); }
 
 // ---- grammar -------------------------------------------------------------------------------
 
@@ -200,8 +200,8 @@ std::string format_path_data(const std::vector<PathCommand>& commands) {
 
 namespace {
 
-/// Turns absolute/relative commands into pieces. Every point is transformed exactly once, and the
-/// transformed end of a piece is reused as the start of the next one (bit-exact sharing).
+/// Turns absolute/relative commands into path curves. Every point is transformed exactly once, and the
+/// transformed end of a curve is reused as the start of the next one (bit-exact sharing).
 class Builder {
  public:
   Builder(const Affine& t, BuildCounts& counts) : t_(t), counts_(counts) {}
@@ -290,7 +290,7 @@ class Builder {
     start_ = cur_ = p;
     start_doc_ = cur_doc_ = t_.apply(p);
     open_ = true;
-    pieces_.clear();
+    curves_.clear();
     return is_finite(start_doc_);
   }
 
@@ -298,20 +298,20 @@ class Builder {
   void finish() {
     if (!open_) return;
     open_ = false;
-    if (pieces_.empty()) {
+    if (curves_.empty()) {
       ++counts_.empty_subpaths;
       return;
     }
     if (cur_doc_ != start_doc_) {
-      Piece s;
+      PathCurve s;
       s.kind = CurveKind::Line;
       s.from = cur_doc_;
       s.to = start_doc_;
-      pieces_.push_back(s);
+      curves_.push_back(s);
       ++counts_.closing_lines;
     }
-    out_.push_back(Subpath{std::move(pieces_)});
-    pieces_.clear();
+    out_.push_back(Subpath{std::move(curves_)});
+    curves_.clear();
   }
 
   bool line_to(Point p) {
@@ -320,11 +320,11 @@ class Builder {
     if (d == cur_doc_) {
       ++counts_.zero_length;
     } else {
-      Piece s;
+      PathCurve s;
       s.kind = CurveKind::Line;
       s.from = cur_doc_;
       s.to = d;
-      pieces_.push_back(s);
+      curves_.push_back(s);
     }
     cur_ = p;
     cur_doc_ = d;
@@ -337,12 +337,12 @@ class Builder {
     if (d == cur_doc_ && c1_doc == d && c2_doc == d) {
       ++counts_.zero_length;
     } else {
-      Piece s;
+      PathCurve s;
       s.kind = kind;
       s.from = cur_doc_;
       s.to = d;
       s.cubic = Cubic{{cur_doc_, c1_doc, c2_doc, d}};
-      pieces_.push_back(s);
+      curves_.push_back(s);
     }
     cur_ = p;
     cur_doc_ = d;
@@ -392,7 +392,7 @@ class Builder {
 
     const Point d = t_.apply(p);
     if (!is_finite(d)) return false;
-    Piece s;
+    PathCurve s;
     s.from = cur_doc_;
     s.to = d;
     s.centre = t_.apply(c);
@@ -407,7 +407,7 @@ class Builder {
     if (s.from == s.to) {
       ++counts_.zero_length;  // distinct in user space but equal after rounding
     } else {
-      pieces_.push_back(s);
+      curves_.push_back(s);
     }
     cur_ = p;
     cur_doc_ = d;
@@ -417,7 +417,7 @@ class Builder {
   Affine t_;
   BuildCounts& counts_;
   std::vector<Subpath> out_;
-  std::vector<Piece> pieces_;
+  std::vector<PathCurve> curves_;
   bool open_ = false;
   Point start_, cur_;          // user space
   Point start_doc_, cur_doc_;  // document space (transformed once)

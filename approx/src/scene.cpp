@@ -16,7 +16,7 @@ Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& o
   out.measured = measure;
   std::uint64_t total = 0, done = 0;  // input curves, for the progress
   for (const FilledPath& fp : scene.paths)
-    for (const Subpath& s : fp.subpaths) total += s.pieces.size();
+    for (const Subpath& s : fp.subpaths) total += s.curves.size();
   ProgressMeter meter(options.progress, "approx", total);
   for (const FilledPath& fp : scene.paths) {
     ApproxPath ap;
@@ -25,9 +25,9 @@ Result<SceneApprox> approximate_scene(const Scene& scene, const ApproxOptions& o
       return *e;
     }
     for (const Subpath& s : fp.subpaths) {
-      for (const Piece& p : s.pieces) {
+      for (const PathCurve& p : s.curves) {
         const std::size_t first = ap.records.size();
-        if (auto e = approximate_piece_limited(p, options, ap.records, out.stats)) {
+        if (auto e = approximate_curve_limited(p, options, ap.records, out.stats)) {
           e->line = fp.line;
           return *e;
         }

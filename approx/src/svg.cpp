@@ -462,7 +462,7 @@ class Reader {
     }
     if (name == "use") return use(n, m, st, depth);
     std::vector<PathCommand> cmds;
-    std::optional<Piece> circle;
+    std::optional<PathCurve> circle;
     if (name == "path") {
       const auto d = n.attribute("d");
       auto parsed = parse_path_data(d.value());
@@ -515,7 +515,7 @@ class Reader {
       if (rx < 0 || ry < 0) return error(n, "<" + name + "> with a negative radius", Error::Kind::Value);
       if (rx == 0 || ry == 0) return std::nullopt;
       if (rx == ry && m.is_similarity()) {
-        Piece p;
+        PathCurve p;
         p.kind = CurveKind::Circle;
         p.centre = m.apply({cx, cy});
         p.radius = rx * m.similarity_scale();

@@ -38,7 +38,7 @@ struct ApproxOptions {
   /// Split cubics at inflections before fitting (the seed study's advice; off fits S-biarcs).
   bool split_inflections = true;
   /// Progress (kernel/progress.hpp) of approximate_scene and approximate_subpaths: one stage,
-  /// "approx", by input curve (path piece) done, over all paths; with approximate_scene's
+  /// "approx", by input curve (PathCurve) done, over all paths; with approximate_scene's
   /// `measure`, the measurement of each curve is part of it. Empty (the default): no reports.
   ProgressFn progress;
 };
@@ -65,24 +65,24 @@ struct ApproxStats {
   std::array<long, 6> input{};  ///< input curves by CurveKind
 };
 
-/// Appends the records approximating one piece of a subpath to `out`.
+/// Appends the records approximating one curve of a subpath to `out`.
 /// pre: options.tolerance > 0 (checked by approximate_subpaths).
-void approximate_piece(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+void approximate_curve(const PathCurve& curve, const ApproxOptions& options, std::vector<CurveRecord>& out,
                        ApproxStats& stats);
 
 /// A cubic alone (from c.p[0] to c.p[3]).
 void approximate_cubic(const Cubic& c, const ApproxOptions& options, std::vector<CurveRecord>& out,
                        ApproxStats& stats);
 
-/// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
 /// Work allowed per input curve (candidate fits, ellipse spans, 64 segments = 1) before the
 /// approximation gives up with an error instead of running unboundedly on pathological input.
-constexpr long kWorkPerPiece = 200000;
-/// approximate_piece under that budget: an Error when it is exhausted (out is then incomplete).
-std::optional<Error> approximate_piece_limited(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+constexpr long kWorkPerCurve = 200000;
+/// approximate_curve under that budget: an Error when it is exhausted (out is then incomplete).
+std::optional<Error> approximate_curve_limited(const PathCurve& curve, const ApproxOptions& options, std::vector<CurveRecord>& out,
                                                ApproxStats& stats);
 /// The largest coordinate magnitude the curves can reach (control points, circles, ellipses).
 double extent(const std::vector<Subpath>& subpaths);
+/// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& options);
 
 /// All subpaths of one path, in order; checks the tolerance against the coordinates' magnitude.

@@ -15,13 +15,13 @@ namespace arcsweep::approx {
 /// circles radially. A degenerate record is its point(s).
 double record_distance(const CurveRecord& r, Point q);
 
-/// Point of a piece at s in [0, 1] (from at 0, to at 1, bit for bit).
-Point piece_point(const Piece& p, double s);
+/// Point of a curve at s in [0, 1] (from at 0, to at 1, bit for bit).
+Point curve_point(const PathCurve& p, double s);
 
-/// Two-sided Hausdorff distance between a piece and the records approximating it, measured:
-///  * piece -> records: `samples` points of the piece, distance to the nearest record;
-///  * records -> piece: `samples / 8` points per record (at least 16), each with a nearest-point
-///    search on the piece (coarse grid, then golden-section refinement around the best grid point).
-double measure_hausdorff(const Piece& piece, const std::vector<CurveRecord>& records, int samples = 512);
+/// Two-sided Hausdorff distance between a curve and the records approximating it, measured:
+///  * curve -> records: `samples` points of the curve, distance to the nearest record;
+///  * records -> curve: `samples / 8` points per record (at least 16), each with a nearest-point
+///    search on the curve (coarse grid, then golden-section refinement around the best grid point).
+double measure_hausdorff(const PathCurve& curve, const std::vector<CurveRecord>& records, int samples = 512);
 
 }  // namespace arcsweep::approx

@@ -3,7 +3,7 @@
 // document coordinates (build_subpaths).
 //
 //   parse_path_data("M0 0l1.5.5e-3-2z")  ->  M 0 0 | l 1.5 0.005 | l ... (one command per group)
-//   build_subpaths(commands, transform)  ->  subpaths of pieces (lines, cubics, arcs) whose shared
+//   build_subpaths(commands, transform)  ->  subpaths of curves (lines, cubics, arcs) whose shared
 //                                            end points are bit-identical doubles
 #include <string>
 #include <string_view>
@@ -37,11 +37,12 @@ Result<std::vector<PathCommand>> parse_path_data(std::string_view d);
 /// parse_path_data(format_path_data(c)) == c, bit for bit.
 std::string format_path_data(const std::vector<PathCommand>& commands);
 
-/// What kind of input curve a piece was (for counting; quadratics are raised to cubics).
+/// What kind of input curve a PathCurve was (for counting; quadratics are raised to cubics).
 enum class CurveKind { Line, Quadratic, Cubic, CircularArc, EllipticalArc, Circle };
 const char* curve_kind_name(CurveKind k);
 
-/// One curve of a subpath, in document coordinates.
+/// One curve of a subpath, in document coordinates, as the SVG wrote it (before approximation;
+/// approximate_curve turns it into kernel records).
 ///  * Line: from -> to.
 ///  * Quadratic, Cubic: `cubic` (p[0] == from, p[3] == to, bit for bit).
 ///  * CircularArc, EllipticalArc: centre + M (cos θ, sin θ) for θ from theta0 to theta0 + dtheta,
@@ -49,7 +50,7 @@ const char* curve_kind_name(CurveKind k);
 ///    are the SVG end points, transformed once). CircularArc means M is a similarity (radius
 ///    `radius`), so the curve is exactly a circular arc.
 ///  * Circle: a whole circle `centre`, `radius` (from <circle> or a round <ellipse>).
-struct Piece {
+struct PathCurve {
   CurveKind kind = CurveKind::Line;
   Point from, to;
   Cubic cubic{};
@@ -58,19 +59,19 @@ struct Piece {
   double theta0 = 0, dtheta = 0;
   double radius = 0;
 
-  /// The point at parameter θ of an arc piece (not exact at the ends: use from / to there).
+  /// The point at parameter θ of an arc (not exact at the ends: use from / to there).
   Point arc_point(double theta) const;
 };
 
-/// A closed chain of pieces: pieces[i].to == pieces[i+1].from and back.to == front.from, bit for
+/// A closed chain of curves: curves[i].to == curves[i+1].from and back.to == front.from, bit for
 /// bit (an open subpath is closed by a segment, as filling does implicitly), or a single Circle.
 struct Subpath {
-  std::vector<Piece> pieces;
+  std::vector<PathCurve> curves;
 };
 
 /// What build_subpaths left out (docs/design.md, "Nothing dropped silently").
 struct BuildCounts {
-  long zero_length = 0;     ///< pieces whose points all coincide (skipped)
+  long zero_length = 0;     ///< curves whose points all coincide (skipped)
   long closing_lines = 0;   ///< segments added to close open subpaths
   long empty_subpaths = 0;  ///< subpaths without any curve (a lone moveto)
 };

@@ -45,7 +45,7 @@ struct Scene {
   double viewbox[4] = {0, 0, 0, 0};    ///< min-x, min-y, width, height
   std::vector<std::string> warnings;   ///< "FILE:LINE: what", one per kind of ignored thing
   long unfilled = 0;                   ///< shapes with fill="none" (or zero opacity), not in paths
-  BuildCounts build;                   ///< zero-length pieces, closing lines, empty subpaths
+  BuildCounts build;                   ///< zero-length curves, closing lines, empty subpaths
 };
 
 /// Parses SVG text. Errors: malformed XML, malformed path data / numbers / transforms, negative
