@@ -1,5 +1,5 @@
 // Cubics per second: certified biarcs and certified flattening at tolerance 0.1 and 0.01, the
-// seed's rules for comparison, on the bundled SVGs (data/). Counters: cubics/s (items_per_second),
+// seed study's baselines (approx/baselines.hpp) for comparison, on the bundled SVGs (data/). Counters: cubics/s (items_per_second),
 // output pieces per input cubic.
 #include <benchmark/benchmark.h>
 
@@ -25,15 +25,27 @@ std::vector<Cubic> cubics_of(const char* file) {
   return out;
 }
 
-void run(benchmark::State& state, const char* file, Method m, double tol) {
+ApproxOptions certified(Method m, double tol) {
+  ApproxOptions o;
+  o.method = m;
+  o.tolerance = tol;
+  return o;
+}
+
+/// One of the seed study's rules (approx/baselines.hpp), to compare with.
+ApproxOptions baseline(baselines::Rule rule, double tol) {
+  ApproxOptions o;
+  o.baseline.rule = rule;
+  o.tolerance = tol;
+  return o;
+}
+
+void run(benchmark::State& state, const char* file, ApproxOptions o) {
   const std::vector<Cubic> cubics = cubics_of(file);
   if (cubics.empty()) {
     state.SkipWithError("no cubics (data file missing?)");
     return;
   }
-  ApproxOptions o;
-  o.method = m;
-  o.tolerance = tol;
   std::vector<CurveRecord> out;
   long pieces = 0;
   for (auto _ : state) {
@@ -50,19 +62,19 @@ void run(benchmark::State& state, const char* file, Method m, double tol) {
 
 }  // namespace
 
-#define APPROX_BENCH(name, file, method, tol) \
-  BENCHMARK_CAPTURE(run, name, file, method, tol)->Unit(benchmark::kMillisecond)
+#define APPROX_BENCH(name, file, options) \
+  BENCHMARK_CAPTURE(run, name, file, options)->Unit(benchmark::kMillisecond)
 
-APPROX_BENCH(biarc_spiral_high_0.1, "spiral-high-winding.svg", Method::Biarc, 0.1);
-APPROX_BENCH(biarc_spiral_high_0.01, "spiral-high-winding.svg", Method::Biarc, 0.01);
-APPROX_BENCH(lines_spiral_high_0.1, "spiral-high-winding.svg", Method::Lines, 0.1);
-APPROX_BENCH(lines_spiral_high_0.01, "spiral-high-winding.svg", Method::Lines, 0.01);
-APPROX_BENCH(seed_biarc_spiral_high_0.1, "spiral-high-winding.svg", Method::SeedBiarc, 0.1);
-APPROX_BENCH(angle2_spiral_high, "spiral-high-winding.svg", Method::AngleLines, 0.1);
-APPROX_BENCH(biarc_tiger_0.1, "tiger.svg", Method::Biarc, 0.1);
-APPROX_BENCH(biarc_tiger_0.01, "tiger.svg", Method::Biarc, 0.01);
-APPROX_BENCH(lines_tiger_0.1, "tiger.svg", Method::Lines, 0.1);
-APPROX_BENCH(lines_tiger_0.01, "tiger.svg", Method::Lines, 0.01);
-APPROX_BENCH(seed_biarc_tiger_0.01, "tiger.svg", Method::SeedBiarc, 0.01);
+APPROX_BENCH(biarc_spiral_high_0.1, "spiral-high-winding.svg", certified(Method::Biarc, 0.1));
+APPROX_BENCH(biarc_spiral_high_0.01, "spiral-high-winding.svg", certified(Method::Biarc, 0.01));
+APPROX_BENCH(lines_spiral_high_0.1, "spiral-high-winding.svg", certified(Method::Lines, 0.1));
+APPROX_BENCH(lines_spiral_high_0.01, "spiral-high-winding.svg", certified(Method::Lines, 0.01));
+APPROX_BENCH(seed_biarc_spiral_high_0.1, "spiral-high-winding.svg", baseline(baselines::Rule::SeedBiarc, 0.1));
+APPROX_BENCH(angle2_spiral_high, "spiral-high-winding.svg", baseline(baselines::Rule::AngleLines, 0.1));
+APPROX_BENCH(biarc_tiger_0.1, "tiger.svg", certified(Method::Biarc, 0.1));
+APPROX_BENCH(biarc_tiger_0.01, "tiger.svg", certified(Method::Biarc, 0.01));
+APPROX_BENCH(lines_tiger_0.1, "tiger.svg", certified(Method::Lines, 0.1));
+APPROX_BENCH(lines_tiger_0.01, "tiger.svg", certified(Method::Lines, 0.01));
+APPROX_BENCH(seed_biarc_tiger_0.01, "tiger.svg", baseline(baselines::Rule::SeedBiarc, 0.01));
 
 BENCHMARK_MAIN();

@@ -239,7 +239,7 @@ TEST_CASE("biarcs: random cubics stay within the tolerance, G1, exact joints", "
       CHECK(double(lst.segments) <= 4 * m1 / target + 3);
       // Against the seed's Algorithm 1 (which proves nothing) at the same tolerance.
       ApproxOptions so = o;
-      so.method = Method::SeedBiarc;
+      so.baseline.rule = baselines::Rule::SeedBiarc;
       std::vector<CurveRecord> seed;
       ApproxStats sst;
       approximate_cubic(c, so, seed, sst);
@@ -337,7 +337,7 @@ TEST_CASE("seed's Algorithm 1 needs more arcs than the certified greedy on the f
       long count[2] = {0, 0};
       for (int k = 0; k < 2; ++k) {
         ApproxOptions o;
-        o.method = k == 0 ? Method::Biarc : Method::SeedBiarc;
+        if (k == 1) o.baseline.rule = baselines::Rule::SeedBiarc;
         o.tolerance = tol;
         std::vector<CurveRecord> recs;
         ApproxStats st;
@@ -425,7 +425,7 @@ TEST_CASE("the independent checker agrees with the brute force", "[approx][biarc
     p.from = p.cubic.p[0];
     p.to = p.cubic.p[3];
     ApproxOptions o;
-    o.method = Method::SeedBiarc;  // sampled, so some error is close to or above the target
+    o.baseline.rule = baselines::Rule::SeedBiarc;  // sampled, so some error is close to or above the target
     o.tolerance = 0.02;
     std::vector<CurveRecord> recs;
     ApproxStats st;

@@ -86,14 +86,14 @@ approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, do
     o.method = approx::Method::Lines;
     method = "lines";
   } else if (angle_deg > 0) {
-    o.method = approx::Method::AngleLines;
-    o.angle_deg = angle_deg;
+    o.baseline = {approx::baselines::Rule::AngleLines, angle_deg};
     method = "angle";
   } else if (seed) {
-    o.method = approx::Method::SeedBiarc;
+    o.baseline.rule = approx::baselines::Rule::SeedBiarc;
     method = "seed-biarc";
   }
-  o.tolerance = tolerance > 0 || o.method != approx::Method::AngleLines ? tolerance : 1;
+  // The angle rule needs no tolerance; approximate_subpaths still checks one, so 1 stands in.
+  o.tolerance = tolerance > 0 || o.baseline.rule != approx::baselines::Rule::AngleLines ? tolerance : 1;
   if (name) *name = method;
   return o;
 }

@@ -43,6 +43,18 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = Affine::kPi;
 
+/// The four rules the code below tells apart: the two certified methods and the seed study's two
+/// baselines (approx/baselines.hpp), which replace the method when set.
+enum class Algorithm { Biarc, Lines, AngleLines, SeedBiarc };
+Algorithm algorithm(const ApproxOptions& o) {
+  switch (o.baseline.rule) {
+    case baselines::Rule::AngleLines: return Algorithm::AngleLines;
+    case baselines::Rule::SeedBiarc: return Algorithm::SeedBiarc;
+    case baselines::Rule::None: break;
+  }
+  return o.method == Method::Lines ? Algorithm::Lines : Algorithm::Biarc;
+}
+
 // ---- fitting -------------------------------------------------------------------------------
 
 /// Rounding margin: the target the certifier must meet so that rounding of coordinates,
@@ -408,7 +420,7 @@ bool collinear_cubic(const Cubic& c, double tolerance, std::vector<CurveRecord>&
   return true;
 }
 
-// ---- the seed's rules, for comparison ------------------------------------------------------
+// ---- the seed study's baselines (approx/baselines.hpp), for comparison ------------------------------------------------------
 
 /// The seed's 2-degree rule: consecutive segments differ in direction by at most `angle`. The
 /// span's tangent turning (unwrapped over 256 samples) is cut into ceil(turn / angle) equal parts.
@@ -533,7 +545,7 @@ double prove_records(detail::ConicProof proof, const std::vector<CurveRecord>& r
 /// Appends recs to out, counts them, records their proven bound (Biarc, Lines).
 void emit(std::vector<CurveRecord>& recs, double bound, const ApproxOptions& o, std::vector<CurveRecord>& out,
           ApproxStats& stats) {
-  if (o.method == Method::Biarc || o.method == Method::Lines) {
+  if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::Lines) {
     if (!(bound <= o.tolerance)) ++stats.uncertified;
     else stats.max_bound = std::max(stats.max_bound, bound);
   }
@@ -564,26 +576,26 @@ void circular_arc(const PathCurve& p, const ApproxOptions& o, double target, std
                   ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta);
   long n = 0;
-  if (o.method == Method::Lines) {
+  if (algorithm(o) == Algorithm::Lines) {
     const double half = std::acos(std::max(-1.0, 1 - target / p.radius));
     n = static_cast<long>(std::ceil(sweep / (2 * half)));
     n = std::max(n, static_cast<long>(std::ceil(sweep / kPi - 1e-12)));
-  } else if (o.method == Method::AngleLines) {
-    n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
+  } else if (algorithm(o) == Algorithm::AngleLines) {
+    n = static_cast<long>(std::ceil(sweep / (o.baseline.angle_deg * kPi / 180)));
   } else {
     n = static_cast<long>(std::ceil(sweep / kPi - 1e-12));  // each piece <= 180 degrees
   }
   n = std::max(1L, std::min(n, 1L << 24));
   for (;;) {
     std::vector<CurveRecord> recs;
-    if (o.method == Method::Biarc || o.method == Method::SeedBiarc) {
+    if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::SeedBiarc) {
       const std::vector<Point> pts = arc_points(p, n, true);
       for (std::size_t i = 0; i + 2 < pts.size(); i += 2) recs.push_back(ArcRecord{pts[i], pts[i + 1], pts[i + 2]});
     } else {
       recs = chords(arc_points(p, n, false));
     }
-    const double bound = o.method == Method::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
-    if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24) || o.method != Method::Lines)
+    const double bound = algorithm(o) == Algorithm::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
+    if (bound <= o.tolerance || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24) || algorithm(o) != Algorithm::Lines)
       return emit(recs, bound, o, out, stats);
     spend(n / 64);
     n *= 2;
@@ -597,20 +609,20 @@ void elliptical_arc(const PathCurve& p, const ApproxOptions& o, double tol, doub
                     ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta), stretch = p.ellipse.max_stretch();
   const detail::ConicProof frame(p.ellipse, p.centre, p.dtheta);
-  if (o.method == Method::Lines || o.method == Method::AngleLines) {
+  if (algorithm(o) == Algorithm::Lines || algorithm(o) == Algorithm::AngleLines) {
     long n = 0;
-    if (o.method == Method::Lines) {
+    if (algorithm(o) == Algorithm::Lines) {
       const double half = std::acos(std::max(-1.0, 1 - target / stretch));
       n = std::max(static_cast<long>(std::ceil(sweep / (2 * half))), static_cast<long>(std::ceil(sweep / kPi - 1e-12)));
     } else {
-      n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
+      n = static_cast<long>(std::ceil(sweep / (o.baseline.angle_deg * kPi / 180)));
     }
     n = std::max(1L, std::min(n, 1L << 24));
     for (;;) {
       spend(n / 64);
       std::vector<CurveRecord> recs = chords(arc_points(p, n, false));
-      const double bound = o.method == Method::AngleLines ? kInf : prove_records(frame, recs);
-      if (bound <= tol || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+      const double bound = algorithm(o) == Algorithm::AngleLines ? kInf : prove_records(frame, recs);
+      if (bound <= tol || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
       n *= 2;
     }
   }
@@ -662,20 +674,20 @@ double certified_distance(const Cubic& c, const std::vector<CurveRecord>& chain,
 
 void approximate_cubic(const Cubic& c, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   if (c.p[0] == c.p[1] && c.p[1] == c.p[2] && c.p[2] == c.p[3]) return;
-  if (o.method == Method::SeedBiarc) return seed_biarcs(c, o.tolerance, 0, out, stats);
-  if (o.method != Method::AngleLines && collinear_cubic(c, o.tolerance, out, stats)) return;
+  if (algorithm(o) == Algorithm::SeedBiarc) return seed_biarcs(c, o.tolerance, 0, out, stats);
+  if (algorithm(o) != Algorithm::AngleLines && collinear_cubic(c, o.tolerance, out, stats)) return;
   std::vector<double> cuts{0.0};
   if (o.split_inflections)
     for (double t : split_parameters(c)) cuts.push_back(t);
   cuts.push_back(1.0);
   std::vector<Point> pts;
   for (double t : cuts) pts.push_back(t == 0 ? c.p[0] : t == 1 ? c.p[3] : c.eval(t));
-  if (o.method == Method::AngleLines) {
+  if (algorithm(o) == Algorithm::AngleLines) {
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-      angle_lines(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], o.angle_deg * kPi / 180, out, stats);
+      angle_lines(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], o.baseline.angle_deg * kPi / 180, out, stats);
     return;
   }
-  Fitter fitter(o.tolerance, target_for(o.tolerance, c.magnitude()), o.method == Method::Lines, stats);
+  Fitter fitter(o.tolerance, target_for(o.tolerance, c.magnitude()), algorithm(o) == Algorithm::Lines, stats);
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     greedy_span(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], fitter, out, stats);
   }
@@ -693,8 +705,8 @@ namespace {
 /// (nothing for a closed curve), with s + d as its proven bound. Certified methods only, and not
 /// for a biarc circle (emitted exactly).
 bool tiny_conic(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
-  if (o.method != Method::Biarc && o.method != Method::Lines) return false;
-  if (p.kind == CurveKind::Circle && o.method == Method::Biarc) return false;
+  if (algorithm(o) != Algorithm::Biarc && algorithm(o) != Algorithm::Lines) return false;
+  if (p.kind == CurveKind::Circle && algorithm(o) == Algorithm::Biarc) return false;
   const double coords = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
                                   std::abs(p.centre.x), std::abs(p.centre.y)});
   // s: the radius (it defines a circle), or the Frobenius norm of the ellipse's matrix, an upper
@@ -741,17 +753,17 @@ void approximate_curve(const PathCurve& p, const ApproxOptions& o, std::vector<C
     case CurveKind::EllipticalArc:
       return elliptical_arc(p, o, o.tolerance, target, out, stats);
     case CurveKind::Circle: {
-      if (o.method == Method::Biarc || o.method == Method::SeedBiarc) {
+      if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::SeedBiarc) {
         out.push_back(CircleRecord{p.centre, p.radius});
         ++stats.circles;
         return;
       }
       // A polygon: n >= 3 chords of equal angle, proven like an arc of 2 pi.
       long n = 0;
-      if (o.method == Method::Lines) {
+      if (algorithm(o) == Algorithm::Lines) {
         n = static_cast<long>(std::ceil(2 * kPi / (2 * std::acos(std::max(-1.0, 1 - target / p.radius)))));
       } else {
-        n = static_cast<long>(std::ceil(360 / o.angle_deg));
+        n = static_cast<long>(std::ceil(360 / o.baseline.angle_deg));
       }
       n = std::max(3L, std::min(n, 1L << 24));
       const Point first{p.centre.x + p.radius, p.centre.y};
@@ -763,10 +775,10 @@ void approximate_curve(const PathCurve& p, const ApproxOptions& o, std::vector<C
         }
         pts.push_back(first);
         std::vector<CurveRecord> recs = chords(pts);
-        const double bound = o.method == Method::AngleLines
+        const double bound = algorithm(o) == Algorithm::AngleLines
                                  ? kInf
                                  : prove_records(detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, 2 * kPi), recs);
-        if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+        if (bound <= o.tolerance || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
         spend(n / 64);
         n *= 2;
       }
@@ -807,7 +819,7 @@ double extent(const std::vector<Subpath>& subpaths) {
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& o) {
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance))
     return Error{Error::Kind::Value, "tolerance must be a positive finite number", "", 0};
-  if (o.method == Method::AngleLines && !(o.angle_deg > 0 && o.angle_deg <= 180))
+  if (algorithm(o) == Algorithm::AngleLines && !(o.baseline.angle_deg > 0 && o.baseline.angle_deg <= 180))
     return Error{Error::Kind::Value, "angle must be in (0, 180] degrees", "", 0};
   const double mag = extent(subpaths);
   if (o.tolerance < 1e-10 * mag)

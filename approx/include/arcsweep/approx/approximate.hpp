@@ -6,10 +6,9 @@
 //               Hausdorff distance between every input curve and its output chain is <= tolerance.
 //   Lines       everything -> line segments, same guarantee, near-minimal count (greedy longest
 //               certified segment).
-//   AngleLines  the seed study's rule: segments until the tangent turns by less than angle_deg per
-//               segment. No distance guarantee (measure it).
-//   SeedBiarc   the seed study's Algorithm 1 (error sampled at a few t, split at the worst one).
-//               No guarantee; kept to compare arc counts (Figure 2.8).
+//
+// The seed study's two rules without a guarantee, kept to compare against, are apart in
+// approx/baselines.hpp (ApproxOptions::baseline).
 //
 // Every chain starts at its curve's `from` and ends at its `to`, bit for bit, and consecutive
 // records share their joint as the same double point, so closed subpaths stay closed exactly.
@@ -18,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include <arcsweep/approx/baselines.hpp>
 #include <arcsweep/approx/geometry.hpp>
 #include <arcsweep/approx/path.hpp>
 #include <arcsweep/kernel/error.hpp>
@@ -26,15 +26,18 @@
 
 namespace arcsweep::approx {
 
-enum class Method { Biarc, Lines, AngleLines, SeedBiarc };
+/// The two certified approximations (see the top of this file).
+enum class Method { Biarc, Lines };
 
 struct ApproxOptions {
   Method method = Method::Biarc;
   /// Guaranteed two-sided Hausdorff bound, in document units (Biarc, Lines); the error target of
-  /// SeedBiarc. Must be > 0 and at least 1e-10 times the largest coordinate (double precision).
+  /// the SeedBiarc baseline. Must be > 0 and at least 1e-10 times the largest coordinate (double
+  /// precision).
   double tolerance = 0.1;
-  /// AngleLines: largest turn of the tangent along one segment, in degrees (the seed used 2).
-  double angle_deg = 2.0;
+  /// One of the seed study's rules instead of `method`, to compare against (baselines.hpp); none
+  /// by default.
+  baselines::Baseline baseline;
   /// Split cubics at inflections before fitting (the seed study's advice; off fits S-biarcs).
   bool split_inflections = true;
   /// Progress (kernel/progress.hpp) of approximate_scene and approximate_subpaths: one stage,
