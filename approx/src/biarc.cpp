@@ -248,112 +248,200 @@ std::vector<double> split_parameters(const Cubic& b) {
   return out;
 }
 
-/// Greedy: from t0, the longest certified piece (galloping, then bisection to 3 %), repeatedly.
+// greedy_span's search constants, in the parameter t of the input cubic. They decide only how
+// hard the search tries and where it gives up; every piece it emits is still proven (or counted
+// as uncertified), so none of them can loosen the tolerance.
+
+/// Galloping factor: each trial ends this many times as far from t0 as the last success did (the
+/// first trial: as far as the previous piece was long), so finding the longest piece costs a
+/// logarithmic number of trials.
+constexpr double kGallop = 2;
+/// Halving gives up on trials shorter than this in t: far below any piece a fit needs at a
+/// tolerance that double coordinates allow; what is left there is handled as a tiny rest (the
+/// control-point ball) or emitted as a counted uncertified chord of at least this length.
+constexpr double kShortestTrial = 1e-12;
+/// A trial shorter than this fraction of the span may be a segment that breaks G1 (a corner,
+/// counted in stats.corners): next to a cusp no biarc fits however short the piece, and the
+/// halving would otherwise end in uncertified chords.
+constexpr double kCornerFraction = 1e-4;
+/// The end of a piece is bisected until the bracket of success and failure is within this
+/// fraction of the piece's length: closer costs more trials than the few percent of length saves.
+constexpr double kRefineFraction = 0.03;
+
+/// The greedy over one span [s0, s1] of a cubic (split_parameters' cuts at its ends): from t0,
+/// the longest certified piece, appended; then again from its end. Finding it is three steps:
+/// gallop up while fits succeed, halve down to the first success if none did, bisect the end.
+class GreedySpan {
+ public:
+  GreedySpan(const Cubic& b, double s0, double s1, Point start, Point end, Fitter& fitter,
+             std::vector<CurveRecord>& out, ApproxStats& stats)
+      : b_(b), s0_(s0), s1_(s1), end_(end), fitter_(fitter), out_(out), stats_(stats), t0_(s0), step_(s1 - s0),
+        pa_(start) {}
+
+  void run() {
+    while (t0_ < s1_) {
+      ua_ = tangent_at(b_, t0_, true);
+      Search s = longest_piece();
+      if (s.best) {
+        take(*s.best, s.lo);
+        continue;
+      }
+      if (rest_within_rounding()) return;
+      emit_uncertified_chord(s.hi);
+    }
+  }
+
+ private:
+  /// A search from t0: the best fit so far ends at lo, the shortest failure at hi (+inf: none).
+  struct Search {
+    std::optional<Fit> best;
+    double lo, hi;
+  };
+
+  /// The double filter chooses the piece; the interval proof then confirms it. Should the proof
+  /// refuse (never seen on any test input), the search runs again proving every candidate.
+  Search longest_piece() {
+    strict_ = false;
+    for (;;) {
+      Search s = search();
+      if (!s.best || strict_ || fitter_.prove(b_, t0_, s.lo, s.best->q, *s.best)) return s;
+      strict_ = true;
+    }
+  }
+
+  Search search() {
+    Search s{std::nullopt, t0_, kInf};
+    gallop(s);
+    halve(s);
+    if (s.best) refine(s);
+    return s;
+  }
+
+  /// Up from kGallop times the previous piece's length while fits succeed (after a corner
+  /// segment, segments may continue across the hairpin).
+  void gallop(Search& s) {
+    double t1 = std::min(s1_, t0_ + kGallop * step_);
+    for (;;) {
+      auto f = attempt(t1, prev_corner_);
+      if (!f) {
+        s.hi = t1;
+        return;
+      }
+      s.best = std::move(f);
+      s.lo = t1;
+      if (t1 == s1_) return;
+      t1 = std::min(s1_, t0_ + kGallop * (t1 - t0_));
+    }
+  }
+
+  /// When the first trial failed: halve down to the first success; far down, accept a segment
+  /// even if it makes a corner.
+  void halve(Search& s) {
+    while (!s.best && s.hi - t0_ > kShortestTrial) {
+      const double t1 = t0_ + (s.hi - t0_) / 2;
+      const bool corner_ok = prev_corner_ || s.hi - t0_ < kCornerFraction * (s1_ - s0_);
+      if (auto f = attempt(t1, corner_ok)) {
+        s.best = std::move(f);
+        s.lo = t1;
+      } else {
+        s.hi = t1;
+      }
+    }
+  }
+
+  /// Bisect between the last success and the first failure.
+  void refine(Search& s) {
+    while (s.hi != kInf && s.hi - s.lo > kRefineFraction * (s.lo - t0_)) {
+      const double m = (s.lo + s.hi) / 2;
+      if (auto f = attempt(m, s.best->corner)) {
+        s.best = std::move(f);
+        s.lo = m;
+      } else {
+        s.hi = m;
+      }
+    }
+  }
+
+  /// A fit of b[t0, t1] from pa (proven too in a strict search); `corner_ok`: a segment that
+  /// breaks G1 if nothing else fits.
+  std::optional<Fit> attempt(double t1, bool corner_ok) {
+    const Point pb = t1 == s1_ ? end_ : b_.eval(t1);
+    if (pb == pa_) return std::nullopt;
+    Cubic q = b_.sub(t0_, t1);
+    q.p[0] = pa_;
+    q.p[3] = pb;
+    const Vec ub = tangent_at(b_, t1, false);
+    auto f = fitter_.fit(q, ua_, ub, false);
+    if (f && strict_ && !fitter_.prove(b_, t0_, t1, q, *f)) f.reset();
+    if (!f && corner_ok) {
+      f = fitter_.fit(q, ua_, ub, true);
+      if (f && strict_ && !fitter_.prove(b_, t0_, t1, q, *f)) f.reset();
+      if (f) f->corner = true;
+    }
+    if (f) f->q = q;
+    return f;
+  }
+
+  /// Appends the fit of b[t0, t1] and moves t0 to its end.
+  void take(Fit& f, double t1) {
+    prev_corner_ = f.corner;
+    stats_.corners += f.corner;
+    stats_.max_bound = std::max(stats_.max_bound, f.bound);
+    count(f.records, stats_);
+    pa_ = t1 == s1_ ? end_ : record_end(f.records.back());
+    for (auto& r : f.records) out_.push_back(std::move(r));
+    step_ = t1 - t0_;
+    t0_ = t1;
+  }
+
+  /// No fit at all: the rest of the curve may lie within rounding of where we are, its extent
+  /// below the resolution of its coordinates, so that every point of it evaluates to pa and no
+  /// piece can be fitted. Its control points bound it in a ball around pa; when that ball is well
+  /// inside the tolerance, the chord to `end` (or nothing, if pa is already there) is certified by
+  /// it, and the span is done (true).
+  /// Proof: every point of the rest is within r of pa (the ball holds its exact control points),
+  /// and so is end: the chord pa -> end is within 2r of the rest both ways.
+  bool rest_within_rounding() {
+    const double r =
+        std::max(detail::restriction_deviation(b_, t0_, s1_, Cubic{{pa_, pa_, pa_, pa_}}), detail::distance_up(pa_, end_));
+    if (!((Interval(2) * Interval(r)).hi() <= fitter_.tolerance())) return false;
+    if (end_ != pa_) {
+      out_.push_back(Segment{pa_, end_});
+      ++stats_.segments;
+    }
+    stats_.max_bound = std::max(stats_.max_bound, (Interval(2) * Interval(r)).hi());
+    return true;
+  }
+
+  /// Nothing certifiable: emit the chord of the tiny rest up to the last failure `hi` (counted in
+  /// stats.uncertified, never silent).
+  void emit_uncertified_chord(double hi) {
+    const double tn = std::min(s1_, t0_ + std::max(kShortestTrial, hi - t0_));
+    const Point pb = tn == s1_ ? end_ : b_.eval(tn);
+    if (pb != pa_) out_.push_back(Segment{pa_, pb});
+    ++stats_.uncertified;
+    ++stats_.segments;
+    pa_ = pb;
+    t0_ = tn;
+  }
+
+  const Cubic& b_;
+  const double s0_, s1_;
+  const Point end_;
+  Fitter& fitter_;
+  std::vector<CurveRecord>& out_;
+  ApproxStats& stats_;
+  double t0_;                // where the next piece starts
+  double step_;              // the length of the last piece (the first gallop's unit)
+  Point pa_;                 // the point at t0 as emitted (the previous record's end)
+  Vec ua_{};                 // the unit tangent leaving t0
+  bool prev_corner_ = false;  // the last piece was a corner segment
+  bool strict_ = false;      // every candidate is proven before it is accepted
+};
+
 void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, Fitter& fitter,
                  std::vector<CurveRecord>& out, ApproxStats& stats) {
-  double t0 = s0, step = s1 - s0;
-  Point pa = start;
-  bool prev_corner = false;
-  while (t0 < s1) {
-    const Vec ua = tangent_at(b, t0, true);
-    // The double filter chooses the piece; the interval proof then confirms it. Should the proof
-    // refuse (never seen on any test input), the search runs again proving every candidate.
-    bool strict = false;
-    auto attempt = [&](double t1, bool corner_ok = false) -> std::optional<Fit> {
-      const Point pb = t1 == s1 ? end : b.eval(t1);
-      if (pb == pa) return std::nullopt;
-      Cubic q = b.sub(t0, t1);
-      q.p[0] = pa;
-      q.p[3] = pb;
-      const Vec ub = tangent_at(b, t1, false);
-      auto f = fitter.fit(q, ua, ub, false);
-      if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
-      if (!f && corner_ok) {
-        f = fitter.fit(q, ua, ub, true);
-        if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
-        if (f) f->corner = true;
-      }
-      if (f) f->q = q;
-      return f;
-    };
-    std::optional<Fit> best;
-    double lo = t0, hi = kInf;
-    for (;;) {
-      best.reset();
-      lo = t0;
-      hi = kInf;
-      double t1 = std::min(s1, t0 + 2 * step);
-      for (;;) {  // gallop up (after a corner segment, segments may continue across the hairpin)
-        if (auto f = attempt(t1, prev_corner)) {
-          best = std::move(f);
-          lo = t1;
-          if (t1 == s1) break;
-          t1 = std::min(s1, t0 + 2 * (t1 - t0));
-        } else {
-          hi = t1;
-          break;
-        }
-      }
-      while (!best && hi - t0 > 1e-12) {  // halve down to the first success
-        t1 = t0 + (hi - t0) / 2;
-        // Far down, accept a segment even if it makes a corner (counted in stats.corners).
-        const bool corner_ok = prev_corner || hi - t0 < 1e-4 * (s1 - s0);
-        if (auto f = attempt(t1, corner_ok)) {
-          best = std::move(f);
-          lo = t1;
-        } else {
-          hi = t1;
-        }
-      }
-      if (!best) break;
-      while (hi != kInf && hi - lo > 0.03 * (lo - t0)) {  // refine the end
-        const double m = (lo + hi) / 2;
-        if (auto f = attempt(m, best->corner)) {
-          best = std::move(f);
-          lo = m;
-        } else {
-          hi = m;
-        }
-      }
-      if (strict || fitter.prove(b, t0, lo, best->q, *best)) break;
-      strict = true;
-    }
-    if (!best) {
-      // The rest of the curve may lie within rounding of where we are: its extent is below the
-      // resolution of its coordinates, so every point of it evaluates to pa and no piece can be
-      // fitted. Its control points bound it in a ball around pa; when that ball is well inside the
-      // tolerance, the chord to `end` (or nothing, if pa is already there) is certified by it.
-      // Proof: every point of the rest is within r of pa (the ball holds its exact control
-      // points), and so is end: the chord pa -> end is within 2r of the rest both ways.
-      const double r = std::max(detail::restriction_deviation(b, t0, s1, Cubic{{pa, pa, pa, pa}}), detail::distance_up(pa, end));
-      if ((Interval(2) * Interval(r)).hi() <= fitter.tolerance()) {
-        if (end != pa) {
-          out.push_back(Segment{pa, end});
-          ++stats.segments;
-        }
-        stats.max_bound = std::max(stats.max_bound, (Interval(2) * Interval(r)).hi());
-        break;
-      }
-    }
-    if (!best) {  // nothing certifiable: emit the chord of the tiny rest (counted, never silent)
-      const double tn = std::min(s1, t0 + std::max(1e-12, hi - t0));
-      const Point pb = tn == s1 ? end : b.eval(tn);
-      if (pb != pa) out.push_back(Segment{pa, pb});
-      ++stats.uncertified;
-      ++stats.segments;
-      pa = pb;
-      t0 = tn;
-      continue;
-    }
-    prev_corner = best->corner;
-    stats.corners += best->corner;
-    stats.max_bound = std::max(stats.max_bound, best->bound);
-    count(best->records, stats);
-    pa = lo == s1 ? end : record_end(best->records.back());
-    for (auto& r : best->records) out.push_back(std::move(r));
-    step = lo - t0;
-    t0 = lo;
-  }
+  GreedySpan(b, s0, s1, start, end, fitter, out, stats).run();
 }
 
 /// Exactly collinear control points: the curve runs along a line, possibly turning back; emit
