@@ -444,6 +444,8 @@ class Reader {
     return std::nullopt;
   }
 
+  /// One element under its parent's transform and style: skipped (not drawn, foreign, display
+  /// none), a container (its children), a <use>, or a shape read into a filled path.
   std::optional<Error> element(const pugi::xml_node& n, const Affine& parent, const Style& parent_style, int depth) {
     const std::string name = local_name(n);
     static const std::set<std::string> kSilent = {"title", "desc", "metadata", "defs", "symbol", "linearGradient",
@@ -461,95 +463,145 @@ class Reader {
       return group(n, m, st, depth + 1);
     }
     if (name == "use") return use(n, m, st, depth);
-    std::vector<PathCommand> cmds;
+    Shape shape;
+    if (auto e = read_shape(n, name, m, shape)) return e;
+    if (!shape.drawn) return std::nullopt;
+    return add_filled_path(n, name, m, st, shape);
+  }
+
+  // -- shapes -------------------------------------------------------------------------------------
+
+  /// The geometry of a <path> or basic shape: path commands in user units, or a whole circle
+  /// already in document coordinates (kept exact rather than cut into arcs). `drawn` false: the
+  /// element draws nothing (zero size, or not supported and warned about).
+  struct Shape {
+    std::vector<PathCommand> commands;
     std::optional<PathCurve> circle;
-    if (name == "path") {
-      const auto d = n.attribute("d");
-      auto parsed = parse_path_data(d.value());
-      if (!parsed) {
-        Error e = parsed.error();
-        e.file = name_;
-        e.line = line_of(n.offset_debug());
-        return e;
-      }
-      cmds = std::move(parsed).value();
-    } else if (name == "rect") {
-      double x, y, w, h, rx, ry;
-      for (auto [attr, out] : {std::pair{"x", &x}, {"y", &y}, {"width", &w}, {"height", &h}})
-        if (auto e = length(n, attr, *out)) return e;
-      if (w < 0 || h < 0) return error(n, "<rect> with a negative width or height", Error::Kind::Value);
-      if (w == 0 || h == 0) return std::nullopt;  // not rendered (SVG)
-      const bool has_rx = bool(n.attribute("rx")), has_ry = bool(n.attribute("ry"));
-      if (auto e = length(n, "rx", rx)) return e;
-      if (auto e = length(n, "ry", ry)) return e;
-      if (rx < 0 || ry < 0) return error(n, "<rect> with a negative rx or ry", Error::Kind::Value);
-      if (has_rx && !has_ry) ry = rx;
-      if (has_ry && !has_rx) rx = ry;
-      rx = std::min(rx, w / 2);
-      ry = std::min(ry, h / 2);
-      if (rx == 0 || ry == 0) {
-        cmds = {{'M', {x, y}}, {'H', {x + w}}, {'V', {y + h}}, {'H', {x}}, {'Z', {}}};
-      } else {
-        cmds = {{'M', {x + rx, y}},
-                {'H', {x + w - rx}},
-                {'A', {rx, ry, 0, 0, 1, x + w, y + ry}},
-                {'V', {y + h - ry}},
-                {'A', {rx, ry, 0, 0, 1, x + w - rx, y + h}},
-                {'H', {x + rx}},
-                {'A', {rx, ry, 0, 0, 1, x, y + h - ry}},
-                {'V', {y + ry}},
-                {'A', {rx, ry, 0, 0, 1, x + rx, y}},
-                {'Z', {}}};
-      }
-    } else if (name == "circle" || name == "ellipse") {
-      double cx, cy, rx, ry;
-      if (auto e = length(n, "cx", cx)) return e;
-      if (auto e = length(n, "cy", cy)) return e;
-      if (name == "circle") {
-        if (auto e = length(n, "r", rx)) return e;
-        ry = rx;
-      } else {
-        if (auto e = length(n, "rx", rx)) return e;
-        if (auto e = length(n, "ry", ry)) return e;
-      }
-      if (rx < 0 || ry < 0) return error(n, "<" + name + "> with a negative radius", Error::Kind::Value);
-      if (rx == 0 || ry == 0) return std::nullopt;
-      if (rx == ry && m.is_similarity()) {
-        PathCurve p;
-        p.kind = CurveKind::Circle;
-        p.centre = m.apply({cx, cy});
-        p.radius = rx * m.similarity_scale();
-        p.from = p.to = Point{p.centre.x + p.radius, p.centre.y};
-        if (!is_finite(p.centre) || !std::isfinite(p.radius)) return error(n, "circle not finite after the transform", Error::Kind::Value);
-        circle = p;
-      } else {
-        cmds = {{'M', {cx + rx, cy}}, {'A', {rx, ry, 0, 1, 1, cx - rx, cy}}, {'A', {rx, ry, 0, 1, 1, cx + rx, cy}}, {'Z', {}}};
-      }
-    } else if (name == "line") {
-      double x1, y1, x2, y2;
-      for (auto [attr, out] : {std::pair{"x1", &x1}, {"y1", &y1}, {"x2", &x2}, {"y2", &y2}})
-        if (auto e = length(n, attr, *out)) return e;
-      cmds = {{'M', {x1, y1}}, {'L', {x2, y2}}};
-    } else if (name == "polygon" || name == "polyline") {
-      auto v = number_list(n.attribute("points").value());
-      if (!v) return error(n, "points=\"...\" is not a list of numbers");
-      if (v->size() % 2 == 1) v->pop_back();  // SVG: an odd count drops the last number (and reports)
-      for (std::size_t i = 0; i + 1 < v->size(); i += 2) cmds.push_back({i == 0 ? 'M' : 'L', {(*v)[i], (*v)[i + 1]}});
-      if (name == "polygon" && !cmds.empty()) cmds.push_back({'Z', {}});
-    } else {
-      warn_once("element:" + name, n, "<" + name + "> is not supported; ignored");
+    bool drawn = true;
+  };
+
+  std::optional<Error> read_shape(const pugi::xml_node& n, const std::string& name, const Affine& m, Shape& shape) {
+    if (name == "path") return path_shape(n, shape);
+    if (name == "rect") return rect_shape(n, shape);
+    if (name == "circle" || name == "ellipse") return ellipse_shape(n, name, m, shape);
+    if (name == "line") return line_shape(n, shape);
+    if (name == "polygon" || name == "polyline") return poly_shape(n, name, shape);
+    warn_once("element:" + name, n, "<" + name + "> is not supported; ignored");
+    shape.drawn = false;
+    return std::nullopt;
+  }
+
+  std::optional<Error> path_shape(const pugi::xml_node& n, Shape& shape) {
+    auto parsed = parse_path_data(n.attribute("d").value());
+    if (!parsed) {
+      Error e = parsed.error();
+      e.file = name_;
+      e.line = line_of(n.offset_debug());
+      return e;
+    }
+    shape.commands = std::move(parsed).value();
+    return std::nullopt;
+  }
+
+  /// A rectangle, with rounded corners where rx or ry is given (the other defaults to it, both
+  /// clamped to half the side, SVG 1.1 9.2).
+  std::optional<Error> rect_shape(const pugi::xml_node& n, Shape& shape) {
+    double x, y, w, h, rx, ry;
+    for (auto [attr, out] : {std::pair{"x", &x}, {"y", &y}, {"width", &w}, {"height", &h}})
+      if (auto e = length(n, attr, *out)) return e;
+    if (w < 0 || h < 0) return error(n, "<rect> with a negative width or height", Error::Kind::Value);
+    if (w == 0 || h == 0) {  // not rendered (SVG)
+      shape.drawn = false;
       return std::nullopt;
     }
+    const bool has_rx = bool(n.attribute("rx")), has_ry = bool(n.attribute("ry"));
+    if (auto e = length(n, "rx", rx)) return e;
+    if (auto e = length(n, "ry", ry)) return e;
+    if (rx < 0 || ry < 0) return error(n, "<rect> with a negative rx or ry", Error::Kind::Value);
+    if (has_rx && !has_ry) ry = rx;
+    if (has_ry && !has_rx) rx = ry;
+    rx = std::min(rx, w / 2);
+    ry = std::min(ry, h / 2);
+    if (rx == 0 || ry == 0) {
+      shape.commands = {{'M', {x, y}}, {'H', {x + w}}, {'V', {y + h}}, {'H', {x}}, {'Z', {}}};
+    } else {
+      shape.commands = {{'M', {x + rx, y}},
+                        {'H', {x + w - rx}},
+                        {'A', {rx, ry, 0, 0, 1, x + w, y + ry}},
+                        {'V', {y + h - ry}},
+                        {'A', {rx, ry, 0, 0, 1, x + w - rx, y + h}},
+                        {'H', {x + rx}},
+                        {'A', {rx, ry, 0, 0, 1, x, y + h - ry}},
+                        {'V', {y + ry}},
+                        {'A', {rx, ry, 0, 0, 1, x + rx, y}},
+                        {'Z', {}}};
+    }
+    return std::nullopt;
+  }
+
+  /// A <circle> or <ellipse>: a whole circle when it stays one under the transform (a similarity),
+  /// else two elliptical arcs.
+  std::optional<Error> ellipse_shape(const pugi::xml_node& n, const std::string& name, const Affine& m, Shape& shape) {
+    double cx, cy, rx, ry;
+    if (auto e = length(n, "cx", cx)) return e;
+    if (auto e = length(n, "cy", cy)) return e;
+    if (name == "circle") {
+      if (auto e = length(n, "r", rx)) return e;
+      ry = rx;
+    } else {
+      if (auto e = length(n, "rx", rx)) return e;
+      if (auto e = length(n, "ry", ry)) return e;
+    }
+    if (rx < 0 || ry < 0) return error(n, "<" + name + "> with a negative radius", Error::Kind::Value);
+    if (rx == 0 || ry == 0) {
+      shape.drawn = false;
+      return std::nullopt;
+    }
+    if (rx == ry && m.is_similarity()) {
+      PathCurve p;
+      p.kind = CurveKind::Circle;
+      p.centre = m.apply({cx, cy});
+      p.radius = rx * m.similarity_scale();
+      p.from = p.to = Point{p.centre.x + p.radius, p.centre.y};
+      if (!is_finite(p.centre) || !std::isfinite(p.radius)) return error(n, "circle not finite after the transform", Error::Kind::Value);
+      shape.circle = p;
+    } else {
+      shape.commands = {{'M', {cx + rx, cy}}, {'A', {rx, ry, 0, 1, 1, cx - rx, cy}}, {'A', {rx, ry, 0, 1, 1, cx + rx, cy}}, {'Z', {}}};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Error> line_shape(const pugi::xml_node& n, Shape& shape) {
+    double x1, y1, x2, y2;
+    for (auto [attr, out] : {std::pair{"x1", &x1}, {"y1", &y1}, {"x2", &x2}, {"y2", &y2}})
+      if (auto e = length(n, attr, *out)) return e;
+    shape.commands = {{'M', {x1, y1}}, {'L', {x2, y2}}};
+    return std::nullopt;
+  }
+
+  std::optional<Error> poly_shape(const pugi::xml_node& n, const std::string& name, Shape& shape) {
+    auto v = number_list(n.attribute("points").value());
+    if (!v) return error(n, "points=\"...\" is not a list of numbers");
+    if (v->size() % 2 == 1) v->pop_back();  // SVG: an odd count drops the last number (and reports)
+    for (std::size_t i = 0; i + 1 < v->size(); i += 2) shape.commands.push_back({i == 0 ? 'M' : 'L', {(*v)[i], (*v)[i + 1]}});
+    if (name == "polygon" && !shape.commands.empty()) shape.commands.push_back({'Z', {}});
+    return std::nullopt;
+  }
+
+  /// The shape's fill (strokes are warned about, not drawn): counted when it paints nothing,
+  /// else its subpaths in document coordinates with colour, opacity, rule and where it came from.
+  std::optional<Error> add_filled_path(const pugi::xml_node& n, const std::string& name, const Affine& m, const Style& st,
+                                       const Shape& shape) {
     if (property(n, "stroke").value_or("none") != "none") warn_once("stroke", n, "strokes are not approximated (fills only)");
     if (st.fill == Style::Paint::None || st.opacity * st.fill_opacity == 0) {
       ++scene_.unfilled;
       return std::nullopt;
     }
     FilledPath fp;
-    if (circle) {
-      fp.subpaths.push_back(Subpath{{*circle}});
+    if (shape.circle) {
+      fp.subpaths.push_back(Subpath{{*shape.circle}});
     } else {
-      auto sub = build_subpaths(cmds, m, &scene_.build);
+      auto sub = build_subpaths(shape.commands, m, &scene_.build);
       if (!sub) return error(n, sub.error().message, sub.error().kind);
       fp.subpaths = std::move(sub).value();
     }
@@ -562,6 +614,8 @@ class Reader {
     if (!fp.subpaths.empty()) scene_.paths.push_back(std::move(fp));
     return std::nullopt;
   }
+
+  // -- references ---------------------------------------------------------------------------------
 
   std::optional<Error> use(const pugi::xml_node& n, const Affine& m, const Style& st, int depth) {
     auto href = n.attribute("href");
