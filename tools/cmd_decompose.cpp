@@ -109,164 +109,232 @@ void write_export(std::ostream& out, const std::vector<PathResult>& results, con
   out << "\n]}\n";
 }
 
-int run_decompose(const DecomposeCliOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  std::optional<FillRule> forced;
-  if (!opt.rule.empty()) forced = parse_fill_rule(opt.rule);  // validated by CLI11
-
-  // The paths: their records and fill rules.
+// The input as paths to decompose: a .curves file is one path, an SVG file is approximated
+// first and gives one path per filled element, in paint order.
+struct Inputs {
+  bool svg = false;
   std::vector<std::vector<CurveRecord>> paths;
   std::vector<FillRule> rules;
-  std::vector<std::pair<std::string, double>> fills;  // SVG: per path
+  std::vector<std::pair<std::string, double>> fills;  // SVG: fill colour and opacity per path
   double approx_ms = 0;
-  const bool svg_input = has_svg_extension(opt.input);
-  std::size_t skipped = 0;
-  // Progress: a .curves file is one path, reported by the library's stages; an SVG's paths are
-  // many small calls, reported path by path ("paths") after the approximation.
-  Progress progress("decompose");
-  const ProgressFn none;
-  const ProgressFn& one_path = svg_input ? none : progress.fn();
-  if (svg_input) {
+};
+
+Result<Inputs> read_inputs(const DecomposeCliOptions& opt, std::optional<FillRule> forced, Progress& progress) {
+  Inputs in;
+  in.svg = has_svg_extension(opt.input);
+  if (in.svg) {
     auto svg = approximate_svg(opt.input, approx_options(opt.lines, opt.angle_deg, /*seed=*/false, opt.tolerance), false, progress);
-    if (!svg) return report(svg.error());
-    approx_ms = svg->approx_ms;
+    if (!svg) return svg.error();
+    in.approx_ms = svg->approx_ms;
     const approx::Scene& scene = svg->scene;
     for (std::size_t i = 0; i < svg->result.paths.size(); ++i) {
-      fills.push_back({approx::to_hex(scene.paths[i].fill), scene.paths[i].opacity});
-      paths.push_back(std::move(svg->result.paths[i].records));
-      rules.push_back(forced ? *forced : scene.paths[i].rule);
+      in.fills.push_back({approx::to_hex(scene.paths[i].fill), scene.paths[i].opacity});
+      in.paths.push_back(std::move(svg->result.paths[i].records));
+      in.rules.push_back(forced ? *forced : scene.paths[i].rule);
     }
   } else {
     if (opt.biarc || opt.lines || opt.angle_deg > 0 || opt.tolerance > 0)
       warn(opt.input + ": --biarc/--lines/--angle-deg/--tolerance apply to .svg input only; ignored");
     auto input = read_curves_reporting(opt.input, progress);
-    if (!input) return report(input.error());
-    paths.push_back(std::move(input->records));
-    rules.push_back(forced ? *forced : FillRule::NonZero);
+    if (!input) return input.error();
+    in.paths.push_back(std::move(input->records));
+    in.rules.push_back(forced ? *forced : FillRule::NonZero);
   }
+  return in;
+}
 
-  std::vector<PathResult> results(paths.size());
+// What one path's decomposition needs: the options of each library call and where the time goes.
+struct PathOptions {
+  ArrangementOptions arrangement;
+  DecomposeOptions merged;    // as asked (--no-merge or not)
+  DecomposeOptions unmerged;  // merge off, for the count without merging
+  TriangleMethod triangles = TriangleMethod::Monotone;
+  ProgressFn one_path;        // the stages of a single path (.curves input), else empty
+};
+
+struct Timings {
   double arrange_ms = 0, decompose_ms = 0, triangulate_ms = 0;
-  DecomposeOptions merged, unmerged;
-  merged.merge = !opt.no_merge;
-  unmerged.merge = false;
-  ArrangementOptions built_options;
-  if (!svg_input) {
-    built_options.progress = one_path;
-    merged.progress = one_path;
-    unmerged.progress = progress.renamed("unmerged");  // the count without merging: the same sweep again
+};
+
+// The number of pieces without merging (the `trapezoids_unmerged` figure), for comparison with
+// the merged count. The library returns only the decomposition it was asked for, so this is
+// decompose run a second time with merging off; with --no-merge the first run already is that.
+std::size_t unmerged_count(const Arrangement& a, FillRule rule, const DecomposeOptions& unmerged,
+                           const Decomposition& first, bool first_is_unmerged) {
+  if (first_is_unmerged) return first.trapezoids.size();
+  return decompose(a, rule, unmerged)->trapezoids.size();
+}
+
+// Arranges, decomposes and triangulates one path (errors named by `where`), with its areas.
+std::optional<Error> decompose_path(const std::vector<CurveRecord>& records, FillRule rule, const std::string& input,
+                                    const std::string& where, bool no_merge, const PathOptions& po, PathResult& r,
+                                    Timings& time) {
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
+  auto built = build_arrangement(records, po.arrangement);
+  if (!built) return Error{built.error().kind, built.error().message, input, 0};
+  r.arrangement = std::move(*built);
+  time.arrange_ms += ms_since(t0);
+  for (const std::string& w : r.arrangement.warnings()) warn(where + ": " + w);
+  t0 = clock::now();
+  auto d = decompose(r.arrangement, rule, po.merged);
+  time.decompose_ms += ms_since(t0);
+  if (!d) {
+    Error e = d.error();
+    e.file = where;
+    return e;
   }
-  ProgressMeter paths_meter(svg_input ? progress.fn() : none, "paths", paths.size());
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    paths_meter.update(i);
-    PathResult& r = results[i];
-    if (i < fills.size()) r.fill = fills[i].first, r.opacity = fills[i].second;
-    auto t0 = clock::now();
-    auto built = build_arrangement(paths[i], built_options);
-    if (!built) return report(Error{built.error().kind, built.error().message, opt.input, 0});
-    r.arrangement = std::move(*built);
-    arrange_ms += ms_since(t0);
-    skipped += r.arrangement.skipped();
-    const std::string where = svg_input ? opt.input + ": path " + std::to_string(i) : opt.input;
-    for (const std::string& w : r.arrangement.warnings()) warn(where + ": " + w);
-    t0 = clock::now();
-    auto d = decompose(r.arrangement, rules[i], merged);
-    decompose_ms += ms_since(t0);
-    if (!d) {
-      Error e = d.error();
-      e.file = where;
-      return report(e);
-    }
-    r.decomposition = std::move(d.value());
-    r.unmerged = opt.no_merge ? r.decomposition.trapezoids.size()
-                              : decompose(r.arrangement, rules[i], unmerged)->trapezoids.size();
-    t0 = clock::now();
-    {
-      ProgressMeter meter(one_path, "triangles", 1);
-      auto tri = triangulate(r.arrangement, r.decomposition,
-                             opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone);
-      if (tri) r.triangles = std::move(*tri);  // none when a side is an arc (the output says so)
-      meter.finish();
-    }
-    triangulate_ms += ms_since(t0);
-    ProgressMeter meter(one_path, "areas", 2);
-    r.area = total_area(r.arrangement, r.decomposition);
-    meter.update(1);
-    r.area_faces = r.arrangement.filled_area(rules[i]).value_or(0);
+  r.decomposition = std::move(d.value());
+  r.unmerged = unmerged_count(r.arrangement, rule, po.unmerged, r.decomposition, no_merge);
+  t0 = clock::now();
+  {
+    ProgressMeter meter(po.one_path, "triangles", 1);
+    auto tri = triangulate(r.arrangement, r.decomposition, po.triangles);
+    if (tri) r.triangles = std::move(*tri);  // none when a side is an arc (the output says so)
     meter.finish();
   }
-  paths_meter.finish();
+  time.triangulate_ms += ms_since(t0);
+  ProgressMeter meter(po.one_path, "areas", 2);
+  r.area = total_area(r.arrangement, r.decomposition);
+  meter.update(1);
+  r.area_faces = r.arrangement.filled_area(rule).value_or(0);
+  meter.finish();
+  return std::nullopt;
+}
 
-  if (!opt.svg.empty()) {
-    ProgressMeter meter(progress.fn(), "svg", 1);
-    std::ofstream out(opt.svg);
-    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.svg, 0});
-    std::vector<DecompositionView> views;
-    for (const PathResult& r : results) views.push_back({&r.arrangement, &r.decomposition});
-    DecompositionSvgOptions so;
-    so.flip_y = !svg_input;  // SVG documents have y down; .curves files y up
-    write_decomposition_svg(out, views, so);
-    out.flush();
-    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.svg, 0});
-    meter.finish();
-  }
+// --svg: the pieces of every path drawn over the outlines.
+std::optional<Error> write_picture(const std::string& file, const std::vector<PathResult>& results, bool svg_input,
+                                   Progress& progress) {
+  ProgressMeter meter(progress.fn(), "svg", 1);
+  std::ofstream out(file);
+  if (!out) return Error{Error::Kind::Io, "cannot write file", file, 0};
+  std::vector<DecompositionView> views;
+  for (const PathResult& r : results) views.push_back({&r.arrangement, &r.decomposition});
+  DecompositionSvgOptions so;
+  so.flip_y = !svg_input;  // SVG documents have y down; .curves files y up
+  write_decomposition_svg(out, views, so);
+  out.flush();
+  if (!out) return Error{Error::Kind::Io, "write failed", file, 0};
+  meter.finish();
+  return std::nullopt;
+}
 
-  if (!opt.export_file.empty()) {
-    ProgressMeter meter(progress.fn(), "export", 1);
-    std::ofstream out(opt.export_file);
-    if (!out) return report(Error{Error::Kind::Io, "cannot write file", opt.export_file, 0});
-    write_export(out, results, rules);
-    out.flush();
-    if (!out) return report(Error{Error::Kind::Io, "write failed", opt.export_file, 0});
-    meter.finish();
-  }
-  progress.done();
+// --export: the pieces and triangles as JSON.
+std::optional<Error> write_export_file(const std::string& file, const std::vector<PathResult>& results,
+                                       const std::vector<FillRule>& rules, Progress& progress) {
+  ProgressMeter meter(progress.fn(), "export", 1);
+  std::ofstream out(file);
+  if (!out) return Error{Error::Kind::Io, "cannot write file", file, 0};
+  write_export(out, results, rules);
+  out.flush();
+  if (!out) return Error{Error::Kind::Io, "write failed", file, 0};
+  meter.finish();
+  return std::nullopt;
+}
 
-  std::size_t trapezoids = 0, unmerged_total = 0, monotone = 0, walls = 0, vertices = 0, edges = 0, straight_paths = 0;
+// The figures printed, summed over the paths.
+struct Totals {
+  std::size_t trapezoids = 0, unmerged = 0, monotone = 0, walls = 0, vertices = 0, edges = 0, straight_paths = 0;
   std::size_t triangles = 0;
   double area = 0, area_faces = 0;
+};
+
+Totals sum(const std::vector<PathResult>& results) {
+  Totals t;
   for (const PathResult& r : results) {
-    trapezoids += r.decomposition.trapezoids.size();
-    unmerged_total += r.unmerged;
-    monotone += r.decomposition.monotone_pieces;
-    walls += r.decomposition.walls;
-    vertices += r.arrangement.number_of_vertices();
-    edges += r.arrangement.number_of_edges();
-    area += r.area;
-    area_faces += r.area_faces;
+    t.trapezoids += r.decomposition.trapezoids.size();
+    t.unmerged += r.unmerged;
+    t.monotone += r.decomposition.monotone_pieces;
+    t.walls += r.decomposition.walls;
+    t.vertices += r.arrangement.number_of_vertices();
+    t.edges += r.arrangement.number_of_edges();
+    t.area += r.area;
+    t.area_faces += r.area_faces;
     if (r.triangles) {
-      ++straight_paths;
-      triangles += r.triangles->triangles.size();
+      ++t.straight_paths;
+      t.triangles += r.triangles->triangles.size();
     }
   }
-  const bool all_straight = straight_paths == results.size();
-  const std::string rule_name = forced ? to_string(*forced) : svg_input ? "per-path" : "nonzero";
-  const double build_ms = approx_ms + arrange_ms + decompose_ms + triangulate_ms;
+  return t;
+}
+
+void print_result(const DecomposeCliOptions& opt, std::size_t paths, const std::string& rule_name, std::size_t skipped,
+                  const Totals& t, double approx_ms, const Timings& time) {
+  const bool all_straight = t.straight_paths == paths;
+  const double build_ms = approx_ms + time.arrange_ms + time.decompose_ms + time.triangulate_ms;
   if (opt.json) {
-    std::cout << "{\"file\": " << json_string(opt.input) << ", \"paths\": " << results.size()
+    std::cout << "{\"file\": " << json_string(opt.input) << ", \"paths\": " << paths
               << ", \"fill_rule\": " << json_string(rule_name) << ", \"skipped\": " << skipped
-              << ", \"vertices\": " << vertices << ", \"edges\": " << edges << ", \"trapezoids\": " << trapezoids
-              << ", \"trapezoids_unmerged\": " << unmerged_total << ", \"monotone_pieces\": " << monotone
-              << ", \"walls\": " << walls << ", \"triangle_method\": " << json_string(opt.triangles)
-              << ", \"triangles\": " << (all_straight ? std::to_string(triangles) : "null")
-              << ", \"area\": " << json_area(area) << ", \"area_faces\": " << json_area(area_faces)
-              << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(arrange_ms)
-              << ", \"decompose_ms\": " << json_number(decompose_ms)
-              << ", \"triangulate_ms\": " << json_number(triangulate_ms) << ", \"peak_rss_mb\": " << json_number(peak_rss_mb())
+              << ", \"vertices\": " << t.vertices << ", \"edges\": " << t.edges << ", \"trapezoids\": " << t.trapezoids
+              << ", \"trapezoids_unmerged\": " << t.unmerged << ", \"monotone_pieces\": " << t.monotone
+              << ", \"walls\": " << t.walls << ", \"triangle_method\": " << json_string(opt.triangles)
+              << ", \"triangles\": " << (all_straight ? std::to_string(t.triangles) : "null")
+              << ", \"area\": " << json_area(t.area) << ", \"area_faces\": " << json_area(t.area_faces)
+              << ", \"approx_ms\": " << json_number(approx_ms) << ", \"arrange_ms\": " << json_number(time.arrange_ms)
+              << ", \"decompose_ms\": " << json_number(time.decompose_ms)
+              << ", \"triangulate_ms\": " << json_number(time.triangulate_ms) << ", \"peak_rss_mb\": " << json_number(peak_rss_mb())
               << ", \"build_ms\": " << json_number(build_ms)
               << "}\n";
   } else {
     std::cout << "file            " << opt.input << '\n'
-              << "paths           " << results.size() << "  (fill rule " << rule_name << ")\n"
-              << "arrangements    " << vertices << " vertices, " << edges << " edges\n"
-              << "trapezoids      " << trapezoids << "  (" << unmerged_total << " without merging, " << monotone
+              << "paths           " << paths << "  (fill rule " << rule_name << ")\n"
+              << "arrangements    " << t.vertices << " vertices, " << t.edges << " edges\n"
+              << "trapezoids      " << t.trapezoids << "  (" << t.unmerged << " without merging, " << t.monotone
               << " x-monotone pieces)\n"
-              << "triangles       " << (all_straight ? std::to_string(triangles) + "  (" + opt.triangles + ")" : "n/a (arcs)") << '\n'
-              << "area            " << json_area(area) << "  (faces: " << json_area(area_faces) << ")\n"
-              << "time            " << build_ms << " ms (approx " << approx_ms << ", arrange " << arrange_ms
-              << ", decompose " << decompose_ms << ", triangulate " << triangulate_ms << ")\n";
+              << "triangles       " << (all_straight ? std::to_string(t.triangles) + "  (" + opt.triangles + ")" : "n/a (arcs)") << '\n'
+              << "area            " << json_area(t.area) << "  (faces: " << json_area(t.area_faces) << ")\n"
+              << "time            " << build_ms << " ms (approx " << approx_ms << ", arrange " << time.arrange_ms
+              << ", decompose " << time.decompose_ms << ", triangulate " << time.triangulate_ms << ")\n";
     if (!opt.svg.empty()) std::cout << "picture         " << opt.svg << '\n';
   }
+}
+
+// Read (and approximate), then per path: arrange, decompose, count without merging, triangulate,
+// areas; then the picture and the export; then the figures.
+int run_decompose(const DecomposeCliOptions& opt) {
+  std::optional<FillRule> forced;
+  if (!opt.rule.empty()) forced = parse_fill_rule(opt.rule);  // validated by CLI11
+
+  // Progress: a .curves file is one path, reported by the library's stages; an SVG's paths are
+  // many small calls, reported path by path ("paths") after the approximation.
+  Progress progress("decompose");
+  auto inputs = read_inputs(opt, forced, progress);
+  if (!inputs) return report(inputs.error());
+  const Inputs& in = *inputs;
+  const ProgressFn none;
+
+  PathOptions po;
+  po.merged.merge = !opt.no_merge;
+  po.unmerged.merge = false;
+  po.triangles = opt.triangles == "trapezoids" ? TriangleMethod::Trapezoids : TriangleMethod::Monotone;
+  if (!in.svg) {
+    po.one_path = progress.fn();
+    po.arrangement.progress = po.one_path;
+    po.merged.progress = po.one_path;
+    po.unmerged.progress = progress.renamed("unmerged");  // the count without merging: the same sweep again
+  }
+  std::vector<PathResult> results(in.paths.size());
+  Timings time;
+  std::size_t skipped = 0;
+  ProgressMeter paths_meter(in.svg ? progress.fn() : none, "paths", in.paths.size());
+  for (std::size_t i = 0; i < in.paths.size(); ++i) {
+    paths_meter.update(i);
+    PathResult& r = results[i];
+    if (i < in.fills.size()) r.fill = in.fills[i].first, r.opacity = in.fills[i].second;
+    const std::string where = in.svg ? opt.input + ": path " + std::to_string(i) : opt.input;
+    if (auto e = decompose_path(in.paths[i], in.rules[i], opt.input, where, opt.no_merge, po, r, time)) return report(*e);
+    skipped += r.arrangement.skipped();
+  }
+  paths_meter.finish();
+
+  if (!opt.svg.empty())
+    if (auto e = write_picture(opt.svg, results, in.svg, progress)) return report(*e);
+  if (!opt.export_file.empty())
+    if (auto e = write_export_file(opt.export_file, results, in.rules, progress)) return report(*e);
+  progress.done();
+
+  const std::string rule_name = forced ? to_string(*forced) : in.svg ? "per-path" : "nonzero";
+  print_result(opt, results.size(), rule_name, skipped, sum(results), in.approx_ms, time);
   return kExitOk;
 }
 
