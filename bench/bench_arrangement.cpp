@@ -10,8 +10,8 @@
 // (for quick checks of a change; the ratios need both). --repeat N builds each input N times on
 // each side and keeps the shortest time and the smallest peak (this machine's speed drifts). Rows
 // whose two builds take under a second together are built more often, until about 3 s were spent
-// on the row (at most 15 times each): a 30 ms build varies by half from run to run here, and the
-// best of three of it does not settle. --write-inputs DIR writes the selected inputs as .curves
+// on the row (at most 15 times each): a build of a few tens of milliseconds varies a lot from run
+// to run here, and the best of three of it does not settle. --write-inputs DIR writes the selected inputs as .curves
 // files (DIR/<family>-<size>.curves, bit-exact) and builds nothing: the same inputs for a profiler
 // or for `arcsweep arrange`.
 #include <malloc.h>
@@ -66,8 +66,8 @@ long rss_kb() {
 // Runs f in a child process; the child reports its measure through a pipe. The child first runs
 // warm (a small build of the same side): a forked child does not inherit the parent's mappings of
 // code and other file pages (Linux copies only the page tables of anonymous memory), so without it
-// the child would count as build memory the code it faults in again (about 1 MB for arcsweep's
-// side, a seventh of the 10k short segments' peak). Its peak is then measured from what is
+// the child would count as build memory the code it faults in again (a sizeable part of a small
+// input's peak). Its peak is then measured from what is
 // resident after that: the current resident set as the base (ru_maxrss lags behind it after a
 // fork) and the larger of ru_maxrss and the resident set at the end as the peak.
 Measure in_child(const std::function<Measure()>& f, const std::function<void()>& warm) {
@@ -219,8 +219,8 @@ int main(int argc, char** argv) {
     // each side gets runs right after the other side's and right after its own. (A build right
     // after a large one is slower here: the virtual machine hands freed memory back to its host,
     // and touching it again is a fault on the host too. In the order AB AB ... every run of the
-    // side with the smaller peak came right after the other's, and CGAL's peak is ten times
-    // ours: 10k short segments 0.028 s against 0.020 s alone.)
+    // side with the smaller peak came right after the other's, and CGAL's peak is many times
+    // ours, so ours was timed slow.)
     Measure a, g;
     int runs = repeat;
     for (int r = 0; r < runs; ++r) {

@@ -98,7 +98,7 @@ if(TARGET arcsweep)
   arcsweep_cli_test(check_unknown_option ARGS "check|${sample}|--bogus" RC 2)
 endif()
 
-# ---- arcsweep approx (issue 4) ---------------------------------------------------------------
+# ---- arcsweep approx -------------------------------------------------------------------------
 if(TARGET arcsweep)
   set(svg ${PROJECT_SOURCE_DIR}/data)
   set(out ${CMAKE_CURRENT_BINARY_DIR})
@@ -122,7 +122,7 @@ if(TARGET arcsweep)
                     STDERR "no_such.svg: cannot open file")
 endif()
 
-# ---- arcsweep decompose (issue 5) ------------------------------------------------------------
+# ---- arcsweep decompose ----------------------------------------------------------------------
 if(TARGET arcsweep)
   set(squares ${CMAKE_CURRENT_SOURCE_DIR}/data/two_squares.curves)
   # The figures of two_squares.curves follow by hand from its comment.
@@ -148,7 +148,7 @@ if(TARGET arcsweep)
   arcsweep_cli_test(decompose_help ARGS "decompose|--help" RC 0 STDOUT "--fill-rule")
 endif()
 
-# ---- arcsweep render and demo (issue 22) -----------------------------------------------------
+# ---- arcsweep render and demo ----------------------------------------------------------------
 if(TARGET arcsweep)
   set(shapes ${CMAKE_CURRENT_SOURCE_DIR}/render/data)
   arcsweep_cli_test(render_trapezoids ARGS "render|${shapes}/hole.svg|--size|100|-o|${out}/hole.png" RC 0
@@ -180,7 +180,7 @@ if(TARGET arcsweep)
 endif()
 
 
-# ---- arcsweep bench (issue 26) ---------------------------------------------------------------
+# ---- arcsweep bench --------------------------------------------------------------------------
 if(TARGET arcsweep)
   arcsweep_cli_test(bench_json ARGS "bench|${svg}/spiral-low-winding.svg|--sizes|64,128|--repeat|1|--squares|50|--batching|both|--json|${out}/bench.json|--progress" RC 0
                     STDOUT "GL: [^\n]*4x MSAA[^\n]*\n[^\n]*\n\n[^\n]*spiral-low-winding.svg\nmethod +64\\^2 +128\\^2 +coverage\nstencil-arcs +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+ \\( *[0-9.]+x\\) +[0-9.]+x\nstencil-arcs \\(no batch\\) [^\n]+\n[^\n]*\n[^\n]*\ntrapezoids [^\n]+\ntriangles [^\n]+\ntriangles-glu [^\n]+\n\nsquares-50\n"
@@ -200,7 +200,7 @@ if(TARGET arcsweep)
   set_tests_properties(cli_bench_json cli_bench_plot PROPERTIES ENVIRONMENT "${ARCSWEEP_GL_TEST_ENV}")
 endif()
 
-# ---- progress and --quiet (issue 28) ---------------------------------------------------------
+# ---- progress and --quiet --------------------------------------------------------------------
 # --progress: plain lines on stderr (a whole 10 % step each, and every stage's 100 %), stdout
 # untouched; without it and with stderr not a terminal (as under ctest), nothing but warnings;
 # --quiet: not even those, errors and exit codes unchanged.

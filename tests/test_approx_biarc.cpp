@@ -247,11 +247,11 @@ TEST_CASE("biarcs: random cubics stay within the tolerance, G1, exact joints", "
       theirs += sst.arcs + sst.segments;
     }
   }
-  // Measured when written: 544 pieces against the seed's 724 (ours fewer on 67 of 75 cubics).
+  // Certified and still fewer pieces in all than the seed's sampled fits on these cubics.
   INFO("ours " << ours << " seed " << theirs);
   CHECK(ours < theirs);
-  // Measured 10 of 75 before tiny fits were certified by their ball (random cubics often turn
-  // on a radius below the tolerance), 0 since: G1 at every joint.
+  // No corner segments: tiny fits are certified by their control points' ball (random cubics
+  // often turn on a radius below the tolerance), so every joint is G1.
   CHECK(with_corners == 0);
 }
 

@@ -63,13 +63,13 @@ approx::ApproxOptions approx_options(bool lines, double angle_deg, bool seed, do
 /// (ApproxStats::uncertified; none in any test or bundled file), so that it never passes unseen.
 void warn_uncertified(const std::string& file, const approx::ApproxStats& stats);
 
-Command add_check(CLI::App& app);
-Command add_approx(CLI::App& app);     // issue 4: tools/cmd_approx.cpp
-Command add_arrange(CLI::App& app);    // issue 3: tools/cmd_arrange.cpp
-Command add_decompose(CLI::App& app);  // issue 5: tools/cmd_decompose.cpp
-Command add_render(CLI::App& app);     // issue 22: tools/cmd_render.cpp
-Command add_demo(CLI::App& app);       // issue 22: tools/cmd_demo.cpp
-Command add_bench(CLI::App& app);      // issue 26: tools/cmd_bench.cpp
+Command add_check(CLI::App& app);      // tools/cmd_check.cpp
+Command add_approx(CLI::App& app);     // tools/cmd_approx.cpp
+Command add_arrange(CLI::App& app);    // tools/cmd_arrange.cpp
+Command add_decompose(CLI::App& app);  // tools/cmd_decompose.cpp
+Command add_render(CLI::App& app);     // tools/cmd_render.cpp
+Command add_demo(CLI::App& app);       // tools/cmd_demo.cpp
+Command add_bench(CLI::App& app);      // tools/cmd_bench.cpp
 Command add_boolean(CLI::App& app);    // tools/cmd_boolean.cpp
 
 }  // namespace arcsweep::cli
