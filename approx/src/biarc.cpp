@@ -28,7 +28,7 @@ namespace {
 
 // A work budget, so that no input can make the approximation run for hours (fuzz_svg_path found
 // a cubic with a control point at 1e86 and an elliptical arc needing a million spans). Active
-// only inside approximate_subpaths / approximate_scene_piece; exhausting it is an input error.
+// only inside approximate_subpaths / approximate_scene; exhausting it is an input error.
 struct WorkLimit {};
 thread_local long g_work_left = 0;
 thread_local bool g_work_active = false;
@@ -42,6 +42,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = Affine::kPi;
+
+/// The four rules the code below tells apart: the two certified methods and the seed study's two
+/// baselines (approx/baselines.hpp), which replace the method when set.
+enum class Algorithm { Biarc, Lines, AngleLines, SeedBiarc };
+Algorithm algorithm(const ApproxOptions& o) {
+  switch (o.baseline.rule) {
+    case baselines::Rule::AngleLines: return Algorithm::AngleLines;
+    case baselines::Rule::SeedBiarc: return Algorithm::SeedBiarc;
+    case baselines::Rule::None: break;
+  }
+  return o.method == Method::Lines ? Algorithm::Lines : Algorithm::Biarc;
+}
 
 // ---- fitting -------------------------------------------------------------------------------
 
@@ -236,112 +248,200 @@ std::vector<double> split_parameters(const Cubic& b) {
   return out;
 }
 
-/// Greedy: from t0, the longest certified piece (galloping, then bisection to 3 %), repeatedly.
+// greedy_span's search constants, in the parameter t of the input cubic. They decide only how
+// hard the search tries and where it gives up; every piece it emits is still proven (or counted
+// as uncertified), so none of them can loosen the tolerance.
+
+/// Galloping factor: each trial ends this many times as far from t0 as the last success did (the
+/// first trial: as far as the previous piece was long), so finding the longest piece costs a
+/// logarithmic number of trials.
+constexpr double kGallop = 2;
+/// Halving gives up on trials shorter than this in t: far below any piece a fit needs at a
+/// tolerance that double coordinates allow; what is left there is handled as a tiny rest (the
+/// control-point ball) or emitted as a counted uncertified chord of at least this length.
+constexpr double kShortestTrial = 1e-12;
+/// A trial shorter than this fraction of the span may be a segment that breaks G1 (a corner,
+/// counted in stats.corners): next to a cusp no biarc fits however short the piece, and the
+/// halving would otherwise end in uncertified chords.
+constexpr double kCornerFraction = 1e-4;
+/// The end of a piece is bisected until the bracket of success and failure is within this
+/// fraction of the piece's length: closer costs more trials than the few percent of length saves.
+constexpr double kRefineFraction = 0.03;
+
+/// The greedy over one span [s0, s1] of a cubic (split_parameters' cuts at its ends): from t0,
+/// the longest certified piece, appended; then again from its end. Finding it is three steps:
+/// gallop up while fits succeed, halve down to the first success if none did, bisect the end.
+class GreedySpan {
+ public:
+  GreedySpan(const Cubic& b, double s0, double s1, Point start, Point end, Fitter& fitter,
+             std::vector<CurveRecord>& out, ApproxStats& stats)
+      : b_(b), s0_(s0), s1_(s1), end_(end), fitter_(fitter), out_(out), stats_(stats), t0_(s0), step_(s1 - s0),
+        pa_(start) {}
+
+  void run() {
+    while (t0_ < s1_) {
+      ua_ = tangent_at(b_, t0_, true);
+      Search s = longest_piece();
+      if (s.best) {
+        take(*s.best, s.lo);
+        continue;
+      }
+      if (rest_within_rounding()) return;
+      emit_uncertified_chord(s.hi);
+    }
+  }
+
+ private:
+  /// A search from t0: the best fit so far ends at lo, the shortest failure at hi (+inf: none).
+  struct Search {
+    std::optional<Fit> best;
+    double lo, hi;
+  };
+
+  /// The double filter chooses the piece; the interval proof then confirms it. Should the proof
+  /// refuse (never seen on any test input), the search runs again proving every candidate.
+  Search longest_piece() {
+    strict_ = false;
+    for (;;) {
+      Search s = search();
+      if (!s.best || strict_ || fitter_.prove(b_, t0_, s.lo, s.best->q, *s.best)) return s;
+      strict_ = true;
+    }
+  }
+
+  Search search() {
+    Search s{std::nullopt, t0_, kInf};
+    gallop(s);
+    halve(s);
+    if (s.best) refine(s);
+    return s;
+  }
+
+  /// Up from kGallop times the previous piece's length while fits succeed (after a corner
+  /// segment, segments may continue across the hairpin).
+  void gallop(Search& s) {
+    double t1 = std::min(s1_, t0_ + kGallop * step_);
+    for (;;) {
+      auto f = attempt(t1, prev_corner_);
+      if (!f) {
+        s.hi = t1;
+        return;
+      }
+      s.best = std::move(f);
+      s.lo = t1;
+      if (t1 == s1_) return;
+      t1 = std::min(s1_, t0_ + kGallop * (t1 - t0_));
+    }
+  }
+
+  /// When the first trial failed: halve down to the first success; far down, accept a segment
+  /// even if it makes a corner.
+  void halve(Search& s) {
+    while (!s.best && s.hi - t0_ > kShortestTrial) {
+      const double t1 = t0_ + (s.hi - t0_) / 2;
+      const bool corner_ok = prev_corner_ || s.hi - t0_ < kCornerFraction * (s1_ - s0_);
+      if (auto f = attempt(t1, corner_ok)) {
+        s.best = std::move(f);
+        s.lo = t1;
+      } else {
+        s.hi = t1;
+      }
+    }
+  }
+
+  /// Bisect between the last success and the first failure.
+  void refine(Search& s) {
+    while (s.hi != kInf && s.hi - s.lo > kRefineFraction * (s.lo - t0_)) {
+      const double m = (s.lo + s.hi) / 2;
+      if (auto f = attempt(m, s.best->corner)) {
+        s.best = std::move(f);
+        s.lo = m;
+      } else {
+        s.hi = m;
+      }
+    }
+  }
+
+  /// A fit of b[t0, t1] from pa (proven too in a strict search); `corner_ok`: a segment that
+  /// breaks G1 if nothing else fits.
+  std::optional<Fit> attempt(double t1, bool corner_ok) {
+    const Point pb = t1 == s1_ ? end_ : b_.eval(t1);
+    if (pb == pa_) return std::nullopt;
+    Cubic q = b_.sub(t0_, t1);
+    q.p[0] = pa_;
+    q.p[3] = pb;
+    const Vec ub = tangent_at(b_, t1, false);
+    auto f = fitter_.fit(q, ua_, ub, false);
+    if (f && strict_ && !fitter_.prove(b_, t0_, t1, q, *f)) f.reset();
+    if (!f && corner_ok) {
+      f = fitter_.fit(q, ua_, ub, true);
+      if (f && strict_ && !fitter_.prove(b_, t0_, t1, q, *f)) f.reset();
+      if (f) f->corner = true;
+    }
+    if (f) f->q = q;
+    return f;
+  }
+
+  /// Appends the fit of b[t0, t1] and moves t0 to its end.
+  void take(Fit& f, double t1) {
+    prev_corner_ = f.corner;
+    stats_.corners += f.corner;
+    stats_.max_bound = std::max(stats_.max_bound, f.bound);
+    count(f.records, stats_);
+    pa_ = t1 == s1_ ? end_ : record_end(f.records.back());
+    for (auto& r : f.records) out_.push_back(std::move(r));
+    step_ = t1 - t0_;
+    t0_ = t1;
+  }
+
+  /// No fit at all: the rest of the curve may lie within rounding of where we are, its extent
+  /// below the resolution of its coordinates, so that every point of it evaluates to pa and no
+  /// piece can be fitted. Its control points bound it in a ball around pa; when that ball is well
+  /// inside the tolerance, the chord to `end` (or nothing, if pa is already there) is certified by
+  /// it, and the span is done (true).
+  /// Proof: every point of the rest is within r of pa (the ball holds its exact control points),
+  /// and so is end: the chord pa -> end is within 2r of the rest both ways.
+  bool rest_within_rounding() {
+    const double r =
+        std::max(detail::restriction_deviation(b_, t0_, s1_, Cubic{{pa_, pa_, pa_, pa_}}), detail::distance_up(pa_, end_));
+    if (!((Interval(2) * Interval(r)).hi() <= fitter_.tolerance())) return false;
+    if (end_ != pa_) {
+      out_.push_back(Segment{pa_, end_});
+      ++stats_.segments;
+    }
+    stats_.max_bound = std::max(stats_.max_bound, (Interval(2) * Interval(r)).hi());
+    return true;
+  }
+
+  /// Nothing certifiable: emit the chord of the tiny rest up to the last failure `hi` (counted in
+  /// stats.uncertified, never silent).
+  void emit_uncertified_chord(double hi) {
+    const double tn = std::min(s1_, t0_ + std::max(kShortestTrial, hi - t0_));
+    const Point pb = tn == s1_ ? end_ : b_.eval(tn);
+    if (pb != pa_) out_.push_back(Segment{pa_, pb});
+    ++stats_.uncertified;
+    ++stats_.segments;
+    pa_ = pb;
+    t0_ = tn;
+  }
+
+  const Cubic& b_;
+  const double s0_, s1_;
+  const Point end_;
+  Fitter& fitter_;
+  std::vector<CurveRecord>& out_;
+  ApproxStats& stats_;
+  double t0_;                // where the next piece starts
+  double step_;              // the length of the last piece (the first gallop's unit)
+  Point pa_;                 // the point at t0 as emitted (the previous record's end)
+  Vec ua_{};                 // the unit tangent leaving t0
+  bool prev_corner_ = false;  // the last piece was a corner segment
+  bool strict_ = false;      // every candidate is proven before it is accepted
+};
+
 void greedy_span(const Cubic& b, double s0, double s1, Point start, Point end, Fitter& fitter,
                  std::vector<CurveRecord>& out, ApproxStats& stats) {
-  double t0 = s0, step = s1 - s0;
-  Point pa = start;
-  bool prev_corner = false;
-  while (t0 < s1) {
-    const Vec ua = tangent_at(b, t0, true);
-    // The double filter chooses the piece; the interval proof then confirms it. Should the proof
-    // refuse (never seen on any test input), the search runs again proving every candidate.
-    bool strict = false;
-    auto attempt = [&](double t1, bool corner_ok = false) -> std::optional<Fit> {
-      const Point pb = t1 == s1 ? end : b.eval(t1);
-      if (pb == pa) return std::nullopt;
-      Cubic q = b.sub(t0, t1);
-      q.p[0] = pa;
-      q.p[3] = pb;
-      const Vec ub = tangent_at(b, t1, false);
-      auto f = fitter.fit(q, ua, ub, false);
-      if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
-      if (!f && corner_ok) {
-        f = fitter.fit(q, ua, ub, true);
-        if (f && strict && !fitter.prove(b, t0, t1, q, *f)) f.reset();
-        if (f) f->corner = true;
-      }
-      if (f) f->q = q;
-      return f;
-    };
-    std::optional<Fit> best;
-    double lo = t0, hi = kInf;
-    for (;;) {
-      best.reset();
-      lo = t0;
-      hi = kInf;
-      double t1 = std::min(s1, t0 + 2 * step);
-      for (;;) {  // gallop up (after a corner segment, segments may continue across the hairpin)
-        if (auto f = attempt(t1, prev_corner)) {
-          best = std::move(f);
-          lo = t1;
-          if (t1 == s1) break;
-          t1 = std::min(s1, t0 + 2 * (t1 - t0));
-        } else {
-          hi = t1;
-          break;
-        }
-      }
-      while (!best && hi - t0 > 1e-12) {  // halve down to the first success
-        t1 = t0 + (hi - t0) / 2;
-        // Far down, accept a segment even if it makes a corner (counted in stats.corners).
-        const bool corner_ok = prev_corner || hi - t0 < 1e-4 * (s1 - s0);
-        if (auto f = attempt(t1, corner_ok)) {
-          best = std::move(f);
-          lo = t1;
-        } else {
-          hi = t1;
-        }
-      }
-      if (!best) break;
-      while (hi != kInf && hi - lo > 0.03 * (lo - t0)) {  // refine the end
-        const double m = (lo + hi) / 2;
-        if (auto f = attempt(m, best->corner)) {
-          best = std::move(f);
-          lo = m;
-        } else {
-          hi = m;
-        }
-      }
-      if (strict || fitter.prove(b, t0, lo, best->q, *best)) break;
-      strict = true;
-    }
-    if (!best) {
-      // The rest of the curve may lie within rounding of where we are: its extent is below the
-      // resolution of its coordinates, so every point of it evaluates to pa and no piece can be
-      // fitted. Its control points bound it in a ball around pa; when that ball is well inside the
-      // tolerance, the chord to `end` (or nothing, if pa is already there) is certified by it.
-      // Proof: every point of the rest is within r of pa (the ball holds its exact control
-      // points), and so is end: the chord pa -> end is within 2r of the rest both ways.
-      const double r = std::max(detail::restriction_deviation(b, t0, s1, Cubic{{pa, pa, pa, pa}}), detail::distance_up(pa, end));
-      if ((Interval(2) * Interval(r)).hi() <= fitter.tolerance()) {
-        if (end != pa) {
-          out.push_back(Segment{pa, end});
-          ++stats.segments;
-        }
-        stats.max_bound = std::max(stats.max_bound, (Interval(2) * Interval(r)).hi());
-        break;
-      }
-    }
-    if (!best) {  // nothing certifiable: emit the chord of the tiny rest (counted, never silent)
-      const double tn = std::min(s1, t0 + std::max(1e-12, hi - t0));
-      const Point pb = tn == s1 ? end : b.eval(tn);
-      if (pb != pa) out.push_back(Segment{pa, pb});
-      ++stats.uncertified;
-      ++stats.segments;
-      pa = pb;
-      t0 = tn;
-      continue;
-    }
-    prev_corner = best->corner;
-    stats.corners += best->corner;
-    stats.max_bound = std::max(stats.max_bound, best->bound);
-    count(best->records, stats);
-    pa = lo == s1 ? end : record_end(best->records.back());
-    for (auto& r : best->records) out.push_back(std::move(r));
-    step = lo - t0;
-    t0 = lo;
-  }
+  GreedySpan(b, s0, s1, start, end, fitter, out, stats).run();
 }
 
 /// Exactly collinear control points: the curve runs along a line, possibly turning back; emit
@@ -408,7 +508,7 @@ bool collinear_cubic(const Cubic& c, double tolerance, std::vector<CurveRecord>&
   return true;
 }
 
-// ---- the seed's rules, for comparison ------------------------------------------------------
+// ---- the seed study's baselines (approx/baselines.hpp), for comparison ------------------------------------------------------
 
 /// The seed's 2-degree rule: consecutive segments differ in direction by at most `angle`. The
 /// span's tangent turning (unwrapped over 256 samples) is cut into ceil(turn / angle) equal parts.
@@ -513,11 +613,11 @@ void seed_biarcs(const Cubic& q, double tol, int depth, std::vector<CurveRecord>
 
 // ---- arcs, ellipses, circles -----------------------------------------------------------------
 
-/// The proof of a conic piece's chain (docs/approx.md, "Arcs, circles and ellipses"): +infinity
+/// The proof of a conic curve's chain (docs/approx.md, "Arcs, circles and ellipses"): +infinity
 /// for the seed's angle rule, which promises nothing.
-/// A circular arc piece as the circle (centre, radius): unit space is the plane scaled about the
+/// A circular arc curve as the circle (centre, radius): unit space is the plane scaled about the
 /// centre; its sweep there has the sign of the document's turn.
-detail::ConicProof circle_proof(const Piece& p, double sweep) {
+detail::ConicProof circle_proof(const PathCurve& p, double sweep) {
   return detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, p.ellipse.det() < 0 ? -sweep : sweep);
 }
 
@@ -533,7 +633,7 @@ double prove_records(detail::ConicProof proof, const std::vector<CurveRecord>& r
 /// Appends recs to out, counts them, records their proven bound (Biarc, Lines).
 void emit(std::vector<CurveRecord>& recs, double bound, const ApproxOptions& o, std::vector<CurveRecord>& out,
           ApproxStats& stats) {
-  if (o.method == Method::Biarc || o.method == Method::Lines) {
+  if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::Lines) {
     if (!(bound <= o.tolerance)) ++stats.uncertified;
     else stats.max_bound = std::max(stats.max_bound, bound);
   }
@@ -542,7 +642,7 @@ void emit(std::vector<CurveRecord>& recs, double bound, const ApproxOptions& o, 
 }
 
 /// Points at n equal steps of the parameter (the ends exactly `from` and `to`).
-std::vector<Point> arc_points(const Piece& p, long n, bool halves) {
+std::vector<Point> arc_points(const PathCurve& p, long n, bool halves) {
   const long steps = halves ? 2 * n : n;
   std::vector<Point> pts(static_cast<std::size_t>(steps + 1));
   for (long i = 0; i <= steps; ++i)
@@ -560,30 +660,30 @@ std::vector<CurveRecord> chords(const std::vector<Point>& pts) {
 /// Circular arc pieces of sweep <= 180 degrees through the arc (biarcs: the arc itself, up to the
 /// rounding of the records' middle points), or chords (Lines: sagitta r(1 - cos(phi/2)) <= target;
 /// the proof then bounds the rounding of the points too, and more chords are used if it fails).
-void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
+void circular_arc(const PathCurve& p, const ApproxOptions& o, double target, std::vector<CurveRecord>& out,
                   ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta);
   long n = 0;
-  if (o.method == Method::Lines) {
+  if (algorithm(o) == Algorithm::Lines) {
     const double half = std::acos(std::max(-1.0, 1 - target / p.radius));
     n = static_cast<long>(std::ceil(sweep / (2 * half)));
     n = std::max(n, static_cast<long>(std::ceil(sweep / kPi - 1e-12)));
-  } else if (o.method == Method::AngleLines) {
-    n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
+  } else if (algorithm(o) == Algorithm::AngleLines) {
+    n = static_cast<long>(std::ceil(sweep / (o.baseline.angle_deg * kPi / 180)));
   } else {
     n = static_cast<long>(std::ceil(sweep / kPi - 1e-12));  // each piece <= 180 degrees
   }
   n = std::max(1L, std::min(n, 1L << 24));
   for (;;) {
     std::vector<CurveRecord> recs;
-    if (o.method == Method::Biarc || o.method == Method::SeedBiarc) {
+    if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::SeedBiarc) {
       const std::vector<Point> pts = arc_points(p, n, true);
       for (std::size_t i = 0; i + 2 < pts.size(); i += 2) recs.push_back(ArcRecord{pts[i], pts[i + 1], pts[i + 2]});
     } else {
       recs = chords(arc_points(p, n, false));
     }
-    const double bound = o.method == Method::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
-    if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24) || o.method != Method::Lines)
+    const double bound = algorithm(o) == Algorithm::AngleLines ? kInf : prove_records(circle_proof(p, p.dtheta), recs);
+    if (bound <= o.tolerance || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24) || algorithm(o) != Algorithm::Lines)
       return emit(recs, bound, o, out, stats);
     spend(n / 64);
     n *= 2;
@@ -593,24 +693,24 @@ void circular_arc(const Piece& p, const ApproxOptions& o, double target, std::ve
 /// Elliptical arcs: the affine image of the unit circle. Lines: chords of the parameter (the
 /// unit-circle sagitta times the largest stretch within the target, then proven). Biarc: cubics
 /// proven within tol/4 of the ellipse, then biarcs within the rest (tol - their proven bound).
-void elliptical_arc(const Piece& p, const ApproxOptions& o, double tol, double target, std::vector<CurveRecord>& out,
+void elliptical_arc(const PathCurve& p, const ApproxOptions& o, double tol, double target, std::vector<CurveRecord>& out,
                     ApproxStats& stats) {
   const double sweep = std::abs(p.dtheta), stretch = p.ellipse.max_stretch();
   const detail::ConicProof frame(p.ellipse, p.centre, p.dtheta);
-  if (o.method == Method::Lines || o.method == Method::AngleLines) {
+  if (algorithm(o) == Algorithm::Lines || algorithm(o) == Algorithm::AngleLines) {
     long n = 0;
-    if (o.method == Method::Lines) {
+    if (algorithm(o) == Algorithm::Lines) {
       const double half = std::acos(std::max(-1.0, 1 - target / stretch));
       n = std::max(static_cast<long>(std::ceil(sweep / (2 * half))), static_cast<long>(std::ceil(sweep / kPi - 1e-12)));
     } else {
-      n = static_cast<long>(std::ceil(sweep / (o.angle_deg * kPi / 180)));
+      n = static_cast<long>(std::ceil(sweep / (o.baseline.angle_deg * kPi / 180)));
     }
     n = std::max(1L, std::min(n, 1L << 24));
     for (;;) {
       spend(n / 64);
       std::vector<CurveRecord> recs = chords(arc_points(p, n, false));
-      const double bound = o.method == Method::AngleLines ? kInf : prove_records(frame, recs);
-      if (bound <= tol || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+      const double bound = algorithm(o) == Algorithm::AngleLines ? kInf : prove_records(frame, recs);
+      if (bound <= tol || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
       n *= 2;
     }
   }
@@ -662,20 +762,20 @@ double certified_distance(const Cubic& c, const std::vector<CurveRecord>& chain,
 
 void approximate_cubic(const Cubic& c, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   if (c.p[0] == c.p[1] && c.p[1] == c.p[2] && c.p[2] == c.p[3]) return;
-  if (o.method == Method::SeedBiarc) return seed_biarcs(c, o.tolerance, 0, out, stats);
-  if (o.method != Method::AngleLines && collinear_cubic(c, o.tolerance, out, stats)) return;
+  if (algorithm(o) == Algorithm::SeedBiarc) return seed_biarcs(c, o.tolerance, 0, out, stats);
+  if (algorithm(o) != Algorithm::AngleLines && collinear_cubic(c, o.tolerance, out, stats)) return;
   std::vector<double> cuts{0.0};
   if (o.split_inflections)
     for (double t : split_parameters(c)) cuts.push_back(t);
   cuts.push_back(1.0);
   std::vector<Point> pts;
   for (double t : cuts) pts.push_back(t == 0 ? c.p[0] : t == 1 ? c.p[3] : c.eval(t));
-  if (o.method == Method::AngleLines) {
+  if (algorithm(o) == Algorithm::AngleLines) {
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-      angle_lines(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], o.angle_deg * kPi / 180, out, stats);
+      angle_lines(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], o.baseline.angle_deg * kPi / 180, out, stats);
     return;
   }
-  Fitter fitter(o.tolerance, target_for(o.tolerance, c.magnitude()), o.method == Method::Lines, stats);
+  Fitter fitter(o.tolerance, target_for(o.tolerance, c.magnitude()), algorithm(o) == Algorithm::Lines, stats);
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     greedy_span(c, cuts[i], cuts[i + 1], pts[i], pts[i + 1], fitter, out, stats);
   }
@@ -692,9 +792,9 @@ namespace {
 /// units in the last place per radius) and s + d is within the tolerance, that chord is emitted
 /// (nothing for a closed curve), with s + d as its proven bound. Certified methods only, and not
 /// for a biarc circle (emitted exactly).
-bool tiny_conic(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
-  if (o.method != Method::Biarc && o.method != Method::Lines) return false;
-  if (p.kind == CurveKind::Circle && o.method == Method::Biarc) return false;
+bool tiny_conic(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
+  if (algorithm(o) != Algorithm::Biarc && algorithm(o) != Algorithm::Lines) return false;
+  if (p.kind == CurveKind::Circle && algorithm(o) == Algorithm::Biarc) return false;
   const double coords = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
                                   std::abs(p.centre.x), std::abs(p.centre.y)});
   // s: the radius (it defines a circle), or the Frobenius norm of the ellipse's matrix, an upper
@@ -719,7 +819,7 @@ bool tiny_conic(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>
 
 }  // namespace
 
-void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
+void approximate_curve(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out, ApproxStats& stats) {
   ++stats.input[static_cast<std::size_t>(p.kind)];
   const double mag = std::max({std::abs(p.from.x), std::abs(p.from.y), std::abs(p.to.x), std::abs(p.to.y),
                                std::abs(p.centre.x) + p.radius, std::abs(p.centre.y) + p.radius});
@@ -741,17 +841,17 @@ void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<Curve
     case CurveKind::EllipticalArc:
       return elliptical_arc(p, o, o.tolerance, target, out, stats);
     case CurveKind::Circle: {
-      if (o.method == Method::Biarc || o.method == Method::SeedBiarc) {
+      if (algorithm(o) == Algorithm::Biarc || algorithm(o) == Algorithm::SeedBiarc) {
         out.push_back(CircleRecord{p.centre, p.radius});
         ++stats.circles;
         return;
       }
       // A polygon: n >= 3 chords of equal angle, proven like an arc of 2 pi.
       long n = 0;
-      if (o.method == Method::Lines) {
+      if (algorithm(o) == Algorithm::Lines) {
         n = static_cast<long>(std::ceil(2 * kPi / (2 * std::acos(std::max(-1.0, 1 - target / p.radius)))));
       } else {
-        n = static_cast<long>(std::ceil(360 / o.angle_deg));
+        n = static_cast<long>(std::ceil(360 / o.baseline.angle_deg));
       }
       n = std::max(3L, std::min(n, 1L << 24));
       const Point first{p.centre.x + p.radius, p.centre.y};
@@ -763,10 +863,10 @@ void approximate_piece(const Piece& p, const ApproxOptions& o, std::vector<Curve
         }
         pts.push_back(first);
         std::vector<CurveRecord> recs = chords(pts);
-        const double bound = o.method == Method::AngleLines
+        const double bound = algorithm(o) == Algorithm::AngleLines
                                  ? kInf
                                  : prove_records(detail::ConicProof(Affine::scale(p.radius, p.radius), p.centre, 2 * kPi), recs);
-        if (bound <= o.tolerance || o.method == Method::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
+        if (bound <= o.tolerance || algorithm(o) == Algorithm::AngleLines || n >= (1L << 24)) return emit(recs, bound, o, out, stats);
         spend(n / 64);
         n *= 2;
       }
@@ -781,7 +881,7 @@ double extent(const std::vector<Subpath>& subpaths) {
   double mag = 0;
   const auto grow = [&](Point q) { mag = std::max({mag, std::abs(q.x), std::abs(q.y)}); };
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces) {
+    for (const PathCurve& p : s.curves) {
       grow(p.from);
       grow(p.to);
       switch (p.kind) {
@@ -807,7 +907,7 @@ double extent(const std::vector<Subpath>& subpaths) {
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& o) {
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance))
     return Error{Error::Kind::Value, "tolerance must be a positive finite number", "", 0};
-  if (o.method == Method::AngleLines && !(o.angle_deg > 0 && o.angle_deg <= 180))
+  if (algorithm(o) == Algorithm::AngleLines && !(o.baseline.angle_deg > 0 && o.baseline.angle_deg <= 180))
     return Error{Error::Kind::Value, "angle must be in (0, 180] degrees", "", 0};
   const double mag = extent(subpaths);
   if (o.tolerance < 1e-10 * mag)
@@ -825,28 +925,28 @@ Result<std::vector<CurveRecord>> approximate_subpaths(const std::vector<Subpath>
   if (auto e = check_options(subpaths, o)) return *e;
   std::vector<CurveRecord> out;
   std::uint64_t total = 0, done = 0;  // input curves, for the progress
-  for (const Subpath& s : subpaths) total += s.pieces.size();
+  for (const Subpath& s : subpaths) total += s.curves.size();
   ProgressMeter meter(o.progress, "approx", total);
   for (const Subpath& s : subpaths)
-    for (const Piece& p : s.pieces) {
-      if (auto e = approximate_piece_limited(p, o, out, stats)) return *e;
+    for (const PathCurve& p : s.curves) {
+      if (auto e = approximate_curve_limited(p, o, out, stats)) return *e;
       meter.update(++done);
     }
   meter.finish();
   return out;
 }
 
-std::optional<Error> approximate_piece_limited(const Piece& p, const ApproxOptions& o, std::vector<CurveRecord>& out,
+std::optional<Error> approximate_curve_limited(const PathCurve& p, const ApproxOptions& o, std::vector<CurveRecord>& out,
                                                ApproxStats& stats) {
-  g_work_left = kWorkPerPiece;
+  g_work_left = kWorkPerCurve;
   g_work_active = true;
   std::optional<Error> err;
   try {
-    approximate_piece(p, o, out, stats);
+    approximate_curve(p, o, out, stats);
   } catch (const WorkLimit&) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "a curve (%s) needs more than %ld fits/spans at tolerance %g: too complex, raise the tolerance",
-                  curve_kind_name(p.kind), kWorkPerPiece, o.tolerance);
+                  curve_kind_name(p.kind), kWorkPerCurve, o.tolerance);
     err = Error{Error::Kind::Value, buf, "", 0};
   }
   g_work_active = false;

@@ -6,10 +6,9 @@
 //               Hausdorff distance between every input curve and its output chain is <= tolerance.
 //   Lines       everything -> line segments, same guarantee, near-minimal count (greedy longest
 //               certified segment).
-//   AngleLines  the seed study's rule: segments until the tangent turns by less than angle_deg per
-//               segment. No distance guarantee (measure it).
-//   SeedBiarc   the seed study's Algorithm 1 (error sampled at a few t, split at the worst one).
-//               No guarantee; kept to compare arc counts (Figure 2.8).
+//
+// The seed study's two rules without a guarantee, kept to compare against, are apart in
+// approx/baselines.hpp (ApproxOptions::baseline).
 //
 // Every chain starts at its curve's `from` and ends at its `to`, bit for bit, and consecutive
 // records share their joint as the same double point, so closed subpaths stay closed exactly.
@@ -18,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include <arcsweep/approx/baselines.hpp>
 #include <arcsweep/approx/geometry.hpp>
 #include <arcsweep/approx/path.hpp>
 #include <arcsweep/kernel/error.hpp>
@@ -26,19 +26,22 @@
 
 namespace arcsweep::approx {
 
-enum class Method { Biarc, Lines, AngleLines, SeedBiarc };
+/// The two certified approximations (see the top of this file).
+enum class Method { Biarc, Lines };
 
 struct ApproxOptions {
   Method method = Method::Biarc;
   /// Guaranteed two-sided Hausdorff bound, in document units (Biarc, Lines); the error target of
-  /// SeedBiarc. Must be > 0 and at least 1e-10 times the largest coordinate (double precision).
+  /// the SeedBiarc baseline. Must be > 0 and at least 1e-10 times the largest coordinate (double
+  /// precision).
   double tolerance = 0.1;
-  /// AngleLines: largest turn of the tangent along one segment, in degrees (the seed used 2).
-  double angle_deg = 2.0;
+  /// One of the seed study's rules instead of `method`, to compare against (baselines.hpp); none
+  /// by default.
+  baselines::Baseline baseline;
   /// Split cubics at inflections before fitting (the seed study's advice; off fits S-biarcs).
   bool split_inflections = true;
   /// Progress (kernel/progress.hpp) of approximate_scene and approximate_subpaths: one stage,
-  /// "approx", by input curve (path piece) done, over all paths; with approximate_scene's
+  /// "approx", by input curve (PathCurve) done, over all paths; with approximate_scene's
   /// `measure`, the measurement of each curve is part of it. Empty (the default): no reports.
   ProgressFn progress;
 };
@@ -65,24 +68,24 @@ struct ApproxStats {
   std::array<long, 6> input{};  ///< input curves by CurveKind
 };
 
-/// Appends the records approximating one piece of a subpath to `out`.
+/// Appends the records approximating one curve of a subpath to `out`.
 /// pre: options.tolerance > 0 (checked by approximate_subpaths).
-void approximate_piece(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+void approximate_curve(const PathCurve& curve, const ApproxOptions& options, std::vector<CurveRecord>& out,
                        ApproxStats& stats);
 
 /// A cubic alone (from c.p[0] to c.p[3]).
 void approximate_cubic(const Cubic& c, const ApproxOptions& options, std::vector<CurveRecord>& out,
                        ApproxStats& stats);
 
-/// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
 /// Work allowed per input curve (candidate fits, ellipse spans, 64 segments = 1) before the
 /// approximation gives up with an error instead of running unboundedly on pathological input.
-constexpr long kWorkPerPiece = 200000;
-/// approximate_piece under that budget: an Error when it is exhausted (out is then incomplete).
-std::optional<Error> approximate_piece_limited(const Piece& piece, const ApproxOptions& options, std::vector<CurveRecord>& out,
+constexpr long kWorkPerCurve = 200000;
+/// approximate_curve under that budget: an Error when it is exhausted (out is then incomplete).
+std::optional<Error> approximate_curve_limited(const PathCurve& curve, const ApproxOptions& options, std::vector<CurveRecord>& out,
                                                ApproxStats& stats);
 /// The largest coordinate magnitude the curves can reach (control points, circles, ellipses).
 double extent(const std::vector<Subpath>& subpaths);
+/// The checks of approximate_subpaths alone: nullopt if the options suit these subpaths.
 std::optional<Error> check_options(const std::vector<Subpath>& subpaths, const ApproxOptions& options);
 
 /// All subpaths of one path, in order; checks the tolerance against the coordinates' magnitude.
