@@ -29,7 +29,7 @@ bool same_support(const Arrangement& a, std::uint32_t e1, std::uint32_t e2) {
   if (p.is_arc() != q.is_arc()) return false;
   if (!p.is_arc()) return cross_sign(p.a(), p.b(), q.a(), q.b()) == Sign::Zero;
   // (The kernel's test of two circle halves; it reads no points for circles.)
-  return arcsweep::same_support(Point{}, Point{}, p.circle(), p.upper(), Point{}, Point{}, q.circle(), q.upper());
+  return arcsweep::same_circle_half(*p.circle(), p.upper(), *q.circle(), q.upper());
 }
 
 // Whether two points have the same x, exactly (two double points, most vertices of flattened

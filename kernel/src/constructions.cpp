@@ -741,19 +741,6 @@ std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const
   return RootPoint(x, Rational(0), c.cy(), Rational(upper ? 1 : -1), h2);
 }
 
-bool same_support(Point a1, Point b1, const Circle* circle1, bool upper1, Point a2, Point b2, const Circle* circle2,
-                  bool upper2) {
-  if (!circle1 != !circle2) return false;
-  if (!circle1) return orientation(a1, b1, a2) == Collinear && orientation(a1, b1, b2) == Collinear;
-  return upper1 == upper2 && (circle1 == circle2 || *circle1 == *circle2);
-}
-
-bool same_support(const XCurve& c1, const XCurve& c2) {
-  const auto circle = [](const XCurve& c) { return c.is_arc() ? &c.circle() : nullptr; };
-  return same_support(c1.line_a(), c1.line_b(), circle(c1), c1.is_arc() && c1.is_upper(), c2.line_a(), c2.line_b(),
-                      circle(c2), c2.is_arc() && c2.is_upper());
-}
-
 namespace {
 
 // Common part of two pieces of one support: [max(left), min(right)] in xy order.
@@ -951,10 +938,11 @@ bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common
 }  // namespace
 
 namespace {
-// Two segment pieces; common is an end they visibly share, if any; out->points is empty.
-// on_pieces: also test that a crossing lies on the pieces (not only on their input segments).
-void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out,
-                        bool on_pieces) {
+// Two segment pieces, common an end they visibly share (if any), out->points empty: the common
+// point or the overlap of their input segments (line_a() - line_b()), as intersect_input_segments
+// defines it. Returns true when out->points holds a crossing of the input segments, which may lie
+// off the pieces themselves; false when out holds the pieces' own overlap or shared end, or nothing.
+bool input_segments_meet(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
   // The points defining each line against the other line, exactly (the filter nearly always
   // decides): both on it -> one line (overlap); both strictly on one side -> the segment through
   // them, and so the piece, misses the other line: no common point, and no lazy point built.
@@ -964,109 +952,100 @@ void intersect_segments(const XCurve& c1, const XCurve& c2, const RootPoint* com
   const Orientation o2 = orientation(a1, b1, b2);
   if (o1 == Collinear && o2 == Collinear) {
     *out = overlap_of(c1, c2);
-    return;
+    return false;
   }
   if (common) {
     out->points.push_back({*common, 1});
+    return false;
+  }
+  if (o1 == o2) return false;
+  if (orientation(a2, b2, a1) == orientation(a2, b2, b1)) return false;
+  // The four orientations put the crossing on both input segments.
+  RootPoint p;
+  if (!intersect_lines_of(a1, b1, a2, b2, &c1, &c2, &p)) return false;
+  out->points.push_back({std::move(p), 1});
+  return true;
+}
+
+// Two arcs of different circles that share the double end common (consecutive arcs of a path):
+// their circles meet there and at its mirror image, the same point at a G1 joint (mirror_crossing).
+// out->points empty.
+void arcs_meeting_at_end(const XCurve& c1, const XCurve& c2, const RootPoint& common, XIntersection* out) {
+  const Point p = common.to_point();
+  RootPoint q;
+  bool tangent = false;
+  mirror_crossing(c1.circle_ptr(), c2.circle_ptr(), p, &tangent, &q);
+  if (tangent) {
+    out->points.push_back({common, 2});
     return;
   }
-  if (o1 == o2) return;
-  if (orientation(a2, b2, a1) == orientation(a2, b2, b1)) return;
-  RootPoint p;
-  // The four orientations put the crossing on both input segments (line_a - line_b).
-  if (intersect_lines_of(a1, b1, a2, b2, &c1, &c2, &p) &&
-      (!on_pieces || (on_piece(p, c1) && on_piece(p, c2))))
-    out->points.push_back({std::move(p), 1});
+  const bool q_on_both = on_piece(q, c1) && on_piece(q, c2);
+  if (q_on_both && compare_xy(q, common) == Comparison::Smaller) out->points.push_back({q, 1});
+  out->points.push_back({common, 1});
+  if (q_on_both && compare_xy(q, common) == Comparison::Larger) out->points.push_back({std::move(q), 1});
 }
 
-// The same into *out, cleared first (its storage stays: no allocation); y_ranges_apart
-// (constructions.hpp) first.
-void intersect_segments_into(const XCurve& c1, const XCurve& c2, XIntersection* out, bool on_pieces) {
-  out->points.clear();
-  out->overlap = false;
-  if (y_ranges_apart(c1, c2)) return;
-  intersect_segments(c1, c2, shared_end(c1, c2), out, on_pieces);
+// A segment and an arc, or two arcs of different circles, where the candidates could not decide
+// (curve_crossings): the general construction of their supports, and the points on both pieces.
+void general_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common, XIntersection* out) {
+  if (c1.is_arc() && c2.is_arc()) {
+    CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
+    keep_on_both(ci.points, c1, c2, common, out);
+    return;
+  }
+  const XCurve& s = c1.is_segment() ? c1 : c2;
+  const XCurve& a = c1.is_segment() ? c2 : c1;
+  std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
+  keep_on_both(pts, c1, c2, common, out);
 }
-}  // namespace
-
-namespace {
-XIntersection intersect_curves(const XCurve& c1, const XCurve& c2, bool candidates_failed);
 }  // namespace
 
 void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
-  if (!c1.is_segment() || !c2.is_segment()) {
-    // A segment and an arc, or two arcs on different circles without a shared double end (the
-    // common cases): into out's storage.
-    const bool arcs = c1.is_arc() && c2.is_arc();
-    if (!arcs || (c1.circle_ptr() != c2.circle_ptr() && !(c1.circle() == c2.circle()))) {
-      const RootPoint* common = shared_end(c1, c2);
-      if (!arcs || !(common && common->is_double())) {
-        out->points.clear();
-        out->overlap = false;
-        if (curve_crossings(c1, c2, common, out)) return;
-        *out = intersect_curves(c1, c2, /*candidates_failed=*/true);  // (not tried twice)
-        return;
-      }
-    }
-    *out = intersect(c1, c2);
+  out->points.clear();  // (its storage stays: no allocation)
+  out->overlap = false;
+  if (c1.is_segment() && c2.is_segment()) {
+    if (y_ranges_apart(c1, c2)) return;
+    // A crossing of the input segments counts where it lies on both pieces.
+    if (input_segments_meet(c1, c2, shared_end(c1, c2), out) &&
+        !(on_piece(out->points[0].point, c1) && on_piece(out->points[0].point, c2)))
+      out->points.clear();
     return;
-  }
-  intersect_segments_into(c1, c2, out, /*on_pieces=*/true);
-}
-
-void detail::intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out) {
-  assert(c1.is_segment() && c2.is_segment());
-  intersect_segments(c1, c2, shared_end(c1, c2), out, /*on_pieces=*/false);
-}
-
-XIntersection intersect(const XCurve& c1, const XCurve& c2) { return intersect_curves(c1, c2, /*candidates_failed=*/false); }
-
-namespace {
-// intersect(c1, c2); candidates_failed: curve_crossings already ran on this pair and could not
-// decide (the reusing overload), so it is not run again.
-XIntersection intersect_curves(const XCurve& c1, const XCurve& c2, bool candidates_failed) {
-  XIntersection out;
-  if (c1.is_segment() && c2.is_segment()) {  // the same path as the reusing overload
-    intersect_segments_into(c1, c2, &out, /*on_pieces=*/true);
-    return out;
   }
   // Curves that share an end meet there; report that very point (not a computed copy of it, which
   // would need exact arithmetic to be recognised).
   const RootPoint* common = shared_end(c1, c2);
-  if (c1.is_segment() != c2.is_segment()) {
-    if (!candidates_failed && curve_crossings(c1, c2, common, &out)) return out;
-    const XCurve& s = c1.is_segment() ? c1 : c2;
-    const XCurve& a = c1.is_segment() ? c2 : c1;
-    std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
-    keep_on_both(pts, c1, c2, common, &out);
-    return out;
-  }
-  if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
-    return c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
-  }
-  if (common && common->is_double()) {
-    // Arcs that share an end (consecutive arcs of a path): their circles meet there and at its
-    // mirror image, the same point at a G1 joint (mirror_crossing).
-    const Point p = common->to_point();
-    RootPoint q;
-    bool tangent = false;
-    mirror_crossing(c1.circle_ptr(), c2.circle_ptr(), p, &tangent, &q);
-    if (tangent) {
-      out.points.push_back({*common, 2});
-      return out;
+  if (c1.is_arc() && c2.is_arc()) {
+    if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
+      *out = c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
+      return;
     }
-    const bool q_on_both = on_piece(q, c1) && on_piece(q, c2);
-    if (q_on_both && compare_xy(q, *common) == Comparison::Smaller) out.points.push_back({q, 1});
-    out.points.push_back({*common, 1});
-    if (q_on_both && compare_xy(q, *common) == Comparison::Larger) out.points.push_back({std::move(q), 1});
-    return out;
+    if (common && common->is_double()) {
+      arcs_meeting_at_end(c1, c2, *common, out);
+      return;
+    }
   }
-  if (!candidates_failed && curve_crossings(c1, c2, common, &out)) return out;
-  CircleIntersection ci = intersect(c1.circle_ptr(), c2.circle_ptr());
-  keep_on_both(ci.points, c1, c2, common, &out);
-  return out;
+  // A segment and an arc, or two arcs of different circles (the common cases): the candidates,
+  // else the general construction.
+  if (curve_crossings(c1, c2, common, out)) return;
+  general_crossings(c1, c2, common, out);
 }
-}  // namespace
+
+void detail::intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  assert(c1.is_segment() && c2.is_segment());
+  input_segments_meet(c1, c2, shared_end(c1, c2), out);
+}
+
+bool same_support(const XCurve& c1, const XCurve& c2) {
+  if (c1.is_arc() != c2.is_arc()) return false;
+  if (c1.is_arc()) return same_circle_half(c1.circle(), c1.is_upper(), c2.circle(), c2.is_upper());
+  const auto [a1, b1] = c1.line_points();
+  const auto [a2, b2] = c2.line_points();
+  return orientation(a1, b1, a2) == Collinear && orientation(a1, b1, b2) == Collinear;
+}
+
+bool same_circle_half(const Circle& c1, bool upper1, const Circle& c2, bool upper2) {
+  return upper1 == upper2 && (&c1 == &c2 || c1 == c2);
+}
 
 // ---- x-monotone subdivision ----------------------------------------------------------------------
 

@@ -1,9 +1,11 @@
 #pragma once
+// Exact predicates on points (orientation, comparisons of coordinates). Each one first evaluates
+// certified floating-point filters (a static error bound, interval arithmetic: kernel/interval.hpp)
+// and runs the exact stage only when they cannot decide; filter_stats() counts both. Every answer
+// is exact for the exact inputs. The predicates on curves are in curve_ops.hpp (included below).
 #include <cmath>
 #include <optional>
-// Exact predicates. Each one first evaluates a certified floating-point filter (a static error
-// bound or interval arithmetic, kernel/interval.hpp) and runs the exact GMP stage only when the
-// filter cannot decide; filter_stats() counts both. Every answer is exact for the exact inputs.
+
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/sign.hpp>
@@ -69,39 +71,8 @@ Comparison compare_y_to_centre(const RootPoint& p, const Circle& c);
 Comparison compare_x_to_centre(const RootPoint& p, const Circle& c);
 inline bool equal(const RootPoint& p, const RootPoint& q) { return compare_xy(p, q) == Comparison::Equal; }
 
-/// Position of p relative to the x-monotone curve c: Smaller (p below), Equal (p on c), Larger
-/// (p above). For a vertical segment: Equal when p is within its y-range, else below/above it.
-/// pre: left.x <= p.x <= right.x.
-/// A double point against a non-vertical segment (most of a segment sweep's status-line searches)
-/// is decided inline by the static filter, counted as the other cases are counted; the rest out of
-/// line (detail::compare_y_at_x_general).
-namespace detail {
-Comparison compare_y_at_x_general(const RootPoint& p, const XCurve& c);
-}  // namespace detail
-inline Comparison compare_y_at_x(const RootPoint& p, const XCurve& c) {
-  if (p.is_double() && c.is_segment() && !c.is_vertical() && !force_exact()) {
-    // p above the line through a and b (a left of b) is a left turn a -> b -> p.
-    const XCurve::LinePoints l = c.line_points();
-    if (const std::optional<Orientation> o = detail::orientation_filter(l.a, l.b, p.to_point())) {
-      ++filter_stats(Predicate::CompareYAtX).calls;
-      return to_comparison(*o);
-    }
-  }
-  return detail::compare_y_at_x_general(p, c);
-}
-
-/// Order of c1 and c2 just to the right of p: Smaller when c1 is below c2, Equal when they overlap
-/// there. Tangent curves are ordered by curvature. A vertical segment going up from p is above every
-/// other curve (the xy order is the sweep rotated by an infinitesimal angle).
-/// pre: p lies on both curves and p < right end of each (xy order).
-Comparison compare_y_right_of(const XCurve& c1, const XCurve& c2, const RootPoint& p);
-
-/// Order of c1 and c2 just to the left of p: Smaller when c1 is below c2. A vertical segment coming
-/// up to p from below is below every other curve.
-/// pre: p lies on both curves and p > left end of each (xy order).
-Comparison compare_y_left_of(const XCurve& c1, const XCurve& c2, const RootPoint& p);
-
-/// Whether p lies on c (within its x-range and on it). Convenience over compare_y_at_x.
-bool on_curve(const RootPoint& p, const XCurve& c);
-
 }  // namespace arcsweep
+
+// The operations on x-monotone curves (compare_y_at_x, compare_y_right_of, ...), which this header
+// declared before curve_ops.hpp existed: including it still declares them.
+#include <arcsweep/kernel/curve_ops.hpp>
