@@ -14,7 +14,7 @@
 #include <arcsweep/kernel/stats.hpp>
 
 #include "ball.hpp"
-#include "cross_bound.hpp"
+#include <arcsweep/kernel/cross_bound.hpp>
 #include "crossing_bounds.hpp"
 #include "dyadic.hpp"
 #include "tighter.hpp"

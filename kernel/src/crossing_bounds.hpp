@@ -5,12 +5,12 @@
 //
 // The crossing X = a + L (b - a), L = N / D, N = (c - a) x (d - c), D = (b - a) x (d - c), of the
 // lines through a, b and c, d, evaluated once in T, with a forward error bound instead of
-// interval arithmetic (about a tenth of the work, and a tighter enclosure). u = 2^-53; every
+// interval arithmetic (less work, and a tighter enclosure). u = 2^-53; every
 // operation is fl(s) = s (1 + e), |e| <= u, because the guards below keep every nonzero
 // intermediate within 2^-900 .. 2^700 (no underflow, no overflow).
 //  * A difference ux = fl(bx - ax) is within 1.01u |ux| of the exact one (zero exactly when the
 //    exact one is). d = fl(D) is within Ed = 5u (|t1| + |t2|) of D for its two rounded products t
-//    (cross_bound.hpp), and n likewise within En of N.
+//    (kCrossBound, cross_bound.hpp), and n likewise within En of N.
 //  * |d| > 2 Ed: D has d's sign and |D| >= |d| - Ed. Then |n/d - N/D| <= (|n/d| Ed + En) / (|d| - Ed),
 //    and l = fl(n/d) is within 1.01u |l| of n/d: |l - L| <= El.
 //  * x = fl(ax + fl(l ux)) is within 1.01u |x| + 1.01u |l ux| + El |ux| + (|l| + El) 1.01u |ux| of X.
@@ -24,19 +24,19 @@
 
 #include <arcsweep/kernel/point.hpp>
 
-#include "cross_bound.hpp"
+#include <arcsweep/kernel/cross_bound.hpp>
 
 namespace arcsweep::detail {
 
 // The same derivation holds in any binary precision T with unit roundoff u (half its machine epsilon): double
-// for the first enclosure; x87 long double (u = 2^-64, about 2000 times tighter) for the second
+// for the first enclosure; x87 long double (u = 2^-64, 2^11 times smaller) for the second
 // stage (tighter_crossing). Bounds [x0, x1] x [y0, y1] in T.
 template <class T>
 bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T* y1) {
   // Certified error bound, not a tolerance: u is T's unit roundoff (the derivation above). kMax
   // and kMin are range guards that keep every intermediate far from overflow and underflow, where
   // the derivation holds; outside them the interval code decides.
-  constexpr T u = std::numeric_limits<T>::epsilon() / 2;  // certified bound, not a tolerance: T's unit roundoff
+  constexpr T u = kUnitRoundoff<T>;  // certified: T's unit roundoff (cross_bound.hpp)
   constexpr T kMax = 0x1p200, kMin = 0x1p-200;             // range guards of the derivation, not tolerances
   const auto small = [&](double v) { return std::fabs(v) <= kMax; };  // false for NaN too
   if (!(small(a.x) && small(a.y) && small(b.x) && small(b.y) && small(c.x) && small(c.y) && small(d.x) && small(d.y)))
@@ -72,6 +72,5 @@ bool crossing_bounds(Point a, Point b, Point c, Point d, T* x0, T* x1, T* y0, T*
   coordinate(a.y, uy, y0, y1);
   return true;
 }
-
 
 }  // namespace arcsweep::detail

@@ -11,7 +11,7 @@
 #include <arcsweep/kernel/stats.hpp>
 
 #include "ball.hpp"
-#include "cross_bound.hpp"
+#include <arcsweep/kernel/cross_bound.hpp>
 #include "dyadic.hpp"
 #include "tighter.hpp"
 
@@ -136,15 +136,10 @@ DirExact direction_exact(const XCurve& c, const RootPoint::Exact& p, bool right)
 }
 
 // The sign of (b1 - a1) x (b2 - a2) when the rounded determinant is farther from zero than its
-// error bound (cross_bound.hpp). A product that underflowed is off by at most 2^-1075, far below
-// the bound once |t1| + |t2| >= 2^-960.
+// proven error bound (kCrossBound, cross_bound.hpp); nullopt otherwise.
 std::optional<Sign> cross_sign_filter(Point a1, Point b1, Point a2, Point b2) {
   const detail::CrossBound c = detail::cross_bound(a1, b1, a2, b2);
-  const double sum = std::fabs(c.t1) + std::fabs(c.t2);
-  if (!(sum >= 0x1p-960) || !std::isfinite(sum)) return std::nullopt;
-  if (c.d > c.err) return Sign::Positive;
-  if (-c.d > c.err) return Sign::Negative;
-  return std::nullopt;
+  return detail::certain_sign(c.t1, c.t2, c.d, detail::kCrossBound<double>);
 }
 
 // Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.

@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-#include "cross_bound.hpp"
+#include <arcsweep/kernel/cross_bound.hpp>
 #include "crossing_bounds.hpp"
 
 namespace arcsweep::detail {
@@ -33,18 +33,15 @@ bool long_double_precise() {
 std::optional<Sign> orientation_box(Point a, Point b, const RootPoint::TightBox& c) {
   if (!long_double_precise()) return std::nullopt;
   // (b - a) x (q - a) is linear in q, so over the box its sign is the sign shared by the corners,
-  // if they share one. Each corner is exact in long double; cross_bound's bound holds for its
-  // evaluation there. Below 2^-960 (range guard: products that may have underflowed) nothing is
-  // claimed.
+  // if they share one. Each corner is exact in long double; kCrossBound holds for its evaluation
+  // there (cross_bound.hpp).
   using T = long double;
   std::optional<Sign> s;
   for (const T qx : {c.x0, c.x1})
     for (const T qy : {c.y0, c.y1}) {
       const CrossBoundOf<T> k = cross_bound_of<T>(T(b.x) - T(a.x), T(b.y) - T(a.y), qx - T(a.x), qy - T(a.y));
-      const T sum = std::fabs(k.t1) + std::fabs(k.t2);
-      if (!(sum >= 0x1p-960L) || !std::isfinite(sum)) return std::nullopt;
-      const Sign corner = k.d > k.err ? Sign::Positive : (-k.d > k.err ? Sign::Negative : Sign::Zero);
-      if (corner == Sign::Zero || (s && *s != corner)) return std::nullopt;
+      const std::optional<Sign> corner = certain_sign(k.t1, k.t2, k.d, kCrossBound<T>);
+      if (!corner || (s && *s != *corner)) return std::nullopt;
       s = corner;
     }
   return s;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include <arcsweep/kernel/cross_bound.hpp>
 #include <arcsweep/kernel/point.hpp>
 #include <arcsweep/kernel/root_point.hpp>
 #include <arcsweep/kernel/sign.hpp>
@@ -15,23 +16,14 @@
 namespace arcsweep {
 
 namespace detail {
-// Shewchuk's static filter for orient2d: the sign of (a - c) x (b - c) when the rounded determinant
-// is farther from zero than its error bound (ccwerrboundA = (3 + 16u)u, u = 2^-53), valid while
-// nothing underflows or overflows (checked); nullopt otherwise.
+// The first stage of orientation (Shewchuk's orient2d filter): the sign of (a - c) x (b - c) when
+// the rounded determinant is farther from zero than Shewchuk's proven error bound
+// (kOrient2dBound, cross_bound.hpp), where that holds (checked); nullopt otherwise.
 inline std::optional<Orientation> orientation_filter(Point a, Point b, Point c) {
   if (a == b || b == c || c == a) return Collinear;  // exact: two points coincide
   const double detleft = (a.x - c.x) * (b.y - c.y);
   const double detright = (a.y - c.y) * (b.x - c.x);
-  const double det = detleft - detright;
-  const double detsum = std::fabs(detleft) + std::fabs(detright);
-  constexpr double kUnit = 0x1p-53;
-  constexpr double kCcwErrBoundA = (3.0 + 16.0 * kUnit) * kUnit;  // error bound, not an epsilon
-  if (std::isfinite(detsum) && detsum >= 0x1p-960) {
-    const double errbound = kCcwErrBoundA * detsum;
-    if (det > errbound) return LeftTurn;
-    if (-det > errbound) return RightTurn;
-  }
-  return std::nullopt;
+  return certain_sign(detleft, detright, detleft - detright, kOrient2dBound<double>);
 }
 }  // namespace detail
 
