@@ -22,11 +22,11 @@ namespace {
 struct Q2 {
   Rational a, b;
 };
-Q2 operator+(const Q2& u, const Q2& v) { return {u.a + v.a, u.b + v.b}; }
-Q2 operator-(const Q2& u, const Q2& v) { return {u.a - v.a, u.b - v.b}; }
-Q2 operator-(const Q2& u) { return {-u.a, -u.b}; }
-Q2 mul(const Q2& u, const Q2& v, const Rational& c) { return {u.a * v.a + u.b * v.b * c, u.a * v.b + u.b * v.a}; }
-Sign sign(const Q2& u, const Rational& c) { return sign_one_root(u.a, u.b, c); }
+Q2 operator+(const Q2& x, const Q2& y) { return {x.a + y.a, x.b + y.b}; }
+Q2 operator-(const Q2& x, const Q2& y) { return {x.a - y.a, x.b - y.b}; }
+Q2 operator-(const Q2& x) { return {-x.a, -x.b}; }
+Q2 mul(const Q2& x, const Q2& y, const Rational& c) { return {x.a * y.a + x.b * y.b * c, x.a * y.b + x.b * y.a}; }
+Sign sign(const Q2& x, const Rational& c) { return sign_one_root(x.a, x.b, c); }
 
 // Records one evaluation; returns true when the floating-point stage may be used.
 bool count_call(Predicate p) {
@@ -41,8 +41,8 @@ void count_exact(Predicate p) { ++filter_stats(p).exact; }
 // crossing next to it) are told apart there, without GMP.
 // The second stage is skipped for a lazy point whose exact value is already known: it has been
 // through an exact stage, so it is degenerate (equal to another point, on another curve), where no
-// bound can decide, and its exact comparisons are cheap now. (Without this, the 17 M exact stages
-// of the 10k grid segments each paid for long double bounds first: +60 % build time.)
+// bound can decide, and its exact comparisons are cheap now. (Without this skip, inputs with many
+// degenerate points, such as segments on a grid, paid for the bounds before each exact stage.)
 bool known_exactly(const RootPoint& p) { return !p.is_double() && p.has_exact(); }
 
 struct Enclosure {
@@ -80,8 +80,8 @@ Comparison cmp_of(Sign s) { return to_comparison(s); }
 // The tangent direction of an x-monotone curve leaving p to the right (or to the left, mirrored in
 // x so that both cases compare the same way): its x component is >= 0.
 
-// In Interval, or (the first stage, when an arc is among two curves) in balls (ball.hpp): the
-// formula once on midpoints, about a third of the interval work.
+// In Interval, or (the stage before it, when an arc is among two curves) in balls (ball.hpp): the
+// formula once on midpoints, less work than intervals.
 template <class T>
 struct DirApprox {
   T dx, dy;
@@ -142,39 +142,47 @@ std::optional<Sign> cross_sign_filter(Point a1, Point b1, Point a2, Point b2) {
   return detail::certain_sign(c.t1, c.t2, c.d, detail::kCrossBound<double>);
 }
 
-// Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
-Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
-  constexpr Predicate kPred = Predicate::CompareYNear;
-  std::optional<Sign> cross_sign;
-  if (count_call(kPred)) {
-    // Two segments: their directions are differences of doubles (no enclosure of p needed).
-    if (c1.is_segment() && c2.is_segment()) {
-      const XCurve::LinePoints l1 = c1.line_points(), l2 = c2.line_points();
-      if (const std::optional<Sign> s = cross_sign_filter(l1.a, l1.b, l2.a, l2.b))
-        return (right ? *s : -*s) == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
-    }
-    {
-      const auto b1 = direction_approx<detail::Ball>(c1, p, right), b2 = direction_approx<detail::Ball>(c2, p, right);
-      const detail::Ball cross = b1.dx * b2.dy - b1.dy * b2.dx;  // (NaN decides nothing)
-      if (detail::surely_positive(cross)) return Comparison::Smaller;
-      if (detail::surely_negative(cross)) return Comparison::Larger;
-    }
-    // Undecided (or not finite) in balls: intervals, and the rules below.
-    const auto d1 = direction_approx<Interval>(c1, p, right), d2 = direction_approx<Interval>(c2, p, right);
-    cross_sign = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
-    if (cross_sign && *cross_sign == Sign::Zero) cross_sign.reset();  // a tie: decide exactly
-    if (!cross_sign) {
-      // Both directions have x components >= 0, so when one certainly goes up and the other
-      // down, the one going up is above (the exact stages agree: a negative cross product, or
-      // opposite vertical tangents). The two halves of a circle leaving its leftmost point do.
-      const std::optional<Sign> s1 = d1.dy.sign(), s2 = d2.dy.sign();
-      if (s1 && s2 && *s1 != Sign::Zero && *s2 != Sign::Zero && *s1 != *s2)
-        return *s1 == Sign::Positive ? Comparison::Larger : Comparison::Smaller;
-    }
-  }
-  if (cross_sign) return *cross_sign == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+// ---- order of two curves next to a common point: one function per filter stage ----------------------
+// order_near runs them in turn; each answers Smaller when c1 is below c2 next to p (right of it, or
+// left of it mirrored in x), or nullopt when it cannot tell:
+//   1. order_near_static: two segments, the cross product of their directions (differences of
+//      doubles) with its static bound;
+//   2. order_near_ball: the directions in balls (the formula once, on midpoints);
+//   3. order_near_interval: the directions in intervals, and the rule of opposite vertical directions;
+//   4. order_near_exact: the exact stage (integers for two segments, Q(sqrt(c)) otherwise), which
+//      always answers.
 
-  count_exact(kPred);
+Comparison below_if_positive(Sign cross) { return cross == Sign::Positive ? Comparison::Smaller : Comparison::Larger; }
+
+std::optional<Comparison> order_near_static(const XCurve& c1, const XCurve& c2, bool right) {
+  if (!c1.is_segment() || !c2.is_segment()) return std::nullopt;
+  const XCurve::LinePoints l1 = c1.line_points(), l2 = c2.line_points();
+  if (const std::optional<Sign> s = cross_sign_filter(l1.a, l1.b, l2.a, l2.b)) return below_if_positive(right ? *s : -*s);
+  return std::nullopt;
+}
+
+std::optional<Comparison> order_near_ball(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
+  const auto b1 = direction_approx<detail::Ball>(c1, p, right), b2 = direction_approx<detail::Ball>(c2, p, right);
+  const detail::Ball cross = b1.dx * b2.dy - b1.dy * b2.dx;  // (NaN decides nothing)
+  if (detail::surely_positive(cross)) return Comparison::Smaller;
+  if (detail::surely_negative(cross)) return Comparison::Larger;
+  return std::nullopt;
+}
+
+std::optional<Comparison> order_near_interval(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
+  const auto d1 = direction_approx<Interval>(c1, p, right), d2 = direction_approx<Interval>(c2, p, right);
+  const std::optional<Sign> cross = (d1.dx * d2.dy - d1.dy * d2.dx).sign();
+  if (cross && *cross != Sign::Zero) return below_if_positive(*cross);  // (a tie: decided exactly)
+  // Both directions have x components >= 0, so when one certainly goes up and the other down, the
+  // one going up is above (the exact stage agrees: a negative cross product, or opposite vertical
+  // tangents). The two halves of a circle leaving its leftmost point do.
+  const std::optional<Sign> s1 = d1.dy.sign(), s2 = d2.dy.sign();
+  if (s1 && s2 && *s1 != Sign::Zero && *s2 != Sign::Zero && *s1 != *s2)
+    return *s1 == Sign::Positive ? Comparison::Larger : Comparison::Smaller;
+  return std::nullopt;
+}
+
+Comparison order_near_exact(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
   if (c1.is_segment() && c2.is_segment()) {
     // Two segments: their directions are differences of doubles, so p's exact value is not
     // needed. Going left mirrors both in x, which flips the sign. Parallel segments leaving p the
@@ -182,12 +190,12 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
     const Sign s = cross_sign_exact(c1.line_a(), c1.line_b(), c2.line_a(), c2.line_b());
     const Sign cr = right ? s : -s;
     if (cr == Sign::Zero) return Comparison::Equal;
-    return cr == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+    return below_if_positive(cr);
   }
   const RootPoint::Exact e = p.exact();
   const DirExact d1 = direction_exact(c1, e, right), d2 = direction_exact(c2, e, right);
   const Sign cr = sign(mul(d1.dx, d2.dy, e.c) - mul(d1.dy, d2.dx, e.c), e.c);
-  if (cr != Sign::Zero) return cr == Sign::Positive ? Comparison::Smaller : Comparison::Larger;
+  if (cr != Sign::Zero) return below_if_positive(cr);
   // Parallel tangents: the same direction, or opposite (one straight up, one straight down).
   const Sign dot = sign(mul(d1.dx, d2.dx, e.c) + mul(d1.dy, d2.dy, e.c), e.c);
   if (dot == Sign::Negative) return cmp_of(sign(d1.dy, e.c));  // c1 goes up: c1 above
@@ -202,6 +210,18 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   return c1_above ? Comparison::Larger : Comparison::Smaller;
 }
 
+// Order of two curves near p given their (mirrored) directions: Smaller when c1 is below c2.
+Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bool right) {
+  constexpr Predicate kPred = Predicate::CompareYNear;
+  if (count_call(kPred)) {
+    if (const auto r = order_near_static(c1, c2, right)) return *r;
+    if (const auto r = order_near_ball(c1, c2, p, right)) return *r;
+    if (const auto r = order_near_interval(c1, c2, p, right)) return *r;
+  }
+  count_exact(kPred);
+  return order_near_exact(c1, c2, p, right);
+}
+
 // Exact comparison of one coordinate, without copying GMP numbers when both are rational (the
 // common case among exact comparisons: equal points built in different ways).
 [[gnu::noinline]] Comparison compare_exact(const RootPoint& p, const RootPoint& q, bool x) {
@@ -213,8 +233,8 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
   if (!p.is_double() && !q.is_double()) return to_comparison(sign_of(cmp(coordinate(p), coordinate(q))));
   const bool p_double = p.is_double();
   if (p_double && q.is_double()) {  // (when the filter is skipped: tests)
-    const double u = x ? p.x_approx().lo() : p.y_approx().lo(), w = x ? q.x_approx().lo() : q.y_approx().lo();
-    return u < w ? Comparison::Smaller : (w < u ? Comparison::Larger : Comparison::Equal);
+    const double pv = x ? p.x_approx().lo() : p.y_approx().lo(), qv = x ? q.x_approx().lo() : q.y_approx().lo();
+    return pv < qv ? Comparison::Smaller : (qv < pv ? Comparison::Larger : Comparison::Equal);
   }
   const RootPoint& d = p_double ? p : q;
   const int c = dyadic::compare_to_double(coordinate(p_double ? q : p), x ? d.x_approx().lo() : d.y_approx().lo());
@@ -235,7 +255,7 @@ Comparison order_near(const XCurve& c1, const XCurve& c2, const RootPoint& p, bo
 
 // ---- orientation ---------------------------------------------------------------------------------
 
-using detail::orientation_filter;  // (predicates.hpp: the inline compare_y_at_x uses it too)
+using detail::orientation_filter;  // (predicates.hpp: the inline compare_y_at_x, curve_ops.hpp, uses it too)
 
 Orientation orientation(Point a, Point b, Point c) {
   constexpr Predicate kPred = Predicate::Orientation;
@@ -382,20 +402,32 @@ Comparison compare_xy(const RootPoint& p, const RootPoint& q) {
 
 namespace {
 
-// The filters of compare_y_at_x for a point that is not a double pair, and their second stages.
-[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_segment_filter(const Interval& px, const Interval& py,
-                                                                             bool is_double, Point a, Point b) {
-  if (!is_double) {
-    // (b - a) x (p - a) is linear in p, so over p's enclosure it is least at one corner (lowest y;
-    // largest x when the line rises, else smallest) and greatest at the opposite one: the filter
-    // at those two double corners decides without interval products.
-    const bool rises = b.y > a.y;
-    if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
-    if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
-  }
+// The filter stages of compare_y_at_x against a segment, for a point given by its enclosure (the
+// point's own, or the narrower one of the second stage), and the stage after them.
+// The static filter at two corners: (b - a) x (p - a) is linear in p, so over p's enclosure it is
+// least at one corner (lowest y; largest x when the line rises, else smallest) and greatest at the
+// opposite one: the filter at those two double corners decides without interval products.
+[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_segment_corners(const Interval& px, const Interval& py,
+                                                                              Point a, Point b) {
+  const bool rises = b.y > a.y;
+  if (orientation_filter(a, b, {rises ? px.hi() : px.lo(), py.lo()}) == LeftTurn) return cmp_of(LeftTurn);
+  if (orientation_filter(a, b, {rises ? px.lo() : px.hi(), py.hi()}) == RightTurn) return cmp_of(RightTurn);
+  return std::nullopt;
+}
+// The determinant over intervals.
+[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_segment_interval(const Interval& px, const Interval& py,
+                                                                               Point a, Point b) {
   const Interval v = (Interval(b.x) - Interval(a.x)) * (py - Interval(a.y)) - (Interval(b.y) - Interval(a.y)) * (px - Interval(a.x));
   if (auto s = v.sign()) return cmp_of(*s);  // certified enclosure: even a zero is exact
   return std::nullopt;
+}
+// The two in turn. A double point skips the corners: the inline compare_y_at_x ran the static
+// filter on it already.
+[[gnu::always_inline]] inline std::optional<Comparison> y_at_x_segment_filter(const Interval& px, const Interval& py,
+                                                                             bool is_double, Point a, Point b) {
+  if (!is_double)
+    if (const auto r = y_at_x_segment_corners(px, py, a, b)) return r;
+  return y_at_x_segment_interval(px, py, a, b);
 }
 [[gnu::noinline]] Comparison y_at_x_segment_exact(const RootPoint& p, Point a, Point b);
 // After a failed first stage (out of line, a tail call): the second stage, then the exact one.
