@@ -1,6 +1,6 @@
-// The second filter stage for crossings of lines (RootPoint::Recipe::tighter): the crossing's
-// forward error bound evaluated in x87 long double. In its own translation unit, so that the first
-// stage's code (constructions.cpp) is compiled exactly as without it.
+// The long double filter stage (tighter.hpp): all the kernel's long double arithmetic, behind
+// long_double_stage_available(). In its own translation unit, so that the first stage's code
+// (constructions.cpp) is compiled exactly as without it.
 #include "tighter.hpp"
 
 #include <cmath>
@@ -12,26 +12,22 @@
 
 namespace arcsweep::detail {
 
-namespace {
-// Whether long double arithmetic runs at its declared precision right now: the x87 precision
-// control can round it to double, and emulators (valgrind) compute it in double. The bound assumes
-// the declared precision, so it is checked on every use (volatile: at run time, not folded by the
-// compiler).
-bool long_double_precise() {
-  constexpr int p = std::numeric_limits<long double>::digits;
-  if constexpr (p < 60) {
+bool long_double_stage_available() {
+  if constexpr (!kLongDoubleWider) {
     return false;  // no more precise than double here: nothing to gain
   } else {
+    // The x87 precision control can round long double arithmetic to double, and emulators
+    // (valgrind) compute it in double: checked at run time (volatile: not folded by the compiler).
+    constexpr int p = std::numeric_limits<long double>::digits;
     volatile long double one = 1, tiny = std::ldexp(1.0L, -(p - 4));
     const long double s = one + tiny;
     volatile long double sq = s * s;
     return sq - one == 2 * tiny;  // (1 + t)^2 - 1 = 2t + t^2, rounded to 2t at precision p, 0 at 53
   }
 }
-}  // namespace
 
 std::optional<Sign> orientation_box(Point a, Point b, const RootPoint::TightBox& c) {
-  if (!long_double_precise()) return std::nullopt;
+  if (!long_double_stage_available()) return std::nullopt;
   // (b - a) x (q - a) is linear in q, so over the box its sign is the sign shared by the corners,
   // if they share one. Each corner is exact in long double; kCrossBound holds for its evaluation
   // there (cross_bound.hpp).
@@ -48,7 +44,7 @@ std::optional<Sign> orientation_box(Point a, Point b, const RootPoint::TightBox&
 }
 
 bool tighter_crossing(Point a, Point b, Point c, Point d, RootPoint::TightBox* box) {
-  return long_double_precise() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
+  return long_double_stage_available() && crossing_bounds<long double>(a, b, c, d, &box->x0, &box->x1, &box->y0, &box->y1);
 }
 
 }  // namespace arcsweep::detail
