@@ -19,9 +19,21 @@
 #include "dyadic.hpp"
 #include "tighter.hpp"
 
+// The file in the order it is read, each piece before its first use:
+//   in the anonymous namespace, the machinery:
+//     1. the crossing of two lines (exact on integers; lazy points; the first enclosure);
+//     2. crossings with circles (the candidates, i.e. the filter; lazy points; exact constructions);
+//     3. the point of a line at a given x;
+//     4. the intersection of x-monotone pieces (overlaps, shared ends, which crossings lie on the
+//        pieces);
+//     5. the cutting of arcs into x-monotone pieces;
+//   then the public functions: the constructions of constructions.hpp, then the curve operations
+//   of curve_ops.hpp, each in its header's order.
+
 namespace arcsweep {
 namespace {
 
+// Intersection points into xy order.
 void sort_xy(std::vector<RootIntersection>& v) {
   if (v.size() == 2) {  // the common case (two crossings): one comparison, no sort
     if (xy_less(v[1].point, v[0].point)) std::swap(v[0], v[1]);
@@ -30,56 +42,170 @@ void sort_xy(std::vector<RootIntersection>& v) {
   std::sort(v.begin(), v.end(), [](const RootIntersection& a, const RootIntersection& b) { return xy_less(a.point, b.point); });
 }
 
-}  // namespace
+// ==== 1. The crossing of two lines ===============================================================
 
-// ---- segment / segment ---------------------------------------------------------------------------
-
-SegmentIntersection intersect(const Segment& s, const Segment& t) {
-  assert(!s.is_degenerate() && !t.is_degenerate());
-  const Sign o1 = orientation(s.source, s.target, t.source);
-  const Sign o2 = orientation(s.source, s.target, t.target);
-  SegmentIntersection out;
-  if (o1 == Sign::Zero && o2 == Sign::Zero) {
-    // Collinear: the overlap of the two xy-ranges.
-    const Point s_lo = xy_less(s.source, s.target) ? s.source : s.target;
-    const Point s_hi = xy_less(s.source, s.target) ? s.target : s.source;
-    const Point t_lo = xy_less(t.source, t.target) ? t.source : t.target;
-    const Point t_hi = xy_less(t.source, t.target) ? t.target : t.source;
-    const Point lo = xy_less(s_lo, t_lo) ? t_lo : s_lo;
-    const Point hi = xy_less(s_hi, t_hi) ? s_hi : t_hi;
-    if (xy_less(hi, lo)) return out;
-    out.first = lo;
-    if (lo == hi) {
-      out.kind = SegmentIntersection::Kind::Point;
-    } else {
-      out.kind = SegmentIntersection::Kind::Overlap;
-      out.second = hi;
-    }
-    return out;
-  }
-  if (to_int(o1) * to_int(o2) > 0) return out;
-  const Sign o3 = orientation(t.source, t.target, s.source);
-  const Sign o4 = orientation(t.source, t.target, s.target);
-  if (to_int(o3) * to_int(o4) > 0) return out;
-  out.kind = SegmentIntersection::Kind::Point;
-  if (o1 == Sign::Zero) { out.first = t.source; return out; }
-  if (o2 == Sign::Zero) { out.first = t.target; return out; }
-  if (o3 == Sign::Zero) { out.first = s.source; return out; }
-  if (o4 == Sign::Zero) { out.first = s.target; return out; }
-  // Proper crossing.
-  const bool ok = intersect_lines(s.source, s.target, t.source, t.target, &out.first);
-  assert(ok);
-  (void)ok;
-  return out;
+// A finite double with at most 26 significant bits (zero included).
+bool few_bits(double v) {
+  if (!std::isfinite(v)) return false;
+  if (v == 0) return true;
+  std::int64_t i = 0;
+  long e = 0;
+  dyadic::odd_split(v, i, e);
+  return (i < 0 ? -i : i) < (std::int64_t{1} << 26);
 }
 
-// ---- line / circle -------------------------------------------------------------------------------
-//
-// Each construction decides first, in interval arithmetic, whether the discriminant is certainly
-// positive or negative; then it makes lazy points (enclosures now, the exact one-root form on
-// demand). Only near-tangencies (discriminant not certain) run the exact construction at once.
+// The crossing of the line through a and b with the line through c and d on integers: the eight
+// coordinates are integers times 2^E (dyadic.hpp), x = a.x + l (b.x - a.x),
+// l = ((c - a) x (d - c)) / ((b - a) x (d - c)), so x = xn 2^E / den and y = yn 2^E / den. Calls
+// emit(xn, yn, den, E) with Int128s for grid-like inputs (|u|, |v| < 2^32: den, num < 2^65, and
+// m[0] den + num ux, each term below 2^97, below 2^98), mpz_class otherwise; false when the lines
+// are parallel (or one line).
+template <class Emit>
+bool crossing_integers(Point a, Point b, Point c, Point d, Emit&& emit) {
+  const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  return dyadic::with_integers(in, 8, [&](const auto* m, long E, auto zero) {
+    using Z = decltype(zero);
+    const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
+    const Z den = ux * vy - uy * vx;
+    if (den == 0) return false;
+    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;  // l = num / den
+    const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
+    emit(xn, yn, den, E);
+    return true;
+  });
+}
 
-namespace {
+// The crossing exactly, canonical: one gcd per coordinate at the end instead of one per rational
+// operation (much less work).
+bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
+  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long E) {
+    dyadic::set_quotient(*x, xn, den);
+    dyadic::set_quotient(*y, yn, den);
+    dyadic::scale2(*x, E);
+    dyadic::scale2(*y, E);
+  });
+}
+
+// The same as unreduced integers: x = X 2^E / D, y = Y 2^E / D (no gcd).
+bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_class& Y, mpz_class& D, long& E) {
+  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long e) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(den)>, mpz_class>) {
+      X = xn, Y = yn, D = den;
+    } else {
+      dyadic::set_int128(X.get_mpz_t(), xn);
+      dyadic::set_int128(Y.get_mpz_t(), yn);
+      dyadic::set_int128(D.get_mpz_t(), den);
+    }
+    E = e;
+  });
+}
+
+// The exact value of a lazy crossing (made only for lines whose determinant's enclosure excludes
+// zero, so they cross).
+RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
+  RootPoint::Exact e;
+  const bool crossing = exact_crossing(a, b, c, d, &e.ax, &e.ay);
+  assert(crossing);
+  (void)crossing;
+  return e;
+}
+
+class LineLineRecipe final : public RootPoint::Recipe {
+ public:
+  LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
+  RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
+  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(a_, b_, c_, d_, box); }
+  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
+    return crossing_fraction(a_, b_, c_, d_, X, Y, D, E);
+  }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    return dw::crossing(a_.x, a_.y, b_.x, b_.y, c_.x, c_.y, d_.x, d_.y, o.x, o.y, x, y);
+  }
+
+ private:
+  Point a_, b_, c_, d_;
+};
+
+// The same for two shared lines (the sweep's pieces): two pointers instead of four points.
+class SharedLinesRecipe final : public RootPoint::Recipe {
+ public:
+  SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) { holds_parts_ = true; }
+  RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
+  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
+  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
+    return crossing_fraction(l1_.a(), l1_.b(), l2_.a(), l2_.b(), X, Y, D, E);
+  }
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    const Point a = l1_.a(), b = l1_.b(), c = l2_.a(), d = l2_.b();
+    return dw::crossing(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y, o.x, o.y, x, y);
+  }
+
+ private:
+  SharedLine l1_, l2_;
+};
+
+// The first enclosure of the crossing of two lines: the forward error bound of crossing_bounds.hpp
+// (its derivation is there) in doubles.
+bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
+  double x0, x1, y0, y1;
+  if (!detail::crossing_bounds<double>(a, b, c, d, &x0, &x1, &y0, &y1)) return false;
+  *x = Interval(x0, x1);
+  *y = Interval(y0, y1);
+  return true;
+}
+
+// intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through
+// c, d) keeps their shared lines, else the four points.
+bool intersect_lines_of(Point a, Point b, Point c, Point d, const XCurve* s1, const XCurve* s2, RootPoint* out) {
+  if (!force_exact()) {
+    Interval x, y;
+    bool known = crossing_enclosure(a, b, c, d, &x, &y);
+    if (!known) {
+      const Interval ax(a.x), ay(a.y);
+      const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
+      const Interval vx = Interval(d.x) - Interval(c.x), vy = Interval(d.y) - Interval(c.y);
+      const Interval den = ux * vy - uy * vx;
+      const std::optional<Sign> sd = den.sign();
+      if (sd && *sd != Sign::Zero) {
+        const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
+        const Interval lambda = (wx * vy - wy * vx) / den;
+        x = ax + lambda * ux;
+        y = ay + lambda * uy;
+        known = true;
+      }
+    }
+    if (known && x.is_point() && y.is_point()) {  // certified enclosures of width zero: exact
+      *out = RootPoint(Point{x.lo(), y.lo()});
+      return true;
+    }
+    if (known) {
+      // Inputs on a grid cross at grid-like points, which are often doubles. When the middle of
+      // both enclosures is a double with few significant bits, test exactly whether it is the
+      // crossing: then the point is a plain double and later comparisons need no GMP. (Generic
+      // inputs almost never pass the cheap bit test, so they pay nothing.)
+      const Point cand{x.mid(), y.mid()};
+      if (few_bits(cand.x) && few_bits(cand.y) && x.lo() <= cand.x && cand.x <= x.hi() && y.lo() <= cand.y &&
+          cand.y <= y.hi() && orientation(a, b, cand) == Collinear && orientation(c, d, cand) == Collinear) {
+        *out = RootPoint(cand);  // on both lines, which cross once: the crossing itself
+        return true;
+      }
+      if (s1 && s2) *out = RootPoint::lazy(x, y, std::make_unique<const SharedLinesRecipe>(s1->shared_line(), s2->shared_line()));
+      else *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
+      return true;
+    }
+  }
+  Rational x, y;
+  if (!exact_crossing(a, b, c, d, &x, &y)) return false;
+  *out = RootPoint(x, y);
+  return true;
+}
+
+// ==== 2. Crossings with circles ==================================================================
+
+// Each construction with a circle decides first, in interval arithmetic, whether the discriminant
+// is certainly positive or negative; then it makes lazy points (enclosures now, the exact one-root
+// form on demand). Only near-tangencies (discriminant not certain) run the exact construction at
+// once.
 
 // The crossings of a line or circle with a circle as enclosures, before any point is made: none
 // (surely none) or two (surely two), candidate i of sign sign[i]. False when intervals cannot
@@ -90,14 +216,97 @@ struct Candidates {
   int sign[2] = {1, -1};
 };
 
-bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out);
-bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out);
+// The candidates' arithmetic: Interval where the circle is exact in doubles (its exact sums and
+// zero products keep exact cases exact: circles on a grid cross at points it finds exactly), Ball
+// elsewhere (ball.hpp: the same formulas, certified, less work; its enclosures are
+// tested for overflow, and where a line's coordinate is constant the point keeps it exactly).
+using detail::finite;
+using detail::lift;
+using detail::surely_negative;
+using detail::surely_positive;
+using detail::to_interval;
+using detail::twice;
+// Centre and squared radius are doubles (not to be confused with Circle::has_exact, which says the
+// exact values were computed).
+bool exact_in_doubles(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
+
+// The line through a and b against circle c: points a + t (b - a), in xy order.
+template <class T>
+bool line_circle_candidates_in(Point a, Point b, const Circle& c, Candidates* out) {
+  const T ax = lift<T>(a.x), ay = lift<T>(a.y);
+  const T dx = lift<T>(b.x) - ax, dy = lift<T>(b.y) - ay;
+  const T ex = ax - lift<T>(c.cx_approx()), ey = ay - lift<T>(c.cy_approx());
+  const T A = square(dx) + square(dy);
+  const T B = dx * ex + dy * ey;
+  const T C = square(ex) + square(ey) - lift<T>(c.r2_approx());
+  const T disc = square(B) - A * C;
+  if (surely_negative(disc)) {
+    out->n = 0;
+    return true;
+  }
+  if (!surely_positive(disc)) return false;
+  const T root = sqrt(disc);
+  // Smaller t first; that is xy order when b is after a in xy order.
+  const bool flip = xy_less(b, a);
+  out->n = 2;
+  for (int i = 0; i < 2; ++i) {
+    const int sign = (i == 0) != flip ? -1 : 1;
+    const T t = (-B + (sign > 0 ? root : -root)) / A;
+    const T x = ax + t * dx, y = ay + t * dy;
+    if (!finite(x) || !finite(y)) return false;
+    out->sign[i] = sign;
+    out->x[i] = b.x == a.x ? Interval(a.x) : to_interval(x);  // (a vertical line: x exactly)
+    out->y[i] = b.y == a.y ? Interval(a.y) : to_interval(y);
+  }
+  return true;
+}
+
+bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
+  return exact_in_doubles(c) ? line_circle_candidates_in<Interval>(a, b, c, out) : line_circle_candidates_in<detail::Ball>(a, b, c, out);
+}
+
+// Two circles: the candidate of sign s at b + s sqrt(h2 / D) (-dy, dx) (not sorted).
+template <class T>
+bool circle_candidates_in(const Circle& c1, const Circle& c2, Candidates* out) {
+  const T x1 = lift<T>(c1.cx_approx()), y1 = lift<T>(c1.cy_approx()), r1 = lift<T>(c1.r2_approx());
+  const T x2 = lift<T>(c2.cx_approx()), y2 = lift<T>(c2.cy_approx()), r2 = lift<T>(c2.r2_approx());
+  const T dx = x2 - x1, dy = y2 - y1;
+  const T D = square(dx) + square(dy);
+  if (!surely_positive(D)) return false;
+  const T t0 = (D + r1 - r2) / twice(D);
+  const T h2 = r1 - square(t0) * D;
+  if (surely_negative(h2)) {
+    out->n = 0;
+    return true;
+  }
+  if (!surely_positive(h2)) return false;
+  const T bx = x1 + t0 * dx, by = y1 + t0 * dy;
+  const T root = sqrt(h2 / D);
+  // b -/+ root (dy, -dx) for sign +1 / -1 (sign[0] = 1): the products once, the rounding being
+  // symmetric under negation.
+  const T rdx = root * dx, rdy = root * dy;
+  const T px0 = bx - rdy, py0 = by + rdx, px1 = bx + rdy, py1 = by - rdx;
+  if (!finite(px0) || !finite(py0) || !finite(px1) || !finite(py1)) return false;
+  out->n = 2;
+  out->sign[0] = 1;
+  out->sign[1] = -1;
+  out->x[0] = to_interval(px0);
+  out->y[0] = to_interval(py0);
+  out->x[1] = to_interval(px1);
+  out->y[1] = to_interval(py1);
+  return true;
+}
+
+bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
+  return exact_in_doubles(c1) && exact_in_doubles(c2) ? circle_candidates_in<Interval>(c1, c2, out)
+                                      : circle_candidates_in<detail::Ball>(c1, c2, out);
+}
 
 // A second filter stage for the crossings of circles through three points (Recipe::tighter): the
 // candidates again, from the enclosures of the circles' exact values (computing those once per
 // circle, a few integer operations, and far less than an exact comparison of two crossings). The
 // first enclosures are as wide as the circles' own enclosures make them: a crossing of two large,
-// nearly tangent circles was thousands of times wider than a double's accuracy.
+// nearly tangent circles is far wider than a double's accuracy.
 bool tighter_candidate(const Candidates& k, bool found, int sign, RootPoint::TightBox* box) {
   if (!found || k.n != 2) return false;
   const int i = k.sign[0] == sign ? 0 : 1;
@@ -278,118 +487,6 @@ class MirrorRecipe final : public RootPoint::Recipe {
   Point p_;
 };
 
-// The point of line ab at the x of p: y = a.y + (x - a.x) m, m = (b.y - a.y) / (b.x - a.x); for
-// x = ax + bx sqrt(c), y = (a.y + (ax - a.x) m) + bx m sqrt(c).
-class LineAtXRecipe final : public RootPoint::Recipe {
- public:
-  LineAtXRecipe(Point a, Point b, RootPoint p) : a_(a), b_(b), p_(std::move(p)) { holds_parts_ = true; }
-  RootPoint::Exact compute() const override {
-    const RootPoint::Exact e = p_.exact();
-    const Rational m = (Rational(b_.y) - Rational(a_.y)) / (Rational(b_.x) - Rational(a_.x));
-    return {e.ax, e.bx, Rational(a_.y) + (e.ax - Rational(a_.x)) * m, e.bx * m, e.c};
-  }
-  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
-    dw::Num py;
-    if (!p_.double_word(o, x, &py)) return false;
-    *y = dw::line_at_x(a_.x, a_.y, b_.x, b_.y, o.x, o.y, *x);
-    return dw::ok(*y);
-  }
-
- private:
-  Point a_, b_;
-  RootPoint p_;
-};
-
-// The crossing of the line through a and b with the line through c and d on integers: the eight
-// coordinates are integers times 2^E (dyadic.hpp), x = a.x + l (b.x - a.x),
-// l = ((c - a) x (d - c)) / ((b - a) x (d - c)), so x = xn 2^E / den and y = yn 2^E / den. Calls
-// emit(xn, yn, den, E) with Int128s for grid-like inputs (|u|, |v| < 2^32: den, num < 2^65, and
-// m[0] den + num ux, each term below 2^97, below 2^98), mpz_class otherwise; false when the lines
-// are parallel (or one line).
-template <class Emit>
-bool crossing_integers(Point a, Point b, Point c, Point d, Emit&& emit) {
-  const double in[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
-  return dyadic::with_integers(in, 8, [&](const auto* m, long E, auto zero) {
-    using Z = decltype(zero);
-    const Z ux = Z(m[2]) - m[0], uy = Z(m[3]) - m[1], vx = Z(m[6]) - m[4], vy = Z(m[7]) - m[5];
-    const Z den = ux * vy - uy * vx;
-    if (den == 0) return false;
-    const Z num = (Z(m[4]) - m[0]) * vy - (Z(m[5]) - m[1]) * vx;  // l = num / den
-    const Z xn = Z(m[0]) * den + num * ux, yn = Z(m[1]) * den + num * uy;
-    emit(xn, yn, den, E);
-    return true;
-  });
-}
-
-// The crossing exactly, canonical: one gcd per coordinate at the end instead of one per rational
-// operation (a fifth of the work).
-bool exact_crossing(Point a, Point b, Point c, Point d, Rational* x, Rational* y) {
-  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long E) {
-    dyadic::set_quotient(*x, xn, den);
-    dyadic::set_quotient(*y, yn, den);
-    dyadic::scale2(*x, E);
-    dyadic::scale2(*y, E);
-  });
-}
-
-// The same as unreduced integers: x = X 2^E / D, y = Y 2^E / D (no gcd).
-bool crossing_fraction(Point a, Point b, Point c, Point d, mpz_class& X, mpz_class& Y, mpz_class& D, long& E) {
-  return crossing_integers(a, b, c, d, [&](const auto& xn, const auto& yn, const auto& den, long e) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(den)>, mpz_class>) {
-      X = xn, Y = yn, D = den;
-    } else {
-      dyadic::set_int128(X.get_mpz_t(), xn);
-      dyadic::set_int128(Y.get_mpz_t(), yn);
-      dyadic::set_int128(D.get_mpz_t(), den);
-    }
-    E = e;
-  });
-}
-
-// The exact value of a lazy crossing (made only for lines whose determinant's enclosure excludes
-// zero, so they cross).
-RootPoint::Exact crossing_value(Point a, Point b, Point c, Point d) {
-  RootPoint::Exact e;
-  const bool crossing = exact_crossing(a, b, c, d, &e.ax, &e.ay);
-  assert(crossing);
-  (void)crossing;
-  return e;
-}
-
-class LineLineRecipe final : public RootPoint::Recipe {
- public:
-  LineLineRecipe(Point a, Point b, Point c, Point d) : a_(a), b_(b), c_(c), d_(d) {}
-  RootPoint::Exact compute() const override { return crossing_value(a_, b_, c_, d_); }
-  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(a_, b_, c_, d_, box); }
-  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
-    return crossing_fraction(a_, b_, c_, d_, X, Y, D, E);
-  }
-  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
-    return dw::crossing(a_.x, a_.y, b_.x, b_.y, c_.x, c_.y, d_.x, d_.y, o.x, o.y, x, y);
-  }
-
- private:
-  Point a_, b_, c_, d_;
-};
-
-// The same for two shared lines (the sweep's pieces): two pointers instead of four points.
-class SharedLinesRecipe final : public RootPoint::Recipe {
- public:
-  SharedLinesRecipe(SharedLine l1, SharedLine l2) : l1_(std::move(l1)), l2_(std::move(l2)) { holds_parts_ = true; }
-  RootPoint::Exact compute() const override { return crossing_value(l1_.a(), l1_.b(), l2_.a(), l2_.b()); }
-  bool tighter(RootPoint::TightBox* box) const override { return detail::tighter_crossing(l1_.a(), l1_.b(), l2_.a(), l2_.b(), box); }
-  bool fraction(mpz_class& X, mpz_class& Y, mpz_class& D, long& E) const override {
-    return crossing_fraction(l1_.a(), l1_.b(), l2_.a(), l2_.b(), X, Y, D, E);
-  }
-  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
-    const Point a = l1_.a(), b = l1_.b(), c = l2_.a(), d = l2_.b();
-    return dw::crossing(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y, o.x, o.y, x, y);
-  }
-
- private:
-  SharedLine l1_, l2_;
-};
-
 std::vector<RootIntersection> exact_line_circle(Point a, Point b, const Circle& c) {
   // Points a + t d with |a + t d - centre|^2 = r^2:  A t^2 + 2 B t + C = 0.
   const Rational ax(a.x), ay(a.y);
@@ -493,255 +590,31 @@ CircleIntersection exact_circles(const Circle& c1, const Circle& c2) {
   return out;
 }
 
-}  // namespace
+// ==== 3. The point of a line at a given x ========================================================
 
-namespace {
-
-// The candidates' arithmetic: Interval where the circle is exact in doubles (its exact sums and
-// zero products keep exact cases exact: circles on a grid cross at points it finds exactly), Ball
-// elsewhere (ball.hpp: the same formulas, certified, a third of the work; its enclosures are
-// tested for overflow, and where a line's coordinate is constant the point keeps it exactly).
-using detail::finite;
-using detail::lift;
-using detail::surely_negative;
-using detail::surely_positive;
-using detail::to_interval;
-using detail::twice;
-// Centre and squared radius are doubles (not to be confused with Circle::has_exact, which says the
-// exact values were computed).
-bool exact_in_doubles(const Circle& c) { return c.cx_approx().is_point() && c.cy_approx().is_point() && c.r2_approx().is_point(); }
-
-// The line through a and b against circle c: points a + t (b - a), in xy order.
-template <class T>
-bool line_circle_candidates_in(Point a, Point b, const Circle& c, Candidates* out) {
-  const T ax = lift<T>(a.x), ay = lift<T>(a.y);
-  const T dx = lift<T>(b.x) - ax, dy = lift<T>(b.y) - ay;
-  const T ex = ax - lift<T>(c.cx_approx()), ey = ay - lift<T>(c.cy_approx());
-  const T A = square(dx) + square(dy);
-  const T B = dx * ex + dy * ey;
-  const T C = square(ex) + square(ey) - lift<T>(c.r2_approx());
-  const T disc = square(B) - A * C;
-  if (surely_negative(disc)) {
-    out->n = 0;
-    return true;
+// The point of line ab at the x of p: y = a.y + (x - a.x) m, m = (b.y - a.y) / (b.x - a.x); for
+// x = ax + bx sqrt(c), y = (a.y + (ax - a.x) m) + bx m sqrt(c).
+class LineAtXRecipe final : public RootPoint::Recipe {
+ public:
+  LineAtXRecipe(Point a, Point b, RootPoint p) : a_(a), b_(b), p_(std::move(p)) { holds_parts_ = true; }
+  RootPoint::Exact compute() const override {
+    const RootPoint::Exact e = p_.exact();
+    const Rational m = (Rational(b_.y) - Rational(a_.y)) / (Rational(b_.x) - Rational(a_.x));
+    return {e.ax, e.bx, Rational(a_.y) + (e.ax - Rational(a_.x)) * m, e.bx * m, e.c};
   }
-  if (!surely_positive(disc)) return false;
-  const T root = sqrt(disc);
-  // Smaller t first; that is xy order when b is after a in xy order.
-  const bool flip = xy_less(b, a);
-  out->n = 2;
-  for (int i = 0; i < 2; ++i) {
-    const int sign = (i == 0) != flip ? -1 : 1;
-    const T t = (-B + (sign > 0 ? root : -root)) / A;
-    const T x = ax + t * dx, y = ay + t * dy;
-    if (!finite(x) || !finite(y)) return false;
-    out->sign[i] = sign;
-    out->x[i] = b.x == a.x ? Interval(a.x) : to_interval(x);  // (a vertical line: x exactly)
-    out->y[i] = b.y == a.y ? Interval(a.y) : to_interval(y);
+  bool double_word(Point o, dw::Num* x, dw::Num* y) const override {
+    dw::Num py;
+    if (!p_.double_word(o, x, &py)) return false;
+    *y = dw::line_at_x(a_.x, a_.y, b_.x, b_.y, o.x, o.y, *x);
+    return dw::ok(*y);
   }
-  return true;
-}
 
-bool line_circle_candidates(Point a, Point b, const Circle& c, Candidates* out) {
-  return exact_in_doubles(c) ? line_circle_candidates_in<Interval>(a, b, c, out) : line_circle_candidates_in<detail::Ball>(a, b, c, out);
-}
+ private:
+  Point a_, b_;
+  RootPoint p_;
+};
 
-}  // namespace
-
-std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared_ptr<const Circle>& c) {
-  assert(a != b);
-  Candidates k;
-  if (!force_exact() && line_circle_candidates(a, b, *c, &k)) {
-    std::vector<RootIntersection> out;
-    if (k.n == 0) return out;
-    out.reserve(2);  // one allocation, not two
-    for (int i = 0; i < 2; ++i)
-      out.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const LineCircleRecipe>(a, b, c, k.sign[i])), 1});
-    return out;
-  }
-  return exact_line_circle(a, b, *c);
-}
-
-std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) {
-  return intersect_line(a, b, std::make_shared<const Circle>(c));
-}
-
-std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
-  assert(!s.is_degenerate());
-  std::vector<RootIntersection> all = intersect_line(s.source, s.target, c);
-  const RootPoint lo = xy_less(s.source, s.target) ? s.source : s.target;
-  const RootPoint hi = xy_less(s.source, s.target) ? s.target : s.source;
-  std::vector<RootIntersection> out;
-  for (RootIntersection& r : all) {
-    if (compare_xy(r.point, lo) != Comparison::Smaller && compare_xy(r.point, hi) != Comparison::Larger)
-      out.push_back(std::move(r));
-  }
-  return out;
-}
-
-// ---- circle / circle -----------------------------------------------------------------------------
-
-namespace {
-
-// Two circles: the candidate of sign s at b + s sqrt(h2 / D) (-dy, dx) (not sorted).
-template <class T>
-bool circle_candidates_in(const Circle& c1, const Circle& c2, Candidates* out) {
-  const T x1 = lift<T>(c1.cx_approx()), y1 = lift<T>(c1.cy_approx()), r1 = lift<T>(c1.r2_approx());
-  const T x2 = lift<T>(c2.cx_approx()), y2 = lift<T>(c2.cy_approx()), r2 = lift<T>(c2.r2_approx());
-  const T dx = x2 - x1, dy = y2 - y1;
-  const T D = square(dx) + square(dy);
-  if (!surely_positive(D)) return false;
-  const T t0 = (D + r1 - r2) / twice(D);
-  const T h2 = r1 - square(t0) * D;
-  if (surely_negative(h2)) {
-    out->n = 0;
-    return true;
-  }
-  if (!surely_positive(h2)) return false;
-  const T bx = x1 + t0 * dx, by = y1 + t0 * dy;
-  const T root = sqrt(h2 / D);
-  // b -/+ root (dy, -dx) for sign +1 / -1 (sign[0] = 1): the products once, the rounding being
-  // symmetric under negation.
-  const T rdx = root * dx, rdy = root * dy;
-  const T px0 = bx - rdy, py0 = by + rdx, px1 = bx + rdy, py1 = by - rdx;
-  if (!finite(px0) || !finite(py0) || !finite(px1) || !finite(py1)) return false;
-  out->n = 2;
-  out->sign[0] = 1;
-  out->sign[1] = -1;
-  out->x[0] = to_interval(px0);
-  out->y[0] = to_interval(py0);
-  out->x[1] = to_interval(px1);
-  out->y[1] = to_interval(py1);
-  return true;
-}
-
-bool circle_candidates(const Circle& c1, const Circle& c2, Candidates* out) {
-  return exact_in_doubles(c1) && exact_in_doubles(c2) ? circle_candidates_in<Interval>(c1, c2, out)
-                                      : circle_candidates_in<detail::Ball>(c1, c2, out);
-}
-
-}  // namespace
-
-CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2) {
-  Candidates k;
-  if (!force_exact() && circle_candidates(*c1, *c2, &k)) {
-    CircleIntersection out;
-    if (k.n == 0) return out;
-    out.points.reserve(2);  // one allocation, not two
-    for (int i = 0; i < 2; ++i)
-      out.points.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const CircleCircleRecipe>(c1, c2, k.sign[i])), 1});
-    sort_xy(out.points);
-    return out;
-  }
-  if (!force_exact()) {  // (forced: the general construction, which tests compare this with)
-    CircleIntersection out;
-    if (crossings_through_shared_points(c1, c2, &out)) return out;
-  }
-  return exact_circles(*c1, *c2);
-}
-
-CircleIntersection intersect(const Circle& c1, const Circle& c2) {
-  return intersect(std::make_shared<const Circle>(c1), std::make_shared<const Circle>(c2));
-}
-
-// ---- lines and x-monotone curves ---------------------------------------------------------------
-
-namespace {
-// A finite double with at most 26 significant bits (zero included).
-bool few_bits(double v) {
-  if (!std::isfinite(v)) return false;
-  if (v == 0) return true;
-  std::int64_t i = 0;
-  long e = 0;
-  dyadic::odd_split(v, i, e);
-  return (i < 0 ? -i : i) < (std::int64_t{1} << 26);
-}
-}  // namespace
-
-namespace {
-// The first enclosure of the crossing of two lines: the forward error bound of crossing_bounds.hpp
-// (its derivation is there) in doubles.
-bool crossing_enclosure(Point a, Point b, Point c, Point d, Interval* x, Interval* y) {
-  double x0, x1, y0, y1;
-  if (!detail::crossing_bounds<double>(a, b, c, d, &x0, &x1, &y0, &y1)) return false;
-  *x = Interval(x0, x1);
-  *y = Interval(y0, y1);
-  return true;
-}
-
-// intersect_lines; a lazy crossing of two segment pieces (s1 on the line through a, b; s2 through
-// c, d) keeps their shared lines, else the four points.
-bool intersect_lines_of(Point a, Point b, Point c, Point d, const XCurve* s1, const XCurve* s2, RootPoint* out) {
-  if (!force_exact()) {
-    Interval x, y;
-    bool known = crossing_enclosure(a, b, c, d, &x, &y);
-    if (!known) {
-      const Interval ax(a.x), ay(a.y);
-      const Interval ux = Interval(b.x) - ax, uy = Interval(b.y) - ay;
-      const Interval vx = Interval(d.x) - Interval(c.x), vy = Interval(d.y) - Interval(c.y);
-      const Interval den = ux * vy - uy * vx;
-      const std::optional<Sign> sd = den.sign();
-      if (sd && *sd != Sign::Zero) {
-        const Interval wx = Interval(c.x) - ax, wy = Interval(c.y) - ay;
-        const Interval lambda = (wx * vy - wy * vx) / den;
-        x = ax + lambda * ux;
-        y = ay + lambda * uy;
-        known = true;
-      }
-    }
-    if (known && x.is_point() && y.is_point()) {  // certified enclosures of width zero: exact
-      *out = RootPoint(Point{x.lo(), y.lo()});
-      return true;
-    }
-    if (known) {
-      // Inputs on a grid cross at grid-like points, which are often doubles. When the middle of
-      // both enclosures is a double with few significant bits, test exactly whether it is the
-      // crossing: then the point is a plain double and later comparisons need no GMP. (Generic
-      // inputs almost never pass the cheap bit test, so they pay nothing.)
-      const Point cand{x.mid(), y.mid()};
-      if (few_bits(cand.x) && few_bits(cand.y) && x.lo() <= cand.x && cand.x <= x.hi() && y.lo() <= cand.y &&
-          cand.y <= y.hi() && orientation(a, b, cand) == Collinear && orientation(c, d, cand) == Collinear) {
-        *out = RootPoint(cand);  // on both lines, which cross once: the crossing itself
-        return true;
-      }
-      if (s1 && s2) *out = RootPoint::lazy(x, y, std::make_unique<const SharedLinesRecipe>(s1->shared_line(), s2->shared_line()));
-      else *out = RootPoint::lazy(x, y, std::make_unique<const LineLineRecipe>(a, b, c, d));
-      return true;
-    }
-  }
-  Rational x, y;
-  if (!exact_crossing(a, b, c, d, &x, &y)) return false;
-  *out = RootPoint(x, y);
-  return true;
-}
-}  // namespace
-
-bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
-  return intersect_lines_of(a, b, c, d, nullptr, nullptr, out);
-}
-
-RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p) {
-  assert(a.x != b.x);
-  if (p.is_double()) {
-    const Point q = p.to_point();
-    if (q.x == a.x) return RootPoint(Point{a.x, a.y});
-    if (q.x == b.x) return RootPoint(Point{b.x, b.y});
-  }
-  const Interval m = (Interval(b.y) - Interval(a.y)) / (Interval(b.x) - Interval(a.x));
-  const Interval y = Interval(a.y) + (p.x_approx() - Interval(a.x)) * m;
-  return RootPoint::lazy(p.x_approx(), y, std::make_unique<const LineAtXRecipe>(a, b, p));
-}
-
-std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const RootPoint& p) {
-  if (!p.is_rational()) return std::nullopt;
-  const Rational x = p.exact().ax;
-  const Rational dx = x - c.cx();
-  const Rational h2 = c.r2() - dx * dx;
-  if (sgn(h2) < 0) return std::nullopt;
-  return RootPoint(x, Rational(0), c.cy(), Rational(upper ? 1 : -1), h2);
-}
-
-namespace {
+// ==== 4. The intersection of x-monotone pieces ===================================================
 
 // Common part of two pieces of one support: [max(left), min(right)] in xy order.
 XIntersection overlap_of(const XCurve& c1, const XCurve& c2) {
@@ -935,9 +808,6 @@ bool curve_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* common
   return true;
 }
 
-}  // namespace
-
-namespace {
 // Two segment pieces, common an end they visibly share (if any), out->points empty: the common
 // point or the overlap of their input segments (line_a() - line_b()), as intersect_input_segments
 // defines it. Returns true when out->points holds a crossing of the input segments, which may lie
@@ -998,67 +868,8 @@ void general_crossings(const XCurve& c1, const XCurve& c2, const RootPoint* comm
   std::vector<RootIntersection> pts = intersect_line(s.line_a(), s.line_b(), a.circle_ptr());
   keep_on_both(pts, c1, c2, common, out);
 }
-}  // namespace
 
-void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
-  out->points.clear();  // (its storage stays: no allocation)
-  out->overlap = false;
-  if (c1.is_segment() && c2.is_segment()) {
-    if (y_ranges_apart(c1, c2)) return;
-    // A crossing of the input segments counts where it lies on both pieces.
-    if (input_segments_meet(c1, c2, shared_end(c1, c2), out) &&
-        !(on_piece(out->points[0].point, c1) && on_piece(out->points[0].point, c2)))
-      out->points.clear();
-    return;
-  }
-  // Curves that share an end meet there; report that very point (not a computed copy of it, which
-  // would need exact arithmetic to be recognised).
-  const RootPoint* common = shared_end(c1, c2);
-  if (c1.is_arc() && c2.is_arc()) {
-    if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
-      *out = c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
-      return;
-    }
-    if (common && common->is_double()) {
-      arcs_meeting_at_end(c1, c2, *common, out);
-      return;
-    }
-  }
-  // A segment and an arc, or two arcs of different circles (the common cases): the candidates,
-  // else the general construction.
-  if (curve_crossings(c1, c2, common, out)) return;
-  general_crossings(c1, c2, common, out);
-}
-
-void detail::intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out) {
-  assert(c1.is_segment() && c2.is_segment());
-  input_segments_meet(c1, c2, shared_end(c1, c2), out);
-}
-
-bool same_support(const XCurve& c1, const XCurve& c2) {
-  if (c1.is_arc() != c2.is_arc()) return false;
-  if (c1.is_arc()) return same_circle_half(c1.circle(), c1.is_upper(), c2.circle(), c2.is_upper());
-  const auto [a1, b1] = c1.line_points();
-  const auto [a2, b2] = c2.line_points();
-  return orientation(a1, b1, a2) == Collinear && orientation(a1, b1, b2) == Collinear;
-}
-
-bool same_circle_half(const Circle& c1, bool upper1, const Circle& c2, bool upper2) {
-  return upper1 == upper2 && (&c1 == &c2 || c1 == c2);
-}
-
-// ---- x-monotone subdivision ----------------------------------------------------------------------
-
-XCurve x_monotone_segment(const Segment& s) {
-  assert(!s.is_degenerate());
-  const bool forward = xy_less(s.source, s.target);
-  const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
-  return XCurve::whole_segment(a, b, forward);
-}
-
-std::vector<XCurve> make_x_monotone(const Segment& s) { return {x_monotone_segment(s)}; }
-
-namespace {
+// ==== 5. The cutting of arcs into x-monotone pieces ==============================================
 
 // Position of a point of the circle along the counterclockwise turn that starts at the rightmost
 // point R: R (0), the open upper half (1, x decreasing), the leftmost point L (2), the open lower
@@ -1116,6 +927,127 @@ std::vector<XCurve> ccw_pieces(const std::shared_ptr<const Circle>& circle, Poin
 
 }  // namespace
 
+// ==== The constructions (constructions.hpp) ======================================================
+
+SegmentIntersection intersect(const Segment& s, const Segment& t) {
+  assert(!s.is_degenerate() && !t.is_degenerate());
+  const Sign o1 = orientation(s.source, s.target, t.source);
+  const Sign o2 = orientation(s.source, s.target, t.target);
+  SegmentIntersection out;
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: the overlap of the two xy-ranges.
+    const Point s_lo = xy_less(s.source, s.target) ? s.source : s.target;
+    const Point s_hi = xy_less(s.source, s.target) ? s.target : s.source;
+    const Point t_lo = xy_less(t.source, t.target) ? t.source : t.target;
+    const Point t_hi = xy_less(t.source, t.target) ? t.target : t.source;
+    const Point lo = xy_less(s_lo, t_lo) ? t_lo : s_lo;
+    const Point hi = xy_less(s_hi, t_hi) ? s_hi : t_hi;
+    if (xy_less(hi, lo)) return out;
+    out.first = lo;
+    if (lo == hi) {
+      out.kind = SegmentIntersection::Kind::Point;
+    } else {
+      out.kind = SegmentIntersection::Kind::Overlap;
+      out.second = hi;
+    }
+    return out;
+  }
+  if (to_int(o1) * to_int(o2) > 0) return out;
+  const Sign o3 = orientation(t.source, t.target, s.source);
+  const Sign o4 = orientation(t.source, t.target, s.target);
+  if (to_int(o3) * to_int(o4) > 0) return out;
+  out.kind = SegmentIntersection::Kind::Point;
+  if (o1 == Sign::Zero) { out.first = t.source; return out; }
+  if (o2 == Sign::Zero) { out.first = t.target; return out; }
+  if (o3 == Sign::Zero) { out.first = s.source; return out; }
+  if (o4 == Sign::Zero) { out.first = s.target; return out; }
+  // Proper crossing.
+  const bool ok = intersect_lines(s.source, s.target, t.source, t.target, &out.first);
+  assert(ok);
+  (void)ok;
+  return out;
+}
+
+std::vector<RootIntersection> intersect_line(Point a, Point b, const std::shared_ptr<const Circle>& c) {
+  assert(a != b);
+  Candidates k;
+  if (!force_exact() && line_circle_candidates(a, b, *c, &k)) {
+    std::vector<RootIntersection> out;
+    if (k.n == 0) return out;
+    out.reserve(2);  // one allocation, not two
+    for (int i = 0; i < 2; ++i)
+      out.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const LineCircleRecipe>(a, b, c, k.sign[i])), 1});
+    return out;
+  }
+  return exact_line_circle(a, b, *c);
+}
+
+std::vector<RootIntersection> intersect_line(Point a, Point b, const Circle& c) {
+  return intersect_line(a, b, std::make_shared<const Circle>(c));
+}
+
+std::vector<RootIntersection> intersect(const Segment& s, const Circle& c) {
+  assert(!s.is_degenerate());
+  std::vector<RootIntersection> all = intersect_line(s.source, s.target, c);
+  const RootPoint lo = xy_less(s.source, s.target) ? s.source : s.target;
+  const RootPoint hi = xy_less(s.source, s.target) ? s.target : s.source;
+  std::vector<RootIntersection> out;
+  for (RootIntersection& r : all) {
+    if (compare_xy(r.point, lo) != Comparison::Smaller && compare_xy(r.point, hi) != Comparison::Larger)
+      out.push_back(std::move(r));
+  }
+  return out;
+}
+
+CircleIntersection intersect(const std::shared_ptr<const Circle>& c1, const std::shared_ptr<const Circle>& c2) {
+  Candidates k;
+  if (!force_exact() && circle_candidates(*c1, *c2, &k)) {
+    CircleIntersection out;
+    if (k.n == 0) return out;
+    out.points.reserve(2);  // one allocation, not two
+    for (int i = 0; i < 2; ++i)
+      out.points.push_back({RootPoint::lazy(k.x[i], k.y[i], std::make_unique<const CircleCircleRecipe>(c1, c2, k.sign[i])), 1});
+    sort_xy(out.points);
+    return out;
+  }
+  if (!force_exact()) {  // (forced: the general construction, which tests compare this with)
+    CircleIntersection out;
+    if (crossings_through_shared_points(c1, c2, &out)) return out;
+  }
+  return exact_circles(*c1, *c2);
+}
+
+CircleIntersection intersect(const Circle& c1, const Circle& c2) {
+  return intersect(std::make_shared<const Circle>(c1), std::make_shared<const Circle>(c2));
+}
+
+bool intersect_lines(Point a, Point b, Point c, Point d, RootPoint* out) {
+  return intersect_lines_of(a, b, c, d, nullptr, nullptr, out);
+}
+
+RootPoint point_on_line_at_x(Point a, Point b, const RootPoint& p) {
+  assert(a.x != b.x);
+  if (p.is_double()) {
+    const Point q = p.to_point();
+    if (q.x == a.x) return RootPoint(Point{a.x, a.y});
+    if (q.x == b.x) return RootPoint(Point{b.x, b.y});
+  }
+  const Interval m = (Interval(b.y) - Interval(a.y)) / (Interval(b.x) - Interval(a.x));
+  const Interval y = Interval(a.y) + (p.x_approx() - Interval(a.x)) * m;
+  return RootPoint::lazy(p.x_approx(), y, std::make_unique<const LineAtXRecipe>(a, b, p));
+}
+
+std::optional<RootPoint> point_on_circle_at_x(const Circle& c, bool upper, const RootPoint& p) {
+  if (!p.is_rational()) return std::nullopt;
+  const Rational x = p.exact().ax;
+  const Rational dx = x - c.cx();
+  const Rational h2 = c.r2() - dx * dx;
+  if (sgn(h2) < 0) return std::nullopt;
+  return RootPoint(x, Rational(0), c.cy(), Rational(upper ? 1 : -1), h2);
+}
+
+// ==== The curve operations (curve_ops.hpp) =======================================================
+
 std::vector<XCurve> make_x_monotone(const CircularArc& a) {
   assert(a.source != a.target);
   auto circle = std::make_shared<const Circle>(a.circle);
@@ -1130,6 +1062,62 @@ std::vector<XCurve> make_x_monotone_circle(const Circle& c) {
   auto circle = std::make_shared<const Circle>(c);
   return {XCurve::arc(circle, false, c.leftmost(), c.rightmost(), true),
           XCurve::arc(circle, true, c.leftmost(), c.rightmost(), false)};
+}
+
+XCurve x_monotone_segment(const Segment& s) {
+  assert(!s.is_degenerate());
+  const bool forward = xy_less(s.source, s.target);
+  const Point a = forward ? s.source : s.target, b = forward ? s.target : s.source;
+  return XCurve::whole_segment(a, b, forward);
+}
+
+std::vector<XCurve> make_x_monotone(const Segment& s) { return {x_monotone_segment(s)}; }
+
+void intersect(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  out->points.clear();  // (its storage stays: no allocation)
+  out->overlap = false;
+  if (c1.is_segment() && c2.is_segment()) {
+    if (y_ranges_apart(c1, c2)) return;
+    // A crossing of the input segments counts where it lies on both pieces.
+    if (input_segments_meet(c1, c2, shared_end(c1, c2), out) &&
+        !(on_piece(out->points[0].point, c1) && on_piece(out->points[0].point, c2)))
+      out->points.clear();
+    return;
+  }
+  // Curves that share an end meet there; report that very point (not a computed copy of it, which
+  // would need exact arithmetic to be recognised).
+  const RootPoint* common = shared_end(c1, c2);
+  if (c1.is_arc() && c2.is_arc()) {
+    if (c1.circle_ptr() == c2.circle_ptr() || c1.circle() == c2.circle()) {
+      *out = c1.is_upper() == c2.is_upper() ? overlap_of(c1, c2) : halves_meet(c1, c2);
+      return;
+    }
+    if (common && common->is_double()) {
+      arcs_meeting_at_end(c1, c2, *common, out);
+      return;
+    }
+  }
+  // A segment and an arc, or two arcs of different circles (the common cases): the candidates,
+  // else the general construction.
+  if (curve_crossings(c1, c2, common, out)) return;
+  general_crossings(c1, c2, common, out);
+}
+
+void detail::intersect_input_segments_meeting_in_y(const XCurve& c1, const XCurve& c2, XIntersection* out) {
+  assert(c1.is_segment() && c2.is_segment());
+  input_segments_meet(c1, c2, shared_end(c1, c2), out);
+}
+
+bool same_support(const XCurve& c1, const XCurve& c2) {
+  if (c1.is_arc() != c2.is_arc()) return false;
+  if (c1.is_arc()) return same_circle_half(c1.circle(), c1.is_upper(), c2.circle(), c2.is_upper());
+  const auto [a1, b1] = c1.line_points();
+  const auto [a2, b2] = c2.line_points();
+  return orientation(a1, b1, a2) == Collinear && orientation(a1, b1, b2) == Collinear;
+}
+
+bool same_circle_half(const Circle& c1, bool upper1, const Circle& c2, bool upper2) {
+  return upper1 == upper2 && (&c1 == &c2 || c1 == c2);
 }
 
 }  // namespace arcsweep
