@@ -3,7 +3,7 @@
 // (kernel-internal): a value m and a radius r >= 0 such that the exact result of the same formula
 // on the exact inputs lies in [m - r, m + r]. An Interval operation rounds both bounds outward and
 // tests for NaN and overflow at every step; a ball operation evaluates the formula once on the
-// midpoints and adds a few nonnegative terms to the radius, without branches. About a third of the
+// midpoints and adds a few nonnegative terms to the radius, without branches. Much less
 // work, with enclosures as tight (constructions.cpp uses them where the inputs are not exact).
 //
 // Derivation (round to nearest, u = 2^-53). For exact values A in [a.m - a.r, a.m + a.r] and B

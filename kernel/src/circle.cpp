@@ -92,8 +92,8 @@ bool Circle::double_word(Point o, dw::Num* cx, dw::Num* cy, dw::Num* r2) const {
 bool operator==(const Circle& a, const Circle& b) {
   if (&a == &b) return true;
   const Circle::Enclosures &ea = a.enclosures(), &eb = b.enclosures();
-  for (const auto& [u, v] : {std::pair{&ea.cx, &eb.cx}, std::pair{&ea.cy, &eb.cy}, std::pair{&ea.r2, &eb.r2}}) {
-    const std::optional<Comparison> c = compare(*u, *v);
+  for (const auto& [ia, ib] : {std::pair{&ea.cx, &eb.cx}, std::pair{&ea.cy, &eb.cy}, std::pair{&ea.r2, &eb.r2}}) {
+    const std::optional<Comparison> c = compare(*ia, *ib);
     if (c && *c != Comparison::Equal) return false;  // disjoint enclosures: different
   }
   return a.cx() == b.cx() && a.cy() == b.cy() && a.r2() == b.r2();

@@ -79,8 +79,8 @@ __extension__ typedef __int128 Int128;
 /// z = v, exactly.
 inline void set_int128(mpz_ptr z, Int128 v) {
   const bool negative = v < 0;
-  __extension__ const unsigned __int128 u = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
-  const auto hi = static_cast<unsigned long>(u >> 64), lo = static_cast<unsigned long>(u);
+  __extension__ const unsigned __int128 magnitude = negative ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  const auto hi = static_cast<unsigned long>(magnitude >> 64), lo = static_cast<unsigned long>(magnitude);
   if (hi == 0) {
     mpz_set_ui(z, lo);
   } else {

@@ -2,9 +2,9 @@
 // small objects made per constructed point (the segments' shared lines: detail::small_block_*).
 //
 // Every constructed point owns one small recipe (40 to 120 bytes), so an arrangement of a million
-// crossings makes a million of them. Taken from malloc, each cost about 190 instructions (nothing
-// is freed during a build, so every request is carved from the top of the heap) plus malloc's
-// 8-byte header. Here each thread keeps free lists of blocks in 8-byte size classes and carves new
+// crossings makes a million of them. Taken from malloc, each costs malloc's general path (nothing
+// is freed during a build, so every request is carved from the top of the heap) plus its 8-byte
+// header. Here each thread keeps free lists of blocks in 8-byte size classes and carves new
 // blocks from 64 KiB chunks: a request is a pointer pop, a release a pointer push.
 //
 // Freed blocks stay on their class's list for the next recipes of that size (memory is not

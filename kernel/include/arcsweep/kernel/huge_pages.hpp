@@ -2,8 +2,8 @@
 // Storage for large arrays, and the cost of first touching memory.
 //
 // Every 4 KiB page an array writes for the first time is a page fault. On a virtual machine a fault
-// costs microseconds (on this project's machine about a third of the time of building a large
-// arrangement went to them), and an arrangement of a million vertices fills tens of thousands of
+// costs microseconds (a large part of the time of building a large arrangement went to them on
+// this project's machine), and an arrangement of a million vertices fills tens of thousands of
 // fresh pages: its vertex, edge and half-edge arrays, and their copies while they grow. Linux can
 // back memory with 2 MiB pages instead (transparent huge pages), one fault each, where asked to with
 // madvise. HugePageAllocator does that for large blocks: at least kHugePageBytes, mapped on their

@@ -39,7 +39,7 @@ struct Num;  // <arcsweep/kernel/double_word.hpp>
 
 namespace detail {
 /// Blocks for the small objects made per constructed point (recipes, shared lines): per-thread
-/// free lists in 8-byte size classes, a pointer pop or push instead of malloc's ~190 instructions
+/// free lists in 8-byte size classes, a pointer pop or push instead of a call to malloc
 /// (src/recipe_pool.cpp). A block may be freed on another thread than the one that took it.
 void* small_block_allocate(std::size_t bytes);
 void small_block_free(void* p, std::size_t bytes) noexcept;
@@ -51,14 +51,14 @@ class RootPoint {
     Rational ax, bx, ay, by, c;  // c >= 0; bx == by == 0 and c == 0 when the point is rational
   };
 
-  /// The exact part of a point: how to compute its coordinates, and the cached result. A
-  /// construction derives from it; one is allocated per point and shared by its copies.
   /// Bounds of a point in long double (a second filter stage, Recipe::tighter): x0 <= x <= x1,
   /// y0 <= y <= y1.
   struct TightBox {
     long double x0, x1, y0, y1;
   };
 
+  /// The exact part of a point: how to compute its coordinates, and the cached result. A
+  /// construction derives from it; one is allocated per point and shared by its copies.
   class Recipe {
    public:
     Recipe() = default;
@@ -159,7 +159,7 @@ class RootPoint {
   /// Whether the enclosures of the two points overlap (false proves them different; true proves
   /// nothing). Used to pick out, among a few computed points, the copy of a point already known.
   bool enclosure_meets(const RootPoint& o) const {
-    const auto meet = [](const Interval& u, const Interval& v) { return !(u.hi() < v.lo() || v.hi() < u.lo()); };
+    const auto meet = [](const Interval& i, const Interval& j) { return !(i.hi() < j.lo() || j.hi() < i.lo()); };
     return meet(x_, o.x_) && meet(y_, o.y_);
   }
   /// True when both points share one exact representation (then they are equal). Cheap.
