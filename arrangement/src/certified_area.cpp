@@ -159,16 +159,16 @@ constexpr mpfr_prec_t kFirstPrecision = 128;
 
 // Per thread; when the thread ends, MPFR's own per-thread caches (constants, the pools asin and
 // sin draw from) go with the registers.
-struct Kept {
+struct RegisterLevels {
   std::unique_ptr<Registers> level[kLevels];
-  ~Kept() {
+  ~RegisterLevels() {
     for (auto& r : level) r.reset();
     mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
   }
 };
 
 Registers& registers(int level) {
-  thread_local Kept kept;
+  thread_local RegisterLevels kept;
   if (!kept.level[level]) kept.level[level] = std::make_unique<Registers>(kFirstPrecision << level);
   return *kept.level[level];
 }
