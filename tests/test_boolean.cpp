@@ -2,9 +2,14 @@
 // output boundary arranged again, shared borders, bad operands.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include <gmpxx.h>
 
 #include <arcsweep/arrangement/boolean.hpp>
 #include <arcsweep/kernel/curves_io.hpp>
@@ -159,4 +164,156 @@ TEST_CASE("boolean: the US county map unites to its outline, without holes along
   }
   CHECK(close(u.area, by_faces));
   CHECK(overlaps < 20);  // every bounded face but a few overlaps is one county's
+}
+
+namespace {
+
+// An independent oracle for polygon regions: the winding number by Sunday's crossing rule with a
+// horizontal ray, in exact rationals (the library's containment uses a vertical ray over the
+// arrangement's edges), and whether p lies on a side.
+struct Exact {
+  int winding = 0;
+  bool on_side = false;
+};
+Exact exact_winding(const std::vector<CurveRecord>& segments, const mpq_class& px, const mpq_class& py) {
+  Exact r;
+  for (const CurveRecord& c : segments) {
+    const Segment& s = std::get<Segment>(c);
+    const mpq_class ax(s.source.x), ay(s.source.y), bx(s.target.x), by(s.target.y);
+    const mpq_class left = (bx - ax) * (py - ay) - (px - ax) * (by - ay);  // > 0: p left of a -> b
+    if (left == 0 && std::min(ax, bx) <= px && px <= std::max(ax, bx) && std::min(ay, by) <= py && py <= std::max(ay, by))
+      r.on_side = true;
+    if (ay <= py) {
+      if (by > py && left > 0) ++r.winding;
+    } else if (by <= py && left < 0) {
+      --r.winding;
+    }
+  }
+  return r;
+}
+
+// Where p lies against the region of integer-vertex polygons (coordinates 0..10, p on the
+// half-integer grid), topologically: a point on a side is on the region's boundary only when the
+// region is filled on one side of it and not on another. Beside every side through p, on both
+// sides of it, a point q at distance 1/1024 from p and 1/2^20 off the side lies in the sector of
+// the disk around p that the side bounds (no other side or crossing comes that close to p at these
+// coordinates, and two distinct side directions differ by more than 1/1024 rad); p is inside or
+// outside when all those points agree.
+Containment expected(const std::vector<CurveRecord>& segments, FillRule rule, Point p) {
+  const mpq_class px(p.x), py(p.y);
+  const Exact at_p = exact_winding(segments, px, py);
+  if (!at_p.on_side) return is_filled(rule, at_p.winding) ? Containment::Inside : Containment::Outside;
+  int filled = 0, empty = 0;
+  for (const CurveRecord& c : segments) {
+    const Segment& s = std::get<Segment>(c);
+    const mpq_class ax(s.source.x), ay(s.source.y), bx(s.target.x), by(s.target.y);
+    if ((bx - ax) * (py - ay) - (px - ax) * (by - ay) != 0) continue;  // not on this side's line
+    const mpq_class dx = bx - ax, dy = by - ay;
+    for (const int along : {1, -1})
+      for (const int off : {1, -1}) {
+        const mpq_class k(1, 1024), h(1, 1 << 20);
+        const mpq_class qx = px + along * k * dx + off * h * -dy, qy = py + along * k * dy + off * h * dx;
+        const Exact e = exact_winding(segments, qx, qy);
+        REQUIRE_FALSE(e.on_side);
+        (is_filled(rule, e.winding) ? filled : empty) += 1;
+      }
+  }
+  if (filled > 0 && empty > 0) return Containment::Boundary;
+  return filled > 0 ? Containment::Inside : Containment::Outside;
+}
+
+}  // namespace
+
+TEST_CASE("containment: exact on squares, a slanted side and circles, points on and a rounding away", "[boolean]") {
+  const Region square{rectangle(0, 0, 2, 2)};
+  const auto at = [](const Region& r, Point p) { return containment(r, p).value(); };
+  CHECK(at(square, {1, 1}) == Containment::Inside);
+  CHECK(at(square, {3, 1}) == Containment::Outside);
+  CHECK(at(square, {-1, 0}) == Containment::Outside);  // on the bottom side's line, left of it
+  for (const Point p : {Point{0, 1}, Point{2, 2}, Point{1, 0}, Point{1, 2}, Point{0, 0}, Point{2, 0.5}})
+    CHECK(at(square, p) == Containment::Boundary);
+  CHECK(at(square, {1, 1e-300}) == Containment::Inside);
+  CHECK(at(square, {1, -1e-300}) == Containment::Outside);
+  CHECK(at(square, {2 - 0x1p-52, 1}) == Containment::Inside);
+  CHECK(at(square, {2 + 0x1p-51, 1}) == Containment::Outside);
+
+  // Below the side (0,0)-(3,1) is inside; 1/3 rounded to a double lies just below or above y = x/3.
+  const std::vector<CurveRecord> wedge = {Segment{{0, 0}, {3, 0}}, Segment{{3, 0}, {3, 1}}, Segment{{3, 1}, {0, 0}}};
+  for (const Point p : {Point{1, 1.0 / 3}, Point{2, 2.0 / 3}, Point{0.1, 0.1 / 3}, Point{2.9, 2.9 / 3}})
+    CHECK(at(Region{wedge}, p) == expected(wedge, FillRule::NonZero, p));
+
+  // The unit circle against points whose squared distance from the centre is 1 only in real
+  // numbers: the exact side, from rationals.
+  const Region circle{{CircleRecord{{0, 0}, 1}}};
+  for (const Point p : {Point{0.6, 0.8}, Point{0.28, 0.96}, Point{0.8, -0.6}, Point{-0.96, 0.28}, Point{1, 0},
+                        Point{0, -1}, Point{0.5, 0.5}, Point{1, 1}}) {
+    const mpq_class d = mpq_class(p.x) * mpq_class(p.x) + mpq_class(p.y) * mpq_class(p.y);
+    const Containment want = d < 1 ? Containment::Inside : d == 1 ? Containment::Boundary : Containment::Outside;
+    CHECK(at(circle, p) == want);
+  }
+
+  // Results: a point on one operand's side inside the other is inside their union, and on the
+  // boundary of their difference.
+  const Region b{rectangle(1, 1, 3, 3)};
+  const BooleanResult u = boolean(square, b, BooleanOp::Union).value();
+  const BooleanResult d = boolean(square, b, BooleanOp::Difference).value();
+  const BooleanResult x = boolean(square, b, BooleanOp::Xor).value();
+  CHECK(containment(u, {1, 1.5}).value() == Containment::Inside);
+  CHECK(containment(u, {2, 1.5}).value() == Containment::Inside);
+  CHECK(containment(u, {1, 1}).value() == Containment::Inside);  // a vertex of both, inside the union
+  CHECK(containment(u, {3, 3}).value() == Containment::Boundary);
+  CHECK(containment(d, {1, 1.5}).value() == Containment::Boundary);
+  CHECK(containment(d, {0.5, 0.5}).value() == Containment::Inside);
+  CHECK(containment(d, {2.5, 2.5}).value() == Containment::Outside);
+  CHECK(containment(x, {1.5, 1.5}).value() == Containment::Outside);
+  CHECK(containment(x, {2, 2}).value() == Containment::Boundary);
+
+  // Bad queries.
+  CHECK_FALSE(containment(square, {std::nan(""), 0}));
+  CHECK_FALSE(containment(u, {0, INFINITY}));
+  CHECK_FALSE(containment(u.overlay, 2, {0, 0}));
+  CHECK_FALSE(containment(Region{{Segment{{0, 0}, {1, 0}}}}, {0.5, 0}));  // open curves bound nothing
+}
+
+TEST_CASE("containment: random self-crossing polygons on a grid against exact winding numbers, and results against "
+          "their operands",
+          "[boolean]") {
+  std::mt19937 rng(2027);
+  std::uniform_int_distribution<int> coord(0, 10), count(3, 8);
+  const auto ring = [&] {
+    std::vector<Point> v(static_cast<std::size_t>(count(rng)));
+    for (Point& p : v) p = {static_cast<double>(coord(rng)), static_cast<double>(coord(rng))};
+    std::vector<CurveRecord> c;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!(v[i] == v[(i + 1) % v.size()])) c.push_back(Segment{v[i], v[(i + 1) % v.size()]});
+    return c;
+  };
+  std::size_t checked = 0, boundary = 0, inside = 0;
+  for (int round = 0; round < 12; ++round) {
+    std::vector<CurveRecord> ca = ring(), cb = ring();
+    const std::vector<CurveRecord> more = ring();
+    ca.insert(ca.end(), more.begin(), more.end());  // two rings: crossings, shared sides
+    const FillRule ra = round % 2 ? FillRule::EvenOdd : FillRule::NonZero, rb = FillRule::NonZero;
+    const Region a{ca, ra}, b{cb, rb};
+    const Overlay o = overlay({a, b}).value();
+    const BooleanOp op = static_cast<BooleanOp>(round % 4);
+    const BooleanResult r = boolean(a, b, op).value();
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 20; ++j) {
+        const Point p{0.5 * i, 0.5 * j};
+        const Containment in_a = containment(o, 0, p).value(), in_b = containment(o, 1, p).value();
+        CHECK(in_a == expected(ca, ra, p));
+        CHECK(in_b == expected(cb, rb, p));
+        if (in_a != Containment::Boundary && in_b != Containment::Boundary) {
+          const bool want = holds(op, in_a == Containment::Inside, in_b == Containment::Inside);
+          CHECK(containment(r, p).value() == (want ? Containment::Inside : Containment::Outside));
+        }
+        ++checked;
+        boundary += in_a == Containment::Boundary;
+        inside += in_a == Containment::Inside;
+      }
+  }
+  CHECK(checked == 12 * 21 * 21);
+  CHECK(boundary > 100);  // (the grid puts many points on sides and vertices)
+  CHECK(inside > 100);
 }

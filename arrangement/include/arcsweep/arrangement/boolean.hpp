@@ -83,6 +83,22 @@ struct BooleanResult {
   double area = 0;  ///< the exact area rounded to the nearest double (+-infinity beyond the largest)
 };
 
+/// Where a point lies against a region, decided exactly: on the boundary only when it lies on a
+/// boundary curve exactly (no tolerance), inside or outside otherwise.
+enum class Containment { Outside, Inside, Boundary };
+/// "outside", "inside", "boundary".
+const char* to_string(Containment c);
+/// Where p lies against operand i's region of an overlay. Each query reads every edge once (no
+/// index is kept: for many queries on a large overlay, this is O(edges) each). An Error
+/// (Kind::Value) when p is not finite or i is not an operand.
+Result<Containment> containment(const Overlay& o, std::size_t i, Point p);
+/// Where p lies against a boolean result (its selected faces). A point on an edge inside the
+/// result (both sides selected) is inside. An Error (Kind::Value) when p is not finite.
+Result<Containment> containment(const BooleanResult& r, Point p);
+/// Where p lies against a region, its curves arranged for this query (overlay() of it alone, with
+/// its errors).
+Result<Containment> containment(const Region& r, Point p, const ArrangementOptions& options = {});
+
 /// a op b, each operand under its own fill rule.
 Result<BooleanResult> boolean(const Region& a, const Region& b, BooleanOp op, const ArrangementOptions& options = {});
 /// The union of many regions at once (one sweep: GIS "dissolve").
