@@ -3,10 +3,14 @@
 #include <arcsweep/arrangement/boolean.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
+
+#include <arcsweep/kernel/curve_ops.hpp>
+#include <arcsweep/kernel/predicates.hpp>
 
 #include "certified_area.hpp"
 
@@ -236,6 +240,75 @@ Result<BooleanResult> unite(const std::vector<Region>& regions, const Arrangemen
   std::vector<char> selected(nf, 0);
   for (std::uint32_t f = 1; f < nf; ++f) selected[f] = o->covering(FaceId(f)).empty() ? 0 : 1;
   return finish(std::move(*o), std::move(selected));
+}
+
+const char* to_string(Containment c) {
+  switch (c) {
+    case Containment::Outside: return "outside";
+    case Containment::Inside: return "inside";
+    case Containment::Boundary: return "boundary";
+  }
+  return "?";
+}
+
+namespace {
+
+// Where p lies against the faces `in` selects, from a vertical ray up from p: far above p nothing
+// is selected, and crossing edge e downwards changes the selection by in(above e) - in(below e),
+// so in(p) is minus the sum over the edges the ray crosses. An edge is crossed when p.x is in its
+// half-open x-range [left.x, right.x) and p lies below it: the ray then counts what lies just right
+// of p's vertical line, which is p's own face when p is on no edge (vertical edges, with an empty
+// half-open range, are never crossed). An edge through p between two faces of the same selection
+// is passed over (p's side does not change); one between a selected and an unselected face makes
+// p a boundary point. Every test is an exact predicate.
+template <class In>
+Containment locate_in(const Arrangement& a, Point p, const In& in) {
+  const RootPoint q(p);
+  int sum = 0;
+  for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
+    const bool above = in(a.halfedge(HalfedgeId(2 * e)).face);
+    const bool below = in(a.halfedge(HalfedgeId(2 * e + 1)).face);
+    const XCurve c = a.curve(EdgeId(e));
+    if (compare_x(q, c.left()) == Comparison::Smaller || compare_x(q, c.right()) == Comparison::Larger) continue;
+    const Comparison side = compare_y_at_x(q, c);  // (vertical edges: Equal within their y-range)
+    if (side == Comparison::Equal) {
+      if (above != below) return Containment::Boundary;
+      continue;
+    }
+    if (side == Comparison::Smaller && compare_x(q, c.right()) == Comparison::Smaller)
+      sum += (above ? 1 : 0) - (below ? 1 : 0);
+  }
+  return -sum == 1 ? Containment::Inside : Containment::Outside;
+}
+
+std::optional<Error> not_finite(Point p) {
+  if (std::isfinite(p.x) && std::isfinite(p.y)) return std::nullopt;
+  std::ostringstream m;
+  m.precision(17);
+  m << "the point (" << p.x << ", " << p.y << ") is not finite";
+  return Error{Error::Kind::Value, m.str(), "", 0};
+}
+
+}  // namespace
+
+Result<Containment> containment(const Overlay& o, std::size_t i, Point p) {
+  if (auto e = not_finite(p)) return *e;
+  if (i >= o.operands())
+    return Error{Error::Kind::Value,
+                 "operand " + std::to_string(i) + " of an overlay of " + std::to_string(o.operands()), "", 0};
+  return locate_in(o.arrangement, p, [&](FaceId f) { return o.inside(f, i); });
+}
+
+Result<Containment> containment(const BooleanResult& r, Point p) {
+  if (auto e = not_finite(p)) return *e;
+  return locate_in(r.overlay.arrangement, p, [&](FaceId f) { return r.selected[f.index] != 0; });
+}
+
+Result<Containment> containment(const Region& r, Point p, const ArrangementOptions& options) {
+  if (auto e = not_finite(p)) return *e;
+  Result<Overlay> o = overlay({r}, options);
+  if (!o) return o.error();
+  return containment(*o, 0, p);
 }
 
 }  // namespace arcsweep
