@@ -507,8 +507,12 @@ struct Block {
 
 class StatusLine {
  public:
-  StatusLine(Strands& strands, NodeArena& arena)
-      : strands_(strands), tree_(StatusLess{this}, ArenaAllocator<Slot>(&arena)) {}
+  StatusLine(std::size_t subcurves, NodeArena& arena)
+      : strands_(subcurves), tree_(StatusLess{this}, ArenaAllocator<Slot>(&arena)) {}
+
+  // The strand records (the line holds ids into them).
+  Strands& strands() { return strands_; }
+  const Strands& strands() const { return strands_; }
 
   std::size_t size() const { return size_; }
   std::uint32_t bottom() const { return bottom_; }
@@ -643,7 +647,7 @@ class StatusLine {
     std::vector<std::uint32_t> position;  // build_tree()'s order, while it runs
   };
 
-  Strands& strands_;
+  Strands strands_;
   StatusTree tree_;                    // strand ids, bottom to top (once !linked_only_)
   detail::Kept<Buffers> b_;
   std::size_t size_ = 0;               // strands in the line
@@ -765,10 +769,9 @@ class Sweep {
       : meter_(progress, "sweep", 2 * static_cast<std::uint64_t>(subcurves.size())),
         visitor_(visitor),
         subcurves_(subcurves),
-        strands_(subcurves.size()),
         queue_(subcurves, arena_),
-        status_(strands_, arena_),
-        tested_(&strands_.carrying()) {
+        status_(subcurves.size(), arena_),
+        tested_(&strands().carrying()) {
     for (std::vector<std::uint32_t>* v : {&b_->starting, &b_->block, &b_->leaving, &b_->bundled}) v->reserve(16);
     b_->ending_at.reserve(16);
     b_->arriving_edges.reserve(16);
@@ -788,11 +791,11 @@ class Sweep {
           p,
           [&](std::uint32_t i) {
             const Subcurve& c = subcurves_[i];
-            b_->starting.push_back(strands_.open(XCurve(c.curve), Refs(CurveRef{c.input, c.curve.directed_right()}), i));
+            b_->starting.push_back(strands().open(XCurve(c.curve), Refs(CurveRef{c.input, c.curve.directed_right()}), i));
           },
           [&](std::uint32_t i) {
-            const std::uint32_t s = strands_.carrying(i);
-            if (s != kNone) b_->ending_at.push_back({s, strands_[s].generation});
+            const std::uint32_t s = strands().carrying(i);
+            if (s != kNone) b_->ending_at.push_back({s, strands()[s].generation});
           });
       process_event(p, e);
       // Behind the sweep line a point is only compared again where a strand starting at it is
@@ -813,13 +816,16 @@ class Sweep {
   }
 
  private:
+  Strands& strands() { return status_.strands(); }
+  const Strands& strands() const { return status_.strands(); }
+
   // One event point p: first what is there (no change to the status line), then the changes.
   void process_event(const RootPoint& p, const Event& e) {
     const std::uint32_t known = mark_known(p, e);
 #ifdef ARCSWEEP_SWEEP_DEBUG
     status_.check_order(p);
 #endif
-    const bool all_marked = known != kNone && strands_.bundles() == 0;
+    const bool all_marked = known != kNone && strands().bundles() == 0;
     const Block block = status_.locate(p, known, [&](std::uint32_t s) { return through(s, p, all_marked); });
 #ifdef ARCSWEEP_SWEEP_DEBUG
     status_.check_block(p, block);
@@ -832,7 +838,7 @@ class Sweep {
     report(v, p, block);
     status_.replace(block, b_->block, b_->leaving);
     stats_.max_status = std::max<std::uint64_t>(stats_.max_status, status_.size());
-    for (const std::uint32_t s : b_->block) strands_.retire(s);  // (after the new strands took their slots)
+    for (const std::uint32_t s : b_->block) strands().retire(s);  // (after the new strands took their slots)
     intersect_new_neighbours(block, p, v);
   }
 
@@ -844,7 +850,7 @@ class Sweep {
     status_.set_event(&p);
     std::uint32_t known = kNone;
     const auto mark = [&](std::uint32_t s, bool ends) {
-      Strand& st = strands_[s];
+      Strand& st = strands()[s];
       if (!st.alive || !st.in_status) return;
       if (st.seen != event_) {
         st.seen = event_;
@@ -853,9 +859,9 @@ class Sweep {
       known = s;
     };
     for (const EndingAt& x : b_->ending_at)
-      if (strands_.is_current(x.strand, x.generation)) mark(x.strand, true);
+      if (strands().is_current(x.strand, x.generation)) mark(x.strand, true);
     e.items.for_each([&](const Event::Item& it) {
-      if (it.kind == Event::Through && strands_.carrying(it.id) != kNone) mark(strands_.carrying(it.id), false);
+      if (it.kind == Event::Through && strands().carrying(it.id) != kNone) mark(strands().carrying(it.id), false);
     });
     return known;
   }
@@ -867,8 +873,8 @@ class Sweep {
   // subcurve only, so an item of another member names no strand: then (and when nothing is
   // marked) the neighbours are tested.
   bool through(std::uint32_t s, const RootPoint& p, bool all_marked) const {
-    return strands_[s].seen == event_ ||
-           (!all_marked && compare_y_at_x(p, strands_[s].curve) == Comparison::Equal);
+    return strands()[s].seen == event_ ||
+           (!all_marked && compare_y_at_x(p, strands()[s].curve) == Comparison::Equal);
   }
 
   // The block's strands, lo to hi, into b_->block.
@@ -876,7 +882,7 @@ class Sweep {
     std::vector<std::uint32_t>& out = b_->block;
     out.clear();
     if (block.lo != kNone)
-      for (std::uint32_t s = block.lo;; s = strands_[s].up) {
+      for (std::uint32_t s = block.lo;; s = strands()[s].up) {
         out.push_back(s);
         if (s == block.hi) break;
       }
@@ -888,9 +894,9 @@ class Sweep {
     std::vector<std::uint32_t>& leaving = b_->leaving;
     leaving.clear();
     for (const std::uint32_t s : b_->block) {
-      if (strands_[s].seen == event_ && strands_[s].ends_there) continue;
-      const std::uint32_t rest = strands_.open(strands_[s].subcurve);  // (may move the slots)
-      Strand &from = strands_[s], &to = strands_[rest];
+      if (strands()[s].seen == event_ && strands()[s].ends_there) continue;
+      const std::uint32_t rest = strands().open(strands()[s].subcurve);  // (may move the slots)
+      Strand &from = strands()[s], &to = strands()[rest];
       to.curve = std::move(from.curve);
       to.curve.set_left(p);
       to.refs = from.refs;
@@ -912,7 +918,7 @@ class Sweep {
   void order_and_bundle(const RootPoint& p, std::vector<std::uint32_t>& leaving) {
     if (leaving.size() < 2) return;
     if (leaving.size() == 2) {  // the common case (a path through p): one comparison, not two
-      const Comparison c = compare_y_right_of(strands_[leaving[0]].curve, strands_[leaving[1]].curve, p);
+      const Comparison c = compare_y_right_of(strands()[leaving[0]].curve, strands()[leaving[1]].curve, p);
       if (c == Comparison::Larger) std::swap(leaving[0], leaving[1]);
       if (c == Comparison::Equal) {
         const std::uint32_t b = bundle(std::vector<std::uint32_t>(leaving.begin(), leaving.end()));
@@ -921,7 +927,7 @@ class Sweep {
       return;
     }
     const auto less = [&](std::uint32_t a, std::uint32_t b) {
-      return compare_y_right_of(strands_[a].curve, strands_[b].curve, p) == Comparison::Smaller;
+      return compare_y_right_of(strands()[a].curve, strands()[b].curve, p) == Comparison::Smaller;
     };
     std::sort(leaving.begin(), leaving.end(), less);
     std::vector<std::uint32_t>& out = b_->bundled;
@@ -944,10 +950,10 @@ class Sweep {
     // The shortest member gives the bundle's extent.
     std::uint32_t shortest = members.front();
     for (const std::uint32_t m : members)
-      if (compare_xy(strands_[m].curve.right(), strands_[shortest].curve.right()) == Comparison::Smaller) shortest = m;
-    const RootPoint end = strands_[shortest].curve.right();
-    XCurve geometry = strands_[shortest].curve.with_ends(strands_[shortest].curve.left(), end);
-    const std::uint32_t owner = strands_[shortest].subcurve;
+      if (compare_xy(strands()[m].curve.right(), strands()[shortest].curve.right()) == Comparison::Smaller) shortest = m;
+    const RootPoint end = strands()[shortest].curve.right();
+    XCurve geometry = strands()[shortest].curve.with_ends(strands()[shortest].curve.left(), end);
+    const std::uint32_t owner = strands()[shortest].subcurve;
     std::vector<CurveRef> refs;
     struct Rest {
       XCurve curve;
@@ -956,17 +962,17 @@ class Sweep {
     };
     std::vector<Rest> rests;
     for (const std::uint32_t m : members) {
-      Strand& s = strands_[m];
+      Strand& s = strands()[m];
       const CurveRefs v = s.refs.view();
       refs.insert(refs.end(), v.begin(), v.end());
       if (m != shortest && compare_xy(s.curve.right(), end) != Comparison::Equal)
         rests.push_back({s.curve.with_ends(end, s.curve.right()), s.refs, s.subcurve});
       // (rest strands keep their member's right end)
-      strands_.retire(m);
+      strands().retire(m);
     }
-    for (Rest& r : rests) queue_.add_start(end, strands_.open(std::move(r.curve), std::move(r.refs), r.subcurve));
-    const std::uint32_t b = strands_.open(std::move(geometry), Refs(std::move(refs)), owner);
-    strands_.mark_bundle(b);
+    for (Rest& r : rests) queue_.add_start(end, strands().open(std::move(r.curve), std::move(r.refs), r.subcurve));
+    const std::uint32_t b = strands().open(std::move(geometry), Refs(std::move(refs)), owner);
+    strands().mark_bundle(b);
     return b;
   }
 
@@ -976,7 +982,7 @@ class Sweep {
     status_.set_vertex(v);
     const std::vector<std::uint32_t>& leaving = b_->leaving;
     for (std::uint32_t k = 0; k < leaving.size(); ++k) {
-      Strand& st = strands_[leaving[k]];
+      Strand& st = strands()[leaving[k]];
       st.left_vertex = v;
       st.left_rank = k;
       st.edge = EdgeId(edge_count_++);
@@ -988,7 +994,7 @@ class Sweep {
   // leaving strands start here.
   void report(VertexId v, const RootPoint& p, const Block& block) {
     const auto edge = [&](std::uint32_t s) {
-      const Strand& st = strands_[s];
+      const Strand& st = strands()[s];
       return SweepEdge{st.edge, st.left_vertex, st.left_rank, st.subcurve, st.refs.view()};
     };
     std::vector<SweepEdge>& arriving = b_->arriving_edges;
@@ -997,7 +1003,7 @@ class Sweep {
     leaving.clear();
     for (const std::uint32_t s : b_->block) arriving.push_back(edge(s));
     for (const std::uint32_t s : b_->leaving) leaving.push_back(edge(s));
-    const EdgeId below = b_->block.empty() && block.below != kNone ? strands_[block.below].edge : EdgeId();
+    const EdgeId below = b_->block.empty() && block.below != kNone ? strands()[block.below].edge : EdgeId();
     visitor_.event(SweepEvent{v, p, {arriving.data(), arriving.size()}, {leaving.data(), leaving.size()}, below});
   }
 
@@ -1006,7 +1012,7 @@ class Sweep {
   void intersect_new_neighbours(const Block& block, const RootPoint& p, VertexId v) {
     std::uint32_t s = block.below != kNone ? block.below : b_->leaving.empty() ? kNone : b_->leaving.front();
     while (s != kNone && s != block.above) {
-      const std::uint32_t next = strands_[s].up;
+      const std::uint32_t next = strands()[s].up;
       if (next == kNone) break;
       intersect_neighbours(s, next, p, v);
       s = next;
@@ -1018,8 +1024,8 @@ class Sweep {
   // enclosure instead of by an exact comparison: two lines meet only there, and of two points of a
   // circle with a line or a circle, p is the one whose enclosure meets p's.
   void intersect_neighbours(std::uint32_t a, std::uint32_t b, const RootPoint& p, VertexId v) {
-    const Strand& sa = strands_[a];
-    const Strand& sb = strands_[b];
+    const Strand& sa = strands()[a];
+    const Strand& sb = strands()[b];
     const bool both_leave_p = sa.left_vertex == v && sb.left_vertex == v;
     const bool segments = sa.curve.is_segment() && sb.curve.is_segment();
     if (both_leave_p && segments) return;
@@ -1082,7 +1088,6 @@ class Sweep {
   const BigVector<Subcurve>& subcurves_;
   detail::Kept<Buffers> b_;
   NodeArena arena_;      // before the containers whose nodes it holds
-  Strands strands_;
   EventQueue queue_;
   StatusLine status_;
   PairSet tested_;       // pairs of subcurves already intersected
