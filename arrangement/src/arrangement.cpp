@@ -151,7 +151,7 @@ class ArrangementBuilder : public SweepVisitor {
     a_.vertices_.push_back(Arrangement::Vertex{ev.point, HalfedgeId(), ev.below});
     left_.add(ev.arriving.size());
     right_.add(ev.leaving.size());
-    for (std::size_t i = 0; i < ev.leaving.size(); ++i) number_of_opened_.push_back(kNone);
+    for (std::size_t i = 0; i < ev.leaving.size(); ++i) number_of_opened_.push_back(kNoIndex);
     for (std::uint32_t rank = 0; rank < ev.arriving.size(); ++rank) {
       const SweepEdge& x = ev.arriving[rank];
       const std::uint32_t e = static_cast<std::uint32_t>(a_.edges_.size());
@@ -324,7 +324,7 @@ class ArrangementBuilder : public SweepVisitor {
   void make_bounded_faces(Cycles& c) {
     a_.faces_.reserve(1 + c.start.size() - c.leftmost.size());  // exactly: no growth peak
     a_.faces_.assign(1, Arrangement::Face{});
-    c.face_of.assign(c.start.size(), kNone);
+    c.face_of.assign(c.start.size(), kNoIndex);
     for (std::uint32_t k = 0; k < c.start.size(); ++k) {
       if (c.is_outer[k]) continue;
       c.face_of[k] = static_cast<std::uint32_t>(a_.faces_.size());
@@ -344,7 +344,7 @@ class ArrangementBuilder : public SweepVisitor {
       std::uint32_t f = 0;
       if (const EdgeId b = a_.vertices_[c.leftmost[k]].below; b.valid()) {
         f = c.face_of[cycle_of(HalfedgeId(2 * b.index))];
-        assert(f != kNone);  // a component's outer cycle is resolved before any to its right
+        assert(f != kNoIndex);  // a component's outer cycle is resolved before any to its right
       }
       c.face_of[c.outer[k]] = f;
       hole_face[k] = f;
@@ -427,7 +427,6 @@ class ArrangementBuilder : public SweepVisitor {
     BigVector<int>().swap(winding_above_);
   }
 
-  static constexpr std::uint32_t kNone = 0xffffffffu;
   Arrangement& a_;
   FlatLists left_, right_;  // per vertex: edge ids, bottom to top
   BigVector<std::uint32_t> number_of_opened_;  // per edge in the sweep's numbering: the arrangement's

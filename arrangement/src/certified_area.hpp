@@ -36,7 +36,7 @@ struct AreaEnd {
   const RootPoint* point = nullptr;
   const Arrangement::Support* on = nullptr;  ///< null: `point` itself; else the curve at point's x
   std::uint32_t vertex = kNoVertex;          ///< the arrangement's vertex `point` is, if known
-  static constexpr std::uint32_t kNoVertex = 0xffffffffu;
+  static constexpr std::uint32_t kNoVertex = kNoIndex;
 };
 
 /// A side from u to v with the region on its left: a segment (circle == nullptr) or an arc of

@@ -16,7 +16,6 @@
 namespace arcsweep {
 namespace {
 
-constexpr std::uint32_t kNone = 0xffffffffu;
 
 // What the pieces' corners and triangles are made from: the vertices' points, the edges' ends and
 // supports. An arrangement has them beside its DCEL; the decomposition done during the sweep
@@ -176,7 +175,7 @@ class RegionSweep {
     // (one boundary edge on each side, the common case: the same pair)
     const bool upper_on = b_->arriving_boundary.size() == 1 && b_->leaving_boundary.size() == 1 ? lower_on
                                                               : merge_ && same(edge_of(b_->arriving_boundary.back()), edge_of(b_->leaving_boundary.back()));
-    std::uint32_t lower_piece = kNone, upper_piece = kNone;
+    std::uint32_t lower_piece = kNoIndex, upper_piece = kNoIndex;
     if (!lower_on) {
       close(bbelow, b_->arriving_boundary.front(), v);
       lower_piece = b_->nodes[bbelow].gap.piece;
@@ -199,13 +198,13 @@ class RegionSweep {
 
  private:
   struct Gap {
-    std::uint32_t open = kNone;  // the vertex whose wall is its left side
-    std::uint32_t bottom = kNone, top = kNone;  // its curves at that wall (keys)
-    std::uint32_t piece = kNone;  // its x-monotone piece (walls only at pointy vertices)
+    std::uint32_t open = kNoIndex;  // the vertex whose wall is its left side
+    std::uint32_t bottom = kNoIndex, top = kNoIndex;  // its curves at that wall (keys)
+    std::uint32_t piece = kNoIndex;  // its x-monotone piece (walls only at pointy vertices)
   };
   // Per key: its neighbours in both status lines, the gap above it, and its sides.
   struct Node {
-    std::uint32_t up = kNone, down = kNone, bup = kNone, bdown = kNone;
+    std::uint32_t up = kNoIndex, down = kNoIndex, bup = kNoIndex, bdown = kNoIndex;
     Gap gap;
     bool boundary = false, filled_above = false;
   };
@@ -261,19 +260,19 @@ class RegionSweep {
   }
 
   std::uint32_t new_piece() {
-    b_->piece_index.push_back(kNone);
+    b_->piece_index.push_back(kNoIndex);
     return static_cast<std::uint32_t>(b_->piece_index.size() - 1);
   }
 
   void open(std::uint32_t key, std::uint32_t top, std::uint32_t v, std::uint32_t piece) {
-    b_->nodes[key].gap = Gap{v, key == kBot ? kNone : key, top, piece};
+    b_->nodes[key].gap = Gap{v, key == kBot ? kNoIndex : key, top, piece};
   }
 
   // The gap keyed `key` ends at the wall of v, under `top`.
   void close(std::uint32_t key, std::uint32_t top, std::uint32_t v) {
     if (key == kBot || !b_->nodes[key].filled_above) return;
     const Gap& g = b_->nodes[key].gap;
-    assert(top != kTop && g.open != kNone);
+    assert(top != kTop && g.open != kNoIndex);
     if (out_.x_rank[g.open] == out_.x_rank[v]) return;  // a wall of length zero in x
     Trapezoid t;
     t.left = VertexId(g.open);
@@ -282,7 +281,7 @@ class RegionSweep {
     t.top = edge_of(g.top);
     t.bottom_end = edge_of(key);
     t.top_end = edge_of(top);
-    if (b_->piece_index[g.piece] == kNone) b_->piece_index[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
+    if (b_->piece_index[g.piece] == kNoIndex) b_->piece_index[g.piece] = static_cast<std::uint32_t>(out_.monotone_pieces++);
     t.monotone_piece = b_->piece_index[g.piece];
     out_.trapezoids.push_back(t);
   }
@@ -314,7 +313,7 @@ double y_on(const Skeleton& a, std::uint32_t e, double x) {
 }
 
 // Where the wall at vertex u meets edge e (e's end, when that end has u's x): the vertex it is, or
-// kNone; and the point as doubles. With x_rank (Decomposition::x_rank), x is compared by rank.
+// kNoIndex; and the point as doubles. With x_rank (Decomposition::x_rank), x is compared by rank.
 [[gnu::always_inline]] inline std::uint32_t wall_vertex(const Skeleton& a, std::uint32_t e, VertexId u, bool left_wall,
                           const std::uint32_t* x_rank = nullptr) {
   const Arrangement::Edge& x = a.edges()[e];
@@ -322,7 +321,7 @@ double y_on(const Skeleton& a, std::uint32_t e, double x) {
   if (end == u) return end.index;
   const bool same_x = x_rank ? x_rank[end.index] == x_rank[u.index]
                              : compare_x(a.vertex(end).point, a.vertex(u).point) == Comparison::Equal;
-  return same_x ? end.index : kNone;
+  return same_x ? end.index : kNoIndex;
 }
 
 bool straight(const Skeleton& a, const Trapezoid& t) {
@@ -331,7 +330,7 @@ bool straight(const Skeleton& a, const Trapezoid& t) {
 
 Point wall_point(const Skeleton& a, std::uint32_t e, VertexId u, bool left_wall) {
   const std::uint32_t w = wall_vertex(a, e, u, left_wall);
-  if (w != kNone) return a.vertex(VertexId(w)).point.approx();
+  if (w != kNoIndex) return a.vertex(VertexId(w)).point.approx();
   const double x = a.vertex(u).point.approx().x;
   return {x, y_on(a, e, x)};
 }
@@ -384,7 +383,7 @@ std::optional<RootPoint> corner_point(const Arrangement& a, const Trapezoid& t, 
   const std::uint32_t e = corner_edge(t, k).index;
   const VertexId u = corner_wall(t, k);
   const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
-  if (w != kNone) return a.vertex(VertexId(w)).point;
+  if (w != kNoIndex) return a.vertex(VertexId(w)).point;
   const Arrangement::Support& s = a.support(a.edges()[e].support);
   if (!s.is_arc()) return point_on_line_at_x(s.a(), s.b(), a.vertex(u).point);
   return point_on_circle_at_x(*s.circle(), s.upper(), a.vertex(u).point);
@@ -397,7 +396,7 @@ detail::AreaEnd corner_end(const Skeleton& a, const Trapezoid& t, int k) {
   const std::uint32_t e = corner_edge(t, k).index;
   const VertexId u = corner_wall(t, k);
   const std::uint32_t w = wall_vertex(a, e, u, k == 0 || k == 3);
-  if (w != kNone) return detail::AreaEnd{&a.vertex(VertexId(w)).point, nullptr, w};
+  if (w != kNoIndex) return detail::AreaEnd{&a.vertex(VertexId(w)).point, nullptr, w};
   return detail::AreaEnd{&a.vertex(u).point, &a.support(a.edges()[e].support), u.index};
 }
 
@@ -440,16 +439,16 @@ class Corners {
  public:
   Corners(const Skeleton& a, const std::uint32_t* x_rank, Triangulation& out)
       : a_(a), x_rank_(x_rank), out_(out), nv_(static_cast<std::uint32_t>(a.number_of_vertices())) {
-    b_->slot.assign(3 * a.number_of_vertices(), kNone);
-    b_->wall_edge.assign(2 * a.number_of_vertices(), kNone);
-    b_->exact_slot.assign(2 * a.number_of_vertices(), kNone);
+    b_->slot.assign(3 * a.number_of_vertices(), kNoIndex);
+    b_->wall_edge.assign(2 * a.number_of_vertices(), kNoIndex);
+    b_->exact_slot.assign(2 * a.number_of_vertices(), kNoIndex);
     b_->exact.clear();
   }
   // The corner where the wall of u meets edge e (below u unless top): keys 0 .. V-1 are vertices,
   // V + 2u (+1) the wall points below (above) u.
   std::uint32_t key(std::uint32_t e, VertexId u, bool left_wall, bool top) {
     const std::uint32_t w = wall_vertex(a_, e, u, left_wall, x_rank_);
-    if (w != kNone) return w;
+    if (w != kNoIndex) return w;
     const std::uint32_t k = 2 * u.index + (top ? 1 : 0);
     b_->wall_edge[k] = e;
     return nv_ + k;
@@ -458,7 +457,7 @@ class Corners {
   // Its index in the output vertex array (the point as doubles, added on first use).
   std::uint32_t slot(std::uint32_t key) {
     std::uint32_t& s = b_->slot[key];
-    if (s == kNone) {
+    if (s == kNoIndex) {
       s = static_cast<std::uint32_t>(out_.vertices.size());
       // (Written in place: a Point pushed from registers is stored in halves and reloaded whole, a
       // store-forwarding stall per corner.)
@@ -496,7 +495,7 @@ class Corners {
   void make_exact(std::uint32_t key) {
     if (is_vertex(key)) return;
     std::uint32_t& i = b_->exact_slot[key - nv_];
-    if (i != kNone) return;
+    if (i != kNoIndex) return;
     const Arrangement::Support& s = a_.support(a_.edges()[b_->wall_edge[key - nv_]].support);
     i = static_cast<std::uint32_t>(b_->exact.size());
     b_->exact.push_back(point_on_line_at_x(s.a(), s.b(), a_.vertex(VertexId(vertex_of(key))).point));
@@ -525,9 +524,9 @@ class Corners {
   Triangulation& out_;
   std::uint32_t nv_;
   struct Buffers {
-    std::vector<std::uint32_t> slot;        // per key: its index in the output vertices, or kNone
+    std::vector<std::uint32_t> slot;        // per key: its index in the output vertices, or kNoIndex
     std::vector<std::uint32_t> wall_edge;   // per wall point: the edge it lies on
-    std::vector<std::uint32_t> exact_slot;  // per wall point: its index in `exact`, or kNone
+    std::vector<std::uint32_t> exact_slot;  // per wall point: its index in `exact`, or kNoIndex
     std::vector<RootPoint> exact;           // wall points needed exactly (few)
   };
   detail::Kept<Buffers> b_;

@@ -70,7 +70,6 @@ void make_subcurves(const std::vector<CurveRecord>& records, Subcurves& out, Pro
 
 namespace {
 
-constexpr std::uint32_t kNone = 0xffffffffu;
 
 // The subcurve ids in the xy order of end(subcurve), ties by id, into ids. When all those ends are
 // doubles (segment inputs), sorted as a compact array of keys (into keys): the comparisons then
@@ -301,7 +300,7 @@ using EventMap = std::map<RootPoint, Event, XYLess, ArenaAllocator<std::pair<con
 
 // Open-addressing set of 64-bit keys (pairs of subcurves whose meeting points right of the sweep are
 // registered as events); key 0 is never used.
-// A pair matters only while both subcurves are active (live[subcurve] != kNone): when the table is half
+// A pair matters only while both subcurves are active (live[subcurve] != kNoIndex): when the table is half
 // full, the others are dropped, and it doubles only if a quarter is still in use, so it holds
 // about as many pairs as are active, not every pair ever tested. (A dropped pair that meets again
 // is intersected again: its points are found again and their events dedupe them.)
@@ -331,7 +330,7 @@ class PairSet {
     return static_cast<std::size_t>(k);
   }
   bool active(std::uint64_t k) const {
-    return (*live_)[static_cast<std::uint32_t>(k >> 32)] != kNone && (*live_)[static_cast<std::uint32_t>(k) - 1u] != kNone;
+    return (*live_)[static_cast<std::uint32_t>(k >> 32)] != kNoIndex && (*live_)[static_cast<std::uint32_t>(k) - 1u] != kNoIndex;
   }
   void rehash() {
     if (b_->slots.empty()) {  // the first insert: in the capacity the slots already have
@@ -397,9 +396,9 @@ struct Strand {
   bool alive = false;                 // false once closed or merged into a bundle
   bool bundle = false;                // a bundle of coinciding subcurves (Strands::bundles counts them)
   StatusIter at;                      // its node in the status tree, once the tree is kept
-  // Its neighbours in the status line (strand ids, kNone at the ends), when in_status: walks along
+  // Its neighbours in the status line (strand ids, kNoIndex at the ends), when in_status: walks along
   // the line follow these instead of stepping through the tree.
-  std::uint32_t down = kNone, up = kNone;
+  std::uint32_t down = kNoIndex, up = kNoIndex;
 };
 
 // A strand ending at the current event, and its generation then.
@@ -411,7 +410,7 @@ struct EndingAt {
 class Strands {
  public:
   explicit Strands(std::size_t subcurves) {
-    b_->live.assign(subcurves, kNone);
+    b_->live.assign(subcurves, kNoIndex);
     // Room for the strands of a small sweep (at most one per subcurve and its splits in flight),
     // so that their slots do not grow by copies; a large one grows as its status line does.
     b_->slots.reserve(std::min<std::size_t>(subcurves + 4, 256));
@@ -443,7 +442,7 @@ class Strands {
     s.seen = 0;
     s.ends_there = false;
     s.alive = true;
-    s.down = s.up = kNone;
+    s.down = s.up = kNoIndex;
     b_->live[subcurve] = id;
     return id;
   }
@@ -461,7 +460,7 @@ class Strands {
   // A strand leaves the sweep (closed, or merged into a bundle): its slot becomes free.
   void retire(std::uint32_t s) {
     Strand& st = b_->slots[s];
-    if (b_->live[st.subcurve] == s) b_->live[st.subcurve] = kNone;
+    if (b_->live[st.subcurve] == s) b_->live[st.subcurve] = kNoIndex;
     if (st.bundle) --bundles_;
     st.bundle = false;
     st.alive = false;
@@ -475,7 +474,7 @@ class Strands {
   bool is_current(std::uint32_t s, std::uint32_t generation) const {
     return b_->slots[s].alive && b_->slots[s].generation == generation;
   }
-  // The strand carrying the subcurve now (the geometry owner of a bundle), or kNone.
+  // The strand carrying the subcurve now (the geometry owner of a bundle), or kNoIndex.
   std::uint32_t carrying(std::uint32_t subcurve) const { return b_->live[subcurve]; }
   const std::vector<std::uint32_t>& carrying() const { return b_->live; }
   // Bundles alive (the status line's marks are then incomplete: Sweep::through).
@@ -499,10 +498,10 @@ class Strands {
 // abscissa; the one exception is the tree's build from the links, ordered by their positions then.
 // Walks along the line read strand records instead of stepping through the tree.
 
-// The strands through an event point p, lo to hi (lo == kNone: none), and the strands right below
-// and above them (or, with none, below and above p); kNone where there is none.
+// The strands through an event point p, lo to hi (lo == kNoIndex: none), and the strands right below
+// and above them (or, with none, below and above p); kNoIndex where there is none.
 struct Block {
-  std::uint32_t lo = kNone, hi = kNone, below = kNone, above = kNone;
+  std::uint32_t lo = kNoIndex, hi = kNoIndex, below = kNoIndex, above = kNoIndex;
 };
 
 class StatusLine {
@@ -528,14 +527,14 @@ class StatusLine {
   template <class Through>
   Block locate(const RootPoint& p, std::uint32_t known, const Through& through) const {
     Block b;
-    if (known != kNone) {
+    if (known != kNoIndex) {
       b.lo = b.hi = known;
     } else {
       // The first strand not below p, and where p lies against it.
-      std::uint32_t first = kNone, last = kNone;
+      std::uint32_t first = kNoIndex, last = kNoIndex;
       Comparison c = Comparison::Larger;
       if (linked_only_) {  // a walk up from the lowest strand
-        for (first = bottom_; first != kNone; first = strands_[first].up) {
+        for (first = bottom_; first != kNoIndex; first = strands_[first].up) {
           c = compare_y_at_x(p, strands_[first].curve);
           if (c != Comparison::Larger) break;
           last = first;
@@ -549,7 +548,7 @@ class StatusLine {
           last = *tree_.rbegin();  // the highest strand (the tree keeps it)
         }
       }
-      if (first == kNone) {
+      if (first == kNoIndex) {
         b.below = last;
         return b;
       }
@@ -560,8 +559,8 @@ class StatusLine {
       }
       b.lo = b.hi = first;
     }
-    while (strands_[b.lo].down != kNone && through(strands_[b.lo].down)) b.lo = strands_[b.lo].down;
-    while (strands_[b.hi].up != kNone && through(strands_[b.hi].up)) b.hi = strands_[b.hi].up;
+    while (strands_[b.lo].down != kNoIndex && through(strands_[b.lo].down)) b.lo = strands_[b.lo].down;
+    while (strands_[b.hi].up != kNoIndex && through(strands_[b.hi].up)) b.hi = strands_[b.hi].up;
     b.below = strands_[b.lo].down;
     b.above = strands_[b.hi].up;
     return b;
@@ -584,22 +583,22 @@ class StatusLine {
         strands_[leaving[k]].in_status = true;
       }
       for (std::size_t j = k; j < block_strands.size(); ++j) tree_.erase(strands_[block_strands[j]].at);
-      const StatusIter after = block.above != kNone ? strands_[block.above].at : tree_.end();
+      const StatusIter after = block.above != kNoIndex ? strands_[block.above].at : tree_.end();
       for (; k < leaving.size(); ++k) {
         strands_[leaving[k]].at = tree_.insert(after, Slot{leaving[k]});
         strands_[leaving[k]].in_status = true;
       }
     }
     size_ = size_ + leaving.size() - block_strands.size();
-    if (block.below == kNone) bottom_ = leaving.empty() ? block.above : leaving.front();
+    if (block.below == kNoIndex) bottom_ = leaving.empty() ? block.above : leaving.front();
     std::uint32_t below = block.below;
     for (const std::uint32_t r : leaving) {
       strands_[r].down = below;
-      if (below != kNone) strands_[below].up = r;
+      if (below != kNoIndex) strands_[below].up = r;
       below = r;
     }
-    if (below != kNone) strands_[below].up = block.above;
-    if (block.above != kNone) strands_[block.above].down = below;
+    if (below != kNoIndex) strands_[below].up = block.above;
+    if (block.above != kNoIndex) strands_[block.above].down = below;
     if (linked_only_ && size_ > kLinkedOnly) build_tree();
   }
 
@@ -608,7 +607,7 @@ class StatusLine {
   void check_order(const RootPoint& p) const {
     int phase = 0;  // 0: below p, 1: through p, 2: above p
     std::size_t i = 0;
-    for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up, ++i) {
+    for (std::uint32_t s = bottom_; s != kNoIndex; s = strands_[s].up, ++i) {
       const Comparison c = compare_y_at_x(p, strands_[s].curve);
       const int ph = c == Comparison::Larger ? 0 : (c == Comparison::Equal ? 1 : 2);
       if (ph < phase) fail("status out of order at event " + p.to_string() + ", index " + std::to_string(i));
@@ -616,8 +615,8 @@ class StatusLine {
     }
   }
   void check_block(const RootPoint& p, const Block& b) const {
-    if ((b.below != kNone && compare_y_at_x(p, strands_[b.below].curve) == Comparison::Equal) ||
-        (b.above != kNone && compare_y_at_x(p, strands_[b.above].curve) == Comparison::Equal))
+    if ((b.below != kNoIndex && compare_y_at_x(p, strands_[b.below].curve) == Comparison::Equal) ||
+        (b.above != kNoIndex && compare_y_at_x(p, strands_[b.above].curve) == Comparison::Equal))
       fail("an unmarked strand through the event " + p.to_string());
   }
 
@@ -636,9 +635,9 @@ class StatusLine {
   void build_tree() {
     b_->position.assign(strands_.slots(), 0);
     std::uint32_t n = 0;
-    for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) b_->position[s] = ++n;
+    for (std::uint32_t s = bottom_; s != kNoIndex; s = strands_[s].up) b_->position[s] = ++n;
     building_ = true;
-    for (std::uint32_t s = bottom_; s != kNone; s = strands_[s].up) strands_[s].at = tree_.insert(tree_.end(), Slot{s});
+    for (std::uint32_t s = bottom_; s != kNoIndex; s = strands_[s].up) strands_[s].at = tree_.insert(tree_.end(), Slot{s});
     building_ = false;
     linked_only_ = false;
   }
@@ -651,7 +650,7 @@ class StatusLine {
   StatusTree tree_;                    // strand ids, bottom to top (once !linked_only_)
   detail::Kept<Buffers> b_;
   std::size_t size_ = 0;               // strands in the line
-  std::uint32_t bottom_ = kNone;       // the lowest of them
+  std::uint32_t bottom_ = kNoIndex;       // the lowest of them
   const RootPoint* point_ = nullptr;   // the event being processed (for the order)
   VertexId vertex_;                    // its vertex, once numbered
   bool linked_only_ = true;            // no tree yet (tree_ empty)
@@ -795,7 +794,7 @@ class Sweep {
           },
           [&](std::uint32_t i) {
             const std::uint32_t s = strands().carrying(i);
-            if (s != kNone) b_->ending_at.push_back({s, strands()[s].generation});
+            if (s != kNoIndex) b_->ending_at.push_back({s, strands()[s].generation});
           });
       process_event(p, e);
       // Behind the sweep line a point is only compared again where a strand starting at it is
@@ -825,7 +824,7 @@ class Sweep {
 #ifdef ARCSWEEP_SWEEP_DEBUG
     status_.check_order(p);
 #endif
-    const bool all_marked = known != kNone && strands().bundles() == 0;
+    const bool all_marked = known != kNoIndex && strands().bundles() == 0;
     const Block block = status_.locate(p, known, [&](std::uint32_t s) { return through(s, p, all_marked); });
 #ifdef ARCSWEEP_SWEEP_DEBUG
     status_.check_block(p, block);
@@ -843,12 +842,12 @@ class Sweep {
   }
 
   // Numbers the event, and marks the strands known to lie on p: those ending there, and those an
-  // intersection put there. Returns one of them (the last), or kNone.
+  // intersection put there. Returns one of them (the last), or kNoIndex.
   std::uint32_t mark_known(const RootPoint& p, const Event& e) {
     ++stats_.events;
     event_ = static_cast<std::uint32_t>(stats_.events);
     status_.set_event(&p);
-    std::uint32_t known = kNone;
+    std::uint32_t known = kNoIndex;
     const auto mark = [&](std::uint32_t s, bool ends) {
       Strand& st = strands()[s];
       if (!st.alive || !st.in_status) return;
@@ -861,7 +860,7 @@ class Sweep {
     for (const EndingAt& x : b_->ending_at)
       if (strands().is_current(x.strand, x.generation)) mark(x.strand, true);
     e.items.for_each([&](const Event::Item& it) {
-      if (it.kind == Event::Through && strands().carrying(it.id) != kNone) mark(strands().carrying(it.id), false);
+      if (it.kind == Event::Through && strands().carrying(it.id) != kNoIndex) mark(strands().carrying(it.id), false);
     });
     return known;
   }
@@ -881,7 +880,7 @@ class Sweep {
   void list_block(const Block& block) {
     std::vector<std::uint32_t>& out = b_->block;
     out.clear();
-    if (block.lo != kNone)
+    if (block.lo != kNoIndex)
       for (std::uint32_t s = block.lo;; s = strands()[s].up) {
         out.push_back(s);
         if (s == block.hi) break;
@@ -1003,17 +1002,17 @@ class Sweep {
     leaving.clear();
     for (const std::uint32_t s : b_->block) arriving.push_back(edge(s));
     for (const std::uint32_t s : b_->leaving) leaving.push_back(edge(s));
-    const EdgeId below = b_->block.empty() && block.below != kNone ? strands()[block.below].edge : EdgeId();
+    const EdgeId below = b_->block.empty() && block.below != kNoIndex ? strands()[block.below].edge : EdgeId();
     visitor_.event(SweepEvent{v, p, {arriving.data(), arriving.size()}, {leaving.data(), leaving.size()}, below});
   }
 
   // New neighbours: the strands around the block, and consecutive strands inside it (curves that
   // leave p together can meet again: an arc and a segment, or two arcs).
   void intersect_new_neighbours(const Block& block, const RootPoint& p, VertexId v) {
-    std::uint32_t s = block.below != kNone ? block.below : b_->leaving.empty() ? kNone : b_->leaving.front();
-    while (s != kNone && s != block.above) {
+    std::uint32_t s = block.below != kNoIndex ? block.below : b_->leaving.empty() ? kNoIndex : b_->leaving.front();
+    while (s != kNoIndex && s != block.above) {
       const std::uint32_t next = strands()[s].up;
-      if (next == kNone) break;
+      if (next == kNoIndex) break;
       intersect_neighbours(s, next, p, v);
       s = next;
     }
@@ -1109,19 +1108,19 @@ void sort_subcurves(BigVector<Subcurve>& subcurves) {
     ids_by(subcurves, LeftEnd{}, order, keys);
   }
   // Permute in place, cycle by cycle (a second array of subcurves would raise the peak memory):
-  // position k takes the subcurve order[k]; `order` marks the positions done with kNone.
+  // position k takes the subcurve order[k]; `order` marks the positions done with kNoIndex.
   for (std::uint32_t k = 0; k < order.size(); ++k) {
-    if (order[k] == kNone || order[k] == k) continue;
+    if (order[k] == kNoIndex || order[k] == k) continue;
     Subcurve held = std::move(subcurves[k]);
     std::uint32_t at = k;
     while (order[at] != k) {
       const std::uint32_t from = order[at];
       subcurves[at] = std::move(subcurves[from]);
-      order[at] = kNone;
+      order[at] = kNoIndex;
       at = from;
     }
     subcurves[at] = std::move(held);
-    order[at] = kNone;
+    order[at] = kNoIndex;
   }
 }
 

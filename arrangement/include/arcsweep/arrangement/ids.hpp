@@ -5,9 +5,12 @@
 
 namespace arcsweep {
 
+/// The index that names nothing: an invalid Id's, and "none" in the library's own index arrays.
+inline constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
+
 template <class Tag>
 struct Id {
-  static constexpr std::uint32_t kInvalid = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint32_t kInvalid = kNoIndex;
   std::uint32_t index = kInvalid;
   constexpr Id() = default;
   constexpr explicit Id(std::uint32_t i) : index(i) {}
