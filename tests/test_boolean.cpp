@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 #include <variant>
@@ -121,6 +122,52 @@ TEST_CASE("boolean: overlay labels say which operands cover a face", "[boolean]"
   for (std::uint32_t f = 1; f < o.arrangement.number_of_faces(); ++f)
     if (o.covering(FaceId(f)) == std::vector<std::uint32_t>{0, 1, 2}) ++triple;
   CHECK(triple == 1);  // [1.5, 2] x [0, 2]
+}
+
+TEST_CASE("boolean: overlay pieces merge the faces of one covering set, with their boundary and area", "[boolean]") {
+  // Three bands: [0,1] by A only, [1,1.5] by A and B, [1.5,2] by all, [2,3] by B and C, [3,4] by C.
+  // The middle square [1.5, 2] x [0, 1] is cut off by a fourth operand D to split the triple band
+  // into two faces of different sets.
+  const Overlay o = overlay({Region{rectangle(0, 0, 2, 2)}, Region{rectangle(1, 0, 3, 2)}, Region{rectangle(1.5, 0, 4, 2)},
+                             Region{rectangle(1.5, 0, 2, 1)}})
+                        .value();
+  const std::vector<OverlayPiece> pieces = overlay_pieces(o);
+  std::map<std::vector<std::uint32_t>, double> area;
+  for (const OverlayPiece& p : pieces) {
+    CHECK(area.count(p.covering) == 0);  // one piece per set
+    area[p.covering] = p.area;
+    // Its boundary, arranged again, has its area.
+    CHECK(close(boolean(Region{region_records(p.boundary)}, Region{}, BooleanOp::Union).value().area, p.area));
+  }
+  CHECK(area.size() == 6);
+  CHECK(area[{0}] == 2);
+  CHECK(area[{0, 1}] == 1);
+  CHECK(area[{0, 1, 2}] == 0.5);
+  CHECK(area[{0, 1, 2, 3}] == 0.5);
+  CHECK(area[{1, 2}] == 2);
+  CHECK(area[{2}] == 2);
+
+  // Random operands: the pieces covering operand i add up to its area, and all pieces to the union.
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 6; ++round) {
+    std::vector<Region> regions;
+    for (int i = 0; i < 4; ++i) {
+      Region r;
+      for (const shapes::Ring& ring : shapes::random_operand(rng, 3)) r.curves.insert(r.curves.end(), ring.begin(), ring.end());
+      regions.push_back(r);
+    }
+    const Overlay ov = overlay(regions).value();
+    const std::vector<OverlayPiece> ps = overlay_pieces(ov);
+    double all = 0;
+    for (const OverlayPiece& p : ps) all += p.area;
+    CHECK(close(all, unite(regions).value().area));
+    for (std::uint32_t i = 0; i < regions.size(); ++i) {
+      double sum = 0;
+      for (const OverlayPiece& p : ps)
+        if (std::binary_search(p.covering.begin(), p.covering.end(), i)) sum += p.area;
+      CHECK(close(sum, unite({regions[i]}).value().area));
+    }
+  }
 }
 
 TEST_CASE("boolean: empty and open operands", "[boolean]") {

@@ -1,14 +1,17 @@
 // arcsweep boolean A [B] --op union|intersection|difference|xor [--fill-rule R] [--fill-rule-b R]
 //                 [--biarc|--lines --tolerance T] [-o OUT(.curves|.svg)] [--json] [--svg PICTURE.svg]
+//                 [--pieces PIECES.json]
 //
 // A boolean operation on the regions of two inputs, exactly (docs/boolean.md). A .curves operand is
 // one region under its fill rule (default nonzero); an .svg operand is the union of its filled
 // paths, each under its own fill rule unless one is given, approximated first as `arcsweep
 // approx` does. With only A, --op union gives A's filled region as a clean boundary.
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,7 +35,36 @@ struct BooleanCliOptions {
   std::string out;
   bool json = false;
   std::string picture;
+  std::string pieces;
 };
+
+// --pieces: the overlay of every operand path cut into pieces, each with the paths that cover it
+// (GIS "union" / "identity": attributes join by index), its exact area and its boundary as SVG
+// path data in the operands' coordinates.
+int write_pieces(const std::string& file, const Overlay& o, const std::vector<Region>& regions) {
+  const std::vector<OverlayPiece> pieces = overlay_pieces(o);
+  std::ostringstream j;
+  j << "{\"operands\": [";
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    j << (i ? ", " : "") << "{\"index\": " << i << ", \"name\": " << json_string(regions[i].name)
+      << ", \"file\": " << json_string(regions[i].file) << "}";
+  j << "],\n \"pieces\": [";
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const OverlayPiece& p = pieces[k];
+    std::size_t holes = 0;
+    for (const RegionCycle& c : p.boundary) holes += c.hole();
+    j << (k ? ",\n  " : "\n  ") << "{\"covering\": [";
+    for (std::size_t i = 0; i < p.covering.size(); ++i) j << (i ? ", " : "") << p.covering[i];
+    j << "], \"area\": " << json_area(p.area) << ", \"outer_boundaries\": " << p.boundary.size() - holes
+      << ", \"holes\": " << holes << ", \"path\": " << json_string(region_svg_path(p.boundary)) << "}";
+  }
+  j << "]}\n";
+  std::ofstream out(file);
+  out << j.str();
+  out.flush();
+  if (!out) return report(Error{Error::Kind::Io, "cannot write file", file, 0});
+  return kExitOk;
+}
 
 // One operand (`name` A or B): the regions of its paths (one for a .curves file).
 std::optional<Error> read_operand(const std::string& name, const std::string& file, const std::string& rule,
@@ -110,6 +142,8 @@ int run_boolean(const BooleanCliOptions& opt) {
     outline_b = region_boundary(o.arrangement, [&](FaceId f) { return holds(f, in_a, regions.size()); });
     if (const int rc = write_region(opt.picture, r.boundary, comment, {{&outline_a, "#c0392b"}, {&outline_b, "#27ae60"}}, flip)) return rc;
   }
+  if (!opt.pieces.empty())
+    if (const int rc = write_pieces(opt.pieces, r.overlay, regions)) return rc;
   const std::size_t outer = r.boundary.size() - holes;
   if (opt.json) {
     std::cout << "{\"op\": " << json_string(opt.op) << ", \"a\": " << json_string(opt.a) << ", \"b\": "
@@ -147,6 +181,9 @@ Command add_boolean(CLI::App& app) {
   sub->add_option("-o,--output", opt->out, "write the result's boundary (outer counterclockwise, holes clockwise) to this .curves or .svg file");
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
   sub->add_option("--svg", opt->picture, "draw the operands outlined and the result filled, to this SVG file");
+  sub->add_option("--pieces", opt->pieces,
+                  "write the overlay of every operand path as pieces to this JSON file: for each, the paths that cover it "
+                  "(by index), its exact area and its boundary as SVG path data");
   add_output_flags(sub);
   sub->callback([opt] {
     const bool svg = has_svg_extension(opt->a) || (!opt->b.empty() && has_svg_extension(opt->b));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -240,6 +241,35 @@ Result<BooleanResult> unite(const std::vector<Region>& regions, const Arrangemen
   std::vector<char> selected(nf, 0);
   for (std::uint32_t f = 1; f < nf; ++f) selected[f] = o->covering(FaceId(f)).empty() ? 0 : 1;
   return finish(std::move(*o), std::move(selected));
+}
+
+std::vector<OverlayPiece> overlay_pieces(const Overlay& o) {
+  const Arrangement& a = o.arrangement;
+  const std::size_t nf = a.number_of_faces();
+  // Faces grouped by their covering sets (a map from the set to its piece's number).
+  std::map<std::vector<std::uint32_t>, std::uint32_t> piece_of;
+  std::vector<std::uint32_t> group(nf, kNoIndex);
+  std::vector<OverlayPiece> pieces;
+  for (std::uint32_t f = 1; f < nf; ++f) {
+    std::vector<std::uint32_t> covering = o.covering(FaceId(f));
+    if (covering.empty()) continue;
+    const auto [at, added] = piece_of.emplace(covering, static_cast<std::uint32_t>(pieces.size()));
+    if (added) pieces.push_back(OverlayPiece{std::move(covering), {}, 0});
+    group[f] = at->second;
+  }
+  std::vector<std::vector<RegionCycle>> boundaries = region_boundaries(a, group, pieces.size());
+  // Each piece's area: one exact sum over its boundary, rounded once (as a boolean result's).
+  detail::VertexWords words(a);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    pieces[k].boundary = std::move(boundaries[k]);
+    pieces[k].area = detail::certified_area(
+        [&](const detail::AreaSideSink& sink) {
+          for (const RegionCycle& c : pieces[k].boundary)
+            for (const RegionCurve& x : c.curves) sink(detail::halfedge_side(a, x.halfedge));
+        },
+        &words);
+  }
+  return pieces;
 }
 
 const char* to_string(Containment c) {

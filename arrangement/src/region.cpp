@@ -9,13 +9,15 @@
 namespace arcsweep {
 namespace {
 
-// Whether half-edge h bounds the region: its left face is in it and its right face is not.
+// Whether half-edge h bounds region g: its left face is in g and its right face is not.
 struct Boundary {
   const Arrangement& a;
-  std::vector<char> in;  // per face
-  bool operator()(HalfedgeId h) const {
-    return in[a.halfedge(h).face.index] && !in[a.halfedge(Arrangement::twin(h)).face.index];
+  const std::vector<std::uint32_t>& group;  // per face: its region, or kNoIndex
+  std::uint32_t of(HalfedgeId h) const {  // (the unbounded face is in no region)
+    const std::uint32_t f = a.halfedge(h).face.index;
+    return f == 0 ? kNoIndex : group[f];
   }
+  bool operator()(HalfedgeId h, std::uint32_t g) const { return of(h) == g && of(Arrangement::twin(h)) != g; }
 };
 
 RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
@@ -56,25 +58,26 @@ std::string number(double v) {
 
 }  // namespace
 
-std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::function<bool(FaceId)>& selected) {
-  Boundary boundary{a, std::vector<char>(a.number_of_faces(), 0)};
-  for (std::uint32_t f = 1; f < a.number_of_faces(); ++f) boundary.in[f] = selected(FaceId(f)) ? 1 : 0;
+std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, const std::vector<std::uint32_t>& group,
+                                                        std::size_t groups) {
+  std::vector<std::vector<RegionCycle>> out(groups);
+  const Boundary boundary{a, group};
   std::vector<char> used(a.number_of_halfedges(), 0);
-  std::vector<RegionCycle> cycles;
   detail::VertexWords words(a);
   for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
     const HalfedgeId start(i);
-    if (used[i] || !boundary(start)) continue;
+    const std::uint32_t g = boundary.of(start);
+    if (used[i] || g == kNoIndex || !boundary(start, g)) continue;
     RegionCycle cycle;
     HalfedgeId h = start;
     do {
       used[h.index] = 1;
       cycle.curves.push_back(make_curve(a, h));
       // The next boundary half-edge leaving h's target with the region on its left: follow the
-      // face cycle, and where it enters the region's inside (an edge between two selected faces),
-      // turn around the vertex through the selected faces until the boundary comes back.
+      // face cycle, and where it enters the region's inside (an edge between two of its faces),
+      // turn around the vertex through the region's faces until the boundary comes back.
       HalfedgeId n = a.halfedge(h).next;
-      while (!boundary(n)) n = a.halfedge(Arrangement::twin(n)).next;
+      while (!boundary(n, g)) n = a.halfedge(Arrangement::twin(n)).next;
       h = n;
     } while (h != start);
     // Signed area: the exact value of the cycle, rounded.
@@ -83,9 +86,16 @@ std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::functi
           for (const RegionCurve& c : cycle.curves) sink(detail::halfedge_side(a, c.halfedge));
         },
         &words);
-    cycles.push_back(std::move(cycle));
+    out[g].push_back(std::move(cycle));
   }
-  return cycles;
+  return out;
+}
+
+std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::function<bool(FaceId)>& selected) {
+  std::vector<std::uint32_t> group(a.number_of_faces(), kNoIndex);
+  for (std::uint32_t f = 1; f < a.number_of_faces(); ++f)
+    if (selected(FaceId(f))) group[f] = 0;
+  return std::move(region_boundaries(a, group, 1).front());
 }
 
 Result<std::vector<RegionCycle>> region_boundary(const Arrangement& a, FillRule rule) {

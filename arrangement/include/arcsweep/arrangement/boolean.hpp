@@ -75,6 +75,17 @@ class Overlay {
 /// build_arrangement). Empty regions are fine: they cover nothing.
 Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOptions& options = {});
 
+/// A piece of an overlay (GIS "union" / "identity"): the faces held by one set of operands, merged
+/// (adjacent faces of one set are one piece), its boundary (region.hpp's cycles) and exact area.
+struct OverlayPiece {
+  std::vector<std::uint32_t> covering;  ///< the operands that hold it, by index, ascending (never empty)
+  std::vector<RegionCycle> boundary;
+  double area = 0;  ///< the exact area rounded to the nearest double
+};
+/// The overlay cut into its pieces, one per distinct set of covering operands, in the order of
+/// their first faces. Every face some operand holds is in exactly one piece.
+std::vector<OverlayPiece> overlay_pieces(const Overlay& o);
+
 /// A combination of an overlay's operands: the faces selected, their boundary and exact area.
 struct BooleanResult {
   Overlay overlay;

@@ -35,6 +35,11 @@ struct RegionCycle {
 
 /// The boundary of the faces `selected` picks (face 0, the unbounded face, is never in a region).
 std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::function<bool(FaceId)>& selected);
+/// The boundaries of several disjoint regions at once, in one pass over the half-edges: group[f] is
+/// the region face f belongs to (0 .. groups - 1), or kNoIndex for none (face 0, the unbounded
+/// face, is never in one); element g of the result holds region g's cycles.
+std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, const std::vector<std::uint32_t>& group,
+                                                        std::size_t groups);
 /// The boundary of the filled region under a rule; an Error when !a.closed() (no winding numbers).
 Result<std::vector<RegionCycle>> region_boundary(const Arrangement& a, FillRule rule);
 
