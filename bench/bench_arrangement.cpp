@@ -14,11 +14,6 @@
 // to run here, and the best of three of it does not settle. --write-inputs DIR writes the selected inputs as .curves
 // files (DIR/<family>-<size>.curves, bit-exact) and builds nothing: the same inputs for a profiler
 // or for `arcsweep arrange`.
-#include <malloc.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -36,6 +31,7 @@
 
 #include "arrangement_families.hpp"
 #include "cgal_oracle.hpp"
+#include "in_child.hpp"
 
 namespace {
 
@@ -47,52 +43,12 @@ struct Measure {
   bool ok = false;
 };
 
-long maxrss_kb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
-}
-
-// The resident set now (KiB), from /proc/self/statm; 0 where it cannot be read.
-long rss_kb() {
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f) return 0;
-  long size = 0, resident = 0;
-  const bool ok = std::fscanf(f, "%ld %ld", &size, &resident) == 2;
-  std::fclose(f);
-  return ok ? resident * (sysconf(_SC_PAGESIZE) / 1024) : 0;
-}
-
-// Runs f in a child process; the child reports its measure through a pipe. The child first runs
-// warm (a small build of the same side): a forked child does not inherit the parent's mappings of
-// code and other file pages (Linux copies only the page tables of anonymous memory), so without it
-// the child would count as build memory the code it faults in again (a sizeable part of a small
-// input's peak). Its peak is then measured from what is
-// resident after that: the current resident set as the base (ru_maxrss lags behind it after a
-// fork) and the larger of ru_maxrss and the resident set at the end as the peak.
+// f in a child process (bench::in_child): its peak memory is the child's own.
 Measure in_child(const std::function<Measure()>& f, const std::function<void()>& warm) {
-  // Free memory the parent's heap still holds is resident: a child reusing it would not count it
-  // as its own, so how much it counted would depend on what the parent did before. Return it first.
-  malloc_trim(0);
-  int fd[2];
-  if (pipe(fd) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    warm();
-    const long before = std::max(maxrss_kb(), rss_kb());
-    Measure m = f();
-    m.peak_kb = std::max(maxrss_kb(), rss_kb()) - before;
-    m.ok = true;
-    if (write(fd[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(1);
-    _exit(0);
-  }
-  close(fd[1]);
-  Measure m;
-  if (read(fd[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) m.ok = false;
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const bench::ChildRun<Measure> run = bench::in_child(f, warm);
+  Measure m = run.value;
+  m.peak_kb = run.peak_kb;
+  m.ok = run.ok;
   return m;
 }
 
