@@ -1,10 +1,15 @@
 // The union of a real map's polygons (data/us-counties.curves: 3,085 counties, borders shared
 // exactly, as the data has them), by arcsweep's unite() and by the peers in the same run: GEOS
-// (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion)
-// and Clipper 6 (integer coordinates, nonzero union). Each row: the best of --repeat runs, its
-// ratio to arcsweep's time, the area, its difference from arcsweep's exact area, and the holes of
-// the result; a peer that fails says so. Then the union of n simple shapes with arcs against
-// CGAL's General_polygon_set_2 (which needs simple rings, and crashes on the map's raw ones).
+// (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion),
+// and Clipper 6 (integer coordinates, nonzero union).
+// Each row: the best of --repeat runs, its ratio to arcsweep's time, the peak memory and bytes per
+// input vertex, the area, its difference from arcsweep's exact area, and the holes of the result; a
+// peer that fails says so. Then the union of n simple shapes with arcs against CGAL's
+// General_polygon_set_2 (which needs simple rings, and crashes on the map's raw ones).
+//
+// Every method runs in its own forked child (in_child.hpp), after a small run of the same method
+// on a few rings (its code paged in) and after its input is in its own form (GEOS geometries,
+// Clipper paths): its peak is what the runs add to that.
 //
 //   bench_boolean [--repeat N] [--file MAP.curves]
 #include <geos_c.h>
@@ -24,6 +29,7 @@
 
 #include "boolean_shapes.hpp"
 #include "cgal_oracle.hpp"
+#include "in_child.hpp"
 
 using namespace arcsweep;
 
@@ -41,17 +47,42 @@ double best_ms(int repeat, const std::function<void()>& f) {
   return best;
 }
 
-struct Row {
-  std::string peer;
-  double ms = 0;
-  bool ok = false;
+// What a method's child sends back (bytes through a pipe, so no std::string).
+struct Measured {
+  double ms = 0;          ///< the best of the timed runs
+  bool ok = false;        ///< the method returned a result
   double area = 0;
   long holes = 0;
-  std::string note;
+  char note[400] = {};    ///< why it failed
 };
+
+void set_note(Measured& m, const std::string& note) { std::snprintf(m.note, sizeof m.note, "%s", note.c_str()); }
+
+struct Row {
+  std::string peer;
+  bench::ChildRun<Measured> run;
+};
+
+Row measure(std::string peer, const std::function<Measured()>& f, const std::function<void()>& warm) {
+  return Row{std::move(peer), bench::in_child(f, warm)};
+}
+
+// The rings a child's warm-up runs its method on: a few, so that the method's code is paged in.
+constexpr std::size_t warm_rings = 20;
+
+template <class T>
+std::vector<T> first(const std::vector<T>& v, std::size_t n) {
+  return std::vector<T>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
+}
 
 // ---- GEOS -----------------------------------------------------------------------------------
 std::string geos_error;  // the last message of GEOS's error handler
+
+GEOSContextHandle_t geos_context() {
+  GEOSContextHandle_t h = GEOS_init_r();
+  GEOSContext_setErrorMessageHandler_r(h, [](const char* m, void*) { geos_error = m; }, nullptr);
+  return h;
+}
 
 GEOSGeometry* geos_polygons(GEOSContextHandle_t h, const std::vector<Ring>& rings) {
   std::vector<GEOSGeometry*> polys;
@@ -75,57 +106,130 @@ long geos_holes(GEOSContextHandle_t h, const GEOSGeometry* g) {
   return holes;
 }
 
-Row geos_row(const std::string& name, int repeat, const std::vector<Ring>& rings,
-             const std::function<GEOSGeometry*(GEOSContextHandle_t, const GEOSGeometry*)>& op) {
-  GEOSContextHandle_t h = GEOS_init_r();
-  GEOSContext_setErrorMessageHandler_r(h, [](const char* m, void*) { geos_error = m; }, nullptr);
-  GEOSGeometry* input = geos_polygons(h, rings);
-  Row row;
-  row.peer = name;
-  GEOSGeometry* last = nullptr;
-  row.ms = best_ms(repeat, [&] {
-    if (last) GEOSGeom_destroy_r(h, last);
-    geos_error.clear();
-    last = op(h, input);
-  });
-  if (last) {
-    row.ok = GEOSArea_r(h, last, &row.area) == 1;
-    row.holes = geos_holes(h, last);
-    GEOSGeom_destroy_r(h, last);
-  } else {
-    row.note = "failed: " + geos_error;
-  }
-  GEOSGeom_destroy_r(h, input);
-  GEOS_finish_r(h);
-  return row;
+// MakeValid on each polygon of a collection.
+GEOSGeometry* geos_make_valid_each(GEOSContextHandle_t h, const GEOSGeometry* g) {
+  std::vector<GEOSGeometry*> valid;
+  for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i)
+    if (GEOSGeometry* v = GEOSMakeValid_r(h, GEOSGetGeometryN_r(h, g, i))) valid.push_back(v);
+  return GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, valid.data(), static_cast<unsigned>(valid.size()));
+}
+
+using GeosOp = std::function<GEOSGeometry*(GEOSContextHandle_t, const GEOSGeometry*)>;
+
+Row geos_row(const std::string& name, int repeat, const std::vector<Ring>& rings, const GeosOp& op) {
+  GEOSContextHandle_t h = nullptr;  // the child's
+  GEOSGeometry* input = nullptr;
+  const auto warm = [&] {
+    h = geos_context();
+    GEOSGeometry* few = geos_polygons(h, first(rings, warm_rings));
+    if (GEOSGeometry* u = op(h, few)) GEOSGeom_destroy_r(h, u);
+    GEOSGeom_destroy_r(h, few);
+    input = geos_polygons(h, rings);
+  };
+  const auto run = [&] {
+    Measured m;
+    GEOSGeometry* last = nullptr;
+    m.ms = best_ms(repeat, [&] {
+      if (last) GEOSGeom_destroy_r(h, last);
+      geos_error.clear();
+      last = op(h, input);
+    });
+    if (last) {
+      m.ok = GEOSArea_r(h, last, &m.area) == 1;
+      m.holes = geos_holes(h, last);
+      GEOSGeom_destroy_r(h, last);
+    } else {
+      set_note(m, "failed: " + geos_error);
+    }
+    GEOSGeom_destroy_r(h, input);
+    GEOS_finish_r(h);
+    return m;
+  };
+  return measure(name, run, warm);
 }
 
 // ---- Clipper 6 ------------------------------------------------------------------------------
 Row clipper_row(int repeat, const std::vector<Ring>& rings) {
   // Degrees to integers: 1e-7 degree steps (about 1 cm), as GIS tools do with Clipper.
   constexpr double scale = 1e7;
-  ClipperLib::Paths paths;
-  for (const Ring& r : rings) {
-    ClipperLib::Path p;
-    for (const Point& q : r) p.push_back({static_cast<ClipperLib::cInt>(std::llround(q.x * scale)), static_cast<ClipperLib::cInt>(std::llround(q.y * scale))});
-    paths.push_back(std::move(p));
-  }
-  Row row;
-  row.peer = "Clipper 6 union (nonzero, coordinates rounded to 1e-7)";
-  ClipperLib::Paths out;
-  row.ms = best_ms(repeat, [&] {
+  const auto paths_of = [](const std::vector<Ring>& rs) {
+    ClipperLib::Paths paths;
+    for (const Ring& r : rs) {
+      ClipperLib::Path p;
+      for (const Point& q : r) p.push_back({static_cast<ClipperLib::cInt>(std::llround(q.x * scale)), static_cast<ClipperLib::cInt>(std::llround(q.y * scale))});
+      paths.push_back(std::move(p));
+    }
+    return paths;
+  };
+  const auto unite_paths = [](const ClipperLib::Paths& paths, ClipperLib::Paths& out) {
     ClipperLib::Clipper c;
     c.AddPaths(paths, ClipperLib::ptSubject, true);
     out.clear();
     c.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  });
-  row.ok = true;
-  for (const ClipperLib::Path& p : out) {
-    const double a = ClipperLib::Area(p) / (scale * scale);
-    row.area += a;
-    row.holes += a < 0;  // holes run the other way
+  };
+  ClipperLib::Paths paths, out;
+  const auto warm = [&] {
+    unite_paths(paths_of(first(rings, warm_rings)), out);
+    paths = paths_of(rings);
+  };
+  const auto run = [&] {
+    Measured m;
+    m.ms = best_ms(repeat, [&] { unite_paths(paths, out); });
+    m.ok = true;
+    for (const ClipperLib::Path& p : out) {
+      const double a = ClipperLib::Area(p) / (scale * scale);
+      m.area += a;
+      m.holes += a < 0;  // holes run the other way
+    }
+    return m;
+  };
+  return measure("Clipper 6 union (nonzero, coordinates rounded to 1e-7)", run, warm);
+}
+
+// ---- The table ------------------------------------------------------------------------------
+std::string mb(long kb) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f", kb / 1024.0);
+  return s;
+}
+
+std::string per(long kb, std::size_t n) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.0f", kb * 1024.0 / static_cast<double>(n));
+  return s;
+}
+
+void print_map_table(const std::vector<Row>& rows, std::size_t points) {
+  const Measured& ours = rows[0].run.value;
+  // A failed row's ms is the time until it failed: no ratio.
+  std::printf("| method | ms | time / arcsweep | peak MB | bytes / input vertex | area | minus arcsweep's | holes |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    const std::string& peer = r.peer;
+    const Measured& m = r.run.value;
+    if (!r.run.ok) {
+      std::printf("| %s | | | | | crashed: %s | | |\n", peer.c_str(), r.run.failure.c_str());
+    } else if (!m.ok) {
+      std::printf("| %s | %.1f | | %s | %s | %s | | |\n", peer.c_str(), m.ms, mb(r.run.peak_kb).c_str(),
+                  per(r.run.peak_kb, points).c_str(), m.note);
+    } else {
+      std::printf("| %s | %.1f | %.2f | %s | %s | %.12g | %.3g | %ld |\n", peer.c_str(), m.ms, m.ms / ours.ms, mb(r.run.peak_kb).c_str(),
+                  per(r.run.peak_kb, points).c_str(), m.area, m.area - ours.area, m.holes);
+    }
+    std::fflush(stdout);
   }
-  return row;
+}
+
+Measured unite_measured(int repeat, const std::vector<Region>& regions) {
+  Measured m;
+  m.ms = best_ms(repeat, [&] {
+    const BooleanResult u = unite(regions).value();
+    m.area = u.area;
+    m.holes = 0;
+    for (const RegionCycle& c : u.boundary) m.holes += c.hole();
+  });
+  m.ok = true;
+  return m;
 }
 
 }  // namespace
@@ -163,31 +267,17 @@ int main(int argc, char** argv) {
     points += ring.size();
     rings.push_back(std::move(ring));
   }
-  std::printf("%s: %zu rings, %zu points; best of %d runs\n\n", file.c_str(), rings.size(), points, repeat);
+  std::printf("%s: %zu rings, %zu points; best of %d runs; peak memory above the input in each method's form\n\n", file.c_str(),
+              rings.size(), points, repeat);
 
   std::vector<Row> rows;
-  {
-    Row row;
-    row.peer = "arcsweep unite (exact, one sweep, raw rings)";
-    double area = 0;
-    long holes = 0;
-    row.ms = best_ms(repeat, [&] {
-      const BooleanResult u = unite(regions).value();
-      area = u.area;
-      holes = 0;
-      for (const RegionCycle& c : u.boundary) holes += c.hole();
-    });
-    row.ok = true;
-    row.area = area;
-    row.holes = holes;
-    rows.push_back(row);
-  }
+  const std::vector<Region> few = first(regions, warm_rings);
+  rows.push_back(measure("arcsweep unite (exact, one sweep, raw rings)", [&] { return unite_measured(repeat, regions); },
+                         [&] { (void)unite(few); }));
   rows.push_back(geos_row("GEOS 3.11 UnaryUnion (raw polygons)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSUnaryUnion_r(h, g); }));
   rows.push_back(geos_row("GEOS 3.11 MakeValid each, then UnaryUnion", repeat, rings, [](GEOSContextHandle_t h, const GEOSGeometry* g) {
-    std::vector<GEOSGeometry*> valid;
-    for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i) valid.push_back(GEOSMakeValid_r(h, GEOSGetGeometryN_r(h, g, i)));
-    GEOSGeometry* all = GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, valid.data(), static_cast<unsigned>(valid.size()));
+    GEOSGeometry* all = geos_make_valid_each(h, g);
     GEOSGeometry* u = GEOSUnaryUnion_r(h, all);
     GEOSGeom_destroy_r(h, all);
     return u;
@@ -195,36 +285,57 @@ int main(int argc, char** argv) {
   rows.push_back(geos_row("GEOS 3.11 CoverageUnion (valid coverages only)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSCoverageUnion_r(h, g); }));
   rows.push_back(clipper_row(repeat, rings));
-
-  const double ours = rows[0].ms, exact = rows[0].area;
-  std::printf("| method | ms | time / arcsweep | area | minus arcsweep's | holes |\n|---|---|---|---|---|---|\n");
-  for (const Row& r : rows) {
-    if (!r.ok) {
-      std::printf("| %s | %.1f | %.2f | %s | | |\n", r.peer.c_str(), r.ms, r.ms / ours, r.note.c_str());
-      continue;
-    }
-    std::printf("| %s | %.1f | %.2f | %.12g | %.3g | %ld |\n", r.peer.c_str(), r.ms, r.ms / ours, r.area, r.area - exact, r.holes);
+  if (!rows[0].run.ok) {
+    std::fprintf(stderr, "bench_boolean: arcsweep's run %s\n", rows[0].run.failure.c_str());
+    return 1;
   }
+  print_map_table(rows, points);
 
   // Arcs: the union of overlapping convex polygons, arc polygons and circles (simple rings, which
   // CGAL needs), against General_polygon_set_2's aggregated join (circle-segment traits, Epeck).
+  // Bytes per input curve: a segment, an arc or a whole circle.
   std::printf("\nThe union of n simple shapes (a third each convex polygons, convex polygons with arc sides, circles;\n"
               "radius 15 to 45 in a box of side 20 sqrt(n)), against CGAL General_polygon_set_2::join(begin, end)\n\n");
-  std::printf("| n | arcsweep ms | CGAL ms | CGAL / arcsweep | area | CGAL's minus ours |\n|---|---|---|---|---|---|\n");
+  std::printf("| n | curves | arcsweep ms | CGAL ms | CGAL / arcsweep | arcsweep MB | CGAL MB | bytes / input curve (ours, CGAL) | area | CGAL's minus ours |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   for (const int n : {100, 300, 1000}) {
     std::mt19937_64 rng(static_cast<unsigned>(n));
     const std::vector<shapes::Ring> shapes = shapes::random_operand(rng, n, 20 * std::sqrt(static_cast<double>(n)));
     std::vector<Region> regions;
-    for (const shapes::Ring& s : shapes) regions.push_back(Region{s, FillRule::NonZero});
-    double ours_area = 0;
-    const double ms = best_ms(repeat, [&] { ours_area = unite(regions).value().area; });
-    double cgal_s = 1e300, cgal_area = 0;
-    for (int i = 0; i < std::min(repeat, 3); ++i) {
-      double s = 0;
-      cgal_area = cgal_oracle::union_area(shapes, &s);
-      cgal_s = std::min(cgal_s, s);
+    std::size_t curves = 0;
+    for (const shapes::Ring& s : shapes) {
+      regions.push_back(Region{s, FillRule::NonZero});
+      curves += s.size();
     }
-    std::printf("| %d | %.1f | %.1f | %.1f | %.12g | %.3g |\n", n, ms, cgal_s * 1e3, cgal_s * 1e3 / ms, ours_area, cgal_area - ours_area);
+    const std::vector<Region> few_regions = first(regions, warm_rings);
+    const std::vector<shapes::Ring> few_shapes = first(shapes, warm_rings);
+    const bench::ChildRun<Measured> ours =
+        bench::in_child<Measured>([&] { return unite_measured(repeat, regions); }, [&] { (void)unite(few_regions); });
+    // CGAL's time is the join alone (union_area converts the rings first); the best of at most 3.
+    const bench::ChildRun<Measured> cgal = bench::in_child<Measured>(
+        [&] {
+          Measured m;
+          m.ms = 1e300;
+          for (int i = 0; i < std::min(repeat, 3); ++i) {
+            double s = 0;
+            m.area = cgal_oracle::union_area(shapes, &s);
+            m.ms = std::min(m.ms, s * 1e3);
+          }
+          m.ok = true;
+          return m;
+        },
+        [&] {
+          double s = 0;
+          (void)cgal_oracle::union_area(few_shapes, &s);
+        });
+    if (!ours.ok || !cgal.ok) {
+      std::printf("| %d | %zu | crashed: %s | | | | | | | |\n", n, curves, (ours.ok ? "CGAL " + cgal.failure : "arcsweep " + ours.failure).c_str());
+      continue;
+    }
+    std::printf("| %d | %zu | %.1f | %.1f | %.1f | %s | %s | %s, %s | %.12g | %.3g |\n", n, curves, ours.value.ms, cgal.value.ms,
+                cgal.value.ms / ours.value.ms, mb(ours.peak_kb).c_str(), mb(cgal.peak_kb).c_str(), per(ours.peak_kb, curves).c_str(),
+                per(cgal.peak_kb, curves).c_str(), ours.value.area, cgal.value.area - ours.value.area);
+    std::fflush(stdout);
   }
   return 0;
 }
