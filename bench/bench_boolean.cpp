@@ -7,12 +7,13 @@
 // peer that fails says so. Then the union of n simple shapes with arcs against CGAL's
 // General_polygon_set_2 (which needs simple rings, and crashes on the map's raw ones).
 //
-// Every method runs in its own forked child (in_child.hpp), after a small run of the same method
-// on a few rings (its code paged in) and after its input is in its own form (GEOS geometries,
-// Clipper paths): its peak is what the runs add to that.
+// Every method runs in forked children (in_child.hpp; see measure()), each after a small run of the
+// same method on a few rings (its code paged in) and after its input is in its own form (GEOS
+// geometries, Clipper paths): its peak is what one run adds to that.
 //
 //   bench_boolean [--repeat N] [--file MAP.curves]
 #include <geos_c.h>
+#include <malloc.h>
 #include <polyclipping/clipper.hpp>
 
 #include <chrono>
@@ -58,13 +59,39 @@ struct Measured {
 
 void set_note(Measured& m, const std::string& note) { std::snprintf(m.note, sizeof m.note, "%s", note.c_str()); }
 
+// A method: `runs` runs of it, and the best time.
+using Method = std::function<Measured(int runs)>;
+
 struct Row {
   std::string peer;
-  bench::ChildRun<Measured> run;
+  bench::ChildRun<Measured> timed;  ///< the best of --repeat runs
+  bench::ChildRun<Measured> once;   ///< one run: its peak memory
 };
 
-Row measure(std::string peer, const std::function<Measured()>& f, const std::function<void()>& warm) {
-  return Row{std::move(peer), bench::in_child(f, warm)};
+// A method in two children, each after warm: one runs it once, for its peak memory (runs after the
+// first would add what the heap keeps between them), the other --repeat times, for its time. The
+// timed child keeps the memory its runs free (no trimming of the heap; blocks up to glibc's largest
+// threshold from the heap, not from mmap): a fresh process's allocator hands freed memory back to
+// the system between runs and every run faults it in again, which on this virtual machine made the
+// best of the runs of some inputs a measure of page faults, not of the method. (One process for
+// all, as before, left that to whichever rows happened to run first.)
+Row measure(std::string peer, int repeat, const Method& f, const std::function<void()>& warm) {
+  Row row{std::move(peer), {}, {}};
+  row.once = bench::in_child<Measured>([&] { return f(1); }, warm);
+  row.timed = bench::in_child<Measured>([&] { return f(repeat); },
+                                        [&] {
+                                          mallopt(M_TRIM_THRESHOLD, 1 << 30);
+                                          mallopt(M_MMAP_THRESHOLD, 32 << 20);
+                                          warm();
+                                        });
+  return row;
+}
+
+// How a row's children ended where one of them sent nothing back; empty where both did.
+std::string crash(const Row& r) {
+  if (!r.timed.ok) return r.timed.failure;
+  if (!r.once.ok) return r.once.failure + " (in the run for its memory)";
+  return {};
 }
 
 // The rings a child's warm-up runs its method on: a few, so that the method's code is paged in.
@@ -126,10 +153,10 @@ Row geos_row(const std::string& name, int repeat, const std::vector<Ring>& rings
     GEOSGeom_destroy_r(h, few);
     input = geos_polygons(h, rings);
   };
-  const auto run = [&] {
+  const auto run = [&](int runs) {
     Measured m;
     GEOSGeometry* last = nullptr;
-    m.ms = best_ms(repeat, [&] {
+    m.ms = best_ms(runs, [&] {
       if (last) GEOSGeom_destroy_r(h, last);
       geos_error.clear();
       last = op(h, input);
@@ -145,7 +172,7 @@ Row geos_row(const std::string& name, int repeat, const std::vector<Ring>& rings
     GEOS_finish_r(h);
     return m;
   };
-  return measure(name, run, warm);
+  return measure(name, repeat, run, warm);
 }
 
 // ---- Clipper 6 ------------------------------------------------------------------------------
@@ -172,9 +199,9 @@ Row clipper_row(int repeat, const std::vector<Ring>& rings) {
     unite_paths(paths_of(first(rings, warm_rings)), out);
     paths = paths_of(rings);
   };
-  const auto run = [&] {
+  const auto run = [&](int runs) {
     Measured m;
-    m.ms = best_ms(repeat, [&] { unite_paths(paths, out); });
+    m.ms = best_ms(runs, [&] { unite_paths(paths, out); });
     m.ok = true;
     for (const ClipperLib::Path& p : out) {
       const double a = ClipperLib::Area(p) / (scale * scale);
@@ -183,7 +210,7 @@ Row clipper_row(int repeat, const std::vector<Ring>& rings) {
     }
     return m;
   };
-  return measure("Clipper 6 union (nonzero, coordinates rounded to 1e-7)", run, warm);
+  return measure("Clipper 6 union (nonzero, coordinates rounded to 1e-7)", repeat, run, warm);
 }
 
 // ---- The table ------------------------------------------------------------------------------
@@ -200,29 +227,29 @@ std::string per(long kb, std::size_t n) {
 }
 
 void print_map_table(const std::vector<Row>& rows, std::size_t points) {
-  const Measured& ours = rows[0].run.value;
+  const Measured& ours = rows[0].timed.value;
   // A failed row's ms is the time until it failed: no ratio.
   std::printf("| method | ms | time / arcsweep | peak MB | bytes / input vertex | area | minus arcsweep's | holes |\n"
               "|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     const std::string& peer = r.peer;
-    const Measured& m = r.run.value;
-    if (!r.run.ok) {
-      std::printf("| %s | | | | | crashed: %s | | |\n", peer.c_str(), r.run.failure.c_str());
+    const Measured& m = r.timed.value;
+    const long kb = r.once.peak_kb;
+    if (!crash(r).empty()) {
+      std::printf("| %s | | | | | crashed: %s | | |\n", peer.c_str(), crash(r).c_str());
     } else if (!m.ok) {
-      std::printf("| %s | %.1f | | %s | %s | %s | | |\n", peer.c_str(), m.ms, mb(r.run.peak_kb).c_str(),
-                  per(r.run.peak_kb, points).c_str(), m.note);
+      std::printf("| %s | %.1f | | %s | %s | %s | | |\n", peer.c_str(), m.ms, mb(kb).c_str(), per(kb, points).c_str(), m.note);
     } else {
-      std::printf("| %s | %.1f | %.2f | %s | %s | %.12g | %.3g | %ld |\n", peer.c_str(), m.ms, m.ms / ours.ms, mb(r.run.peak_kb).c_str(),
-                  per(r.run.peak_kb, points).c_str(), m.area, m.area - ours.area, m.holes);
+      std::printf("| %s | %.1f | %.2f | %s | %s | %.12g | %.3g | %ld |\n", peer.c_str(), m.ms, m.ms / ours.ms, mb(kb).c_str(),
+                  per(kb, points).c_str(), m.area, m.area - ours.area, m.holes);
     }
     std::fflush(stdout);
   }
 }
 
-Measured unite_measured(int repeat, const std::vector<Region>& regions) {
+Measured unite_measured(int runs, const std::vector<Region>& regions) {
   Measured m;
-  m.ms = best_ms(repeat, [&] {
+  m.ms = best_ms(runs, [&] {
     const BooleanResult u = unite(regions).value();
     m.area = u.area;
     m.holes = 0;
@@ -272,7 +299,7 @@ int main(int argc, char** argv) {
 
   std::vector<Row> rows;
   const std::vector<Region> few = first(regions, warm_rings);
-  rows.push_back(measure("arcsweep unite (exact, one sweep, raw rings)", [&] { return unite_measured(repeat, regions); },
+  rows.push_back(measure("arcsweep unite (exact, one sweep, raw rings)", repeat, [&](int runs) { return unite_measured(runs, regions); },
                          [&] { (void)unite(few); }));
   rows.push_back(geos_row("GEOS 3.11 UnaryUnion (raw polygons)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSUnaryUnion_r(h, g); }));
@@ -285,8 +312,8 @@ int main(int argc, char** argv) {
   rows.push_back(geos_row("GEOS 3.11 CoverageUnion (valid coverages only)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSCoverageUnion_r(h, g); }));
   rows.push_back(clipper_row(repeat, rings));
-  if (!rows[0].run.ok) {
-    std::fprintf(stderr, "bench_boolean: arcsweep's run %s\n", rows[0].run.failure.c_str());
+  if (!crash(rows[0]).empty()) {
+    std::fprintf(stderr, "bench_boolean: arcsweep's run: %s\n", crash(rows[0]).c_str());
     return 1;
   }
   print_map_table(rows, points);
@@ -309,14 +336,14 @@ int main(int argc, char** argv) {
     }
     const std::vector<Region> few_regions = first(regions, warm_rings);
     const std::vector<shapes::Ring> few_shapes = first(shapes, warm_rings);
-    const bench::ChildRun<Measured> ours =
-        bench::in_child<Measured>([&] { return unite_measured(repeat, regions); }, [&] { (void)unite(few_regions); });
+    const Row ours = measure("arcsweep", repeat, [&](int runs) { return unite_measured(runs, regions); }, [&] { (void)unite(few_regions); });
     // CGAL's time is the join alone (union_area converts the rings first); the best of at most 3.
-    const bench::ChildRun<Measured> cgal = bench::in_child<Measured>(
-        [&] {
+    const Row cgal = measure(
+        "CGAL", std::min(repeat, 3),
+        [&](int runs) {
           Measured m;
           m.ms = 1e300;
-          for (int i = 0; i < std::min(repeat, 3); ++i) {
+          for (int i = 0; i < runs; ++i) {
             double s = 0;
             m.area = cgal_oracle::union_area(shapes, &s);
             m.ms = std::min(m.ms, s * 1e3);
@@ -328,13 +355,13 @@ int main(int argc, char** argv) {
           double s = 0;
           (void)cgal_oracle::union_area(few_shapes, &s);
         });
-    if (!ours.ok || !cgal.ok) {
-      std::printf("| %d | %zu | crashed: %s | | | | | | | |\n", n, curves, (ours.ok ? "CGAL " + cgal.failure : "arcsweep " + ours.failure).c_str());
-      continue;
-    }
-    std::printf("| %d | %zu | %.1f | %.1f | %.1f | %s | %s | %s, %s | %.12g | %.3g |\n", n, curves, ours.value.ms, cgal.value.ms,
-                cgal.value.ms / ours.value.ms, mb(ours.peak_kb).c_str(), mb(cgal.peak_kb).c_str(), per(ours.peak_kb, curves).c_str(),
-                per(cgal.peak_kb, curves).c_str(), ours.value.area, cgal.value.area - ours.value.area);
+    for (const Row* r : {&ours, &cgal})
+      if (!crash(*r).empty()) std::printf("| %d | %zu | %s crashed: %s | | | | | | | |\n", n, curves, r->peer.c_str(), crash(*r).c_str());
+    if (!crash(ours).empty() || !crash(cgal).empty()) continue;
+    const Measured &a = ours.timed.value, &c = cgal.timed.value;
+    std::printf("| %d | %zu | %.1f | %.1f | %.1f | %s | %s | %s, %s | %.12g | %.3g |\n", n, curves, a.ms, c.ms, c.ms / a.ms,
+                mb(ours.once.peak_kb).c_str(), mb(cgal.once.peak_kb).c_str(), per(ours.once.peak_kb, curves).c_str(),
+                per(cgal.once.peak_kb, curves).c_str(), a.area, c.area - a.area);
     std::fflush(stdout);
   }
   return 0;
