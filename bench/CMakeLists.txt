@@ -21,14 +21,17 @@ else()
   message(STATUS "GLU (libglu1-mesa-dev) not found: bench_decompose is not built")
 endif()
 
-# Booleans on a real map against GEOS and Clipper 6 (Debian libgeos-dev, libpolyclipping-dev).
+# Booleans on a real map against GEOS, Clipper 6 (Debian libgeos-dev, libpolyclipping-dev) and
+# CGAL's Polygon_set_2, which bench_boolean.cpp includes itself (the oracle library's boolean
+# operations are over circle-segment curves only).
 pkg_check_modules(ARCSWEEP_GEOS IMPORTED_TARGET geos)
 pkg_check_modules(ARCSWEEP_CLIPPER IMPORTED_TARGET polyclipping)
 if(ARCSWEEP_GEOS_FOUND AND ARCSWEEP_CLIPPER_FOUND)
+  find_package(CGAL REQUIRED)
   add_executable(bench_boolean bench_boolean.cpp)
   target_compile_definitions(bench_boolean PRIVATE ARCSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(bench_boolean PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(bench_boolean PRIVATE arcsweep::arrangement arcsweep_cgal_oracle PkgConfig::ARCSWEEP_GEOS PkgConfig::ARCSWEEP_CLIPPER arcsweep_warnings)
+  target_link_libraries(bench_boolean PRIVATE arcsweep::arrangement arcsweep_cgal_oracle CGAL::CGAL PkgConfig::ARCSWEEP_GEOS PkgConfig::ARCSWEEP_CLIPPER arcsweep_warnings)
 else()
   message(STATUS "GEOS or Clipper 6 (libgeos-dev, libpolyclipping-dev) not found: bench_boolean is not built")
 endif()

@@ -1,26 +1,32 @@
 // The union of a real map's polygons (data/us-counties.curves: 3,085 counties, borders shared
 // exactly, as the data has them), by arcsweep's unite() and by the peers in the same run: GEOS
 // (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion),
-// and Clipper 6 (integer coordinates, nonzero union).
+// Clipper 6 (integer coordinates, nonzero union) and CGAL's Polygon_set_2 (Epeck), which crashes on
+// the raw rings and so gets them repaired first, outside its timed join, by GEOS MakeValid on each.
 // Each row: the best of --repeat runs, its ratio to arcsweep's time, the peak memory and bytes per
 // input vertex, the area, its difference from arcsweep's exact area, and the holes of the result; a
 // peer that fails says so. Then the union of n simple shapes with arcs against CGAL's
-// General_polygon_set_2 (which needs simple rings, and crashes on the map's raw ones).
+// General_polygon_set_2 (circle-segment traits).
 //
 // Every method runs in forked children (in_child.hpp; see measure()), each after a small run of the
 // same method on a few rings (its code paged in) and after its input is in its own form (GEOS
-// geometries, Clipper paths): its peak is what one run adds to that.
+// geometries, Clipper paths, CGAL's repaired polygons): its peak is what one run adds to that.
 //
 //   bench_boolean [--repeat N] [--file MAP.curves]
 #include <geos_c.h>
 #include <malloc.h>
 #include <polyclipping/clipper.hpp>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -51,6 +57,7 @@ double best_ms(int repeat, const std::function<void()>& f) {
 // What a method's child sends back (bytes through a pipe, so no std::string).
 struct Measured {
   double ms = 0;          ///< the best of the timed runs
+  double repair_ms = -1;  ///< CGAL on the map: the untimed repair before its join
   bool ok = false;        ///< the method returned a result
   double area = 0;
   long holes = 0;
@@ -133,7 +140,7 @@ long geos_holes(GEOSContextHandle_t h, const GEOSGeometry* g) {
   return holes;
 }
 
-// MakeValid on each polygon of a collection.
+// MakeValid on each polygon of a collection: the repair of the MakeValid row and of CGAL's input.
 GEOSGeometry* geos_make_valid_each(GEOSContextHandle_t h, const GEOSGeometry* g) {
   std::vector<GEOSGeometry*> valid;
   for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i)
@@ -213,6 +220,123 @@ Row clipper_row(int repeat, const std::vector<Ring>& rings) {
   return measure("Clipper 6 union (nonzero, coordinates rounded to 1e-7)", repeat, run, warm);
 }
 
+// ---- CGAL on the map ------------------------------------------------------------------------
+// Polygon_set_2 wants valid polygons with holes (simple rings, outer counterclockwise, holes
+// clockwise and inside), which the raw rings are not. The repair is GEOS MakeValid on each polygon,
+// the same as the GEOS row's, then every polygon of its result (outer ring and holes) becomes a
+// Polygon_with_holes_2 over the exact kernel. Points MakeValid makes where a ring crossed itself
+// are rounded to doubles; from there on CGAL is exact.
+using CgalKernel = CGAL::Epeck;
+using CgalPolygon = CGAL::Polygon_2<CgalKernel>;
+using CgalPolygonWithHoles = CGAL::Polygon_with_holes_2<CgalKernel>;
+using CgalPolygonSet = CGAL::Polygon_set_2<CgalKernel>;
+
+// A GEOS ring (its last point repeats its first) without the repeat and repeated points, turned
+// counterclockwise or clockwise; empty where it has no area.
+CgalPolygon cgal_ring(GEOSContextHandle_t h, const GEOSGeometry* ring, bool ccw) {
+  const GEOSCoordSequence* s = GEOSGeom_getCoordSeq_r(h, ring);
+  unsigned n = 0;
+  GEOSCoordSeq_getSize_r(h, s, &n);
+  CgalPolygon p;
+  for (unsigned i = 0; i + 1 < n; ++i) {
+    double x = 0, y = 0;
+    GEOSCoordSeq_getXY_r(h, s, i, &x, &y);
+    const CgalKernel::Point_2 q(x, y);  // doubles are exact in Epeck
+    if (p.is_empty() || p.container().back() != q) p.push_back(q);
+  }
+  while (p.size() > 1 && p.container().back() == p.container().front()) p.container().pop_back();
+  const CGAL::Sign sign = p.size() < 3 ? CGAL::ZERO : CGAL::sign(p.area());
+  if (sign == CGAL::ZERO) return {};
+  if ((sign == CGAL::POSITIVE) != ccw) p.reverse_orientation();
+  return p;
+}
+
+void cgal_polygons(GEOSContextHandle_t h, const GEOSGeometry* g, std::vector<CgalPolygonWithHoles>& out) {
+  switch (GEOSGeomTypeId_r(h, g)) {
+    case GEOS_POLYGON: {
+      CgalPolygon outer = cgal_ring(h, GEOSGetExteriorRing_r(h, g), true);
+      if (outer.is_empty()) return;
+      std::vector<CgalPolygon> holes;
+      for (int i = 0; i < GEOSGetNumInteriorRings_r(h, g); ++i) {
+        CgalPolygon hole = cgal_ring(h, GEOSGetInteriorRingN_r(h, g, i), false);
+        if (!hole.is_empty()) holes.push_back(std::move(hole));
+      }
+      out.emplace_back(outer, holes.begin(), holes.end());
+      return;
+    }
+    case GEOS_MULTIPOLYGON:
+    case GEOS_GEOMETRYCOLLECTION:
+      for (int i = 0; i < GEOSGetNumGeometries_r(h, g); ++i) cgal_polygons(h, GEOSGetGeometryN_r(h, g, i), out);
+      return;
+    default: return;  // lines and points: no area
+  }
+}
+
+// The repaired rings as CGAL polygons; false (with GEOS's message) where the repair failed.
+bool cgal_repair(const std::vector<Ring>& rings, std::vector<CgalPolygonWithHoles>& out, std::string& error) {
+  GEOSContextHandle_t h = geos_context();
+  GEOSGeometry* raw = geos_polygons(h, rings);
+  geos_error.clear();
+  GEOSGeometry* valid = geos_make_valid_each(h, raw);
+  if (valid) {
+    cgal_polygons(h, valid, out);
+    GEOSGeom_destroy_r(h, valid);
+  } else {
+    error = "repair failed: " + geos_error;
+  }
+  GEOSGeom_destroy_r(h, raw);
+  GEOS_finish_r(h);
+  return valid != nullptr;
+}
+
+Row cgal_map_row(int repeat, const std::vector<Ring>& rings) {
+  std::vector<CgalPolygonWithHoles> polygons;  // the child's
+  double repair_ms = 0;
+  std::string repair_error;
+  const auto warm = [&] {
+    std::string ignored;
+    std::vector<CgalPolygonWithHoles> few;
+    try {
+      if (cgal_repair(first(rings, warm_rings), few, ignored)) CgalPolygonSet().join(few.begin(), few.end());
+    } catch (const std::exception&) {  // (the timed run says so)
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    cgal_repair(rings, polygons, repair_error);
+    repair_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const auto run = [&](int runs) {
+    Measured m;
+    m.repair_ms = repair_ms;
+    if (!repair_error.empty()) {
+      set_note(m, repair_error);
+      return m;
+    }
+    try {
+      std::optional<CgalPolygonSet> last;
+      m.ms = best_ms(runs, [&] {
+        last.reset();
+        last.emplace();
+        last->join(polygons.begin(), polygons.end());
+      });
+      std::vector<CgalPolygonWithHoles> result;
+      last->polygons_with_holes(std::back_inserter(result));
+      CgalKernel::FT area = 0;  // exact, then rounded once
+      for (const CgalPolygonWithHoles& p : result) {
+        if (!p.is_unbounded()) area += p.outer_boundary().area();
+        for (auto hole = p.holes_begin(); hole != p.holes_end(); ++hole) area += hole->area();  // (clockwise: negative)
+        m.holes += static_cast<long>(p.number_of_holes());
+      }
+      m.area = CGAL::to_double(area);
+      m.ok = true;
+    } catch (const std::exception& e) {
+      set_note(m, std::string("failed: ") + e.what());
+    }
+    return m;
+  };
+  return measure(std::string("CGAL ") + CGAL_VERSION_STR + " Polygon_set_2 join (Epeck) of the rings after MakeValid each", repeat, run,
+                 warm);
+}
+
 // ---- The table ------------------------------------------------------------------------------
 std::string mb(long kb) {
   char s[32];
@@ -232,8 +356,13 @@ void print_map_table(const std::vector<Row>& rows, std::size_t points) {
   std::printf("| method | ms | time / arcsweep | peak MB | bytes / input vertex | area | minus arcsweep's | holes |\n"
               "|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    const std::string& peer = r.peer;
+    std::string peer = r.peer;
     const Measured& m = r.timed.value;
+    if (crash(r).empty() && m.repair_ms >= 0) {
+      char s[64];
+      std::snprintf(s, sizeof s, " (repair before it, untimed: %.1f ms)", m.repair_ms);
+      peer += s;
+    }
     const long kb = r.once.peak_kb;
     if (!crash(r).empty()) {
       std::printf("| %s | | | | | crashed: %s | | |\n", peer.c_str(), crash(r).c_str());
@@ -312,6 +441,7 @@ int main(int argc, char** argv) {
   rows.push_back(geos_row("GEOS 3.11 CoverageUnion (valid coverages only)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSCoverageUnion_r(h, g); }));
   rows.push_back(clipper_row(repeat, rings));
+  rows.push_back(cgal_map_row(repeat, rings));
   if (!crash(rows[0]).empty()) {
     std::fprintf(stderr, "bench_boolean: arcsweep's run: %s\n", crash(rows[0]).c_str());
     return 1;
