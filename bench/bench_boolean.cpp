@@ -1,8 +1,9 @@
 // The union of a real map's polygons (data/us-counties.curves: 3,085 counties, borders shared
 // exactly, as the data has them), by arcsweep's unite() and by the peers in the same run: GEOS
 // (the C API: UnaryUnion on the raw polygons, MakeValid on each then UnaryUnion, CoverageUnion),
-// Clipper 6 (integer coordinates, nonzero union) and CGAL's Polygon_set_2 (Epeck), which crashes on
-// the raw rings and so gets them repaired first, outside its timed join, by GEOS MakeValid on each.
+// Clipper 6 (integer coordinates, nonzero union) and CGAL's Polygon_set_2 (Epeck): on the raw
+// rings, where it crashes, and on the rings repaired first, outside its timed join, by GEOS
+// MakeValid on each.
 // Each row: the best of --repeat runs, its ratio to arcsweep's time, the peak memory and bytes per
 // input vertex, the area, its difference from arcsweep's exact area, and the holes of the result; a
 // peer that fails says so. Then the union of n simple shapes with arcs against CGAL's
@@ -231,24 +232,28 @@ using CgalPolygon = CGAL::Polygon_2<CgalKernel>;
 using CgalPolygonWithHoles = CGAL::Polygon_with_holes_2<CgalKernel>;
 using CgalPolygonSet = CGAL::Polygon_set_2<CgalKernel>;
 
-// A GEOS ring (its last point repeats its first) without the repeat and repeated points, turned
-// counterclockwise or clockwise; empty where it has no area.
-CgalPolygon cgal_ring(GEOSContextHandle_t h, const GEOSGeometry* ring, bool ccw) {
-  const GEOSCoordSequence* s = GEOSGeom_getCoordSeq_r(h, ring);
-  unsigned n = 0;
-  GEOSCoordSeq_getSize_r(h, s, &n);
+// A ring's points without repeated ones (nor a last one repeating the first), turned
+// counterclockwise or clockwise (by the sign of its area); empty where it has no area.
+CgalPolygon cgal_ring(const std::vector<Point>& points, bool ccw) {
   CgalPolygon p;
-  for (unsigned i = 0; i + 1 < n; ++i) {
-    double x = 0, y = 0;
-    GEOSCoordSeq_getXY_r(h, s, i, &x, &y);
-    const CgalKernel::Point_2 q(x, y);  // doubles are exact in Epeck
-    if (p.is_empty() || p.container().back() != q) p.push_back(q);
+  for (const Point& q : points) {
+    const CgalKernel::Point_2 k(q.x, q.y);  // doubles are exact in Epeck
+    if (p.is_empty() || p.container().back() != k) p.push_back(k);
   }
   while (p.size() > 1 && p.container().back() == p.container().front()) p.container().pop_back();
   const CGAL::Sign sign = p.size() < 3 ? CGAL::ZERO : CGAL::sign(p.area());
   if (sign == CGAL::ZERO) return {};
   if ((sign == CGAL::POSITIVE) != ccw) p.reverse_orientation();
   return p;
+}
+
+CgalPolygon cgal_ring(GEOSContextHandle_t h, const GEOSGeometry* ring, bool ccw) {
+  const GEOSCoordSequence* s = GEOSGeom_getCoordSeq_r(h, ring);
+  unsigned n = 0;
+  GEOSCoordSeq_getSize_r(h, s, &n);
+  std::vector<Point> points(n);
+  for (unsigned i = 0; i < n; ++i) GEOSCoordSeq_getXY_r(h, s, i, &points[i].x, &points[i].y);
+  return cgal_ring(points, ccw);
 }
 
 void cgal_polygons(GEOSContextHandle_t h, const GEOSGeometry* g, std::vector<CgalPolygonWithHoles>& out) {
@@ -289,10 +294,21 @@ bool cgal_repair(const std::vector<Ring>& rings, std::vector<CgalPolygonWithHole
   return valid != nullptr;
 }
 
-Row cgal_map_row(int repeat, const std::vector<Ring>& rings) {
+// The raw rings as they are, each turned counterclockwise: what CGAL's join crashes on.
+bool cgal_raw(const std::vector<Ring>& rings, std::vector<CgalPolygonWithHoles>& out, std::string&) {
+  for (const Ring& r : rings)
+    if (CgalPolygon p = cgal_ring(r, true); !p.is_empty()) out.emplace_back(p);
+  return true;
+}
+
+using CgalInput = bool (*)(const std::vector<Ring>&, std::vector<CgalPolygonWithHoles>&, std::string&);
+
+// One aggregated join over the polygons that `input` makes of the rings (not timed; shown as the
+// repair's time where `repair`). The warm-up joins a few repaired rings, whatever `input` is.
+Row cgal_row(const std::string& name, int repeat, const std::vector<Ring>& rings, CgalInput input, bool repair) {
   std::vector<CgalPolygonWithHoles> polygons;  // the child's
-  double repair_ms = 0;
-  std::string repair_error;
+  double input_ms = 0;
+  std::string input_error;
   const auto warm = [&] {
     std::string ignored;
     std::vector<CgalPolygonWithHoles> few;
@@ -301,14 +317,14 @@ Row cgal_map_row(int repeat, const std::vector<Ring>& rings) {
     } catch (const std::exception&) {  // (the timed run says so)
     }
     const auto t0 = std::chrono::steady_clock::now();
-    cgal_repair(rings, polygons, repair_error);
-    repair_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    input(rings, polygons, input_error);
+    input_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   };
   const auto run = [&](int runs) {
     Measured m;
-    m.repair_ms = repair_ms;
-    if (!repair_error.empty()) {
-      set_note(m, repair_error);
+    if (repair) m.repair_ms = input_ms;
+    if (!input_error.empty()) {
+      set_note(m, input_error);
       return m;
     }
     try {
@@ -333,8 +349,7 @@ Row cgal_map_row(int repeat, const std::vector<Ring>& rings) {
     }
     return m;
   };
-  return measure(std::string("CGAL ") + CGAL_VERSION_STR + " Polygon_set_2 join (Epeck) of the rings after MakeValid each", repeat, run,
-                 warm);
+  return measure(name, repeat, run, warm);
 }
 
 // ---- The table ------------------------------------------------------------------------------
@@ -441,7 +456,9 @@ int main(int argc, char** argv) {
   rows.push_back(geos_row("GEOS 3.11 CoverageUnion (valid coverages only)", repeat, rings,
                           [](GEOSContextHandle_t h, const GEOSGeometry* g) { return GEOSCoverageUnion_r(h, g); }));
   rows.push_back(clipper_row(repeat, rings));
-  rows.push_back(cgal_map_row(repeat, rings));
+  const std::string cgal = std::string("CGAL ") + CGAL_VERSION_STR + " Polygon_set_2 join (Epeck)";
+  rows.push_back(cgal_row(cgal + " of the raw rings, each turned counterclockwise", repeat, rings, cgal_raw, false));
+  rows.push_back(cgal_row(cgal + " of the rings after MakeValid each", repeat, rings, cgal_repair, true));
   if (!crash(rows[0]).empty()) {
     std::fprintf(stderr, "bench_boolean: arcsweep's run: %s\n", crash(rows[0]).c_str());
     return 1;
