@@ -85,5 +85,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(close(u + i, a + b));
   check(area(A, A, BooleanOp::Difference) == 0);
   check(close(area(A, B, BooleanOp::Xor), area(A, B, BooleanOp::Difference) + area(B, A, BooleanOp::Difference)));
+
+  // The overlay's pieces: the ones covering each operand add up to its area, all of them to the union.
+  const Overlay o = overlay({A, B}).value();
+  double in_a = 0, in_b = 0, all = 0;
+  for (const OverlayPiece& p : overlay_pieces(o)) {
+    all += p.area;
+    for (const std::uint32_t k : p.covering) (k == 0 ? in_a : in_b) += p.area;
+  }
+  check(close(in_a, a) && close(in_b, b) && close(all, u));
+
+  // Containment on the grid the corners lie on (and between): a point off both operands'
+  // boundaries lies in a op b exactly when op holds of where it lies against each.
+  const BooleanOp op = static_cast<BooleanOp>(r.byte() % 4);
+  const BooleanResult result = boolean(A, B, op).value();
+  for (int k = 0; k < 8; ++k) {
+    const Point p{r.point().x + (r.byte() % 2) * 0.25, r.point().y + (r.byte() % 2) * 0.25};
+    const Containment ca = containment(o, 0, p).value(), cb = containment(o, 1, p).value();
+    if (ca == Containment::Boundary || cb == Containment::Boundary) continue;
+    const bool want = holds(op, ca == Containment::Inside, cb == Containment::Inside);
+    check(containment(result, p).value() == (want ? Containment::Inside : Containment::Outside));
+  }
   return 0;
 }
