@@ -95,7 +95,7 @@ struct BooleanResult {
 };
 
 /// Where a point lies against a region, decided exactly: on the boundary only when it lies on a
-/// boundary curve exactly (no tolerance), inside or outside otherwise.
+/// boundary curve exactly (nothing is "near"), inside or outside otherwise.
 enum class Containment { Outside, Inside, Boundary };
 /// "outside", "inside", "boundary".
 const char* to_string(Containment c);

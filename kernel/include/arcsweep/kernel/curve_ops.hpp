@@ -1,7 +1,8 @@
 #pragma once
 // The curve operations: everything the sweep, the DCEL and the decomposition ask of x-monotone
 // curves (XCurve, xcurve.hpp), as one documented set in the manner of CGAL's ArrangementTraits_2
-// concept. Every operation is exact for the exact inputs; none has a tolerance.
+// concept. Every operation is exact for the exact inputs: filters only pick a stage, and every
+// filter bound is certified (docs/kernel.md).
 //
 //   operation                    what it answers                                    declared
 //   ---------------------------  -------------------------------------------------  -------------
