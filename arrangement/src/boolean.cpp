@@ -299,14 +299,14 @@ Containment locate_in(const Arrangement& a, Point p, const In& in) {
     const bool above = in(a.halfedge(HalfedgeId(2 * e)).face);
     const bool below = in(a.halfedge(HalfedgeId(2 * e + 1)).face);
     const XCurve c = a.curve(EdgeId(e));
-    if (compare_x(q, c.left()) == Comparison::Smaller || compare_x(q, c.right()) == Comparison::Larger) continue;
+    const Comparison to_right = compare_x(q, c.right());
+    if (compare_x(q, c.left()) == Comparison::Smaller || to_right == Comparison::Larger) continue;
     const Comparison side = compare_y_at_x(q, c);  // (vertical edges: Equal within their y-range)
     if (side == Comparison::Equal) {
       if (above != below) return Containment::Boundary;
       continue;
     }
-    if (side == Comparison::Smaller && compare_x(q, c.right()) == Comparison::Smaller)
-      sum += (above ? 1 : 0) - (below ? 1 : 0);
+    if (side == Comparison::Smaller && to_right == Comparison::Smaller) sum += (above ? 1 : 0) - (below ? 1 : 0);
   }
   return -sum == 1 ? Containment::Inside : Containment::Outside;
 }
