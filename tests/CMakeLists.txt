@@ -85,8 +85,8 @@ if(TARGET arcsweep)
   set_tests_properties(cli_boolean_one_operand_again PROPERTIES DEPENDS cli_boolean_one_operand)
   # --pieces: A (two squares under nonzero, [0,2]^2 and [1,3]^2) against B ([1,3]^2): A alone
   # holds an L of area 3, A and B the square of area 4.
-  arcsweep_cli_test(boolean_pieces ARGS "boolean|${bad}/two_squares.curves|${bad}/square_b.curves|--pieces|${CMAKE_CURRENT_BINARY_DIR}/squares-pieces.json" RC 0)
-  arcsweep_cli_test(boolean_pieces_file EXE cat ARGS "${CMAKE_CURRENT_BINARY_DIR}/squares-pieces.json" RC 0
+  arcsweep_cli_test(boolean_pieces ARGS "boolean|${bad}/two_squares.curves|${bad}/square_b.curves|--pieces|${CMAKE_CURRENT_BINARY_DIR}/boolean-squares-pieces.json" RC 0)
+  arcsweep_cli_test(boolean_pieces_file EXE cat ARGS "${CMAKE_CURRENT_BINARY_DIR}/boolean-squares-pieces.json" RC 0
                     STDOUT "^{\"operands\": \\[{\"index\": 0, \"name\": \"A\"[^\n]*\n \"pieces\": \\[\n  {\"covering\": \\[0\\], \"area\": 3, \"outer_boundaries\": 1, \"holes\": 0, \"path\": \"M [^\n]*\n  {\"covering\": \\[0, 1\\], \"area\": 4, [^\n]*}\\]}\n$")
   set_tests_properties(cli_boolean_pieces_file PROPERTIES DEPENDS cli_boolean_pieces)
   arcsweep_cli_test(boolean_open ARGS "boolean|${bad}/square_b.curves|${bad}/open.curves" RC 1 STDOUT "^$"
