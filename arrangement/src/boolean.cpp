@@ -43,6 +43,13 @@ std::vector<std::uint32_t> Overlay::covering(FaceId f) const {
   return out;
 }
 
+bool Overlay::covered(FaceId f) const {
+  if (f.index == 0) return false;
+  for (std::uint32_t k = begin_[f.index]; k < begin_[f.index + 1]; ++k)
+    if (is_filled(rules[windings_[k].first], windings_[k].second)) return true;
+  return false;
+}
+
 namespace {
 
 using Windings = std::vector<std::pair<std::uint32_t, int>>;  // (operand, winding != 0), by operand
@@ -239,7 +246,7 @@ Result<BooleanResult> unite(const std::vector<Region>& regions, const Arrangemen
   if (!o) return o.error();
   const std::size_t nf = o->arrangement.number_of_faces();
   std::vector<char> selected(nf, 0);
-  for (std::uint32_t f = 1; f < nf; ++f) selected[f] = o->covering(FaceId(f)).empty() ? 0 : 1;
+  for (std::uint32_t f = 1; f < nf; ++f) selected[f] = o->covered(FaceId(f)) ? 1 : 0;
   return finish(std::move(*o), std::move(selected));
 }
 

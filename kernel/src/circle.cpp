@@ -203,14 +203,21 @@ class ExtremeRecipe final : public RootPoint::Recipe {
 
 }  // namespace
 
-RootPoint Circle::leftmost() const {
-  if (const Exact* e = known()) return RootPoint(e->cx, Rational(-1), e->cy, Rational(0), e->r2);
-  return RootPoint::lazy(first_.cx - sqrt(first_.r2), first_.cy, std::make_unique<const ExtremeRecipe>(*this, -1));
+// A circle given by centre and radius has its extremes at cx -+ |radius|, a sum of two doubles:
+// their enclosure is one rounding wide, and they stay lazy (most are never needed exactly), where
+// a point made from the exact rationals would pay its square root's enclosure in GMP up front.
+RootPoint Circle::extreme(int side) const {
+  if (radius_ != 0) {
+    const Interval r(std::fabs(radius_));
+    return RootPoint::lazy(Interval(p_[0].x) + (side < 0 ? -r : r), Interval(p_[0].y),
+                           std::make_unique<const ExtremeRecipe>(*this, side));
+  }
+  if (const Exact* e = known()) return RootPoint(e->cx, Rational(side), e->cy, Rational(0), e->r2);
+  const Interval r = sqrt(first_.r2);
+  return RootPoint::lazy(first_.cx + (side < 0 ? -r : r), first_.cy, std::make_unique<const ExtremeRecipe>(*this, side));
 }
-RootPoint Circle::rightmost() const {
-  if (const Exact* e = known()) return RootPoint(e->cx, Rational(1), e->cy, Rational(0), e->r2);
-  return RootPoint::lazy(first_.cx + sqrt(first_.r2), first_.cy, std::make_unique<const ExtremeRecipe>(*this, 1));
-}
+RootPoint Circle::leftmost() const { return extreme(-1); }
+RootPoint Circle::rightmost() const { return extreme(1); }
 
 ArcKind classify(const ArcRecord& a) {
   if (a.source == a.target) return ArcKind::Degenerate;

@@ -1060,8 +1060,9 @@ std::vector<XCurve> make_x_monotone(const CircularArc& a) {
 
 std::vector<XCurve> make_x_monotone_circle(const Circle& c) {
   auto circle = std::make_shared<const Circle>(c);
-  return {XCurve::arc(circle, false, c.leftmost(), c.rightmost(), true),
-          XCurve::arc(circle, true, c.leftmost(), c.rightmost(), false)};
+  // One point for each extreme, shared by both halves: comparing them then needs no arithmetic.
+  const RootPoint left = c.leftmost(), right = c.rightmost();
+  return {XCurve::arc(circle, false, left, right, true), XCurve::arc(circle, true, left, right, false)};
 }
 
 XCurve x_monotone_segment(const Segment& s) {

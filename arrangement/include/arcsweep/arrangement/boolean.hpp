@@ -63,6 +63,8 @@ class Overlay {
   /// The operands whose region holds face f, by index, ascending (an overlay's labels, for
   /// joining attributes).
   std::vector<std::uint32_t> covering(FaceId f) const;
+  /// Whether some operand holds face f (covering(f) is not empty), without making the list.
+  bool covered(FaceId f) const;
 
  private:
   friend Result<Overlay> overlay(const std::vector<Region>&, const ArrangementOptions&);

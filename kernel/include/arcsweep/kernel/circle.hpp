@@ -75,6 +75,7 @@ class Circle {
   };
   enum : std::uint8_t { kLazy, kComputing, kExact };
   Circle() = default;
+  RootPoint extreme(int side) const;  // side -1: leftmost, 1: rightmost
   bool exact_ready() const { return state_.load(std::memory_order_acquire) == kExact; }
   const Exact* known() const { return exact_ready() ? exact_.get() : nullptr; }
   const Exact& exact() const { return exact_ready() ? *exact_ : compute(); }
