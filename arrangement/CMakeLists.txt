@@ -5,6 +5,7 @@ add_library(arcsweep_arrangement
   src/certified_area.cpp
   src/decompose.cpp
   src/region.cpp
+  src/snap.cpp
   src/svg.cpp
   src/sweep.cpp
 )
