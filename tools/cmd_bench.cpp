@@ -339,7 +339,7 @@ Command add_bench(CLI::App& app) {
       ->check(CLI::Range(1, 10000000));
   sub->add_option("--backend", opt->backend, "osmesa (the default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel at each size)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   sub->add_option("--json", opt->json, "write every figure to this JSON file");
   sub->add_option("--plot", opt->plot, "draw ms per frame against size, one line per method, the floor dashed, to this PNG");
   add_output_flags(sub);

@@ -1,6 +1,6 @@
 // arcsweep boolean A [B] --op union|intersection|difference|xor [--fill-rule R] [--fill-rule-b R]
 //                 [--biarc|--lines --tolerance T] [-o OUT(.curves|.svg)] [--json] [--svg PICTURE.svg]
-//                 [--pieces PIECES.json]
+//                 [--pieces PIECES.json] [--snap GRID]
 //
 // A boolean operation on the regions of two inputs, exactly (docs/boolean.md). A .curves operand is
 // one region under its fill rule (default nonzero); an .svg operand is the union of its filled
@@ -36,6 +36,7 @@ struct BooleanCliOptions {
   bool json = false;
   std::string picture;
   std::string pieces;
+  double snap = 0;  // 0: not snapped
 };
 
 // --pieces: the overlay of every operand path cut into pieces, each with the paths that cover it
@@ -59,11 +60,7 @@ int write_pieces(const std::string& file, const Overlay& o, const std::vector<Re
       << ", \"holes\": " << holes << ", \"path\": " << json_string(region_svg_path(p.boundary)) << "}";
   }
   j << "]}\n";
-  std::ofstream out(file);
-  out << j.str();
-  out.flush();
-  if (!out) return report(Error{Error::Kind::Io, "cannot write file", file, 0});
-  return kExitOk;
+  return write_text_file(file, [&](std::ostream& out) { out << j.str(); });
 }
 
 // One operand (`name` A or B): the regions of its paths (one for a .curves file).
@@ -125,10 +122,24 @@ int run_boolean(const BooleanCliOptions& opt) {
   const std::string comment = opt.op + " of " + opt.a + (opt.b.empty() ? "" : " and " + opt.b) + ": " +
                               std::to_string(r.boundary.size()) + " cycles (" + std::to_string(holes) +
                               " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles";
+  // --snap: what -o and --svg write is the boundary snap rounded to the grid.
+  std::optional<SnappedRegion> snapped;
+  if (opt.snap > 0) {
+    Result<SnappedRegion> s = snap_round(r, opt.snap);
+    if (!s) return report(s.error());
+    snapped = std::move(*s);
+  }
+  const std::string snapped_comment = opt.op + " of " + opt.a + (opt.b.empty() ? "" : " and " + opt.b) +
+                                      ": snap rounded to the grid of step " + json_number(opt.snap) + " (" +
+                                      (snapped ? std::to_string(snapped->cycles.size()) : "0") +
+                                      " cycles), outer boundaries counterclockwise, holes clockwise";
   // Pictures of .svg operands keep the document's y down; .curves are drawn y up.
   const bool flip = !has_svg_extension(opt.a);
+  const auto write = [&](const std::string& path, const std::vector<Outline>& outlines) {
+    return snapped ? write_region(path, *snapped, snapped_comment, outlines, flip) : write_region(path, r.boundary, comment, outlines, flip);
+  };
   if (!opt.out.empty())
-    if (const int rc = write_region(opt.out, r.boundary, comment, {}, flip)) return rc;
+    if (const int rc = write(opt.out, {})) return rc;
   if (!opt.picture.empty()) {
     // The operands outlined (each its own filled region), the result filled.
     std::vector<RegionCycle> outline_a, outline_b;
@@ -140,7 +151,9 @@ int run_boolean(const BooleanCliOptions& opt) {
     };
     outline_a = region_boundary(o.arrangement, [&](FaceId f) { return holds(f, 0, in_a); });
     outline_b = region_boundary(o.arrangement, [&](FaceId f) { return holds(f, in_a, regions.size()); });
-    if (const int rc = write_region(opt.picture, r.boundary, comment, {{&outline_a, "#c0392b"}, {&outline_b, "#27ae60"}}, flip)) return rc;
+    std::vector<Outline> outlines{{&outline_a, "#c0392b"}, {&outline_b, "#27ae60"}};
+    if (snapped) outlines.push_back({&r.boundary, "#222222"});  // the exact result over the snapped one
+    if (const int rc = write(opt.picture, outlines)) return rc;
   }
   if (!opt.pieces.empty())
     if (const int rc = write_pieces(opt.pieces, r.overlay, regions)) return rc;
@@ -150,11 +163,23 @@ int run_boolean(const BooleanCliOptions& opt) {
               << (opt.b.empty() ? "null" : json_string(opt.b)) << ", \"area\": " << json_area(r.area)
               << ", \"outer_boundaries\": " << outer << ", \"holes\": " << holes << ", \"curves\": {\"arcs\": " << arcs
               << ", \"segments\": " << segments << "}, \"vertices\": " << r.overlay.arrangement.number_of_vertices()
-              << ", \"build_ms\": " << json_number(build_ms) << ", \"peak_rss_mb\": " << json_number(peak_rss_mb()) << "}\n";
+              << ", \"build_ms\": " << json_number(build_ms);
+    if (snapped) {
+      std::size_t points = 0, snapped_holes = 0;
+      for (const SnappedCycle& c : snapped->cycles) points += c.points.size(), snapped_holes += c.hole();
+      std::cout << ", \"snap\": {\"grid\": " << json_number(snapped->grid) << ", \"area\": " << json_area(snapped->area)
+                << ", \"outer_boundaries\": " << snapped->cycles.size() - snapped_holes << ", \"holes\": " << snapped_holes
+                << ", \"segments\": " << points << ", \"hot_pixels\": " << snapped->hot_pixels
+                << ", \"flattened\": " << (snapped->flattened ? "true" : "false") << "}";
+    }
+    std::cout << ", \"peak_rss_mb\": " << json_number(peak_rss_mb()) << "}\n";
   } else {
     std::cout << opt.op << " of " << opt.a << (opt.b.empty() ? "" : " and " + opt.b) << "\n"
               << "area          " << json_area(r.area) << "\n"
               << "boundary      " << outer << " outer, " << holes << " holes; " << arcs << " arcs, " << segments << " segments\n";
+    if (snapped)
+      std::cout << "snapped       to the grid of step " << json_number(snapped->grid) << ": area " << json_area(snapped->area) << ", "
+                << snapped->cycles.size() << " cycles" << (snapped->flattened ? " (arcs flattened first)" : "") << "\n";
     if (!opt.out.empty()) std::cout << "written       " << opt.out << "\n";
   }
   return kExitOk;
@@ -177,10 +202,14 @@ Command add_boolean(CLI::App& app) {
   auto* biarc = sub->add_flag("--biarc", opt->biarc, ".svg: approximate by certified biarcs (the default)");
   auto* lines = sub->add_flag("--lines", opt->lines, ".svg: approximate by certified line segments");
   biarc->excludes(lines);
-  sub->add_option("--tolerance", opt->tolerance, ".svg: Hausdorff tolerance in document units")->check(CLI::PositiveNumber);
+  sub->add_option("--tolerance", opt->tolerance, ".svg: Hausdorff tolerance in document units")->check(positive_finite());
   sub->add_option("-o,--output", opt->out, "write the result's boundary (outer counterclockwise, holes clockwise) to this .curves or .svg file");
   sub->add_flag("--json", opt->json, "print one JSON object instead of a table");
   sub->add_option("--svg", opt->picture, "draw the operands outlined and the result filled, to this SVG file");
+  sub->add_option("--snap", opt->snap,
+                  "snap round the result's boundary to the grid of this step (Hobby): -o and --svg write it, with no two "
+                  "edges crossing; arcs are flattened first")
+      ->check(positive_finite());
   sub->add_option("--pieces", opt->pieces,
                   "write the overlay of every operand path as pieces to this JSON file: for each, the paths that cover it "
                   "(by index), its exact area and its boundary as SVG path data");

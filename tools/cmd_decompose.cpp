@@ -355,7 +355,7 @@ Command add_decompose(CLI::App& app) {
   biarc->excludes(lines)->excludes(angle);
   lines->excludes(angle);
   sub->add_option("--tolerance", opt->tolerance, ".svg: Hausdorff tolerance in document units (biarc, lines)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   sub->add_flag("--no-merge", opt->no_merge, "one piece per wall-to-wall slab (no merging along a curve)");
   sub->add_option("--triangles", opt->triangles,
                   "monotone (each x-monotone piece triangulated, the default) or trapezoids (two per piece)")

@@ -129,7 +129,7 @@ Command add_demo(CLI::App& app) {
   sub->add_option("--msaa", opt->msaa, "samples per pixel (default 4, or the most the GL has)")->check(CLI::Range(1, 1 << 20));
   sub->add_option("--backend", opt->backend, "osmesa (the default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   sub->add_flag("--diff", opt->diff, "also write DIR/<name>-<method>-diff.png: the differing pixels in red over the reference");
   add_output_flags(sub);
   return {sub, [opt] { return run_demo(*opt); }};

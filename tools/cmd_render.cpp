@@ -126,7 +126,7 @@ Command add_render(CLI::App& app) {
   sub->add_option("--backend", opt->backend, "osmesa (headless, the default) or egl (a GPU's driver)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   sub->add_option("--tolerance", opt->tolerance, "approximation tolerance in document units (default: a tenth of a pixel)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   sub->add_option("--repeat", opt->repeat, "timed frames after one warm-up frame (default 5); the median is reported")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--timing", opt->timing, "query (GL_TIME_ELAPSED), wall (wall clock between glFinish calls) or auto (the default: wall on a software rasterizer such as llvmpipe, whose queries miss most of the work; query elsewhere)")

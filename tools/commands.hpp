@@ -6,6 +6,7 @@
 // Exit codes: 0 success, 1 bad input or failed work (one line "arcsweep: FILE:LINE: what" on
 // stderr), 2 bad usage (CLI11's message on stderr).
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 
 #include <arcsweep/approx/approximate.hpp>
 #include <arcsweep/arrangement/region.hpp>
+#include <arcsweep/arrangement/snap.hpp>
 #include <arcsweep/kernel/error.hpp>
 
 namespace arcsweep::cli {
@@ -48,6 +50,14 @@ struct Outline {
 /// else `.curves` (after a `# comment` line). Returns 0, or reports an Io error (1).
 int write_region(const std::string& path, const std::vector<RegionCycle>& cycles, const std::string& comment,
                  const std::vector<Outline>& outlines = {}, bool flip_y = true);
+/// The same for a snap-rounded boundary (segments between grid points).
+int write_region(const std::string& path, const SnappedRegion& snapped, const std::string& comment,
+                 const std::vector<Outline>& outlines = {}, bool flip_y = true);
+/// Writes `path` with what body puts into it. Returns 0, or reports an Io error (1): the file
+/// cannot be opened, or writing failed.
+int write_text_file(const std::string& path, const std::function<void(std::ostream&)>& body);
+/// An option's check: a positive finite number ("must be a positive finite number, not 0").
+CLI::Validator positive_finite();
 /// Whether a path ends in ".svg" (any case).
 bool has_svg_extension(const std::string& path);
 /// A double with `digits` digits after the point, for tables.

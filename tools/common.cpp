@@ -105,41 +105,86 @@ void warn_uncertified(const std::string& file, const approx::ApproxStats& stats)
        " guaranteed)");
 }
 
-int write_region(const std::string& path, const std::vector<RegionCycle>& cycles, const std::string& comment,
-                 const std::vector<Outline>& outlines, bool flip_y) {
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (r.ec == std::errc() && r.ptr == end && v > 0 && std::isfinite(v)) return "";
+        return "must be a positive finite number, not " + text;
+      },
+      "POSITIVE");
+}
+
+int write_text_file(const std::string& path, const std::function<void(std::ostream&)>& body) {
   std::ofstream out(path);
   if (!out) return report(Error{Error::Kind::Io, "cannot write file", path, 0});
-  if (has_svg_extension(path)) {
-    // The box of every curve's ends and middle (an arc is at most a half circle, so close to it;
-    // a margin covers the rest); with flip_y, y up: paths are flipped into SVG's y down.
-    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-    const auto extend = [&](const std::vector<RegionCycle>& cs) {
-      for (const RegionCycle& c : cs)
-        for (const RegionCurve& k : c.curves)
-          for (const Point& p : {k.source_approx, k.mid_approx, k.target_approx})
-            x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-    };
-    extend(cycles);
-    for (const Outline& o : outlines) extend(*o.cycles);
-    if (!(x0 <= x1)) x0 = y0 = 0, x1 = y1 = 1;
-    const double stroke = std::max(x1 - x0, y1 - y0) / 400;
-    x0 -= 8 * stroke, y0 -= 8 * stroke, x1 += 8 * stroke, y1 += 8 * stroke;
-    const char* flip = flip_y ? " transform=\"scale(1,-1)\"" : "";
-    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(flip_y ? -y1 : y0) << " "
-        << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path" << flip << " fill=\"#3a6ea5\"" << (outlines.empty() ? "" : " fill-opacity=\"0.6\"")
-        << " fill-rule=\"nonzero\" d=\""
-        << region_svg_path(cycles) << "\"/>\n";
-    for (const Outline& o : outlines)
-      out << "<path" << flip << " fill=\"none\" stroke=\"" << o.colour << "\" stroke-width=\"" << json_number(stroke)
-          << "\" d=\"" << region_svg_path(*o.cycles) << "\"/>\n";
-    out << "</svg>\n";
-  } else {
-    out << "# " << comment << "\n";
-    write_curves(out, region_records(cycles));
-  }
+  body(out);
   out.flush();
   if (!out) return report(Error{Error::Kind::Io, "write failed", path, 0});
   return kExitOk;
+}
+
+namespace {
+
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(Point p) { x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y); }
+  void add(const std::vector<RegionCycle>& cycles) {  // every curve's ends and middle
+    for (const RegionCycle& c : cycles)
+      for (const RegionCurve& k : c.curves)
+        for (const Point& p : {k.source_approx, k.mid_approx, k.target_approx}) add(p);
+  }
+};
+
+// A region filled (SVG path data `fill`) over outlines, in the box (an arc is at most a half
+// circle, so close to the box of its ends and middle; a margin covers the rest); with flip_y, y up:
+// paths are flipped into SVG's y down.
+void write_svg_picture(std::ostream& out, Box box, const std::string& fill, const std::vector<Outline>& outlines, bool flip_y) {
+  for (const Outline& o : outlines) box.add(*o.cycles);
+  if (!(box.x0 <= box.x1)) box = Box{0, 0, 1, 1};
+  const double stroke = std::max(box.x1 - box.x0, box.y1 - box.y0) / 400;
+  const double x0 = box.x0 - 8 * stroke, y0 = box.y0 - 8 * stroke, x1 = box.x1 + 8 * stroke, y1 = box.y1 + 8 * stroke;
+  const char* flip = flip_y ? " transform=\"scale(1,-1)\"" : "";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << json_number(x0) << " " << json_number(flip_y ? -y1 : y0) << " "
+      << json_number(x1 - x0) << " " << json_number(y1 - y0) << "\">\n<path" << flip << " fill=\"#3a6ea5\"" << (outlines.empty() ? "" : " fill-opacity=\"0.6\"")
+      << " fill-rule=\"nonzero\" d=\"" << fill << "\"/>\n";
+  for (const Outline& o : outlines)
+    out << "<path" << flip << " fill=\"none\" stroke=\"" << o.colour << "\" stroke-width=\"" << json_number(stroke)
+        << "\" d=\"" << region_svg_path(*o.cycles) << "\"/>\n";
+  out << "</svg>\n";
+}
+
+}  // namespace
+
+int write_region(const std::string& path, const std::vector<RegionCycle>& cycles, const std::string& comment,
+                 const std::vector<Outline>& outlines, bool flip_y) {
+  return write_text_file(path, [&](std::ostream& out) {
+    if (has_svg_extension(path)) {
+      Box box;
+      box.add(cycles);
+      write_svg_picture(out, box, region_svg_path(cycles), outlines, flip_y);
+    } else {
+      out << "# " << comment << "\n";
+      write_curves(out, region_records(cycles));
+    }
+  });
+}
+
+int write_region(const std::string& path, const SnappedRegion& snapped, const std::string& comment,
+                 const std::vector<Outline>& outlines, bool flip_y) {
+  return write_text_file(path, [&](std::ostream& out) {
+    if (has_svg_extension(path)) {
+      Box box;
+      for (const SnappedCycle& c : snapped.cycles)
+        for (const Point& p : c.points) box.add(p);
+      write_svg_picture(out, box, snapped_svg_path(snapped), outlines, flip_y);
+    } else {
+      out << "# " << comment << "\n";
+      write_curves(out, snapped_records(snapped));
+    }
+  });
 }
 
 }  // namespace arcsweep::cli

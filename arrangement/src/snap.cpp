@@ -321,8 +321,10 @@ Result<SnappedRegion> snap_segments(const Arrangement& a, const std::vector<Regi
   return out;
 }
 
-// An arc of a boundary as chords through points within a quarter grid step of it (the doubles of
-// its rounded ends first and last).
+// An arc of a boundary as chords within a quarter grid step of it (the doubles of its rounded ends
+// first and last). The points between lie outside the circle, twice as far as the chords' middles
+// fall inside it: across a chord the gap to the arc is close to a parabola, which then averages to
+// nothing, so flattening neither shrinks nor grows the region on average.
 std::optional<Error> flatten(const RegionCurve& x, double grid, std::vector<CurveRecord>& out) {
   const Circle& k = *x.circle;
   const double cx = k.cx_approx().mid(), cy = k.cy_approx().mid(), r = std::sqrt(k.r2_approx().mid());
@@ -332,21 +334,20 @@ std::optional<Error> flatten(const RegionCurve& x, double grid, std::vector<Curv
   if (x.counterclockwise && turn < 0) turn += 2 * M_PI;
   if (!x.counterclockwise && turn > 0) turn -= 2 * M_PI;
   if (std::fabs(turn) > 1.5 * M_PI) turn = 0;  // ends that rounded past each other: one chord
-  // A chord over angle 2h leaves the arc by r (1 - cos h).
-  const double q = grid / 4 / r;
-  int n = 1;
-  if (q < 1) {
-    const double h = std::acos(1 - q);
-    const double need = std::ceil(std::fabs(turn) / (2 * h));
-    if (!(need <= kMaxChords))
-      return grid_error("the grid step " + number(grid) + " is too fine for an arc of radius " + number(r) +
-                        ": it would take more than 65536 chords");
-    n = std::max(1, static_cast<int>(need));
-  }
+  // Chords over angle 2h through points at radius rho = 3r / (1 + 2 cos h): the points stray
+  // rho - r = 2r (1 - cos h) / (1 + 2 cos h) outwards, the middles half that inwards; at most a
+  // quarter step when cos h >= (2r - step/4) / (2r + step/2).
+  const double hmax = std::acos(std::clamp((2 * r - grid / 4) / (2 * r + grid / 2), 0.0, 1.0));
+  const double need = std::ceil(std::fabs(turn) / (2 * hmax));
+  if (!(need <= kMaxChords))
+    return grid_error("the grid step " + number(grid) + " is too fine for an arc of radius " + number(r) +
+                      ": it would take more than 65536 chords");
+  const int n = std::max(1, static_cast<int>(need));
+  const double rho = 3 * r / (1 + 2 * std::cos(turn / (2 * n)));
   Point prev = x.source_approx;
   for (int i = 1; i <= n; ++i) {
     const double t = a0 + turn * i / n;
-    const Point next = i == n ? x.target_approx : Point{cx + r * std::cos(t), cy + r * std::sin(t)};
+    const Point next = i == n ? x.target_approx : Point{cx + rho * std::cos(t), cy + rho * std::sin(t)};
     if (!(next == prev)) out.push_back(Segment{prev, next});
     prev = next;
   }
