@@ -90,15 +90,14 @@ if(TARGET arcsweep)
                     STDOUT "^{\"operands\": \\[{\"index\": 0, \"name\": \"A\"[^\n]*\n \"pieces\": \\[\n  {\"covering\": \\[0\\], \"area\": 3, \"outer_boundaries\": 1, \"holes\": 0, \"path\": \"M [^\n]*\n  {\"covering\": \\[0, 1\\], \"area\": 4, [^\n]*}\\]}\n$")
   set_tests_properties(cli_boolean_pieces_file PROPERTIES DEPENDS cli_boolean_pieces)
   # --snap: the L of area 3 (A xor B) has its corners on the half grid already. Tiger and lion
-  # intersected, snapped to 0.5 (arcs flattened): the area snap_round reports (in grid units,
-  # exactly) is the area the written file has when arranged again, under every rule (winding 0 or
-  # 1 everywhere), and the file is closed.
+  # intersected, snapped to 0.5 (arcs flattened): the written file, arranged again, is closed and
+  # has nothing of negative winding (test_snap.cpp checks winding 0 or 1 and the areas).
   arcsweep_cli_test(boolean_snap ARGS "boolean|${bad}/two_squares.curves|${bad}/square_b.curves|--op|xor|--snap|0.5|--json" RC 0
                     STDOUT "\"area\": 3,[^\n]*\"snap\": {\"grid\": 0.5, \"area\": 3, \"outer_boundaries\": 1, \"holes\": 0, \"segments\": 6, \"hot_pixels\": 6, \"flattened\": false}")
   arcsweep_cli_test(boolean_snap_arcs ARGS "boolean|${PROJECT_SOURCE_DIR}/data/tiger.svg|${PROJECT_SOURCE_DIR}/data/lion.svg|--op|intersection|--tolerance|0.1|--snap|0.5|-o|${CMAKE_CURRENT_BINARY_DIR}/tiger-lion-snapped.curves|--json|--quiet" RC 0
-                    STDOUT "\"snap\": {\"grid\": 0.5, \"area\": 20352, [^\n]*\"flattened\": true}")
+                    STDOUT "\"snap\": {\"grid\": 0.5, \"area\": [0-9.]+, [^\n]*\"flattened\": true}")
   arcsweep_cli_test(boolean_snap_arcs_again ARGS "arrange|${CMAKE_CURRENT_BINARY_DIR}/tiger-lion-snapped.curves|--json" RC 0
-                    STDOUT "\"closed\": true, \"area_evenodd\": 20352, \"area_nonzero\": 20352, \"area_positive\": 20352, \"area_negative\": 0,")
+                    STDOUT "\"closed\": true, \"area_evenodd\": [0-9.]+, \"area_nonzero\": [0-9.]+, \"area_positive\": [0-9.]+, \"area_negative\": 0,")
   set_tests_properties(cli_boolean_snap_arcs_again PROPERTIES DEPENDS cli_boolean_snap_arcs)
   arcsweep_cli_test(boolean_snap_zero ARGS "boolean|${bad}/two_squares.curves|--snap|0" RC 2 STDERR "--snap: must be a positive finite number, not 0")
   arcsweep_cli_test(boolean_snap_too_fine ARGS "boolean|${bad}/two_squares.curves|--snap|1e-300" RC 1
