@@ -6,7 +6,9 @@
 //  * every boundary, written to doubles and arranged again, has the same area and winding 0 or 1
 //    on every face but slivers that the rounding of its ends made (docs/boolean.md: two arcs
 //    tangent at a point can cross once their ends and middles are doubles), whose area together
-//    is below 1e-9 of the result's.
+//    is below 1e-9 of the result's;
+//  * the result snap rounded to a grid keeps what snap rounding promises (tests/snap_check.hpp):
+//    grid points only, no two edges crossing between them, winding 0 or 1, the area within bounds.
 // Any failure aborts.
 #include <algorithm>
 #include <cmath>
@@ -17,6 +19,7 @@
 #include <arcsweep/arrangement/boolean.hpp>
 
 #include "byte_reader.hpp"
+#include "../tests/snap_check.hpp"
 
 using namespace arcsweep;
 
@@ -106,5 +109,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool want = holds(op, ca == Containment::Inside, cb == Containment::Inside);
     check(containment(result, p).value() == (want ? Containment::Inside : Containment::Outside));
   }
+
+  // Snapped to a grid finer or coarser than the corners' (or off it: a third).
+  const double grids[] = {1, 0.5, 0.25, 1.0 / 3, 0.1, 0.01};
+  const Result<SnappedRegion> snapped = snap_round(result, grids[r.byte() % 6]);
+  check(static_cast<bool>(snapped) && snap_check::problem(*snapped, result).empty());
   return 0;
 }

@@ -5,8 +5,6 @@
 
 #include <cmath>
 #include <random>
-#include <set>
-#include <utility>
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
@@ -14,6 +12,7 @@
 
 #include "arrangement_families.hpp"
 #include "boolean_shapes.hpp"
+#include "snap_check.hpp"
 
 using namespace arcsweep;
 using namespace families;
@@ -27,56 +26,10 @@ std::vector<CurveRecord> rectangle(double x0, double y0, double x1, double y1) {
   return c;
 }
 
-// The length of a boundary (arcs by their angle, from the doubles: a bound, not an exact figure).
-double length_of(const std::vector<RegionCycle>& cycles) {
-  double sum = 0;
-  for (const RegionCycle& c : cycles)
-    for (const RegionCurve& x : c.curves) {
-      const double chord = std::hypot(x.target_approx.x - x.source_approx.x, x.target_approx.y - x.source_approx.y);
-      if (!x.circle) {
-        sum += chord;
-        continue;
-      }
-      const double r = std::sqrt(x.circle->r2_approx().mid());
-      sum += 2 * r * std::asin(std::min(1.0, chord / (2 * r)));  // an edge is at most half a circle
-    }
-  return sum;
-}
-
-// Checks what snap rounding promises of s, the snapped boundary of `exact`.
+// Checks what snap rounding promises of s, the snapped boundary of `exact` (snap_check.hpp).
 void check_snapped(const SnappedRegion& s, const BooleanResult& exact) {
-  const double g = s.grid;
-  std::set<std::pair<double, double>> points;
-  for (const SnappedCycle& c : s.cycles) {
-    REQUIRE(c.points.size() >= 3);
-    for (const Point& p : c.points) {
-      CHECK(std::nearbyint(p.x / g) * g == p.x);  // i * grid, as snap_round writes it
-      CHECK(std::nearbyint(p.y / g) * g == p.y);
-      points.insert({p.x, p.y});
-    }
-  }
-  // Arranged again: no crossing between grid points (every vertex is an output point), and every
-  // face has winding 0 or 1.
-  const Arrangement again = build_arrangement(snapped_records(s)).value();
-  REQUIRE(again.closed());
-  std::size_t off_grid = 0;
-  for (const Arrangement::Vertex& v : again.vertices())
-    off_grid += !(v.point.is_double() && points.count({v.point.to_point().x, v.point.to_point().y}));
-  CHECK(off_grid == 0);
-  for (std::uint32_t f = 0; f < again.number_of_faces(); ++f) {
-    const int w = again.face(FaceId(f)).winding;
-    CHECK((w == 0 || w == 1));
-  }
-  const double area = again.filled_area(FillRule::NonZero).value();
-  CHECK(std::fabs(area - s.area) <= 1e-12 * std::max(1.0, area));
-  // Every boundary point moves by at most d (half a pixel's diagonal; a quarter step more where
-  // arcs were flattened), so the two regions differ only within d of the exact boundary, whose
-  // d-neighbourhood has an area of at most 2 d L + pi d^2 per cycle. (The 1e-9 covers the doubles
-  // of L and of the areas, not the snapping.)
-  const double d = g * (std::sqrt(0.5) + (s.flattened ? 0.25 : 0));
-  const double bound = 2 * d * length_of(exact.boundary) + M_PI * d * d * static_cast<double>(exact.boundary.size());
-  INFO("exact area " << exact.area << ", snapped " << s.area << ", bound " << bound);
-  CHECK(std::fabs(s.area - exact.area) <= bound * (1 + 1e-9));
+  INFO("exact area " << exact.area << ", snapped " << s.area);
+  CHECK(snap_check::problem(s, exact) == "");
 }
 
 }  // namespace
