@@ -45,6 +45,14 @@ inline Ring convex_ring(std::mt19937_64& rng, double cx, double cy, double r, do
   return ring;
 }
 
+/// The rectangle [x0, x1] x [y0, y1], counterclockwise.
+inline std::vector<CurveRecord> rectangle(double x0, double y0, double x1, double y1) {
+  const Point p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  std::vector<CurveRecord> c;
+  for (int i = 0; i < 4; ++i) c.push_back(Segment{p[i], p[(i + 1) % 4]});
+  return c;
+}
+
 /// `shapes` shapes of radius 15 to 45, counterclockwise, centred at random in a box of side `box`.
 inline std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes, double box = 100) {
   std::uniform_real_distribution<double> at(0, box), size(15, 45), bulge(0.01, 0.05);

@@ -19,12 +19,7 @@ using namespace families;
 
 namespace {
 
-std::vector<CurveRecord> rectangle(double x0, double y0, double x1, double y1) {
-  const Point p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  std::vector<CurveRecord> c;
-  for (int i = 0; i < 4; ++i) c.push_back(Segment{p[i], p[(i + 1) % 4]});
-  return c;
-}
+using shapes::rectangle;
 
 // Checks what snap rounding promises of s, the snapped boundary of `exact` (snap_check.hpp).
 void check_snapped(const SnappedRegion& s, const BooleanResult& exact) {
