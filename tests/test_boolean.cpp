@@ -182,6 +182,46 @@ TEST_CASE("boolean: empty and open operands", "[boolean]") {
   CHECK(!boolean(half1, half2, BooleanOp::Union));
 }
 
+TEST_CASE("boolean: unite of many deeply overlapping regions (divided and conquered) is one sweep's region", "[boolean]") {
+  // Many regions whose boxes overlap deeply: unite() divides them into halves and unites the
+  // halves' boundaries; combine() with "any operand" arranges every curve in one sweep. Both are
+  // the same exact region, so the same area bit for bit and the same boundary.
+  const auto any = [](const std::vector<bool>& in) { return std::find(in.begin(), in.end(), true) != in.end(); };
+  int compared = 0;
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    std::mt19937_64 rng(seed);
+    for (const int n : {9, 40, 150}) {
+      std::vector<Region> regions;
+      for (const shapes::Ring& k : shapes::random_operand(rng, n, 8 * std::sqrt(static_cast<double>(n)))) regions.push_back(Region{k});
+      // Self-crossing polygons and arc paths under other rules among them.
+      regions.push_back(Region{closed_polygons(1, 7, seed, 30, 30), FillRule::EvenOdd});
+      regions.push_back(Region{closed_arc_paths(1, 6, seed + 5, 30, 30), FillRule::Positive});
+      INFO("seed " << seed << " regions " << regions.size());
+      const BooleanResult divided = unite(regions).value(), one = combine(regions, any).value();
+      CHECK(divided.area == one.area);
+      CHECK(divided.boundary.size() == one.boundary.size());
+      std::size_t curves_divided = 0, curves_one = 0;
+      for (const RegionCycle& c : divided.boundary) curves_divided += c.curves.size();
+      for (const RegionCycle& c : one.boundary) curves_one += c.curves.size();
+      CHECK(curves_divided == curves_one);
+      // The divided result's last sweep is of the halves' boundaries only: fewer faces.
+      CHECK(divided.overlay.operands() == 2);
+      CHECK(divided.overlay.arrangement.number_of_faces() < one.overlay.arrangement.number_of_faces());
+      ++compared;
+    }
+  }
+  CHECK(compared == 9);
+  // An open region among many names its own index.
+  std::mt19937_64 rng(7);
+  std::vector<Region> regions;
+  for (const shapes::Ring& k : shapes::random_operand(rng, 30, 40)) regions.push_back(Region{k});
+  regions[17].curves = rectangle(1, 1, 2, 2);
+  regions[17].curves.pop_back();
+  const Result<BooleanResult> r = unite(regions);
+  REQUIRE(!r);
+  CHECK_THAT(r.error().message, Catch::Contains("operand 17: its curves are not closed"));
+}
+
 TEST_CASE("boolean: the US county map unites to its outline, without holes along shared borders", "[boolean][map]") {
   // data/us-counties.curves (scripts/us_counties.R): 3,085 polygons from the R package maps,
   // borders shared exactly, mostly clockwise, a few neighbours overlapping, some rings touching or

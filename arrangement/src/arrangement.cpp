@@ -676,18 +676,24 @@ void make_supports(const BigVector<Subcurve>& subcurves, BigVector<Arrangement::
 
 Result<Arrangement> build_arrangement(const std::vector<CurveRecord>& records, const ArrangementOptions& options) {
   if (auto e = check_records(records)) return *e;
+  // Progress (ArrangementOptions::progress): "pieces" counts records, "sort" is one step, "sweep"
+  // counts the subcurves' ends passed, "faces" its parts; all inactive (a comparison each) without
+  // a callback.
+  Subcurves input;
+  try {
+    ProgressMeter meter(options.progress, "pieces", records.size());
+    make_subcurves(records, input, &meter);
+    meter.finish();
+  } catch (const std::logic_error& e) {  // (as build_arrangement_from's checks)
+    return Error{Error::Kind::Internal, e.what(), "", 0};
+  }
+  return build_arrangement_from(std::move(input), options);
+}
+
+Result<Arrangement> build_arrangement_from(Subcurves&& input, const ArrangementOptions& options) {
   try {
     Arrangement a;
     a.areas_ = std::make_shared<Arrangement::AreaCache>();
-    // Progress (ArrangementOptions::progress): "pieces" counts records, "sort" is one step,
-    // "sweep" counts the subcurves' ends passed, "faces" its parts; all inactive (a comparison each)
-    // without a callback.
-    Subcurves input;
-    {
-      ProgressMeter meter(options.progress, "pieces", records.size());
-      make_subcurves(records, input, &meter);
-      meter.finish();
-    }
     a.curves_ = input.curves;
     a.skipped_ = input.skipped;
     if (input.skipped > 0)

@@ -8,12 +8,15 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
+#include <variant>
 
 #include <arcsweep/kernel/curve_ops.hpp>
 #include <arcsweep/kernel/predicates.hpp>
 
 #include "certified_area.hpp"
+#include "sweep.hpp"
 
 namespace arcsweep {
 
@@ -92,9 +95,10 @@ void crossing_by_operand(const Arrangement& a, EdgeId e, const std::vector<std::
   d.erase(std::remove_if(d.begin(), d.end(), [](const auto& p) { return p.second == 0; }), d.end());
 }
 
-// An Error naming the first operand whose curve ends do not pair up at some vertex, or none.
+// An Error naming the first operand whose curve ends do not pair up at some vertex, or none
+// (operand i is regions[which[i]]).
 std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<Region>& regions,
-                                   const std::vector<std::uint32_t>& operand_of) {
+                                   const std::vector<std::uint32_t>& which, const std::vector<std::uint32_t>& operand_of) {
   // Every curve end as (operand, arrivals - departures), bucketed by vertex (a counting sort).
   const std::size_t nv = a.number_of_vertices();
   std::vector<std::uint32_t> at(nv + 1, 0);
@@ -135,8 +139,9 @@ std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<Regio
   const Point p = a.vertex(first).point.approx();
   std::ostringstream m;
   m.precision(17);
-  const Region& r = regions[worst_operand];
-  m << (r.name.empty() ? "operand " + std::to_string(worst_operand) : r.name) << ": its curves are not closed (" << count
+  const std::uint32_t index = which[worst_operand];
+  const Region& r = regions[index];
+  m << (r.name.empty() ? "operand " + std::to_string(index) : r.name) << ": its curves are not closed (" << count
     << (count == 1 ? " vertex" : " vertices") << " where its curve ends do not pair up, the first at (" << p.x << ", "
     << p.y << ")), so it bounds no region";
   return Error{Error::Kind::Value, m.str(), r.file, 0};
@@ -168,59 +173,76 @@ BooleanResult finish(Overlay o, std::vector<char> selected) {
 
 }  // namespace
 
-Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOptions& options) {
-  std::vector<CurveRecord> all;
-  std::vector<std::uint32_t> operand_of;  // per record
-  for (std::uint32_t i = 0; i < regions.size(); ++i) {
-    all.insert(all.end(), regions[i].curves.begin(), regions[i].curves.end());
-    operand_of.insert(operand_of.end(), regions[i].curves.size(), i);
-  }
-  Result<Arrangement> built = build_arrangement(all, options);
-  if (!built) return built.error();
-  Overlay o;
-  o.arrangement = std::move(*built);
-  for (const Region& r : regions) o.rules.push_back(r.rule);
-  const Arrangement& a = o.arrangement;
-  if (std::optional<Error> e = unpaired_ends(a, regions, operand_of)) return *e;
+// Overlay's private parts are written here only.
+struct OverlayBuilder {
   // Windings per operand, face by face from the unbounded one (0 everywhere): across an edge, the
   // face above has the winding of the face below plus the edge's crossing number (per operand).
   // Each face's list is appended to one flat array as the face is reached.
-  const std::size_t nf = a.number_of_faces();
-  std::vector<std::uint32_t> first(nf, 0), count(nf, 0);
-  std::vector<char> known(nf, 0);
-  Windings flat, delta;
-  std::vector<std::uint32_t> queue{0};
-  queue.reserve(nf);
-  known[0] = 1;
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const FaceId f(queue[q]);
-    const auto visit = [&](HalfedgeId start) {
-      HalfedgeId h = start;
-      do {
-        const FaceId g = a.halfedge(Arrangement::twin(h)).face;
-        if (!known[g.index]) {
-          // h has f on its left: left to right, f is above the edge and g below.
-          crossing_by_operand(a, Arrangement::edge_of(h), operand_of, delta);
-          first[g.index] = static_cast<std::uint32_t>(flat.size());
-          count[g.index] = append_sum(flat, first[f.index], count[f.index], delta, Arrangement::is_left_to_right(h) ? -1 : 1);
-          known[g.index] = 1;
-          queue.push_back(g.index);
-        }
-        h = a.halfedge(h).next;
-      } while (h != start);
-    };
-    if (a.face(f).outer.valid()) visit(a.face(f).outer);
-    for (const HalfedgeId h : a.holes(f)) visit(h);
+  static void windings(Overlay& o, const std::vector<std::uint32_t>& operand_of) {
+    const Arrangement& a = o.arrangement;
+    const std::size_t nf = a.number_of_faces();
+    std::vector<std::uint32_t> first(nf, 0), count(nf, 0);
+    std::vector<char> known(nf, 0);
+    Windings flat, delta;
+    std::vector<std::uint32_t> queue{0};
+    queue.reserve(nf);
+    known[0] = 1;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const FaceId f(queue[q]);
+      const auto visit = [&](HalfedgeId start) {
+        HalfedgeId h = start;
+        do {
+          const FaceId g = a.halfedge(Arrangement::twin(h)).face;
+          if (!known[g.index]) {
+            // h has f on its left: left to right, f is above the edge and g below.
+            crossing_by_operand(a, Arrangement::edge_of(h), operand_of, delta);
+            first[g.index] = static_cast<std::uint32_t>(flat.size());
+            count[g.index] = append_sum(flat, first[f.index], count[f.index], delta, Arrangement::is_left_to_right(h) ? -1 : 1);
+            known[g.index] = 1;
+            queue.push_back(g.index);
+          }
+          h = a.halfedge(h).next;
+        } while (h != start);
+      };
+      if (a.face(f).outer.valid()) visit(a.face(f).outer);
+      for (const HalfedgeId h : a.holes(f)) visit(h);
+    }
+    // In face order.
+    o.begin_.resize(nf + 1);
+    o.windings_.reserve(flat.size());
+    for (std::size_t f = 0; f < nf; ++f) {
+      o.begin_[f] = static_cast<std::uint32_t>(o.windings_.size());
+      o.windings_.insert(o.windings_.end(), flat.begin() + first[f], flat.begin() + first[f] + count[f]);
+    }
+    o.begin_[nf] = static_cast<std::uint32_t>(o.windings_.size());
   }
-  // In face order.
-  o.begin_.resize(nf + 1);
-  o.windings_.reserve(flat.size());
-  for (std::size_t f = 0; f < nf; ++f) {
-    o.begin_[f] = static_cast<std::uint32_t>(o.windings_.size());
-    o.windings_.insert(o.windings_.end(), flat.begin() + first[f], flat.begin() + first[f] + count[f]);
+
+  // The overlay of regions[k] for k in `which` (operand i of the result is regions[which[i]], named
+  // by that index in errors).
+  static Result<Overlay> of(const std::vector<Region>& regions, const std::vector<std::uint32_t>& which,
+                            const ArrangementOptions& options) {
+    std::vector<CurveRecord> all;
+    std::vector<std::uint32_t> operand_of;  // per record
+    for (std::uint32_t i = 0; i < which.size(); ++i) {
+      const std::vector<CurveRecord>& c = regions[which[i]].curves;
+      all.insert(all.end(), c.begin(), c.end());
+      operand_of.insert(operand_of.end(), c.size(), i);
+    }
+    Result<Arrangement> built = build_arrangement(all, options);
+    if (!built) return built.error();
+    Overlay o;
+    o.arrangement = std::move(*built);
+    for (const std::uint32_t k : which) o.rules.push_back(regions[k].rule);
+    if (std::optional<Error> e = unpaired_ends(o.arrangement, regions, which, operand_of)) return *e;
+    windings(o, operand_of);
+    return o;
   }
-  o.begin_[nf] = static_cast<std::uint32_t>(o.windings_.size());
-  return o;
+};
+
+Result<Overlay> overlay(const std::vector<Region>& regions, const ArrangementOptions& options) {
+  std::vector<std::uint32_t> all(regions.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  return OverlayBuilder::of(regions, all, options);
 }
 
 Result<BooleanResult> combine(const std::vector<Region>& regions, const std::function<bool(const std::vector<bool>&)>& keep,
@@ -241,13 +263,141 @@ Result<BooleanResult> boolean(const Region& a, const Region& b, BooleanOp op, co
   return combine({a, b}, [op](const std::vector<bool>& in) { return holds(op, in[0], in[1]); }, options);
 }
 
+// ---- unite: one sweep, or divide and conquer -----------------------------------------------------
+//
+// One sweep over every region's curves finds every crossing, also those deep inside the union,
+// where many regions overlap. There, uniting halves and then uniting their results is faster: each
+// step sweeps only the boundaries of the two halves' unions, so crossings inside a half's union are
+// never looked for again. The halves' boundaries keep their exact vertices and supports, so the
+// result is the same exact region. Where regions barely overlap (a map's parcels), a half's
+// boundary is most of its curves, swept again at every step: one sweep is faster. The halves are
+// runs of regions in the Morton order of their boxes' centres, close together, so that a half's
+// union has a short boundary.
+
+namespace {
+
+// Regions a leaf of the division unites in one sweep (fewer: the sweeps' fixed costs dominate).
+constexpr std::size_t kLeafRegions = 8;
+// Picks a strategy, not a bound: the mean depth of the regions' boxes (the sum of their areas over
+// the area of the box around them all) from which dividing pays. A polygon map's boxes lie less than
+// one deep (data/us-counties.curves: 0.84), bench_boolean's overlapping shapes 5 to 7.
+constexpr double kDeepOverlap = 3;
+
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(Point p) { x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y); }
+  bool empty() const { return !(x0 <= x1); }
+  double area() const { return empty() ? 0 : (x1 - x0) * (y1 - y0); }
+};
+
+// The regions in the order the division takes them (Morton order of their boxes' centres), or
+// empty when one sweep is the better way (shallow overlap, few regions, coordinates not finite:
+// build_arrangement refuses those).
+std::vector<std::uint32_t> division_order(const std::vector<Region>& regions) {
+  if (regions.size() <= kLeafRegions) return {};
+  std::vector<Box> box(regions.size());
+  Box all;
+  double depth = 0;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    for (const CurveRecord& r : regions[i].curves) {
+      if (const auto* c = std::get_if<CircleRecord>(&r)) {
+        box[i].add({c->centre.x - c->radius, c->centre.y - c->radius});
+        box[i].add({c->centre.x + c->radius, c->centre.y + c->radius});
+      } else {
+        box[i].add(record_start(r));
+        box[i].add(record_end(r));
+        if (const auto* a = std::get_if<ArcRecord>(&r)) box[i].add(a->mid);  // (a box of its three points will do)
+      }
+    }
+    if (box[i].empty()) continue;
+    if (!std::isfinite(box[i].x0) || !std::isfinite(box[i].y0) || !std::isfinite(box[i].x1) || !std::isfinite(box[i].y1))
+      return {};
+    all.add({box[i].x0, box[i].y0});
+    all.add({box[i].x1, box[i].y1});
+    depth += box[i].area();
+  }
+  if (all.empty() || !(depth >= kDeepOverlap * all.area())) return {};
+  const auto cell = [](double v, double lo, double hi) {  // 16 bits
+    return hi > lo ? static_cast<std::uint32_t>(std::min(65535.0, (v - lo) / (hi - lo) * 65536)) : 0u;
+  };
+  std::vector<std::uint32_t> key(regions.size(), 0);
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    if (box[i].empty()) continue;
+    const std::uint32_t x = cell((box[i].x0 + box[i].x1) / 2, all.x0, all.x1), y = cell((box[i].y0 + box[i].y1) / 2, all.y0, all.y1);
+    for (int b = 0; b < 16; ++b) key[i] |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
+  }
+  std::vector<std::uint32_t> order(regions.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return order;
+}
+
+struct Union {
+  Overlay overlay;
+  std::vector<char> selected;  // per face
+};
+
+std::vector<char> covered_faces(const Overlay& o) {
+  std::vector<char> selected(o.arrangement.number_of_faces(), 0);
+  for (std::uint32_t f = 1; f < selected.size(); ++f) selected[f] = o.covered(FaceId(f)) ? 1 : 0;
+  return selected;
+}
+
+// The boundary of u's selected faces as subcurves running with the region on their left (curves
+// numbered on from input.curves), of operand `operand`.
+void boundary_subcurves(const Union& u, std::uint32_t operand, Subcurves& input, std::vector<std::uint32_t>& operand_of) {
+  const Arrangement& a = u.overlay.arrangement;
+  for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
+    const bool above = u.selected[a.halfedge(HalfedgeId(2 * e)).face.index] != 0;
+    const bool below = u.selected[a.halfedge(HalfedgeId(2 * e + 1)).face.index] != 0;
+    if (above == below) continue;
+    XCurve c = a.curve(EdgeId(e));  // left to right: the face above on its left
+    Subcurve& s = input.subcurves.emplace_back(above ? std::move(c) : c.reversed(), input.curves++);
+    s.group = operand + 1;  // (edges of one arrangement never cross)
+    operand_of.push_back(operand);
+  }
+}
+
+// The union of regions[order[lo .. hi)].
+Result<Union> unite_range(const std::vector<Region>& regions, const std::vector<std::uint32_t>& order, std::size_t lo,
+                          std::size_t hi, const ArrangementOptions& options) {
+  if (hi - lo <= kLeafRegions) {
+    Result<Overlay> o = OverlayBuilder::of(regions, std::vector<std::uint32_t>(order.begin() + lo, order.begin() + hi), options);
+    if (!o) return o.error();
+    std::vector<char> selected = covered_faces(*o);
+    return Union{std::move(*o), std::move(selected)};
+  }
+  const std::size_t mid = lo + (hi - lo) / 2;
+  Subcurves input;
+  std::vector<std::uint32_t> operand_of;
+  for (const auto& [from, to, k] : {std::tuple{lo, mid, 0u}, std::tuple{mid, hi, 1u}}) {
+    Result<Union> half = unite_range(regions, order, from, to, options);
+    if (!half) return half.error();
+    boundary_subcurves(*half, k, input, operand_of);
+  }
+  Result<Arrangement> built = build_arrangement_from(std::move(input), options);
+  if (!built) return built.error();
+  Union u;
+  u.overlay.arrangement = std::move(*built);
+  u.overlay.rules = {FillRule::NonZero, FillRule::NonZero};  // (each half's boundary winds once about it)
+  OverlayBuilder::windings(u.overlay, operand_of);
+  u.selected = covered_faces(u.overlay);
+  return u;
+}
+
+}  // namespace
+
 Result<BooleanResult> unite(const std::vector<Region>& regions, const ArrangementOptions& options) {
-  Result<Overlay> o = overlay(regions, options);
-  if (!o) return o.error();
-  const std::size_t nf = o->arrangement.number_of_faces();
-  std::vector<char> selected(nf, 0);
-  for (std::uint32_t f = 1; f < nf; ++f) selected[f] = o->covered(FaceId(f)) ? 1 : 0;
-  return finish(std::move(*o), std::move(selected));
+  const std::vector<std::uint32_t> order = division_order(regions);
+  if (order.empty()) {
+    Result<Overlay> o = overlay(regions, options);
+    if (!o) return o.error();
+    std::vector<char> selected = covered_faces(*o);
+    return finish(std::move(*o), std::move(selected));
+  }
+  Result<Union> u = unite_range(regions, order, 0, order.size(), options);
+  if (!u) return u.error();
+  return finish(std::move(u->overlay), std::move(u->selected));
 }
 
 std::vector<OverlayPiece> overlay_pieces(const Overlay& o) {

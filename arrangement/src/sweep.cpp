@@ -1022,12 +1022,17 @@ class Sweep {
   // strands leave p (p is a known common point), the computed copy of p is recognised by its
   // enclosure instead of by an exact comparison: two lines meet only there, and of two points of a
   // circle with a line or a circle, p is the one whose enclosure meets p's.
+  // Whether a segment piece ends where its input segment does (always, for build_arrangement's).
+  static bool ends_as_input(const XCurve& c) { return c.right().is_double() && c.right().to_point() == c.line_b(); }
+
   void intersect_neighbours(std::uint32_t a, std::uint32_t b, const RootPoint& p, VertexId v) {
     const Strand& sa = strands()[a];
     const Strand& sb = strands()[b];
     const bool both_leave_p = sa.left_vertex == v && sb.left_vertex == v;
     const bool segments = sa.curve.is_segment() && sb.curve.is_segment();
     if (both_leave_p && segments) return;
+    const std::uint32_t group = subcurves_[sa.subcurve].group;
+    if (group != 0 && group == subcurves_[sb.subcurve].group) return;  // (edges of one arrangement)
     // A pair of subcurves that meets right of p is intersected once: every such point was
     // registered the first time they were neighbours (by subcurve, so it survives later splits).
     // Two segments that do not are not remembered (most pairs of short segments): testing them
@@ -1039,13 +1044,11 @@ class Sweep {
     }
     ++stats_.intersection_tests;
     XIntersection& x = b_->crossing;
-    if (segments) {
+    if (segments && ends_as_input(sa.curve) && ends_as_input(sb.curve)) {
       // Both strands run from a left end not after p to their input's right end (splits and
       // bundles keep it), so a crossing of the inputs right of p is on both: kept below.
-      assert(sa.curve.right().is_double() && sa.curve.right().to_point() == sa.curve.line_b());
-      assert(sb.curve.right().is_double() && sb.curve.right().to_point() == sb.curve.line_b());
       intersect_input_segments(sa.curve, sb.curve, &x);
-    } else {
+    } else {  // (arcs; and pieces of segments given as such, build_arrangement_from's edges of other arrangements)
       intersect(sa.curve, sb.curve, &x);
     }
     assert(!x.overlap || compare_xy(x.overlap_right, p) != Comparison::Larger);

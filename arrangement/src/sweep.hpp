@@ -64,6 +64,10 @@ struct Subcurve {
   Subcurve(const Segment& s, std::uint32_t in);
   XCurve curve;
   std::uint32_t input = 0;
+  /// Subcurves of one group (> 0) are known to meet only at their ends, which are among their
+  /// ends (the edges of one arrangement): the sweep does not intersect them with each other.
+  /// 0: no group.
+  std::uint32_t group = 0;
 };
 
 /// The x-monotone subcurves of the input, and what was skipped.
@@ -73,6 +77,11 @@ struct Subcurves {
   std::uint32_t skipped = 0;   ///< degenerate records (zero-length segments, ...), counted, not lost
   std::vector<std::uint32_t> skipped_records;  ///< their indices in the input
 };
+/// The arrangement of subcurves made by hand (for instance the edges of other arrangements, with
+/// their exact ends): what build_arrangement does once it has made its subcurves. A subcurve's
+/// `input` is the curve it reports along its edges (CurveRef::curve); `curves` is taken as the
+/// number of input curves.
+Result<Arrangement> build_arrangement_from(Subcurves&& input, const ArrangementOptions& options = {});
 /// `meter`, when given, is updated with the records done (out of records.size()); not finished.
 Subcurves make_subcurves(const std::vector<CurveRecord>& records, ProgressMeter* meter = nullptr);
 /// The same into `out` (its arrays' capacity reused: for many small calls).

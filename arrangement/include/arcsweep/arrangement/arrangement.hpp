@@ -70,6 +70,8 @@ struct ArrangementOptions {
   ProgressFn progress;
 };
 
+struct Subcurves;  // the sweep's input (internal: arrangement/src/sweep.hpp)
+
 class Arrangement {
  public:
   struct Vertex {
@@ -221,6 +223,7 @@ class Arrangement {
  private:
   friend class ArrangementBuilder;
   friend Result<Arrangement> build_arrangement(const std::vector<CurveRecord>&, const ArrangementOptions&);
+  friend Result<Arrangement> build_arrangement_from(Subcurves&&, const ArrangementOptions&);
   struct AreaCache;   // the faces' areas, made on first use (arrangement.cpp)
   struct Validation;  // validate()'s checks (arrangement.cpp)
   const std::vector<double>& areas() const;

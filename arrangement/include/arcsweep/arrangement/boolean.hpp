@@ -67,7 +67,7 @@ class Overlay {
   bool covered(FaceId f) const;
 
  private:
-  friend Result<Overlay> overlay(const std::vector<Region>&, const ArrangementOptions&);
+  friend struct OverlayBuilder;  // (boolean.cpp)
   std::vector<std::uint32_t> begin_;                    // per face, into windings_ (and one past)
   std::vector<std::pair<std::uint32_t, int>> windings_;  // (operand, winding), by operand
 };
