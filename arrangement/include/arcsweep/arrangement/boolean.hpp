@@ -114,7 +114,11 @@ Result<Containment> containment(const Region& r, Point p, const ArrangementOptio
 
 /// a op b, each operand under its own fill rule.
 Result<BooleanResult> boolean(const Region& a, const Region& b, BooleanOp op, const ArrangementOptions& options = {});
-/// The union of many regions at once (one sweep: GIS "dissolve").
+/// The union of many regions at once (GIS "dissolve"): one sweep of all their curves, or, where the
+/// regions overlap deeply (their boxes lie three or more deep on average), unions of runs of nearby
+/// regions united pairwise, each step sweeping only the two boundaries (docs/boolean.md). The same
+/// exact region either way; after dividing, the result's overlay is the last step's, whose two
+/// operands are the halves.
 Result<BooleanResult> unite(const std::vector<Region>& regions, const ArrangementOptions& options = {});
 /// Any combination: the faces where `keep` (given whether each operand holds the face) is true.
 Result<BooleanResult> combine(const std::vector<Region>& regions, const std::function<bool(const std::vector<bool>&)>& keep,
