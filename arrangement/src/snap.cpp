@@ -227,8 +227,8 @@ class Snapper {
       std::int64_t lo = r0, hi = r1;
       if (!narrow && along && *along != Sign::Zero) {
         // The column's x-range, the segment's parameters there (clamped to [0, 1]), its y.
-        const Interval x0 = Interval(static_cast<double>(c << shift_) - 0.5) * g;
-        const Interval x1 = Interval(static_cast<double>((c + 1) << shift_) - 0.5) * g;
+        const Interval x0 = Interval(static_cast<double>(c * (std::int64_t(1) << shift_)) - 0.5) * g;
+        const Interval x1 = Interval(static_cast<double>((c + 1) * (std::int64_t(1) << shift_)) - 0.5) * g;
         const auto clamp = [](const Interval& t) {
           return Interval(std::clamp(t.lo(), 0.0, 1.0), std::clamp(t.hi(), 0.0, 1.0));
         };
