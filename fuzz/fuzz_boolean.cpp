@@ -17,6 +17,7 @@
 #include <arcsweep/arrangement/boolean.hpp>
 
 #include "byte_reader.hpp"
+#include "../tests/written_boundary.hpp"
 
 using namespace arcsweep;
 
@@ -60,15 +61,10 @@ bool close(double x, double y) { return std::fabs(x - y) <= 1e-9 * std::max({1.0
 double area(const Region& a, const Region& b, BooleanOp op) {
   const Result<BooleanResult> r = boolean(a, b, op);
   check(static_cast<bool>(r));  // closed operands never fail
-  const Arrangement again = build_arrangement(region_records(r->boundary)).value();
-  check(again.closed());
-  double slivers = 0;
-  for (std::uint32_t f = 1; f < again.number_of_faces(); ++f) {
-    const int w = again.face(FaceId(f)).winding;
-    if (w != 0 && w != 1) slivers += std::fabs(again.face_area(FaceId(f)));
-  }
-  check(slivers <= 1e-9 * std::max(1.0, std::fabs(r->area)));
-  check(close(again.filled_area(FillRule::NonZero).value(), r->area));
+  const written_boundary::Rearranged again = written_boundary::rearranged(r->boundary);
+  check(again.closed);
+  check(again.other_area <= 1e-9 * std::max(1.0, std::fabs(r->area)));
+  check(close(again.area, r->area));
   return r->area;
 }
 

@@ -17,6 +17,7 @@
 
 #include "arrangement_families.hpp"
 #include "boolean_shapes.hpp"
+#include "written_boundary.hpp"
 
 using namespace arcsweep;
 using namespace families;
@@ -92,13 +93,10 @@ TEST_CASE("boolean: identities on random segment and arc operands, both rules", 
       CHECK(close(left, area_of(as_region(ab), as_region(ac), BooleanOp::Union)));
       // The output boundary, arranged again, has winding 0 or 1 on every face and the same area.
       const BooleanResult un = boolean(A, B, BooleanOp::Union).value();
-      const Arrangement again = build_arrangement(region_records(un.boundary)).value();
-      REQUIRE(again.closed());
-      for (std::uint32_t f = 0; f < again.number_of_faces(); ++f) {
-        const int w = again.face(FaceId(f)).winding;
-        CHECK((w == 0 || w == 1));
-      }
-      CHECK(close(again.filled_area(FillRule::NonZero).value(), un.area));
+      const written_boundary::Rearranged again = written_boundary::rearranged(un.boundary);
+      REQUIRE(again.closed);
+      CHECK(again.other_faces == 0);
+      CHECK(close(again.area, un.area));
     }
   }
 }

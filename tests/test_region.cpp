@@ -8,21 +8,19 @@
 #include <arcsweep/arcsweep.hpp>
 #include <arcsweep/arrangement/region.hpp>
 
+#include "written_boundary.hpp"
+
 using namespace arcsweep;
 
 namespace {
 
-// Every bounded face of the cycles' own arrangement has winding 0 or 1, and the filled area is
-// the region's.
+// Every bounded face of the cycles' own arrangement has winding 0 or 1 (so nonzero and even-odd
+// fill the same faces), and the filled area is the region's.
 void check_clean(const std::vector<RegionCycle>& cycles, double area) {
-  const Arrangement again = build_arrangement(region_records(cycles)).value();
-  REQUIRE(again.closed());
-  for (std::uint32_t f = 1; f < again.number_of_faces(); ++f) {
-    const int w = again.face(FaceId(f)).winding;
-    CHECK((w == 0 || w == 1));
-  }
-  CHECK(again.filled_area(FillRule::NonZero).value() == Approx(area).epsilon(1e-9));
-  CHECK(again.filled_area(FillRule::EvenOdd).value() == Approx(area).epsilon(1e-9));
+  const written_boundary::Rearranged again = written_boundary::rearranged(cycles);
+  REQUIRE(again.closed);
+  CHECK(again.other_faces == 0);
+  CHECK(again.area == Approx(area).epsilon(1e-9));
   double sum = 0;
   for (const RegionCycle& c : cycles) sum += c.area;
   CHECK(sum == Approx(area).epsilon(1e-9));
