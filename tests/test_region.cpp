@@ -101,3 +101,25 @@ TEST_CASE("region: open curves have no region; SVG path data closes every cycle"
   CHECK(d.substr(d.size() - 1) == "Z");
   check_clean(cycles, 4 * M_PI);
 }
+
+TEST_CASE("region: a written arc far shorter than its radius keeps its middle between its ends", "[region]") {
+  // Two circles of radius 4 whose centres (rotated as doubles) lie just under 8 apart: under
+  // even-odd their lens, about 1e-7 across, is left out, and each cycle runs round it along the
+  // other circle, an arc shorter than the square root of its radius times its ends' rounding.
+  const Arrangement a =
+      build_arrangement({CircleRecord{{7.618982822274287, 25.453767066343417}, 4}, CircleRecord{{15.261674735279135, 27.817928719634132}, 4}})
+          .value();
+  const auto cycles = region_boundary(a, FillRule::EvenOdd).value();
+  REQUIRE(cycles.size() == 2);
+  int short_arcs = 0;
+  for (const RegionCycle& c : cycles)
+    for (const RegionCurve& k : c.curves) {
+      const Point s = k.source_approx, t = k.target_approx, m = k.mid_approx;
+      const double dx = t.x - s.x, dy = t.y - s.y, along = ((m.x - s.x) * dx + (m.y - s.y) * dy) / (dx * dx + dy * dy);
+      INFO("chord " << std::hypot(dx, dy) << ", middle at " << along << " of it");
+      CHECK((along > 0.25 && along < 0.75));
+      short_arcs += std::hypot(dx, dy) < 1e-6;
+    }
+  CHECK(short_arcs == 2);
+  check_clean(cycles, a.filled_area(FillRule::EvenOdd).value());
+}

@@ -39,14 +39,32 @@ RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
   const double cx = c.circle->cx_approx().mid(), cy = c.circle->cy_approx().mid();
   const double r = std::sqrt(c.circle->r2_approx().mid());
   // The middle of an x-monotone piece (at most a half circle) lies on the chord's perpendicular
-  // through the centre, on the arc's side: above the chord on an upper half, below on a lower one.
-  // No angles: a half circle's middle above or below an exact centre comes out exact.
-  double bx = -(c.target_approx.y - c.source_approx.y), by = c.target_approx.x - c.source_approx.x;
-  if ((by > 0) != s.upper()) bx = -bx, by = -by;
-  const double lb = std::hypot(bx, by);
-  if (lb > 0) bx /= lb, by /= lb;
-  else bx = 0, by = s.upper() ? 1 : -1;  // (ends rounded to one point)
-  c.mid_approx = {cx + r * bx, cy + r * by};
+  // bisector, on the arc's side. On a short piece it is the chord's middle moved out by the
+  // sagitta: from the centre, the error of the chord's direction (the ends' rounding over the
+  // chord's length) times the radius would put it off the arc by more than the chord once the
+  // chord is below about sqrt(radius * ulp), and the written arc would go round the long way. On a
+  // longer piece it is the centre moved out by the radius, with no angles: a half circle's middle
+  // above or below an exact centre comes out exact.
+  const Point p = c.source_approx, q = c.target_approx;
+  const double chord = std::hypot(q.x - p.x, q.y - p.y);
+  if (chord == 0) {  // (ends rounded to one point)
+    c.mid_approx = p;
+    return c;
+  }
+  double nx = -(q.y - p.y) / chord, ny = (q.x - p.x) / chord;
+  const double half = chord / 2;
+  if (half < r / 2) {
+    // The arc's side is away from the centre, which lies at least r sqrt(3) / 2 from the chord's
+    // middle (where the ends' x may differ by a rounding only, near the circle's leftmost point).
+    const Point m{(p.x + q.x) / 2, (p.y + q.y) / 2};
+    if (nx * (m.x - cx) + ny * (m.y - cy) < 0) nx = -nx, ny = -ny;
+    const double sagitta = half * half / (r + std::sqrt(r * r - half * half));
+    c.mid_approx = {m.x + sagitta * nx, m.y + sagitta * ny};
+  } else {
+    // Above the chord on an upper half, below on a lower one (the ends' x differ by r / 2 at least).
+    if ((ny > 0) != s.upper()) nx = -nx, ny = -ny;
+    c.mid_approx = {cx + r * nx, cy + r * ny};
+  }
   return c;
 }
 
