@@ -413,3 +413,37 @@ TEST_CASE("sweep: each edge is opened once and closed once, with one number, and
   }
   CHECK(belows > 0);  // (the inputs have vertices with nothing to their left above an edge)
 }
+
+TEST_CASE("arrangement: approx_precise puts a crossing of a nearly straight arc on both circles", "[arrangement]") {
+  // Three collinear grid points rotated by 0.3 rad (as doubles) are no longer collinear: the
+  // circle through them has a radius near 5.6e15, and the enclosure of the sweep's crossing of
+  // that arc with an arc of radius 5 spans whole units (approx() gives its middle). The double
+  // point's distance from each circle, from the exact residual (x - cx)^2 + (y - cy)^2 - r^2
+  // over 2r, must be a rounding's.
+  const ArcRecord straight{{6.615287194102083, 8.395262000365685}, {3.4537575200639257, 8.464037869507273}, {0.2922278460257677, 8.532813738648859}};
+  const ArcRecord round{{1.8386047484740535, 6.917660967058987}, {2.5671969000799066, 11.330047336884089}, {6.09302264992099, 13.467464652655053}};
+  const Arrangement a = build_arrangement({straight, round}).value();
+  const auto distance = [](Point p, const Circle& c) {
+    const Rational dx = Rational(p.x) - c.cx(), dy = Rational(p.y) - c.cy();
+    return std::fabs(Rational(dx * dx + dy * dy - c.r2()).get_d()) / (2 * std::sqrt(c.r2().get_d()));
+  };
+  // Two constructed vertices, both on the round arc: its leftmost point and the crossing, whose
+  // enclosure is the wide one.
+  int constructed = 0, wide = 0;
+  for (std::uint32_t v = 0; v < a.number_of_vertices(); ++v) {
+    const RootPoint& p = a.vertex(VertexId(v)).point;
+    if (p.is_double()) continue;  // the arcs' ends
+    const double width = p.x_approx().hi() - p.x_approx().lo();
+    const Point q = p.approx_precise();
+    INFO("enclosure of x " << width << " wide; approx_precise (" << q.x << ", " << q.y << ")");
+    CHECK(distance(q, make_arc(round).circle) < 1e-14);
+    if (width > 1) {
+      CHECK(distance(q, make_arc(straight).circle) < 1e-14);
+      ++wide;
+    }
+    ++constructed;
+  }
+  CHECK(constructed == 2);
+  CHECK(wide == 1);  // what this test is about
+  CHECK(RootPoint(Point{0.1, -3}).approx_precise() == Point{0.1, -3});  // a double point is itself
+}

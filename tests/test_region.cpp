@@ -123,3 +123,26 @@ TEST_CASE("region: a written arc far shorter than its radius keeps its middle be
   CHECK(short_arcs == 2);
   check_clean(cycles, a.filled_area(FillRule::EvenOdd).value());
 }
+
+TEST_CASE("region: written vertices where a nearly straight arc crosses others lie on both", "[region]") {
+  // A closed path of three-point arcs on a grid rotated by 0.3 rad (as doubles): the fourth side's
+  // three points were collinear, and its circle has a radius near 5.6e15; the enclosures of its
+  // crossings span whole units, and their middles are far from the crossings.
+  const std::vector<CurveRecord> path = {
+      ArcRecord{{0.5877480526871075, 7.577477249523254}, {1.474308672671126, 4.7114677821464355}, {4.340318140047945, 5.5980284021304545}},
+      ArcRecord{{4.340318140047945, 5.5980284021304545}, {2.7939412375996593, 7.213181173720327}, {3.158237313402586, 9.419374358632878}},
+      ArcRecord{{3.158237313402586, 9.419374358632878}, {4.409094009189531, 8.759558076168613}, {5.364430498315137, 9.055078282829951}},
+      ArcRecord{{5.364430498315137, 9.055078282829951}, {6.615287194102083, 8.395262000365685}, {8.161664096550368, 6.780109228775813}},
+      ArcRecord{{8.161664096550368, 6.780109228775813}, {3.9760220642450173, 3.3918352172179027}, {0.5877480526871075, 7.577477249523254}},
+      ArcRecord{{1.8386047484740535, 6.917660967058987}, {2.5671969000799066, 11.330047336884089}, {6.09302264992099, 13.467464652655053}},
+      ArcRecord{{6.09302264992099, 13.467464652655053}, {4.7733900849924575, 10.965751261081163}, {6.615287194102083, 8.395262000365685}},
+      ArcRecord{{6.615287194102083, 8.395262000365685}, {3.4537575200639257, 8.464037869507273}, {0.2922278460257677, 8.532813738648859}},
+      ArcRecord{{0.2922278460257677, 8.532813738648859}, {0.8832682593484469, 6.622140760397647}, {2.7939412375996593, 7.213181173720327}},
+      ArcRecord{{2.7939412375996593, 7.213181173720327}, {1.5430845418127141, 7.872997456184594}, {1.8386047484740535, 6.917660967058987}},
+  };
+  const Arrangement a = build_arrangement(path).value();
+  for (const FillRule rule : {FillRule::EvenOdd, FillRule::NonZero}) {
+    INFO(to_string(rule));
+    check_clean(region_boundary(a, rule).value(), a.filled_area(rule).value());
+  }
+}

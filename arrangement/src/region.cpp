@@ -20,13 +20,29 @@ struct Boundary {
   bool operator()(HalfedgeId h, std::uint32_t g) const { return of(h) == g && of(Arrangement::twin(h)) != g; }
 };
 
-RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
+// The vertices' doubles for output (RootPoint::approx_precise), each found once: a boundary
+// vertex ends one curve and starts the next, and its doubles may take exact arithmetic.
+class VertexDoubles {
+ public:
+  explicit VertexDoubles(const Arrangement& a) : a_(a), known_(a.number_of_vertices(), 0), at_(a.number_of_vertices()) {}
+  Point operator()(VertexId v) {
+    if (!known_[v.index]) at_[v.index] = a_.vertex(v).point.approx_precise(), known_[v.index] = 1;
+    return at_[v.index];
+  }
+
+ private:
+  const Arrangement& a_;
+  std::vector<char> known_;
+  std::vector<Point> at_;
+};
+
+RegionCurve make_curve(const Arrangement& a, HalfedgeId h, VertexDoubles& doubles) {
   RegionCurve c;
   c.halfedge = h;
   c.source = a.origin(h);
   c.target = a.target(h);
-  c.source_approx = a.vertex(c.source).point.approx();
-  c.target_approx = a.vertex(c.target).point.approx();
+  c.source_approx = doubles(c.source);
+  c.target_approx = doubles(c.target);
   const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(h)).support);
   if (!s.is_arc()) {
     c.mid_approx = {(c.source_approx.x + c.target_approx.x) / 2, (c.source_approx.y + c.target_approx.y) / 2};
@@ -82,6 +98,7 @@ std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, co
   const Boundary boundary{a, group};
   std::vector<char> used(a.number_of_halfedges(), 0);
   detail::VertexWords words(a);
+  VertexDoubles doubles(a);
   for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
     const HalfedgeId start(i);
     const std::uint32_t g = boundary.of(start);
@@ -90,7 +107,7 @@ std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, co
     HalfedgeId h = start;
     do {
       used[h.index] = 1;
-      cycle.curves.push_back(make_curve(a, h));
+      cycle.curves.push_back(make_curve(a, h, doubles));
       // The next boundary half-edge leaving h's target with the region on its left: follow the
       // face cycle, and where it enters the region's inside (an edge between two of its faces),
       // turn around the vertex through the region's faces until the boundary comes back.

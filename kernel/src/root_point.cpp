@@ -18,6 +18,31 @@ bool as_double(const Rational& q, double* out) {
   return true;
 }
 
+// Whether an enclosure pins its value to 2^-50 of its magnitude (a few units in the last place).
+bool narrow(const Interval& i) {
+  return std::isfinite(i.lo()) && std::isfinite(i.hi()) && i.hi() - i.lo() <= 0x1p-50 * std::max(std::fabs(i.lo()), std::fabs(i.hi()));
+}
+
+double middle(const Interval& i) { return i.is_point() ? i.lo() : i.mid(); }
+
+// a + b sqrt(c) (c >= 0) to a unit in the last place: in 128-bit floating point, and where the two
+// terms have opposite signs, as the quotient (a^2 - b^2 c) / (a - b sqrt(c)), whose exact
+// numerator and denominator do not cancel.
+double one_root_value(const Rational& a, const Rational& b, const Rational& c) {
+  if (sgn(b) == 0 || sgn(c) == 0) return a.get_d();
+  constexpr mp_bitcnt_t kBits = 128;
+  mpf_class term(b, kBits), value(a, kBits);
+  term *= sqrt(mpf_class(c, kBits));
+  if (sgn(a) == 0 || (sgn(a) > 0) == (sgn(b) > 0)) {
+    value += term;
+    return value.get_d();
+  }
+  value -= term;
+  mpf_class quotient(Rational(a * a - b * b * c), kBits);
+  quotient /= value;
+  return quotient.get_d();
+}
+
 }  // namespace
 
 RootPoint::RootPoint(const Rational& x, const Rational& y) { set_from_exact(Exact{x, 0, y, 0, 0}); }
@@ -200,6 +225,18 @@ Point RootPoint::approx_lazy() const {
   const Exact& e = rep_->get();
   const double root = std::sqrt(e.c.get_d());
   return {e.ax.get_d() + e.bx.get_d() * root, e.ay.get_d() + e.by.get_d() * root};
+}
+
+Point RootPoint::approx_precise() const {
+  if (!rep_) return to_point();
+  if (narrow(x_) && narrow(y_)) return {middle(x_), middle(y_)};
+  dw::Num wx, wy;  // (hi is hi + lo rounded to nearest)
+  const auto pinned = [](const dw::Num& w) { return w.err <= 0x1p-50 * std::fabs(w.hi); };
+  if (rep_->double_word({0, 0}, &wx, &wy) && pinned(wx) && pinned(wy)) return {wx.hi, wy.hi};
+  Interval x, y;
+  if (tightened(&x, &y) && narrow(x) && narrow(y)) return {middle(x), middle(y)};
+  const Exact e = exact_uncached();
+  return {one_root_value(e.ax, e.bx, e.c), one_root_value(e.ay, e.by, e.c)};
 }
 
 bool RootPoint::double_word(Point o, dw::Num* x, dw::Num* y) const {

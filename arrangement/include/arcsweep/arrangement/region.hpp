@@ -7,9 +7,9 @@
 //
 // Every curve keeps its exact ends (the arrangement's vertices) and its support (a line, or the
 // upper or lower half of a circle); the doubles beside them are output conversions. Writing the
-// cycles as `.curves` or SVG path data rounds every end to the nearest double (and an arc's mid
-// point is the double nearest to the middle of the arc), so a written region can touch itself
-// where the exact one only comes close.
+// cycles as `.curves` or SVG path data rounds every end to a double within a few units in its last
+// place (RootPoint::approx_precise), and an arc's mid point to doubles near the middle of the arc,
+// so a written region can touch itself where the exact one only comes close.
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,7 +24,7 @@ struct RegionCurve {
   VertexId source, target;   ///< exact ends: the arrangement's vertices
   const Circle* circle = nullptr;  ///< arcs: the supporting circle (owned by the arrangement); null for segments
   bool counterclockwise = false;   ///< arcs: the way round the circle from source to target
-  Point source_approx, target_approx, mid_approx;  ///< doubles; mid: a point halfway along
+  Point source_approx, target_approx, mid_approx;  ///< doubles (the ends: approx_precise); mid: a point halfway along
 };
 
 struct RegionCycle {

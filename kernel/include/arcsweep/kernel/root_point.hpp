@@ -155,6 +155,12 @@ class RootPoint {
   /// Doubles near the coordinates, for output (the middle of the enclosure; from the exact form if
   /// an enclosure overflowed). An output conversion, never used by a predicate.
   Point approx() const { return rep_ ? approx_lazy() : to_point(); }
+  /// Doubles within a few units in the last place of the coordinates, for output that is read
+  /// again as input (a region's written boundary): approx() where the enclosures are that narrow,
+  /// else from the recipe's double words or tighter bounds, else from the exact form. (An
+  /// enclosure can be wide: at the crossing of a nearly straight arc, whose centre is far away, it
+  /// can span whole units.)
+  Point approx_precise() const;
 
   /// Whether the enclosures of the two points overlap (false proves them different; true proves
   /// nothing). Used to pick out, among a few computed points, the copy of a point already known.
