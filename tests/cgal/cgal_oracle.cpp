@@ -7,10 +7,14 @@
 #include <CGAL/General_polygon_set_2.h>
 #include <CGAL/Gps_circle_segment_traits_2.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
+#include <set>
+#include <type_traits>
 
 #include <arcsweep/kernel/circle.hpp>
 
@@ -62,27 +66,94 @@ bool rightward(const Curve& cv, const XCurve& xc) {
   return upper ? !ccw : ccw;
 }
 
-}  // namespace
-
-Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas) {
-  std::vector<Curve> curves;
+// Records as CGAL curves, skipping the degenerate records arcsweep skips (a zero-length segment,
+// an arc whose three points coincide, a circle of radius 0); an arc whose points are collinear is
+// the segment between its ends, as arcsweep takes it.
+void append_curves(const std::vector<arcsweep::CurveRecord>& records, std::vector<Curve>& out) {
   for (const arcsweep::CurveRecord& r : records) {
     if (const auto* s = std::get_if<arcsweep::Segment>(&r)) {
-      if (!s->is_degenerate()) curves.emplace_back(Kernel::Segment_2(kp(s->source), kp(s->target)));
+      if (!s->is_degenerate()) out.emplace_back(Kernel::Segment_2(kp(s->source), kp(s->target)));
     } else if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) {
       switch (arcsweep::classify(*a)) {
-        case arcsweep::ArcKind::Arc: curves.emplace_back(kp(a->source), kp(a->mid), kp(a->target)); break;
-        case arcsweep::ArcKind::Segment: curves.emplace_back(Kernel::Segment_2(kp(a->source), kp(a->target))); break;
+        case arcsweep::ArcKind::Arc: out.emplace_back(kp(a->source), kp(a->mid), kp(a->target)); break;
+        case arcsweep::ArcKind::Segment: out.emplace_back(Kernel::Segment_2(kp(a->source), kp(a->target))); break;
         default: break;
       }
     } else {
       const auto& c = std::get<arcsweep::CircleRecord>(r);
       if (c.radius != 0) {
         const Kernel::FT rad(c.radius);
-        curves.emplace_back(Kernel::Circle_2(kp(c.centre), rad * rad, CGAL::COUNTERCLOCKWISE));
+        out.emplace_back(Kernel::Circle_2(kp(c.centre), rad * rad, CGAL::COUNTERCLOCKWISE));
       }
     }
   }
+}
+
+using Windings = std::array<int, 2>;
+
+// The bounded faces of an arrangement of the curves of one or two operands (operand_of(curve): 0
+// or 1, for each originating curve), each with its winding number under each operand and its area.
+// Walking from the unbounded face (winding 0) across an edge changes an operand's winding by the
+// crossing number of that operand's curves along the edge. nullopt when some operand's curve ends
+// do not pair up at some vertex: its winding numbers are then not defined.
+template <class OperandOf>
+std::optional<std::vector<WindingFace>> walk_faces(const Arr& arr, OperandOf operand_of) {
+  // Crossing numbers of every edge (the half-edge directed left to right), and the balance of
+  // curve ends at every vertex, per operand.
+  std::map<Arr::Halfedge_const_handle, Windings> crossing;
+  std::map<Arr::Vertex_const_handle, Windings> balance;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    const Arr::Halfedge_const_handle h = e->direction() == CGAL::ARR_LEFT_TO_RIGHT ? Arr::Halfedge_const_handle(e) : e->twin();
+    Windings c{};
+    for (auto oc = arr.originating_curves_begin(h); oc != arr.originating_curves_end(h); ++oc) {
+      const std::size_t k = operand_of(*oc);
+      const bool right = rightward(*oc, h->curve());
+      c[k] += right ? 1 : -1;
+      balance[right ? h->target() : h->source()][k] += 1;
+      balance[right ? h->source() : h->target()][k] -= 1;
+    }
+    crossing[h] = c;
+  }
+  for (const auto& [v, b] : balance)
+    if (b != Windings{}) return std::nullopt;
+
+  std::vector<WindingFace> faces;
+  std::map<Arr::Face_const_handle, Windings> winding;
+  std::deque<Arr::Face_const_handle> queue{arr.unbounded_face()};
+  winding[arr.unbounded_face()] = Windings{};
+  while (!queue.empty()) {
+    const Arr::Face_const_handle f = queue.front();
+    queue.pop_front();
+    const Windings w = winding[f];
+    std::vector<Arr::Ccb_halfedge_const_circulator> ccbs;
+    if (!f->is_unbounded()) ccbs.push_back(f->outer_ccb());
+    for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) ccbs.push_back(*hole);
+    double area = 0;
+    for (const auto& start : ccbs) {
+      const double ox = CGAL::to_double(start->source()->point().x()), oy = CGAL::to_double(start->source()->point().y());
+      auto h = start;
+      do {
+        area += area_term(h, ox, oy);
+        const bool l2r = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+        const Windings& c = l2r ? crossing[Arr::Halfedge_const_handle(h)] : crossing[h->twin()];
+        const Arr::Face_const_handle g = h->twin()->face();
+        if (winding.find(g) == winding.end()) {
+          Windings& wg = winding[g];
+          for (std::size_t k = 0; k < wg.size(); ++k) wg[k] = l2r ? w[k] - c[k] : w[k] + c[k];
+          queue.push_back(g);
+        }
+      } while (++h != start);
+    }
+    if (!f->is_unbounded()) faces.push_back({w[0], w[1], area});
+  }
+  return faces;
+}
+
+}  // namespace
+
+Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas) {
+  std::vector<Curve> curves;
+  append_curves(records, curves);
   Arr arr;
   const auto t0 = std::chrono::steady_clock::now();
   CGAL::insert(arr, curves.begin(), curves.end());
@@ -94,59 +165,54 @@ Result arrange(const std::vector<arcsweep::CurveRecord>& records, bool areas) {
   out.faces = arr.number_of_faces();
   if (!areas) return out;
 
-  // Crossing number of every edge (the half-edge directed left to right), and the balance of
-  // curve ends at every vertex.
-  std::map<Arr::Halfedge_const_handle, int> crossing;
-  std::map<Arr::Vertex_const_handle, int> balance;
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    const Arr::Halfedge_const_handle h = e->direction() == CGAL::ARR_LEFT_TO_RIGHT ? Arr::Halfedge_const_handle(e) : e->twin();
-    int c = 0;
-    for (auto oc = arr.originating_curves_begin(h); oc != arr.originating_curves_end(h); ++oc) {
-      const bool right = rightward(*oc, h->curve());
-      c += right ? 1 : -1;
-      balance[right ? h->target() : h->source()] += 1;
-      balance[right ? h->source() : h->target()] -= 1;
-    }
-    crossing[h] = c;
-  }
-  out.closed = true;
-  for (const auto& [v, b] : balance) out.closed = out.closed && b == 0;
+  const auto faces = walk_faces(arr, [](const Curve&) { return std::size_t{0}; });
+  out.closed = faces.has_value();
   if (!out.closed) return out;
-
-  std::map<Arr::Face_const_handle, int> winding;
-  std::deque<Arr::Face_const_handle> queue{arr.unbounded_face()};
-  winding[arr.unbounded_face()] = 0;
   double evenodd = 0, nonzero = 0;
-  while (!queue.empty()) {
-    const Arr::Face_const_handle f = queue.front();
-    queue.pop_front();
-    const int w = winding[f];
-    std::vector<Arr::Ccb_halfedge_const_circulator> ccbs;
-    if (!f->is_unbounded()) ccbs.push_back(f->outer_ccb());
-    for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) ccbs.push_back(*hole);
-    double area = 0;
-    for (const auto& start : ccbs) {
-      const double ox = CGAL::to_double(start->source()->point().x()), oy = CGAL::to_double(start->source()->point().y());
-      auto h = start;
-      do {
-        area += area_term(h, ox, oy);
-        const bool l2r = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
-        const int c = l2r ? crossing[Arr::Halfedge_const_handle(h)] : crossing[h->twin()];
-        const Arr::Face_const_handle g = h->twin()->face();
-        if (winding.find(g) == winding.end()) {
-          winding[g] = l2r ? w - c : w + c;
-          queue.push_back(g);
-        }
-      } while (++h != start);
-    }
-    if (!f->is_unbounded()) {
-      if (w % 2 != 0) evenodd += area;
-      if (w != 0) nonzero += area;
-    }
+  for (const WindingFace& f : *faces) {
+    if (f.a % 2 != 0) evenodd += f.area;
+    if (f.a != 0) nonzero += f.area;
   }
   out.area_evenodd = evenodd;
   out.area_nonzero = nonzero;
   return out;
+}
+
+std::optional<std::vector<WindingFace>> winding_faces(const std::vector<arcsweep::CurveRecord>& a,
+                                                      const std::vector<arcsweep::CurveRecord>& b) {
+  std::vector<Curve> curves_a, curves_b;
+  append_curves(a, curves_a);
+  append_curves(b, curves_b);
+  // A's curves first, then B's into the same arrangement (both aggregated insertions); the curves
+  // the arrangement holds after the first are A's, whichever order it keeps them in.
+  Arr arr;
+  CGAL::insert(arr, curves_a.begin(), curves_a.end());
+  std::set<const Curve*> of_a;
+  for (auto c = arr.curves_begin(); c != arr.curves_end(); ++c) of_a.insert(&static_cast<const Curve&>(*c));
+  CGAL::insert(arr, curves_b.begin(), curves_b.end());
+  if (of_a.size() != curves_a.size() || arr.number_of_curves() != curves_a.size() + curves_b.size()) return std::nullopt;
+  return walk_faces(arr, [&](const Curve& c) { return of_a.count(&c) ? std::size_t{0} : std::size_t{1}; });
+}
+
+BooleanAreas boolean_areas_by_winding(const std::vector<WindingFace>& faces, arcsweep::FillRule rule_a, arcsweep::FillRule rule_b) {
+  BooleanAreas out;
+  for (const WindingFace& f : faces) {
+    const bool in_a = arcsweep::is_filled(rule_a, f.a), in_b = arcsweep::is_filled(rule_b, f.b);
+    if (in_a) out.a += f.area;
+    if (in_b) out.b += f.area;
+    if (in_a || in_b) out.union_ += f.area;
+    if (in_a && in_b) out.intersection += f.area;
+    if (in_a && !in_b) out.difference += f.area;
+    if (in_a != in_b) out.symmetric_difference += f.area;
+  }
+  return out;
+}
+
+std::optional<BooleanAreas> boolean_areas_by_winding(const std::vector<arcsweep::CurveRecord>& a, arcsweep::FillRule rule_a,
+                                                     const std::vector<arcsweep::CurveRecord>& b, arcsweep::FillRule rule_b) {
+  const auto faces = winding_faces(a, b);
+  if (!faces) return std::nullopt;
+  return boolean_areas_by_winding(*faces, rule_a, rule_b);
 }
 
 namespace {
@@ -155,8 +221,8 @@ using GpsTraits = CGAL::Gps_circle_segment_traits_2<Kernel>;
 using PolygonSet = CGAL::General_polygon_set_2<GpsTraits>;
 using GPolygon = GpsTraits::General_polygon_2;
 using GPolygonWithHoles = GpsTraits::General_polygon_with_holes_2;
-using GCurve = GpsTraits::Curve_2;
 using GXCurve = GpsTraits::X_monotone_curve_2;
+static_assert(std::is_same_v<GpsTraits::Curve_2, Curve>);  // the traits derive from Traits
 
 // Twice the signed area of a closed sequence of x-monotone curves (chords about o plus circular
 // segments), in doubles.
@@ -196,22 +262,11 @@ std::vector<GPolygon> polygons(const std::vector<std::vector<arcsweep::CurveReco
   const GpsTraits traits;
   for (const auto& ring : rings) {
     GPolygon p;
-    for (const arcsweep::CurveRecord& r : ring) {
+    std::vector<Curve> curves;
+    append_curves(ring, curves);
+    for (const Curve& c : curves) {
       std::vector<CGAL::Object> pieces;
-      if (const auto* s = std::get_if<arcsweep::Segment>(&r)) {
-        if (s->is_degenerate()) continue;
-        traits.make_x_monotone_2_object()(GCurve(kp(s->source), kp(s->target)), std::back_inserter(pieces));
-      } else if (const auto* a = std::get_if<arcsweep::ArcRecord>(&r)) {
-        if (arcsweep::classify(*a) == arcsweep::ArcKind::Arc)
-          traits.make_x_monotone_2_object()(GCurve(kp(a->source), kp(a->mid), kp(a->target)), std::back_inserter(pieces));
-        else if (arcsweep::classify(*a) == arcsweep::ArcKind::Segment)
-          traits.make_x_monotone_2_object()(GCurve(kp(a->source), kp(a->target)), std::back_inserter(pieces));
-      } else {
-        const auto& c = std::get<arcsweep::CircleRecord>(r);
-        const Kernel::FT rad(c.radius);
-        traits.make_x_monotone_2_object()(GCurve(Kernel::Circle_2(kp(c.centre), rad * rad, CGAL::COUNTERCLOCKWISE)),
-                                          std::back_inserter(pieces));
-      }
+      traits.make_x_monotone_2_object()(c, std::back_inserter(pieces));
       for (const CGAL::Object& o : pieces) {
         GXCurve x;
         if (CGAL::assign(x, o)) p.push_back(x);

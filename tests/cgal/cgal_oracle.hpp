@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include <arcsweep/kernel/fill_rule.hpp>
 #include <arcsweep/kernel/point.hpp>
 
 namespace cgal_oracle {
@@ -31,6 +32,24 @@ struct BooleanAreas {
 };
 BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
                            const std::vector<std::vector<arcsweep::CurveRecord>>& b);
+
+/// A bounded face of the arrangement of two operands' curves: its winding numbers under A's curves
+/// and under B's, and its area (from CGAL's exact curves, in doubles, as arrange() sums them).
+struct WindingFace {
+  int a = 0, b = 0;
+  double area = 0;
+};
+/// Both operands' records (any closed curves: self-crossing, overlapping, touching) arranged
+/// together by CGAL (arrange()'s arrangement, degenerate records skipped alike), every edge
+/// crossed by A's and by B's originating curves counted apart, the faces walked from the unbounded
+/// one carrying both windings. nullopt when an operand's curves are not closed.
+std::optional<std::vector<WindingFace>> winding_faces(const std::vector<arcsweep::CurveRecord>& a,
+                                                      const std::vector<arcsweep::CurveRecord>& b);
+/// The areas of A and B, each under its own rule, and of their combinations: the sums of the
+/// faces' areas where the rules hold (one arrangement serves every pair of rules).
+BooleanAreas boolean_areas_by_winding(const std::vector<WindingFace>& faces, arcsweep::FillRule rule_a, arcsweep::FillRule rule_b);
+std::optional<BooleanAreas> boolean_areas_by_winding(const std::vector<arcsweep::CurveRecord>& a, arcsweep::FillRule rule_a,
+                                                     const std::vector<arcsweep::CurveRecord>& b, arcsweep::FillRule rule_b);
 
 /// The union of simple rings (as boolean_areas takes them) by General_polygon_set_2's aggregated
 /// join (one call over all of them), for the benchmark: its area, and the seconds the join took
