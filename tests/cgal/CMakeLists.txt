@@ -3,4 +3,5 @@
 find_package(CGAL REQUIRED)
 add_library(arcsweep_cgal_oracle STATIC cgal_oracle.cpp)
 target_include_directories(arcsweep_cgal_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arcsweep_cgal_oracle PUBLIC arcsweep::kernel PRIVATE CGAL::CGAL)
+# MPFR: the oracle's coordinates where CGAL's to_double cancels (cgal_oracle.cpp, coordinate()).
+target_link_libraries(arcsweep_cgal_oracle PUBLIC arcsweep::kernel PRIVATE CGAL::CGAL PkgConfig::ARCSWEEP_MPFR)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <mpfr.h>
 #include <optional>
 #include <set>
 #include <type_traits>
@@ -30,6 +31,42 @@ using KPoint = Kernel::Point_2;
 
 KPoint kp(arcsweep::Point p) { return KPoint(p.x, p.y); }  // doubles are exact in Epeck
 
+// The GMP rational of an exact value of Epeck's (gmpxx's or Boost.Multiprecision's, as CGAL was
+// configured).
+mpq_srcptr mpq_of(const mpq_class& x) { return x.get_mpq_t(); }
+template <class T>
+auto mpq_of(const T& x) -> decltype(x.backend().data()) {
+  return x.backend().data();
+}
+
+// A coordinate of CGAL's one-root points, a0 + a1 sqrt(root) over exact rationals, to a double's
+// precision. CGAL's to_double adds the two terms in doubles, and they can cancel: at a crossing
+// with a circle of huge radius (a nearly straight three-point arc) each is about the radius, and
+// face areas summed from such points were off by 0.2 on shapes of area 50. The interval sum
+// brackets the value; where it is wide, MPFR, its precision doubled until two results agree.
+double coordinate(const Traits::CoordNT& v) {
+  const auto [lo, hi] = CGAL::to_interval(v);
+  if (hi - lo <= 0x1p-50 * std::max(std::fabs(lo), std::fabs(hi))) return lo + (hi - lo) / 2;
+  const auto q = [](const Kernel::FT& x) { return mpq_of(CGAL::exact(x)); };
+  double last = std::nan("");
+  for (mpfr_prec_t bits = 128; bits <= 1 << 16; bits *= 2) {
+    mpfr_t sum, term;
+    mpfr_inits2(bits, sum, term, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_q(sum, q(v.a0()), MPFR_RNDN);
+    if (v.is_extended()) {
+      mpfr_set_q(term, q(v.root()), MPFR_RNDN);
+      mpfr_sqrt(term, term, MPFR_RNDN);
+      mpfr_mul_q(term, term, q(v.a1()), MPFR_RNDN);
+      mpfr_add(sum, sum, term, MPFR_RNDN);
+    }
+    const double d = mpfr_get_d(sum, MPFR_RNDN);
+    mpfr_clears(sum, term, static_cast<mpfr_ptr>(nullptr));
+    if (d == last) return d;
+    last = d;
+  }
+  return last;
+}
+
 double theta_minus_sin(double t) {
   if (std::fabs(t) > 0.25) return t - std::sin(t);
   const double t2 = t * t;
@@ -39,8 +76,8 @@ double theta_minus_sin(double t) {
 // The same area formula as arcsweep's area_term, written over CGAL's types: chord shoelace term
 // relative to o plus the signed circular segment.
 double area_term(Arr::Halfedge_const_handle h, double ox, double oy) {
-  const double ux = CGAL::to_double(h->source()->point().x()), uy = CGAL::to_double(h->source()->point().y());
-  const double vx = CGAL::to_double(h->target()->point().x()), vy = CGAL::to_double(h->target()->point().y());
+  const double ux = coordinate(h->source()->point().x()), uy = coordinate(h->source()->point().y());
+  const double vx = coordinate(h->target()->point().x()), vy = coordinate(h->target()->point().y());
   const double chord = 0.5 * ((ux - ox) * (vy - oy) - (uy - oy) * (vx - ox));
   const XCurve& c = h->curve();
   if (c.is_linear()) return chord;
@@ -228,11 +265,11 @@ static_assert(std::is_same_v<GpsTraits::Curve_2, Curve>);  // the traits derive 
 // segments), in doubles.
 double twice_area(const GPolygon& p) {
   if (p.size() == 0) return 0;
-  const double ox = CGAL::to_double(p.curves_begin()->source().x()), oy = CGAL::to_double(p.curves_begin()->source().y());
+  const double ox = coordinate(p.curves_begin()->source().x()), oy = coordinate(p.curves_begin()->source().y());
   double sum = 0;
   for (auto c = p.curves_begin(); c != p.curves_end(); ++c) {
-    const double ux = CGAL::to_double(c->source().x()), uy = CGAL::to_double(c->source().y());
-    const double vx = CGAL::to_double(c->target().x()), vy = CGAL::to_double(c->target().y());
+    const double ux = coordinate(c->source().x()), uy = coordinate(c->source().y());
+    const double vx = coordinate(c->target().x()), vy = coordinate(c->target().y());
     sum += (ux - ox) * (vy - oy) - (uy - oy) * (vx - ox);
     if (c->is_linear()) continue;
     const auto& k = c->supporting_circle();
