@@ -104,15 +104,16 @@ inline std::vector<CurveRecord> closed_polygons(int n, int m, unsigned seed, dou
   return c;
 }
 
-/// n closed paths alternating segments and arcs (the arcs' mid points pushed off the chord).
-inline std::vector<CurveRecord> closed_arc_paths(int n, int m, unsigned seed, double box = 1000, double size = 40) {
+/// n closed paths of segments and arcs (the arcs' mid points pushed off the chord): every
+/// `arc_every`-th side an arc, from the first (2: alternating; 1: arcs only).
+inline std::vector<CurveRecord> closed_arc_paths(int n, int m, unsigned seed, double box = 1000, double size = 40, int arc_every = 2) {
   Rng r(seed);
   std::vector<CurveRecord> c;
   for (int i = 0; i < n; ++i) {
     const std::vector<Point> p = random_ring(r, m, box, size);
     for (int k = 0; k < m; ++k) {
       const Point a = p[k], b = p[(k + 1) % m];
-      if (k % 2 == 0) {
+      if (k % arc_every == 0) {
         const double bulge = uniform(r, -0.6, 0.6);
         const Point mid{(a.x + b.x) / 2 - bulge * (b.y - a.y), (a.y + b.y) / 2 + bulge * (b.x - a.x)};
         c.push_back(ArcRecord{a, mid, b});
