@@ -20,13 +20,29 @@ struct Boundary {
   bool operator()(HalfedgeId h, std::uint32_t g) const { return of(h) == g && of(Arrangement::twin(h)) != g; }
 };
 
-RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
+// The vertices' doubles for output (RootPoint::approx_precise), each found once: a boundary
+// vertex ends one curve and starts the next, and its doubles may take exact arithmetic.
+class VertexDoubles {
+ public:
+  explicit VertexDoubles(const Arrangement& a) : a_(a), known_(a.number_of_vertices(), 0), at_(a.number_of_vertices()) {}
+  Point operator()(VertexId v) {
+    if (!known_[v.index]) at_[v.index] = a_.vertex(v).point.approx_precise(), known_[v.index] = 1;
+    return at_[v.index];
+  }
+
+ private:
+  const Arrangement& a_;
+  std::vector<char> known_;
+  std::vector<Point> at_;
+};
+
+RegionCurve make_curve(const Arrangement& a, HalfedgeId h, VertexDoubles& doubles) {
   RegionCurve c;
   c.halfedge = h;
   c.source = a.origin(h);
   c.target = a.target(h);
-  c.source_approx = a.vertex(c.source).point.approx();
-  c.target_approx = a.vertex(c.target).point.approx();
+  c.source_approx = doubles(c.source);
+  c.target_approx = doubles(c.target);
   const Arrangement::Support& s = a.support(a.edge(Arrangement::edge_of(h)).support);
   if (!s.is_arc()) {
     c.mid_approx = {(c.source_approx.x + c.target_approx.x) / 2, (c.source_approx.y + c.target_approx.y) / 2};
@@ -39,14 +55,32 @@ RegionCurve make_curve(const Arrangement& a, HalfedgeId h) {
   const double cx = c.circle->cx_approx().mid(), cy = c.circle->cy_approx().mid();
   const double r = std::sqrt(c.circle->r2_approx().mid());
   // The middle of an x-monotone piece (at most a half circle) lies on the chord's perpendicular
-  // through the centre, on the arc's side: above the chord on an upper half, below on a lower one.
-  // No angles: a half circle's middle above or below an exact centre comes out exact.
-  double bx = -(c.target_approx.y - c.source_approx.y), by = c.target_approx.x - c.source_approx.x;
-  if ((by > 0) != s.upper()) bx = -bx, by = -by;
-  const double lb = std::hypot(bx, by);
-  if (lb > 0) bx /= lb, by /= lb;
-  else bx = 0, by = s.upper() ? 1 : -1;  // (ends rounded to one point)
-  c.mid_approx = {cx + r * bx, cy + r * by};
+  // bisector, on the arc's side. On a short piece it is the chord's middle moved out by the
+  // sagitta: from the centre, the error of the chord's direction (the ends' rounding over the
+  // chord's length) times the radius would put it off the arc by more than the chord once the
+  // chord is below about sqrt(radius * ulp), and the written arc would go round the long way. On a
+  // longer piece it is the centre moved out by the radius, with no angles: a half circle's middle
+  // above or below an exact centre comes out exact.
+  const Point p = c.source_approx, q = c.target_approx;
+  const double chord = std::hypot(q.x - p.x, q.y - p.y);
+  if (chord == 0) {  // (ends rounded to one point)
+    c.mid_approx = p;
+    return c;
+  }
+  double nx = -(q.y - p.y) / chord, ny = (q.x - p.x) / chord;
+  const double half = chord / 2;
+  if (half < r / 2) {
+    // The arc's side is away from the centre, which lies at least r sqrt(3) / 2 from the chord's
+    // middle (where the ends' x may differ by a rounding only, near the circle's leftmost point).
+    const Point m{(p.x + q.x) / 2, (p.y + q.y) / 2};
+    if (nx * (m.x - cx) + ny * (m.y - cy) < 0) nx = -nx, ny = -ny;
+    const double sagitta = half * half / (r + std::sqrt(r * r - half * half));
+    c.mid_approx = {m.x + sagitta * nx, m.y + sagitta * ny};
+  } else {
+    // Above the chord on an upper half, below on a lower one (the ends' x differ by r / 2 at least).
+    if ((ny > 0) != s.upper()) nx = -nx, ny = -ny;
+    c.mid_approx = {cx + r * nx, cy + r * ny};
+  }
   return c;
 }
 
@@ -64,6 +98,7 @@ std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, co
   const Boundary boundary{a, group};
   std::vector<char> used(a.number_of_halfedges(), 0);
   detail::VertexWords words(a);
+  VertexDoubles doubles(a);
   for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
     const HalfedgeId start(i);
     const std::uint32_t g = boundary.of(start);
@@ -72,7 +107,7 @@ std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, co
     HalfedgeId h = start;
     do {
       used[h.index] = 1;
-      cycle.curves.push_back(make_curve(a, h));
+      cycle.curves.push_back(make_curve(a, h, doubles));
       // The next boundary half-edge leaving h's target with the region on its left: follow the
       // face cycle, and where it enters the region's inside (an edge between two of its faces),
       // turn around the vertex through the region's faces until the boundary comes back.
