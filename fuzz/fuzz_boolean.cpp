@@ -1,5 +1,5 @@
 // Fuzz target: bytes -> two operands of closed rings (segments and arcs between points of a small
-// grid, and circles) under fill rules from the bytes -> boolean operations, then check
+// grid, mostly turned by an angle, and circles) under fill rules from the bytes -> boolean operations, then check
 //  * A u B and B u A, A n B and B n A have the same area (each is one exact value, rounded);
 //  * A - A is empty, and A xor B's area is A - B's plus B - A's (to rounding: separately rounded);
 //  * |A u B| + |A n B| = |A| + |B| (to rounding);
@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
@@ -27,10 +28,18 @@ using namespace arcsweep;
 namespace {
 
 struct Reader : ByteReader {
-  using ByteReader::ByteReader;
+  // The last byte turns every point by an angle (a quarter of inputs keep the half grid, whose
+  // exact coincidences the rest loses; turned, coordinates are no longer short binary fractions).
+  Reader(const std::uint8_t* d, std::size_t n) : ByteReader(d, n) {
+    const int turn = n > 0 ? d[n - 1] : 0;
+    if (turn % 4 != 0) angle = turn * 0.0123;
+  }
+  double angle = 0;
   Point point() {
     const double x = static_cast<double>(static_cast<int>(byte() % 13) - 6) / 2;  // -3 .. 3, step 1/2
-    return {x, static_cast<double>(static_cast<int>(byte() % 13) - 6) / 2};
+    const double y = static_cast<double>(static_cast<int>(byte() % 13) - 6) / 2;
+    if (angle == 0) return {x, y};
+    return {x * std::cos(angle) - y * std::sin(angle), x * std::sin(angle) + y * std::cos(angle)};
   }
   // A closed ring of 2 to 5 corners, each side a segment or an arc through a point off it; or a circle.
   void ring(std::vector<CurveRecord>& out) {
@@ -108,7 +117,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // Snapped to a grid finer or coarser than the corners' (or off it: a third).
   const double grids[] = {1, 0.5, 0.25, 1.0 / 3, 0.1, 0.01};
+  // (An arc through three nearly collinear points whose middle is not between its ends goes round
+  // a huge circle: a grid too fine for such a region is the documented error.)
   const Result<SnappedRegion> snapped = snap_round(result, grids[r.byte() % 6]);
-  check(static_cast<bool>(snapped) && snap_check::problem(*snapped, result).empty());
+  if (snapped) check(snap_check::problem(*snapped, result).empty());
+  else check(snapped.error().message.find("is too fine for") != std::string::npos);
   return 0;
 }

@@ -114,6 +114,18 @@ TEST_CASE("snap rounding: circles tangent at a point that is not a double", "[sn
   }
 }
 
+TEST_CASE("snap rounding: a nearly straight arc is flattened from its chord, not its far centre", "[snap]") {
+  // A circular segment 2000 wide and 5e-5 high (radius 1e10): points placed from the centre would
+  // be off by about radius x 1e-16 = 1e-6, ten grid steps here.
+  const double r = 1e10, sagitta = 1000.0 * 1000.0 / (r + std::sqrt(r * r - 1000.0 * 1000.0));
+  const Region a{{ArcRecord{{0, 0}, {1000, -sagitta}, {2000, 0}}, Segment{{2000, 0}, {0, 0}}}};
+  const BooleanResult u = unite({a}).value();
+  REQUIRE(u.area > 0);
+  const SnappedRegion s = snap_round(u, 1e-7).value();
+  CHECK(s.flattened);
+  check_snapped(s, u);
+}
+
 TEST_CASE("snap rounding: bad grid steps are errors", "[snap]") {
   const BooleanResult u = unite({Region{rectangle(0, 0, 1e6, 1)}}).value();
   for (const double g : {0.0, -1.0, std::nan(""), HUGE_VAL}) {

@@ -324,30 +324,43 @@ Result<SnappedRegion> snap_segments(const Arrangement& a, const std::vector<Regi
 // An arc of a boundary as chords within a quarter grid step of it (the doubles of its rounded ends
 // first and last). The points between lie outside the circle, twice as far as the chords' middles
 // fall inside it: across a chord the gap to the arc is close to a parabola, which then averages to
-// nothing, so flattening neither shrinks nor grows the region on average.
+// nothing, so flattening neither shrinks nor grows the region on average. Everything is measured
+// from the chord between the ends (its middle, its direction, the arc's half angle asin(half chord
+// / r)), not from the centre: a nearly straight arc's centre lies so far away that points computed
+// from it would be off by more than the grid.
 std::optional<Error> flatten(const RegionCurve& x, double grid, std::vector<CurveRecord>& out) {
-  const Circle& k = *x.circle;
-  const double cx = k.cx_approx().mid(), cy = k.cy_approx().mid(), r = std::sqrt(k.r2_approx().mid());
-  const double a0 = std::atan2(x.source_approx.y - cy, x.source_approx.x - cx);
-  const double a1 = std::atan2(x.target_approx.y - cy, x.target_approx.x - cx);
-  double turn = a1 - a0;  // an edge is at most half a circle
-  if (x.counterclockwise && turn < 0) turn += 2 * M_PI;
-  if (!x.counterclockwise && turn > 0) turn -= 2 * M_PI;
-  if (std::fabs(turn) > 1.5 * M_PI) turn = 0;  // ends that rounded past each other: one chord
-  // Chords over angle 2h through points at radius rho = 3r / (1 + 2 cos h): the points stray
-  // rho - r = 2r (1 - cos h) / (1 + 2 cos h) outwards, the middles half that inwards; at most a
-  // quarter step when cos h >= (2r - step/4) / (2r + step/2).
-  const double hmax = std::acos(std::clamp((2 * r - grid / 4) / (2 * r + grid / 2), 0.0, 1.0));
-  const double need = std::ceil(std::fabs(turn) / (2 * hmax));
+  const Point p = x.source_approx, q = x.target_approx;
+  const double r = std::sqrt(x.circle->r2_approx().mid());
+  const double chord = std::hypot(q.x - p.x, q.y - p.y);
+  if (chord == 0) return std::nullopt;  // (ends rounded to one point)
+  const double dx = (q.x - p.x) / chord, dy = (q.y - p.y) / chord;
+  // The arc bulges to the right of p -> q when it runs counterclockwise (an edge is at most half a
+  // circle, its centre on the other side).
+  const double nx = x.counterclockwise ? dy : -dy, ny = x.counterclockwise ? -dx : dx;
+  const double half = chord / 2, phi = std::asin(std::min(1.0, half / r));  // half the arc's angle
+  // n chords over angles 2h = 2 phi / n through points at radius rho = 3r / (1 + 2 cos h) stray
+  // rho - r = 4r u / (3 - 4u) outwards (u = sin^2(h / 2)), the chords' middles half that inwards: at
+  // most a quarter step when u <= 3 step / (16 r + 4 step).
+  const double hmax = 2 * std::asin(std::min(1.0, std::sqrt(3 * grid / (16 * r + 4 * grid))));
+  const double need = std::ceil(phi / hmax);
   if (!(need <= kMaxChords))
     return grid_error("the grid step " + number(grid) + " is too fine for an arc of radius " + number(r) +
                       ": it would take more than 65536 chords");
   const int n = std::max(1, static_cast<int>(need));
-  const double rho = 3 * r / (1 + 2 * std::cos(turn / (2 * n)));
-  Point prev = x.source_approx;
+  const double h = phi / n, u = std::sin(h / 2) * std::sin(h / 2);
+  const double out_by = 4 * r * u / (3 - 4 * u);  // rho - r
+  const Point m{(p.x + q.x) / 2, (p.y + q.y) / 2};
+  Point prev = p;
   for (int i = 1; i <= n; ++i) {
-    const double t = a0 + turn * i / n;
-    const Point next = i == n ? x.target_approx : Point{cx + rho * std::cos(t), cy + rho * std::sin(t)};
+    Point next = q;
+    if (i < n) {
+      // At angle psi from the bisector (from -phi at p to phi at q): along the chord rho sin psi,
+      // off it rho cos psi - r cos phi = (rho - r) cos psi + 2r sin((phi + psi) / 2) sin((phi - psi) / 2).
+      const double psi = -phi + 2 * h * i;
+      const double along = (r + out_by) * std::sin(psi);
+      const double off = out_by * std::cos(psi) + 2 * r * std::sin((phi + psi) / 2) * std::sin((phi - psi) / 2);
+      next = {m.x + along * dx + off * nx, m.y + along * dy + off * ny};
+    }
     if (!(next == prev)) out.push_back(Segment{prev, next});
     prev = next;
   }
