@@ -7,7 +7,8 @@
 // Each row: the best of --repeat runs, its ratio to arcsweep's time, the peak memory and bytes per
 // input vertex, the area, its difference from arcsweep's exact area, and the holes of the result; a
 // peer that fails says so. Then the union of n simple shapes with arcs against CGAL's
-// General_polygon_set_2 (circle-segment traits).
+// General_polygon_set_2 (circle-segment traits), and every operation of two operands with arcs
+// (grids of disjoint shapes, valid polygon sets) against the same.
 //
 // Every method runs in forked children (in_child.hpp; see measure()), each after a small run of the
 // same method on a few rings (its code paged in) and after its input is in its own form (GEOS
@@ -391,6 +392,20 @@ void print_map_table(const std::vector<Row>& rows, std::size_t points) {
   }
 }
 
+// A peer that times itself (CGAL: the operation without the conversion around it): `runs` runs
+// of f, which returns the area and sets the seconds it timed, and the best of them.
+Measured best_timed(int runs, const std::function<double(double*)>& f) {
+  Measured m;
+  m.ms = 1e300;
+  for (int i = 0; i < runs; ++i) {
+    double seconds = 0;
+    m.area = f(&seconds);
+    m.ms = std::min(m.ms, seconds * 1e3);
+  }
+  m.ok = true;
+  return m;
+}
+
 Measured unite_measured(int runs, const std::vector<Region>& regions) {
   Measured m;
   m.ms = best_ms(runs, [&] {
@@ -487,17 +502,7 @@ int main(int argc, char** argv) {
     // CGAL's time is the join alone (union_area converts the rings first); the best of at most 3.
     const Row cgal = measure(
         "CGAL", std::min(repeat, 3),
-        [&](int runs) {
-          Measured m;
-          m.ms = 1e300;
-          for (int i = 0; i < runs; ++i) {
-            double s = 0;
-            m.area = cgal_oracle::union_area(shapes, &s);
-            m.ms = std::min(m.ms, s * 1e3);
-          }
-          m.ok = true;
-          return m;
-        },
+        [&](int runs) { return best_timed(runs, [&](double* s) { return cgal_oracle::union_area(shapes, s); }); },
         [&] {
           double s = 0;
           (void)cgal_oracle::union_area(few_shapes, &s);
@@ -510,6 +515,56 @@ int main(int argc, char** argv) {
                 mb(ours.once.peak_kb).c_str(), mb(cgal.once.peak_kb).c_str(), per(ours.once.peak_kb, curves).c_str(),
                 per(cgal.once.peak_kb, curves).c_str(), a.area, c.area - a.area);
     std::fflush(stdout);
+  }
+
+  // Two operands with arcs, each a valid polygon set (k x k disjoint shapes on a grid; B's grid
+  // moved by half a step, so that each of its shapes overlaps four of A's), every operation:
+  // boolean(A, B, op) from the records against General_polygon_set_2's operation on sets built
+  // beforehand (their building not timed).
+  std::printf("\nTwo operands of k x k disjoint shapes each (a third each convex polygons, arc polygons, circles), B's grid\n"
+              "moved by half a step: boolean(A, B, op) from the records, against General_polygon_set_2's operation alone\n\n");
+  std::printf("| k | curves | operation | arcsweep ms | CGAL ms | CGAL / arcsweep | area | CGAL's minus ours |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (const int k : {10, 18, 32}) {
+    std::mt19937_64 rng(static_cast<unsigned>(1000 + k));
+    const std::vector<shapes::Ring> a = shapes::grid_operand(rng, k, 100, {0, 0});
+    const std::vector<shapes::Ring> b = shapes::grid_operand(rng, k, 100, {50, 50});
+    Region A, B;
+    for (const shapes::Ring& r : a) A.curves.insert(A.curves.end(), r.begin(), r.end());
+    for (const shapes::Ring& r : b) B.curves.insert(B.curves.end(), r.begin(), r.end());
+    const std::size_t curves = A.curves.size() + B.curves.size();
+    const std::vector<shapes::Ring> few_a = first(a, 4), few_b = first(b, 4);
+    Region fa, fb;
+    for (const shapes::Ring& r : few_a) fa.curves.insert(fa.curves.end(), r.begin(), r.end());
+    for (const shapes::Ring& r : few_b) fb.curves.insert(fb.curves.end(), r.begin(), r.end());
+    for (const auto& [op, name] : {std::pair{BooleanOp::Union, "union"}, std::pair{BooleanOp::Intersection, "intersection"},
+                                   std::pair{BooleanOp::Difference, "difference"}, std::pair{BooleanOp::Xor, "xor"}}) {
+      const Row ours = measure(
+          "arcsweep", repeat,
+          [&](int runs) {
+            Measured m;
+            m.ms = best_ms(runs, [&] { m.area = boolean(A, B, op).value().area; });
+            m.ok = true;
+            return m;
+          },
+          [&] { (void)boolean(fa, fb, op); });
+      const int cgal_op = static_cast<int>(op);
+      const Row cgal = measure(
+          "CGAL", std::min(repeat, 3),
+          [&](int runs) { return best_timed(runs, [&](double* s) { return cgal_oracle::operation_area(a, b, cgal_op, s); }); },
+          [&] {
+            double seconds = 0;
+            (void)cgal_oracle::operation_area(few_a, few_b, cgal_op, &seconds);
+          });
+      if (!crash(ours).empty() || !crash(cgal).empty()) {
+        std::printf("| %d | %zu | %s | crashed: %s %s | | | | | |\n", k, curves, name, crash(ours).c_str(), crash(cgal).c_str());
+        continue;
+      }
+      const Measured &x = ours.timed.value, &c = cgal.timed.value;
+      std::printf("| %d | %zu | %s | %.1f | %.1f | %.1f | %.12g | %.3g |\n", k, curves, name, x.ms, c.ms, c.ms / x.ms, x.area,
+                  c.area - x.area);
+      std::fflush(stdout);
+    }
   }
   return 0;
 }

@@ -68,6 +68,24 @@ inline std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes, double
   return rings;
 }
 
+/// A valid polygon set: k x k shapes (a third each convex polygons, arc polygons, circles) on a
+/// grid of step `step` from `origin`, each moved by up to a twentieth of a step and of radius 0.3
+/// to 0.42 steps, so that no two meet.
+inline std::vector<Ring> grid_operand(std::mt19937_64& rng, int k, double step, Point origin) {
+  std::uniform_real_distribution<double> jitter(-0.05 * step, 0.05 * step), size(0.3 * step, 0.42 * step), bulge(0.01, 0.05);
+  std::vector<Ring> rings;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const double cx = origin.x + i * step + jitter(rng), cy = origin.y + j * step + jitter(rng), r = size(rng);
+      switch (rng() % 3) {
+        case 0: rings.push_back(convex_ring(rng, cx, cy, r, 0, true)); break;
+        case 1: rings.push_back(convex_ring(rng, cx, cy, r, bulge(rng), true)); break;
+        default: rings.push_back({CircleRecord{{cx, cy}, r}});
+      }
+    }
+  return rings;
+}
+
 /// A polygon map's records cut into rings: runs of segments that come back to their first point
 /// (the form of data/us-counties.curves; a polygon that comes back to its first point midway makes
 /// two). Empty when a record is not a segment.

@@ -332,6 +332,24 @@ double union_area(const std::vector<std::vector<arcsweep::CurveRecord>>& rings, 
   return area(set);
 }
 
+double operation_area(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
+                      const std::vector<std::vector<arcsweep::CurveRecord>>& b, int op, double* seconds) {
+  const std::vector<GPolygon> pa = polygons(a), pb = polygons(b);
+  PolygonSet A, B;
+  A.join(pa.begin(), pa.end());
+  B.join(pb.begin(), pb.end());
+  PolygonSet r = A;
+  const auto t0 = std::chrono::steady_clock::now();
+  switch (op) {
+    case 0: r.join(B); break;
+    case 1: r.intersection(B); break;
+    case 2: r.difference(B); break;
+    default: r.symmetric_difference(B); break;
+  }
+  *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return area(r);
+}
+
 BooleanAreas boolean_areas(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
                            const std::vector<std::vector<arcsweep::CurveRecord>>& b) {
   const PolygonSet A = operand(a), B = operand(b);

@@ -56,4 +56,11 @@ std::optional<BooleanAreas> boolean_areas_by_winding(const std::vector<arcsweep:
 /// (the rings' conversion to CGAL's curves not included).
 double union_area(const std::vector<std::vector<arcsweep::CurveRecord>>& rings, double* seconds);
 
+/// One operation of two operands by General_polygon_set_2, for the benchmark. Each operand is
+/// simple rings that do not overlap one another (a valid polygon set), made into a set first by an
+/// aggregated join (not timed); op 0 union, 1 intersection, 2 difference (a - b), 3 symmetric
+/// difference, on a copy of A's set. Returns the result's area; *seconds is the operation alone.
+double operation_area(const std::vector<std::vector<arcsweep::CurveRecord>>& a,
+                      const std::vector<std::vector<arcsweep::CurveRecord>>& b, int op, double* seconds);
+
 }  // namespace cgal_oracle
