@@ -147,27 +147,19 @@ std::optional<Error> unpaired_ends(const Arrangement& a, const std::vector<Regio
   return Error{Error::Kind::Value, m.str(), r.file, 0};
 }
 
-// The result's boundary and area from the faces selected.
+// The result's boundary and area from the faces selected: one exact sum over its boundary,
+// rounded once (not a sum of rounded cycles).
 BooleanResult finish(Overlay o, std::vector<char> selected) {
   BooleanResult r;
   r.overlay = std::move(o);
   r.selected = std::move(selected);
   const Arrangement& a = r.overlay.arrangement;
-  r.boundary = region_boundary(a, [&](FaceId f) { return r.selected[f.index] != 0; });
-  // One exact sum over the region's boundary, rounded once (not a sum of rounded cycles).
-  detail::VertexWords words(a);
-  r.area = detail::certified_area(
-      [&](const detail::AreaSideSink& sink) {
-        for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
-          const bool above = r.selected[a.halfedge(HalfedgeId(2 * e)).face.index] != 0;
-          const bool below = r.selected[a.halfedge(HalfedgeId(2 * e + 1)).face.index] != 0;
-          if (above == below) continue;
-          detail::AreaSide side = detail::halfedge_side(a, HalfedgeId(2 * e));  // the face above on its left
-          side.weight[0] = above ? 1 : -1;
-          sink(side);
-        }
-      },
-      &words);
+  std::vector<std::uint32_t> group(a.number_of_faces(), kNoIndex);
+  for (std::uint32_t f = 1; f < group.size(); ++f)
+    if (r.selected[f]) group[f] = 0;
+  std::vector<double> area;
+  r.boundary = std::move(detail::region_boundaries_and_areas(a, group, 1, &area).front());
+  r.area = area.front();
   return r;
 }
 
@@ -414,17 +406,12 @@ std::vector<OverlayPiece> overlay_pieces(const Overlay& o) {
     if (added) pieces.push_back(OverlayPiece{std::move(covering), {}, 0});
     group[f] = at->second;
   }
-  std::vector<std::vector<RegionCycle>> boundaries = region_boundaries(a, group, pieces.size());
   // Each piece's area: one exact sum over its boundary, rounded once (as a boolean result's).
-  detail::VertexWords words(a);
+  std::vector<double> area;
+  std::vector<std::vector<RegionCycle>> boundaries = detail::region_boundaries_and_areas(a, group, pieces.size(), &area);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     pieces[k].boundary = std::move(boundaries[k]);
-    pieces[k].area = detail::certified_area(
-        [&](const detail::AreaSideSink& sink) {
-          for (const RegionCycle& c : pieces[k].boundary)
-            for (const RegionCurve& x : c.curves) sink(detail::halfedge_side(a, x.halfedge));
-        },
-        &words);
+    pieces[k].area = area[k];
   }
   return pieces;
 }

@@ -690,6 +690,43 @@ bool VertexWords::get(const AreaEnd& e, dw::Num* x, dw::Num* y) {
   return k.state > 0;
 }
 
+void certified_cycle_areas(std::size_t cycles, const std::function<void(std::size_t, const AreaSideSink&)>& sides,
+                           const std::vector<std::uint32_t>& group_of, std::size_t groups, VertexWords* words,
+                           double* cycle_out, double* group_out) {
+  const bool use_dw = stages_used == AreaStages::All && words != nullptr;
+  std::vector<dw::Num> total(groups, dw::exact(0));
+  std::vector<char> total_ok(groups, use_dw ? 1 : 0);
+  for (std::size_t i = 0; i < cycles; ++i) {
+    const AreaSides one = [&](const AreaSideSink& sink) { sides(i, sink); };
+    dw::Num twice;
+    double v = 0;
+    const bool ok = use_dw && evaluate_dw(one, 1, words->origin(), words, &twice);
+    if (ok && rounded_dw(dw::scaled(twice, -1), &v)) {
+      cycle_out[i] = v;
+      ++counts.double_word;
+    } else {
+      cycle_out[i] = certified_area(one, words);
+    }
+    const std::uint32_t g = group_of[i];
+    if (ok) total[g] = total[g] + twice;
+    else total_ok[g] = 0;
+  }
+  for (std::size_t g = 0; g < groups; ++g) {
+    double v = 0;
+    if (total_ok[g] && rounded_dw(dw::scaled(total[g], -1), &v)) {
+      group_out[g] = v;
+      ++counts.double_word;
+      continue;
+    }
+    group_out[g] = certified_area(
+        [&](const AreaSideSink& sink) {
+          for (std::size_t i = 0; i < cycles; ++i)
+            if (group_of[i] == g) sides(i, sink);
+        },
+        words);
+  }
+}
+
 double certified_area(const AreaSides& sides, VertexWords* words) {
   double out = 0;
   certified_areas(sides, 1, &out, words);

@@ -23,8 +23,10 @@
 #include <functional>
 #include <memory>
 #include <new>
+#include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
+#include <arcsweep/arrangement/region.hpp>
 #include <arcsweep/kernel/double_word.hpp>
 
 namespace arcsweep::detail {
@@ -86,6 +88,20 @@ double certified_area(const AreaSides& sides, VertexWords* words = nullptr);
 /// n <= 4 such sums at once, side k counted weight[k] times in sum k (one pass evaluates each
 /// side's exact ends once for all of them), into out[0 .. n).
 void certified_areas(const AreaSides& sides, int n, double* out, VertexWords* words = nullptr);
+
+/// The areas of several cycles, each over its own sides (sides(i, sink) gives cycle i's), and of
+/// groups of them (cycle i in group_of[i] < groups; the exact sum of the group's cycles rounded
+/// once), each cycle's sides evaluated once for both where double words decide: a group's double
+/// words are the sum of its cycles' (each certified). A cycle or group they do not decide goes
+/// through all of certified_area. cycle_out gets `cycles` areas, group_out `groups`.
+void certified_cycle_areas(std::size_t cycles, const std::function<void(std::size_t, const AreaSideSink&)>& sides,
+                           const std::vector<std::uint32_t>& group_of, std::size_t groups, VertexWords* words,
+                           double* cycle_out, double* group_out);
+
+/// region_boundaries (region.hpp), and into *areas (when given) each region's area: the exact sum
+/// over its cycles rounded once. (In region.cpp.)
+std::vector<std::vector<RegionCycle>> region_boundaries_and_areas(const Arrangement& a, const std::vector<std::uint32_t>& group,
+                                                                  std::size_t groups, std::vector<double>* areas);
 
 /// Which stages decide the sums (for tests, which compare them): all of them (the double-word stage
 /// first), or the MPFR stages only. Per thread.

@@ -92,13 +92,15 @@ std::string number(double v) {
 
 }  // namespace
 
-std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, const std::vector<std::uint32_t>& group,
-                                                        std::size_t groups) {
-  std::vector<std::vector<RegionCycle>> out(groups);
+namespace detail {
+
+std::vector<std::vector<RegionCycle>> region_boundaries_and_areas(const Arrangement& a, const std::vector<std::uint32_t>& group,
+                                                                  std::size_t groups, std::vector<double>* areas) {
   const Boundary boundary{a, group};
   std::vector<char> used(a.number_of_halfedges(), 0);
-  detail::VertexWords words(a);
   VertexDoubles doubles(a);
+  std::vector<RegionCycle> cycles;
+  std::vector<std::uint32_t> group_of;
   for (std::uint32_t i = 0; i < a.number_of_halfedges(); ++i) {
     const HalfedgeId start(i);
     const std::uint32_t g = boundary.of(start);
@@ -115,15 +117,33 @@ std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, co
       while (!boundary(n, g)) n = a.halfedge(Arrangement::twin(n)).next;
       h = n;
     } while (h != start);
-    // Signed area: the exact value of the cycle, rounded.
-    cycle.area = detail::certified_area(
-        [&](const detail::AreaSideSink& sink) {
-          for (const RegionCurve& c : cycle.curves) sink(detail::halfedge_side(a, c.halfedge));
-        },
-        &words);
-    out[g].push_back(std::move(cycle));
+    cycles.push_back(std::move(cycle));
+    group_of.push_back(g);
   }
+  // Signed areas: each cycle's exact value rounded, and each region's (the exact sum of its
+  // cycles, rounded once: not the sum of their rounded areas).
+  VertexWords words(a);
+  std::vector<double> cycle_area(cycles.size()), group_area(groups);
+  certified_cycle_areas(
+      cycles.size(),
+      [&](std::size_t k, const AreaSideSink& sink) {
+        for (const RegionCurve& c : cycles[k].curves) sink(halfedge_side(a, c.halfedge));
+      },
+      group_of, groups, &words, cycle_area.data(), group_area.data());
+  std::vector<std::vector<RegionCycle>> out(groups);
+  for (std::size_t k = 0; k < cycles.size(); ++k) {
+    cycles[k].area = cycle_area[k];
+    out[group_of[k]].push_back(std::move(cycles[k]));
+  }
+  if (areas) *areas = std::move(group_area);
   return out;
+}
+
+}  // namespace detail
+
+std::vector<std::vector<RegionCycle>> region_boundaries(const Arrangement& a, const std::vector<std::uint32_t>& group,
+                                                        std::size_t groups) {
+  return detail::region_boundaries_and_areas(a, group, groups, nullptr);
 }
 
 std::vector<RegionCycle> region_boundary(const Arrangement& a, const std::function<bool(FaceId)>& selected) {
