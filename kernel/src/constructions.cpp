@@ -679,6 +679,17 @@ bool made_by(const RootPoint& p, const XCurve& c1, const XCurve& c2) {
   return r && r->of(s.line_a(), s.line_b(), &a.circle());
 }
 
+// Whether the double point q lies on the support of c (its line, or its whole circle), exactly
+// (the enclosures first: most points are visibly off).
+bool double_on_support(Point q, const XCurve& c) {
+  if (c.is_segment()) return orientation(c.line_a(), c.line_b(), q) == Collinear;
+  const Circle& k = c.circle();
+  const Interval d = square(Interval(q.x) - k.cx_approx()) + square(Interval(q.y) - k.cy_approx()) - k.r2_approx();
+  if (const std::optional<Sign> s = d.sign(); s && *s != Sign::Zero) return false;
+  const Rational dx = Rational(q.x) - k.cx(), dy = Rational(q.y) - k.cy();
+  return dx * dx + dy * dy == k.r2();
+}
+
 // Of the (at most two) points, the only one whose enclosure meets e's, if just one does. When e is
 // known to be one of them exactly, that one is e.
 RootIntersection* only_one_meeting(std::vector<RootIntersection>& pts, const RootPoint& e) {
@@ -703,6 +714,14 @@ void filter_on_both(std::vector<RootIntersection>& pts, const XCurve& c1, const 
     if (e->is_double()) continue;
     RootIntersection* r = only_one_meeting(pts, *e);
     if (r && !r->point.shares_exact(*e) && made_by(*e, c1, c2)) r->point = *e;
+  }
+  // And a double end of one piece that lies exactly on the other's support: a corner of a path
+  // where the next side's support passes, met by a piece of that side that does not end there.
+  for (const auto& [e, other] : {std::pair{&c1.left(), &c2}, std::pair{&c1.right(), &c2}, std::pair{&c2.left(), &c1},
+                                 std::pair{&c2.right(), &c1}}) {
+    if (!e->is_double()) continue;
+    RootIntersection* r = only_one_meeting(pts, *e);
+    if (r && !same_point(r->point, *e) && double_on_support(e->to_point(), *other)) r->point = *e;
   }
   // Filtered in place: no allocation.
   std::size_t kept = 0;
