@@ -8,13 +8,15 @@
 //    tangent at a point can cross once their ends and middles are doubles), whose area together
 //    is below 1e-9 of the result's;
 //  * the result snap rounded to a grid keeps what snap rounding promises (tests/snap_check.hpp):
-//    grid points only, no two edges crossing between them, winding 0 or 1, the area within bounds.
+//    grid points only, no two edges crossing between them, winding 0 or 1, the area within bounds;
+//  * unite() of ten moved copies of A and B (divided and conquered) has combine()'s area exactly.
 // Any failure aborts.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
@@ -122,5 +124,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Result<SnappedRegion> snapped = snap_round(result, grids[r.byte() % 6]);
   if (snapped) check(snap_check::problem(*snapped, result).empty());
   else check(snapped.error().message.find("is too fine for") != std::string::npos);
+
+  // Dissolve: A and B, each also moved by a few small steps, as ten regions (more than unite()
+  // takes in one sweep, their boxes deeply overlapping: divided and conquered) against combine()'s
+  // one sweep of them all: the same exact region, so the same area bit for bit.
+  std::vector<Region> many;
+  for (int k = 0; k < 5; ++k)
+    for (const Region* x : {&A, &B}) {
+      const auto f = [&](Point p) { return Point{p.x + k * 0.25, p.y + k * 0.125}; };
+      Region m{{}, x->rule};
+      for (const CurveRecord& c : x->curves) {
+        if (const auto* s = std::get_if<Segment>(&c)) m.curves.push_back(Segment{f(s->source), f(s->target)});
+        else if (const auto* a = std::get_if<ArcRecord>(&c)) m.curves.push_back(ArcRecord{f(a->source), f(a->mid), f(a->target)});
+        else m.curves.push_back(CircleRecord{f(std::get<CircleRecord>(c).centre), std::get<CircleRecord>(c).radius});
+      }
+      many.push_back(std::move(m));
+    }
+  const auto any = [](const std::vector<bool>& in) { return std::find(in.begin(), in.end(), true) != in.end(); };
+  check(unite(many).value().area == combine(many, any).value().area);
   return 0;
 }
