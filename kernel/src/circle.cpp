@@ -18,10 +18,16 @@ Circle::Circle(Rational cx, Rational cy, Rational r2) {
   first_ = tight_;
 }
 
-Circle::Circle(Point centre, double radius)
-    : Circle(Rational(centre.x), Rational(centre.y), Rational(radius) * Rational(radius)) {
+Circle::Circle(Point centre, double radius) {
+  assert(radius != 0);
   p_[0] = centre;
   radius_ = radius;
+  const Interval r(radius);
+  first_ = Enclosures{Interval(centre.x), Interval(centre.y), r * r};  // (r * r: a point when exact)
+  if (!std::isfinite(first_.r2.hi())) {  // radius^2 overflowed: start from the exact values
+    compute();
+    first_ = tight_;
+  }
 }
 
 Circle::Circle(const Circle& o) : first_(o.first_), through_(o.through_), radius_(o.radius_) {
@@ -154,8 +160,13 @@ const Circle::Exact& Circle::compute() const {
     return *exact_;
   }
   try {
-    // Only circles through three points are lazy (the others are made with their exact values),
-    // so the integer form is there; one gcd per value.
+    if (radius_ != 0) {  // given by centre and radius: the doubles, and radius^2
+      const Rational r(radius_);
+      set_exact(Rational(p_[0].x), Rational(p_[0].y), r * r);
+      return *exact_;
+    }
+    // Else the circle is through three points (circles made from rationals are exact from the
+    // start), so the integer form is there; one gcd per value.
     mpz_class X, Y, R, den;
     const bool through = integer_form(X, Y, R, den);
     assert(through);
@@ -182,6 +193,7 @@ class ExtremeRecipe final : public RootPoint::Recipe {
   // A second filter stage (made only for circles not yet exact): cx -+ sqrt(r2) from the enclosures
   // of the exact values, a few ulps wide (the first ones are as wide as the circle's own).
   bool tighter(RootPoint::TightBox* box) const override {
+    if (c_.given_by_centre()) return false;  // cx -+ |r| from the doubles: one rounding wide already
     (void)c_.cx();  // the exact values, and their enclosures
     const Interval r = sqrt(c_.r2_approx());
     const Interval x = c_.cx_approx() + (side_ < 0 ? -r : r);

@@ -337,7 +337,7 @@ bool exact_mirror(const Circle& c1, const Circle& c2, Point p, Rational* qx, Rat
 class LineCircleRecipe final : public RootPoint::Recipe {
  public:
   LineCircleRecipe(Point a, Point b, std::shared_ptr<const Circle> c, int sign)
-      : a_(a), b_(b), c_(std::move(c)), sign_(sign), first_exact_(c_->has_exact()) {}
+      : a_(a), b_(b), c_(std::move(c)), sign_(sign), first_exact_(c_->enclosures_exact()) {}
   // Whether this is a crossing of the line through a, b (either way round) and circle c.
   bool of(Point a, Point b, const Circle* c) const {
     return c_.get() == c && ((a_ == a && b_ == b) || (a_ == b && b_ == a));
@@ -422,7 +422,7 @@ bool circle_crossings(const Circle& c1, const Circle& c2, CircleCrossings* out) 
 class CircleCircleRecipe final : public RootPoint::Recipe {
  public:
   CircleCircleRecipe(std::shared_ptr<const Circle> c1, std::shared_ptr<const Circle> c2, int sign)
-      : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign), first_exact_(c1_->has_exact() && c2_->has_exact()) {}
+      : c1_(std::move(c1)), c2_(std::move(c2)), sign_(sign), first_exact_(c1_->enclosures_exact() && c2_->enclosures_exact()) {}
   // Whether this is a crossing of circles k1 and k2 (either order).
   bool of(const Circle* k1, const Circle* k2) const { return same_pair(c1_.get(), c2_.get(), k1, k2); }
   RootPoint::Exact compute() const override {

@@ -17,7 +17,8 @@ namespace arcsweep {
 /// A circle through three points is lazy: its centre and squared radius start as certified
 /// enclosures (interval arithmetic on the circumcentre formula), and the exact rationals are
 /// computed on first use of cx(), cy() or r2() (the filters of the predicates use the enclosures;
-/// only an undecided case asks for the exact values). The exact values, with their tighter
+/// only an undecided case asks for the exact values). So is a circle given by centre and radius,
+/// whose first enclosures are already those of its exact values (the doubles, and radius^2). The exact values, with their tighter
 /// enclosures, are published once, as RootPoint's are: a const Circle may be read from many
 /// threads at once.
 class Circle {
@@ -57,6 +58,12 @@ class Circle {
   /// (<arcsweep/kernel/double_word.hpp>), from the centre and radius given or the three points;
   /// false for other circles, or when a bound is not finite.
   bool double_word(Point o, dw::Num* cx, dw::Num* cy, dw::Num* r2) const;
+
+  /// Whether the first enclosures are those of the exact values (the exact values are known, or
+  /// the circle is given by centre and radius): computing them would not narrow anything.
+  bool enclosures_exact() const { return given_by_centre() || has_exact(); }
+  /// Whether the circle was given by a double centre and radius.
+  bool given_by_centre() const { return radius_ != 0; }
 
   /// Leftmost and rightmost points (cx -+ sqrt(r2), cy), lazy.
   RootPoint leftmost() const;
