@@ -19,6 +19,7 @@ bool as_double(const Rational& q, double* out) {
 }
 
 // Whether an enclosure pins its value to 2^-50 of its magnitude (a few units in the last place).
+// The accuracy asked of an output's doubles, not a bound of any decision: no predicate reads it.
 bool narrow(const Interval& i) {
   return std::isfinite(i.lo()) && std::isfinite(i.hi()) && i.hi() - i.lo() <= 0x1p-50 * std::max(std::fabs(i.lo()), std::fabs(i.hi()));
 }
@@ -231,7 +232,7 @@ Point RootPoint::approx_precise() const {
   if (!rep_) return to_point();
   if (narrow(x_) && narrow(y_)) return {middle(x_), middle(y_)};
   dw::Num wx, wy;  // (hi is hi + lo rounded to nearest)
-  const auto pinned = [](const dw::Num& w) { return w.err <= 0x1p-50 * std::fabs(w.hi); };
+  const auto pinned = [](const dw::Num& w) { return w.err <= 0x1p-50 * std::fabs(w.hi); };  // (as narrow: an output accuracy)
   if (rep_->double_word({0, 0}, &wx, &wy) && pinned(wx) && pinned(wy)) return {wx.hi, wy.hi};
   Interval x, y;
   if (tightened(&x, &y) && narrow(x) && narrow(y)) return {middle(x), middle(y)};
