@@ -16,12 +16,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <arcsweep/arrangement/boolean.hpp>
 
 #include "byte_reader.hpp"
+#include "../tests/arrangement_families.hpp"
 #include "../tests/snap_check.hpp"
 #include "../tests/written_boundary.hpp"
 
@@ -130,16 +130,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // one sweep of them all: the same exact region, so the same area bit for bit.
   std::vector<Region> many;
   for (int k = 0; k < 5; ++k)
-    for (const Region* x : {&A, &B}) {
-      const auto f = [&](Point p) { return Point{p.x + k * 0.25, p.y + k * 0.125}; };
-      Region m{{}, x->rule};
-      for (const CurveRecord& c : x->curves) {
-        if (const auto* s = std::get_if<Segment>(&c)) m.curves.push_back(Segment{f(s->source), f(s->target)});
-        else if (const auto* a = std::get_if<ArcRecord>(&c)) m.curves.push_back(ArcRecord{f(a->source), f(a->mid), f(a->target)});
-        else m.curves.push_back(CircleRecord{f(std::get<CircleRecord>(c).centre), std::get<CircleRecord>(c).radius});
-      }
-      many.push_back(std::move(m));
-    }
+    for (const Region* x : {&A, &B})
+      many.push_back(Region{families::map_points(x->curves, [k](Point p) { return Point{p.x + k * 0.25, p.y + k * 0.125}; }), x->rule});
   const auto any = [](const std::vector<bool>& in) { return std::find(in.begin(), in.end(), true) != in.end(); };
   check(unite(many).value().area == combine(many, any).value().area);
   return 0;
