@@ -13,6 +13,8 @@
 #include <arcsweep/arrangement/boolean.hpp>
 #include <arcsweep/arrangement/snap.hpp>
 
+#include "written_boundary.hpp"
+
 namespace snap_check {
 
 /// The length of a boundary (arcs by their angle, from the doubles: for a bound, not an exact figure).
@@ -43,19 +45,14 @@ inline std::string problem(const arcsweep::SnappedRegion& s, const arcsweep::Boo
       points.insert({p.x, p.y});
     }
   }
-  const Result<Arrangement> built = build_arrangement(snapped_records(s));
-  if (!built) return "arranged again: " + built.error().message;
-  const Arrangement& again = *built;
-  if (!again.closed()) return "arranged again: not closed";
+  Arrangement again;
+  const written_boundary::Rearranged r = written_boundary::rearranged_records(snapped_records(s), &again);
+  if (!r.closed) return "arranged again: not closed";
   for (const Arrangement::Vertex& v : again.vertices())
     if (!(v.point.is_double() && points.count({v.point.to_point().x, v.point.to_point().y})))
       return "two output edges cross between grid points";
-  for (std::uint32_t f = 0; f < again.number_of_faces(); ++f) {
-    const int w = again.face(FaceId(f)).winding;
-    if (w != 0 && w != 1) return "a face of winding " + std::to_string(w);
-  }
-  const double area = again.filled_area(FillRule::NonZero).value();
-  if (std::fabs(area - s.area) > 1e-12 * std::max(1.0, area)) return "the area reported is not the area arranged again";
+  if (r.other_faces > 0) return std::to_string(r.other_faces) + " faces of winding other than 0 and 1";
+  if (std::fabs(r.area - s.area) > 1e-12 * std::max(1.0, r.area)) return "the area reported is not the area arranged again";
   // Every boundary point moves by at most d (half a pixel's diagonal; a quarter step more where
   // arcs were flattened), so the two regions differ only within d of the exact boundary, whose
   // d-neighbourhood has an area of at most 2 d L + pi d^2 per cycle. (The 1e-9 covers the doubles

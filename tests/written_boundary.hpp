@@ -21,9 +21,13 @@ struct Rearranged {
   double other_area = 0;        ///< their areas' sum (of absolute values)
 };
 
-inline Rearranged rearranged(const std::vector<arcsweep::RegionCycle>& boundary) {
+/// Written records of a boundary (region_records, snapped_records) arranged again; with `kept`, the
+/// arrangement is left there for further checks.
+inline Rearranged rearranged_records(const std::vector<arcsweep::CurveRecord>& records, arcsweep::Arrangement* kept = nullptr) {
   using namespace arcsweep;
-  const Arrangement again = build_arrangement(region_records(boundary)).value();
+  Arrangement local;
+  Arrangement& again = kept ? *kept : local;
+  again = build_arrangement(records).value();
   Rearranged out;
   out.closed = again.closed();
   if (!out.closed) return out;
@@ -35,6 +39,10 @@ inline Rearranged rearranged(const std::vector<arcsweep::RegionCycle>& boundary)
     out.other_area += std::fabs(again.face_area(FaceId(f)));
   }
   return out;
+}
+
+inline Rearranged rearranged(const std::vector<arcsweep::RegionCycle>& boundary) {
+  return rearranged_records(arcsweep::region_records(boundary));
 }
 
 }  // namespace written_boundary
