@@ -16,6 +16,7 @@
 #include <arcsweep/kernel/predicates.hpp>
 
 #include "certified_area.hpp"
+#include "region_areas.hpp"
 #include "sweep.hpp"
 
 namespace arcsweep {

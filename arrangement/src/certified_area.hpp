@@ -26,7 +26,6 @@
 #include <vector>
 
 #include <arcsweep/arrangement/arrangement.hpp>
-#include <arcsweep/arrangement/region.hpp>
 #include <arcsweep/kernel/double_word.hpp>
 
 namespace arcsweep::detail {
@@ -97,11 +96,6 @@ void certified_areas(const AreaSides& sides, int n, double* out, VertexWords* wo
 void certified_cycle_areas(std::size_t cycles, const std::function<void(std::size_t, const AreaSideSink&)>& sides,
                            const std::vector<std::uint32_t>& group_of, std::size_t groups, VertexWords* words,
                            double* cycle_out, double* group_out);
-
-/// region_boundaries (region.hpp), and into *areas (when given) each region's area: the exact sum
-/// over its cycles rounded once. (In region.cpp.)
-std::vector<std::vector<RegionCycle>> region_boundaries_and_areas(const Arrangement& a, const std::vector<std::uint32_t>& group,
-                                                                  std::size_t groups, std::vector<double>* areas);
 
 /// Which stages decide the sums (for tests, which compare them): all of them (the double-word stage
 /// first), or the MPFR stages only. Per thread.

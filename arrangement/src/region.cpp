@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "certified_area.hpp"
+#include "region_areas.hpp"
 
 namespace arcsweep {
 namespace {
