@@ -1,11 +1,11 @@
 // The boundary of a region as oriented cycles (region.hpp).
 #include <arcsweep/arrangement/region.hpp>
 
-#include <charconv>
 #include <cmath>
 
 #include "certified_area.hpp"
 #include "region_areas.hpp"
+#include "shortest.hpp"
 
 namespace arcsweep {
 namespace {
@@ -85,11 +85,7 @@ RegionCurve make_curve(const Arrangement& a, HalfedgeId h, VertexDoubles& double
   return c;
 }
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+using detail::shortest;
 
 }  // namespace
 
@@ -174,17 +170,17 @@ std::string region_svg_path(const std::vector<RegionCycle>& cycles) {
   std::string d;
   for (const RegionCycle& cycle : cycles) {
     const Point p = cycle.curves.front().source_approx;
-    d += (d.empty() ? "M " : " M ") + number(p.x) + " " + number(p.y);
+    d += (d.empty() ? "M " : " M ") + shortest(p.x) + " " + shortest(p.y);
     for (const RegionCurve& c : cycle.curves) {
       const Point q = c.target_approx;
       if (!c.circle) {
-        d += " L " + number(q.x) + " " + number(q.y);
+        d += " L " + shortest(q.x) + " " + shortest(q.y);
         continue;
       }
-      const std::string r = number(std::sqrt(c.circle->r2_approx().mid()));
+      const std::string r = shortest(std::sqrt(c.circle->r2_approx().mid()));
       // x-monotone pieces are at most half a circle: the small arc. SVG's sweep flag 1 is the
       // positive-angle direction, counterclockwise in these (y-up) coordinates.
-      d += " A " + r + " " + r + " 0 0 " + (c.counterclockwise ? "1 " : "0 ") + number(q.x) + " " + number(q.y);
+      d += " A " + r + " " + r + " 0 0 " + (c.counterclockwise ? "1 " : "0 ") + shortest(q.x) + " " + shortest(q.y);
     }
     d += " Z";
   }

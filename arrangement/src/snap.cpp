@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -13,6 +12,8 @@
 
 #include <arcsweep/arrangement/boolean.hpp>
 #include <arcsweep/arrangement/region.hpp>
+
+#include "shortest.hpp"
 
 namespace arcsweep {
 namespace {
@@ -409,18 +410,11 @@ std::vector<CurveRecord> snapped_records(const SnappedRegion& s) {
 
 std::string snapped_svg_path(const SnappedRegion& s) {
   std::string out;
-  char buf[32];
-  const auto put = [&](double v) {
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, r.ptr);
-  };
   for (const SnappedCycle& c : s.cycles) {
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       if (!out.empty()) out += ' ';
       out += k == 0 ? "M " : "L ";
-      put(c.points[k].x);
-      out += ' ';
-      put(c.points[k].y);
+      out += detail::shortest(c.points[k].x) + ' ' + detail::shortest(c.points[k].y);
     }
     out += " Z";
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cstdio>
 #include <cmath>
 #include <limits>
@@ -10,24 +9,22 @@
 
 #include <arcsweep/kernel/circle.hpp>
 
+#include "shortest.hpp"
+
 namespace arcsweep {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+using detail::shortest;
 
 // The path command to `to` along a line (circle == nullptr) or the upper or lower half of a
 // circle, traversed left to right or not. In arrangement coordinates (y up) a counterclockwise
 // arc has SVG sweep-flag 1; a picture's y flip is a transform on the whole group, which SVG
 // applies to the arc as well.
 std::string path_command(const Circle* circle, bool upper, Point to, bool left_to_right) {
-  if (!circle) return "L" + num(to.x) + " " + num(to.y);
+  if (!circle) return "L" + shortest(to.x) + " " + shortest(to.y);
   const double r = std::sqrt(circle->r2_approx().mid());
   const bool ccw = upper != left_to_right;
-  return "A" + num(r) + " " + num(r) + " 0 0 " + (ccw ? "1 " : "0 ") + num(to.x) + " " + num(to.y);
+  return "A" + shortest(r) + " " + shortest(r) + " 0 0 " + (ccw ? "1 " : "0 ") + shortest(to.x) + " " + shortest(to.y);
 }
 
 // One x-monotone curve, from one end to the other, as path data.
@@ -83,7 +80,7 @@ const char* winding_colour(int w) {
 
 std::string cycle_path(const Arrangement& a, HalfedgeId start) {
   const Point p0 = a.vertex(a.origin(start)).point.approx();
-  std::string d = "M" + num(p0.x) + " " + num(p0.y);
+  std::string d = "M" + shortest(p0.x) + " " + shortest(p0.y);
   HalfedgeId h = start;
   do {
     d += curve_command(a.curve(Arrangement::edge_of(h)), Arrangement::is_left_to_right(h));
@@ -94,8 +91,8 @@ std::string cycle_path(const Arrangement& a, HalfedgeId start) {
 
 std::string trapezoid_path(const Arrangement& a, const Trapezoid& t) {
   const std::array<Point, 4> c = corners(a, t);
-  return "M" + num(c[0].x) + " " + num(c[0].y) + support_command(a, t.bottom.index, c[1], true) + "L" + num(c[2].x) +
-         " " + num(c[2].y) + support_command(a, t.top.index, c[3], false) + "Z";
+  return "M" + shortest(c[0].x) + " " + shortest(c[0].y) + support_command(a, t.bottom.index, c[1], true) + "L" + shortest(c[2].x) +
+         " " + shortest(c[2].y) + support_command(a, t.top.index, c[3], false) + "Z";
 }
 
 void write_decomposition_svg(std::ostream& out, const std::vector<DecompositionView>& views,
@@ -115,20 +112,20 @@ void write_decomposition_svg(std::ostream& out, const std::vector<DecompositionV
   const double pad = f.pad, scale = f.scale, height_px = f.height_px;
   x0 = f.x0, y0 = f.y0, y1 = f.y1;
   const double stroke = 0.8 / scale;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
-      << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << shortest(o.width_px) << "\" height=\"" << shortest(height_px)
+      << "\" viewBox=\"0 0 " << shortest(o.width_px) << " " << shortest(height_px) << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   if (o.flip_y)
-    out << "<g transform=\"scale(" << num(scale) << " " << num(-scale) << ") translate(" << num(pad - x0) << " "
-        << num(-(y1 + pad)) << ")\">\n";
+    out << "<g transform=\"scale(" << shortest(scale) << " " << shortest(-scale) << ") translate(" << shortest(pad - x0) << " "
+        << shortest(-(y1 + pad)) << ")\">\n";
   else
-    out << "<g transform=\"scale(" << num(scale) << ") translate(" << num(pad - x0) << " " << num(pad - y0) << ")\">\n";
+    out << "<g transform=\"scale(" << shortest(scale) << ") translate(" << shortest(pad - x0) << " " << shortest(pad - y0) << ")\">\n";
   std::size_t k = 0;
   for (const DecompositionView& v : views) {
-    out << "<g stroke=\"#555\" stroke-width=\"" << num(stroke * 0.5) << "\">\n";
+    out << "<g stroke=\"#555\" stroke-width=\"" << shortest(stroke * 0.5) << "\">\n";
     for (const auto& t : v.decomposition->trapezoids)
       out << "<path fill=\"" << piece_colour(k++) << "\" d=\"" << trapezoid_path(*v.arrangement, t) << "\"/>\n";
-    out << "</g>\n<g fill=\"none\" stroke=\"#000\" stroke-width=\"" << num(stroke * 1.5) << "\">\n";
+    out << "</g>\n<g fill=\"none\" stroke=\"#000\" stroke-width=\"" << shortest(stroke * 1.5) << "\">\n";
     const Arrangement& a = *v.arrangement;
     const FillRule rule = v.decomposition->rule;
     for (std::uint32_t e = 0; e < a.number_of_edges(); ++e) {
@@ -137,7 +134,7 @@ void write_decomposition_svg(std::ostream& out, const std::vector<DecompositionV
       if (above == below) continue;
       const Point l = a.vertex(a.edge(EdgeId(e)).left).point.approx();
       const Point r = a.vertex(a.edge(EdgeId(e)).right).point.approx();
-      out << "<path d=\"M" << num(l.x) << " " << num(l.y) << support_command(a, e, r, true) << "\"/>\n";
+      out << "<path d=\"M" << shortest(l.x) << " " << shortest(l.y) << support_command(a, e, r, true) << "\"/>\n";
     }
     out << "</g>\n";
   }
@@ -163,11 +160,11 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
   const double pad = f.pad, scale = f.scale, height_px = f.height_px;
   x0 = f.x0, y1 = f.y1;
   const double stroke = 1.2 / scale, dot = 2.2 / scale;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(o.width_px) << "\" height=\"" << num(height_px)
-      << "\" viewBox=\"0 0 " << num(o.width_px) << " " << num(height_px) << "\">\n"
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << shortest(o.width_px) << "\" height=\"" << shortest(height_px)
+      << "\" viewBox=\"0 0 " << shortest(o.width_px) << " " << shortest(height_px) << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"#f7f7f7\"/>\n"
-      << "<g transform=\"scale(" << num(scale) << " " << num(-scale) << ") translate(" << num(pad - x0) << " "
-      << num(-(y1 + pad)) << ")\">\n";
+      << "<g transform=\"scale(" << shortest(scale) << " " << shortest(-scale) << ") translate(" << shortest(pad - x0) << " "
+      << shortest(-(y1 + pad)) << ")\">\n";
   if (o.faces && a.closed()) {
     for (std::size_t f = 1; f < a.number_of_faces(); ++f) {
       const Arrangement::Face& face = a.faces()[f];
@@ -176,11 +173,11 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
       out << "<path fill-rule=\"evenodd\" fill=\"" << winding_colour(face.winding) << "\" d=\"" << d << "\"/>\n";
     }
   }
-  out << "<g fill=\"none\" stroke=\"#222\" stroke-width=\"" << num(stroke) << "\">\n";
+  out << "<g fill=\"none\" stroke=\"#222\" stroke-width=\"" << shortest(stroke) << "\">\n";
   for (std::uint32_t i = 0; i < a.number_of_edges(); ++i) {
     const XCurve c = a.curve(EdgeId(i));
     const Point l = c.left().approx();
-    out << "<path d=\"M" << num(l.x) << " " << num(l.y) << curve_command(c, true) << "\""
+    out << "<path d=\"M" << shortest(l.x) << " " << shortest(l.y) << curve_command(c, true) << "\""
         << (a.curves(EdgeId(i)).size() > 1 ? " stroke=\"#c51b7d\"" : "") << "/>\n";
   }
   out << "</g>\n";
@@ -188,7 +185,7 @@ void write_svg(std::ostream& out, const Arrangement& a, const SvgOptions& o) {
     out << "<g fill=\"#d95f02\">\n";
     for (const auto& v : a.vertices()) {
       const Point p = v.point.approx();
-      out << "<circle cx=\"" << num(p.x) << "\" cy=\"" << num(p.y) << "\" r=\"" << num(dot) << "\"/>\n";
+      out << "<circle cx=\"" << shortest(p.x) << "\" cy=\"" << shortest(p.y) << "\" r=\"" << shortest(dot) << "\"/>\n";
     }
     out << "</g>\n";
   }
