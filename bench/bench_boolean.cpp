@@ -529,14 +529,10 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(static_cast<unsigned>(1000 + k));
     const std::vector<shapes::Ring> a = shapes::grid_operand(rng, k, 100, {0, 0});
     const std::vector<shapes::Ring> b = shapes::grid_operand(rng, k, 100, {50, 50});
-    Region A, B;
-    for (const shapes::Ring& r : a) A.curves.insert(A.curves.end(), r.begin(), r.end());
-    for (const shapes::Ring& r : b) B.curves.insert(B.curves.end(), r.begin(), r.end());
+    const Region A{shapes::joined(a)}, B{shapes::joined(b)};
     const std::size_t curves = A.curves.size() + B.curves.size();
     const std::vector<shapes::Ring> few_a = first(a, 4), few_b = first(b, 4);
-    Region fa, fb;
-    for (const shapes::Ring& r : few_a) fa.curves.insert(fa.curves.end(), r.begin(), r.end());
-    for (const shapes::Ring& r : few_b) fb.curves.insert(fb.curves.end(), r.begin(), r.end());
+    const Region fa{shapes::joined(few_a)}, fb{shapes::joined(few_b)};
     for (const auto& [op, name] : {std::pair{BooleanOp::Union, "union"}, std::pair{BooleanOp::Intersection, "intersection"},
                                    std::pair{BooleanOp::Difference, "difference"}, std::pair{BooleanOp::Xor, "xor"}}) {
       const Row ours = measure(

@@ -68,6 +68,13 @@ inline std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes, double
   return rings;
 }
 
+/// The rings' records in one list (one region of them all).
+inline std::vector<CurveRecord> joined(const std::vector<Ring>& rings) {
+  std::vector<CurveRecord> out;
+  for (const Ring& r : rings) out.insert(out.end(), r.begin(), r.end());
+  return out;
+}
+
 /// A valid polygon set: k x k shapes (a third each convex polygons, arc polygons, circles) on a
 /// grid of step `step` from `origin`, each moved by up to a twentieth of a step and of radius 0.3
 /// to 0.42 steps, so that no two meet.

@@ -84,9 +84,7 @@ TEST_CASE("snap rounding: arcs are flattened, then snapped", "[snap]") {
   for (const unsigned seed : {1u, 2u, 3u}) {
     std::mt19937_64 rng(seed);
     const Region A{closed_arc_paths(5, 6, seed + 10, 100, 40)};
-    std::vector<CurveRecord> shapes;
-    for (const shapes::Ring& k : shapes::random_operand(rng, 6)) shapes.insert(shapes.end(), k.begin(), k.end());
-    const Region B{shapes};
+    const Region B{shapes::joined(shapes::random_operand(rng, 6))};
     for (const BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Xor}) {
       const BooleanResult r = boolean(A, B, op).value();
       for (const double g : {2.0, 0.125, 0.001}) {
