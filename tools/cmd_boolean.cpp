@@ -119,9 +119,6 @@ int run_boolean(const BooleanCliOptions& opt) {
     holes += c.hole();
     for (const RegionCurve& k : c.curves) (k.circle ? arcs : segments) += 1;
   }
-  const std::string comment = opt.op + " of " + opt.a + (opt.b.empty() ? "" : " and " + opt.b) + ": " +
-                              std::to_string(r.boundary.size()) + " cycles (" + std::to_string(holes) +
-                              " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles";
   // --snap: what -o and --svg write is the boundary snap rounded to the grid.
   std::optional<SnappedRegion> snapped;
   if (opt.snap > 0) {
@@ -129,14 +126,16 @@ int run_boolean(const BooleanCliOptions& opt) {
     if (!s) return report(s.error());
     snapped = std::move(*s);
   }
-  const std::string snapped_comment = opt.op + " of " + opt.a + (opt.b.empty() ? "" : " and " + opt.b) +
-                                      ": snap rounded to the grid of step " + json_number(opt.snap) + " (" +
-                                      (snapped ? std::to_string(snapped->cycles.size()) : "0") +
-                                      " cycles), outer boundaries counterclockwise, holes clockwise";
+  const std::string what = opt.op + " of " + opt.a + (opt.b.empty() ? "" : " and " + opt.b) + ": ";
+  const std::string comment =
+      snapped ? what + "snap rounded to the grid of step " + json_number(opt.snap) + " (" + std::to_string(snapped->cycles.size()) +
+                    " cycles), outer boundaries counterclockwise, holes clockwise"
+              : what + std::to_string(r.boundary.size()) + " cycles (" + std::to_string(holes) +
+                    " holes), outer boundaries counterclockwise, holes clockwise; ends rounded to doubles";
   // Pictures of .svg operands keep the document's y down; .curves are drawn y up.
   const bool flip = !has_svg_extension(opt.a);
   const auto write = [&](const std::string& path, const std::vector<Outline>& outlines) {
-    return snapped ? write_region(path, *snapped, snapped_comment, outlines, flip) : write_region(path, r.boundary, comment, outlines, flip);
+    return snapped ? write_region(path, *snapped, comment, outlines, flip) : write_region(path, r.boundary, comment, outlines, flip);
   };
   if (!opt.out.empty())
     if (const int rc = write(opt.out, {})) return rc;
