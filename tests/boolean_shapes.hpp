@@ -53,17 +53,24 @@ inline std::vector<CurveRecord> rectangle(double x0, double y0, double x1, doubl
   return c;
 }
 
+/// A counterclockwise shape about (cx, cy) of radius r, at random a convex polygon, a convex polygon
+/// with arc sides or a circle.
+inline Ring random_shape(std::mt19937_64& rng, double cx, double cy, double r) {
+  std::uniform_real_distribution<double> bulge(0.01, 0.05);
+  switch (rng() % 3) {
+    case 0: return convex_ring(rng, cx, cy, r, 0, true);
+    case 1: return convex_ring(rng, cx, cy, r, bulge(rng), true);
+    default: return {CircleRecord{{cx, cy}, r}};
+  }
+}
+
 /// `shapes` shapes of radius 15 to 45, counterclockwise, centred at random in a box of side `box`.
 inline std::vector<Ring> random_operand(std::mt19937_64& rng, int shapes, double box = 100) {
-  std::uniform_real_distribution<double> at(0, box), size(15, 45), bulge(0.01, 0.05);
+  std::uniform_real_distribution<double> at(0, box), size(15, 45);
   std::vector<Ring> rings;
   for (int i = 0; i < shapes; ++i) {
     const double cx = at(rng), cy = at(rng), r = size(rng);
-    switch (rng() % 3) {
-      case 0: rings.push_back(convex_ring(rng, cx, cy, r, 0, true)); break;
-      case 1: rings.push_back(convex_ring(rng, cx, cy, r, bulge(rng), true)); break;
-      default: rings.push_back({CircleRecord{{cx, cy}, r}});
-    }
+    rings.push_back(random_shape(rng, cx, cy, r));
   }
   return rings;
 }
@@ -79,16 +86,12 @@ inline std::vector<CurveRecord> joined(const std::vector<Ring>& rings) {
 /// grid of step `step` from `origin`, each moved by up to a twentieth of a step and of radius 0.3
 /// to 0.42 steps, so that no two meet.
 inline std::vector<Ring> grid_operand(std::mt19937_64& rng, int k, double step, Point origin) {
-  std::uniform_real_distribution<double> jitter(-0.05 * step, 0.05 * step), size(0.3 * step, 0.42 * step), bulge(0.01, 0.05);
+  std::uniform_real_distribution<double> jitter(-0.05 * step, 0.05 * step), size(0.3 * step, 0.42 * step);
   std::vector<Ring> rings;
   for (int i = 0; i < k; ++i)
     for (int j = 0; j < k; ++j) {
       const double cx = origin.x + i * step + jitter(rng), cy = origin.y + j * step + jitter(rng), r = size(rng);
-      switch (rng() % 3) {
-        case 0: rings.push_back(convex_ring(rng, cx, cy, r, 0, true)); break;
-        case 1: rings.push_back(convex_ring(rng, cx, cy, r, bulge(rng), true)); break;
-        default: rings.push_back({CircleRecord{{cx, cy}, r}});
-      }
+      rings.push_back(random_shape(rng, cx, cy, r));
     }
   return rings;
 }
