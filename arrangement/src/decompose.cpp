@@ -16,7 +16,6 @@
 namespace arcsweep {
 namespace {
 
-
 // What the pieces' corners and triangles are made from: the vertices' points, the edges' ends and
 // supports. An arrangement has them beside its DCEL; the decomposition done during the sweep
 // (SweepDecomposer) has only them, in lists of its own.

@@ -70,7 +70,6 @@ void make_subcurves(const std::vector<CurveRecord>& records, Subcurves& out, Pro
 
 namespace {
 
-
 // The subcurve ids in the xy order of end(subcurve), ties by id, into ids. When all those ends are
 // doubles (segment inputs), sorted as a compact array of keys (into keys): the comparisons then
 // read contiguous memory.
